@@ -1,0 +1,14 @@
+add_library(slamnav_common
+  src/config.cpp
+  src/grid2.cpp
+  src/lcm_node.cpp
+  src/logging.cpp
+  src/node_clock.cpp
+  src/pose2.cpp
+  src/process_stats.cpp
+  src/service.cpp)
+add_library(slamnav::common ALIAS slamnav_common)
+slamnav_set_warnings(slamnav_common)
+target_include_directories(slamnav_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(slamnav_common PUBLIC
+  slamnav::lcmtypes Eigen3::Eigen spdlog::spdlog yaml-cpp CLI11::CLI11 Threads::Threads)

@@ -1,0 +1,72 @@
+#pragma once
+// A dense 2D grid over the world plane (maps, cost maps, simulator worlds).
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+namespace slamnav {
+
+struct Cell {
+  int col = 0;
+  int row = 0;
+  bool operator==(const Cell& o) const { return col == o.col && row == o.row; }
+  bool operator!=(const Cell& o) const { return !(*this == o); }
+};
+
+// Where a grid lies in the world: cell (col, row) covers
+// [origin.x + col*res, origin.x + (col+1)*res) x [origin.y + row*res, origin.y + (row+1)*res).
+class GridGeometry {
+ public:
+  GridGeometry() = default;
+  // Throws std::invalid_argument for a non-positive resolution or size.
+  GridGeometry(double resolution, Eigen::Vector2d origin, int width, int height);
+
+  double resolution() const { return resolution_; }
+  const Eigen::Vector2d& origin() const { return origin_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  size_t cell_count() const { return static_cast<size_t>(width_) * static_cast<size_t>(height_); }
+
+  Cell world_to_cell(const Eigen::Vector2d& point) const;
+  Eigen::Vector2d cell_center(const Cell& cell) const;
+  bool contains(const Cell& cell) const {
+    return cell.col >= 0 && cell.row >= 0 && cell.col < width_ && cell.row < height_;
+  }
+  // Row-major index; the cell must be inside.
+  size_t index(const Cell& cell) const {
+    return static_cast<size_t>(cell.row) * static_cast<size_t>(width_) + static_cast<size_t>(cell.col);
+  }
+  Cell cell_of_index(size_t index) const {
+    return {static_cast<int>(index % static_cast<size_t>(width_)),
+            static_cast<int>(index / static_cast<size_t>(width_))};
+  }
+
+ private:
+  double resolution_ = 1.0;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  int width_ = 0;
+  int height_ = 0;
+};
+
+template <class T>
+class Grid2 {
+ public:
+  Grid2() = default;
+  Grid2(const GridGeometry& geometry, const T& fill)
+      : geometry_(geometry), cells_(geometry.cell_count(), fill) {}
+
+  const GridGeometry& geometry() const { return geometry_; }
+  T& operator[](size_t index) { return cells_[index]; }
+  const T& operator[](size_t index) const { return cells_[index]; }
+  T& at(const Cell& c) { return cells_[geometry_.index(c)]; }
+  const T& at(const Cell& c) const { return cells_[geometry_.index(c)]; }
+  const std::vector<T>& cells() const { return cells_; }
+  std::vector<T>& cells() { return cells_; }
+  void fill(const T& value) { cells_.assign(cells_.size(), value); }
+
+ private:
+  GridGeometry geometry_;
+  std::vector<T> cells_;
+};
+
+}  // namespace slamnav

@@ -1,0 +1,50 @@
+#pragma once
+// What every service's main shares: the standard options, start-up, and one-line fatal errors.
+//
+//   int main(int argc, char** argv) {
+//     return slamnav::run_guarded("slamnav-lidar", [&] {
+//       CLI::App app{"RPLIDAR reader"};
+//       slamnav::ServiceOptions options;
+//       slamnav::add_service_options(app, options);
+//       app.parse(argc, argv);
+//       auto config = slamnav::start_service<LidarConfig>("lidar", options);
+//       slamnav::LcmNode node("lidar", slamnav::resolve_lcm_url(options.lcm_url));
+//       ...
+//       return node.run();
+//     });
+//   }
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <functional>
+#include <string>
+
+#include "slamnav/common/config.hpp"
+#include "slamnav/common/logging.hpp"
+
+namespace slamnav {
+
+struct ServiceOptions {
+  std::string config_path;  // "" = defaults
+  std::string lcm_url;      // "" = $LCM_DEFAULT_URL or the local-only default
+  std::string log_level = "info";
+};
+
+void add_service_options(CLI::App& app, ServiceOptions& options);
+
+// Runs `body`; a CLI11 parse result or help request exits as CLI11 does, any other exception
+// is printed as one line "<program>: error: <what>" and gives exit code 2.
+int run_guarded(const std::string& program, const std::function<int()>& body);
+
+// Sets up logging, loads and validates the config, and logs the effective config once.
+template <class C>
+C start_service(const std::string& name, const ServiceOptions& options) {
+  init_logging(name, options.log_level);
+  C config = config::load_file<C>(options.config_path);
+  spdlog::info("config ({}):\n{}",
+               options.config_path.empty() ? "defaults" : options.config_path,
+               config::to_yaml(config));
+  return config;
+}
+
+}  // namespace slamnav

@@ -1,0 +1,61 @@
+#include "slamnav/common/config.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace slamnav::config {
+
+Check<std::string> one_of(std::vector<std::string> allowed) {
+  return [allowed = std::move(allowed)](const std::string& v) {
+    for (const auto& a : allowed) {
+      if (v == a) return std::string{};
+    }
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    return "must be one of: " + list;
+  };
+}
+
+namespace detail {
+std::string mark_prefix(const std::string& file, const YAML::Node& node) {
+  if (node && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
+  return file;
+}
+}  // namespace detail
+
+Loader::Loader(YAML::Node node, std::string file, std::string prefix)
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+void Loader::fail(const YAML::Node& where, const std::string& key, const std::string& reason) const {
+  const YAML::Node& anchor = where ? where : node_;
+  throw ConfigError(detail::mark_prefix(file_, anchor) + ": " + full_key(key) + ": " + reason);
+}
+
+void Loader::finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (used_.count(key)) continue;
+    std::string known;
+    for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+    throw ConfigError(detail::mark_prefix(file_, entry.first) + ": unknown key '" + full_key(key) +
+                      "' (known keys here: " + known + ")");
+  }
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+}
+
+YAML::Node read_yaml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the config file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_yaml(text.str(), path);
+}
+
+}  // namespace slamnav::config

@@ -1,0 +1,18 @@
+slamnav_add_gtest(test_common
+  test_pose2.cpp
+  test_grid2.cpp
+  test_config.cpp
+  test_node_clock.cpp
+  test_lcm_node.cpp)
+
+slamnav_add_gtest(test_lcm_multiprocess test_lcm_multiprocess.cpp)
+target_compile_definitions(test_lcm_multiprocess PRIVATE
+  SLAMNAV_ECHO_BIN="$<TARGET_FILE:slamnav-test-echo>")
+add_dependencies(test_lcm_multiprocess slamnav-test-echo)
+
+# The Java jar that lcm-spy decodes with must hold a class for every .lcm type.
+get_property(jar GLOBAL PROPERTY SLAMNAV_LCM_JAR_PATH)
+if(jar)
+  add_test(NAME lcmtypes_jar_has_every_type
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_jar_types.sh ${jar} ${PROJECT_SOURCE_DIR}/lcmtypes)
+endif()

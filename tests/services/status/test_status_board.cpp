@@ -1,0 +1,44 @@
+#include <gtest/gtest.h>
+
+#include "slamnav/common/config.hpp"
+#include "status_board.hpp"
+
+using slamnav::service_status_t;
+using slamnav::status::StatusBoard;
+using slamnav::status::StatusConfig;
+
+namespace {
+service_status_t status_of(const std::string& name, const std::string& host, int8_t state) {
+  service_status_t s{};
+  s.name = name;
+  s.host = host;
+  s.state = state;
+  return s;
+}
+}  // namespace
+
+TEST(StatusBoard, KeepsLatestPerServiceAndHost) {
+  StatusBoard board(StatusConfig{});
+  board.update(status_of("lidar", "pi", service_status_t::STATE_ERROR), 0);
+  board.update(status_of("lidar", "pi", service_status_t::STATE_OK), 10);
+  board.update(status_of("lidar", "laptop", service_status_t::STATE_OK), 10);
+  EXPECT_EQ(board.size(), 2u);
+  const auto lines = board.render(20);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_NE(lines[1].find("laptop"), std::string::npos);  // sorted by host
+  EXPECT_NE(lines[2].find(" ok "), std::string::npos);
+}
+
+TEST(StatusBoard, ServiceWithoutRecentStatusIsSilent) {
+  StatusConfig config;
+  config.stale_after = 2.0;
+  StatusBoard board(config);
+  board.update(status_of("mapper", "pi", service_status_t::STATE_OK), 0);
+  EXPECT_NE(board.render(1'000'000)[1].find(" ok "), std::string::npos);
+  EXPECT_NE(board.render(3'000'000)[1].find("silent"), std::string::npos);
+}
+
+TEST(StatusConfig, RejectsNonPositivePeriods) {
+  EXPECT_THROW(slamnav::config::load_string<StatusConfig>("print_period: 0"),
+               slamnav::config::ConfigError);
+}

@@ -1,0 +1,2 @@
+# A tiny process for multi-process tests: republishes what it hears (see lcm_echo.cpp).
+slamnav_add_executable(slamnav-test-echo lcm_echo.cpp)
