@@ -2,10 +2,13 @@ add_library(slamnav_common
   src/config.cpp
   src/grid2.cpp
   src/lcm_node.cpp
+  src/lcm_convert.cpp
   src/logging.cpp
   src/node_clock.cpp
   src/pose2.cpp
   src/process_stats.cpp
+  src/serial_baud.cpp
+  src/serial_port.cpp
   src/service.cpp)
 add_library(slamnav::common ALIAS slamnav_common)
 slamnav_set_warnings(slamnav_common)

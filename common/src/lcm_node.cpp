@@ -1,6 +1,7 @@
 #include "slamnav/common/lcm_node.hpp"
 
 #include <signal.h>
+#include <sys/select.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
+#include <cstring>
 #include <spdlog/spdlog.h>
 #include <stdexcept>
 
@@ -22,7 +24,7 @@ std::atomic<bool> g_signal_stop{false};
 void handle_stop_signal(int) { g_signal_stop = true; }
 
 constexpr int64_t kStatusPeriodUs = 1000000;
-// Longest wait inside handleTimeout: bounds how late a stop request or timer is noticed.
+// Longest wait in one select: bounds how late a stop request or timer is noticed.
 constexpr int kMaxWaitMs = 50;
 
 std::string host_name() {
@@ -76,6 +78,17 @@ void LcmNode::every(double period_s, std::function<void()> fn) {
 }
 
 void LcmNode::on_shutdown(std::function<void()> fn) { shutdown_hooks_.push_back(std::move(fn)); }
+
+void LcmNode::watch_fd(int fd, std::function<void()> on_readable) {
+  unwatch_fd(fd);
+  fd_watches_.push_back({fd, std::move(on_readable)});
+}
+
+void LcmNode::unwatch_fd(int fd) {
+  fd_watches_.erase(std::remove_if(fd_watches_.begin(), fd_watches_.end(),
+                                   [fd](const FdWatch& w) { return w.fd == fd; }),
+                    fd_watches_.end());
+}
 
 void LcmNode::report_error(const std::string& message) {
   ++error_count_;
@@ -161,11 +174,33 @@ bool LcmNode::spin_once(int max_wait_ms) {
   if (stop_requested()) return false;
   fire_due_timers();
   publish_status_if_due();
-  const int wait_ms = next_wait_ms(std::min(max_wait_ms, kMaxWaitMs));
-  if (lcm_.handleTimeout(wait_ms) < 0 && errno != EINTR) {
-    report_error("LCM receive failed");
-  }
+  wait_and_dispatch(next_wait_ms(std::min(max_wait_ms, kMaxWaitMs)));
   return !stop_requested();
+}
+
+void LcmNode::wait_and_dispatch(int wait_ms) {
+  fd_set readable;
+  FD_ZERO(&readable);
+  const int lcm_fd = lcm_.getFileno();
+  int max_fd = lcm_fd;
+  FD_SET(lcm_fd, &readable);
+  for (const auto& w : fd_watches_) {
+    FD_SET(w.fd, &readable);
+    max_fd = std::max(max_fd, w.fd);
+  }
+  timeval timeout{wait_ms / 1000, (wait_ms % 1000) * 1000};
+  const int ready = select(max_fd + 1, &readable, nullptr, nullptr, &timeout);
+  if (ready < 0) {
+    if (errno != EINTR) report_error(std::string("select failed: ") + std::strerror(errno));
+    return;
+  }
+  if (ready == 0) return;
+  if (FD_ISSET(lcm_fd, &readable) && lcm_.handle() != 0) report_error("LCM receive failed");
+  // Copy: a handler may unwatch (a device that disconnected).
+  const auto watches = fd_watches_;
+  for (const auto& w : watches) {
+    if (FD_ISSET(w.fd, &readable)) run_timed(w.on_readable);
+  }
 }
 
 int LcmNode::run() {

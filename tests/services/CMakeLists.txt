@@ -1,1 +1,2 @@
 add_subdirectory(status)
+add_subdirectory(lidar)

@@ -1,6 +1,6 @@
 #pragma once
 // The LCM side of a service process: typed subscriptions, timers on the node clock, the
-// handleTimeout loop, SIGINT/SIGTERM shutdown and service_status_t at 1 Hz.
+// select loop (LCM plus watched device fds), SIGINT/SIGTERM shutdown and service_status_t at 1 Hz.
 // Algorithms never see this class; a service's main wires it to its library.
 #include <lcm/lcm-cpp.hpp>
 
@@ -58,6 +58,10 @@ class LcmNode {
   void every(double period_s, std::function<void()> fn);
   // Runs once when the loop ends (e.g. the base commands zero velocity).
   void on_shutdown(std::function<void()> fn);
+  // Calls `on_readable` whenever `fd` has input (a serial device), inside the same loop as
+  // the LCM handlers, so a service needs no threads. unwatch_fd before closing the fd.
+  void watch_fd(int fd, std::function<void()> on_readable);
+  void unwatch_fd(int fd);
 
   void set_state(int8_t state) { state_ = state; }
   void set_detail(std::string detail) { detail_ = std::move(detail); }
@@ -81,6 +85,10 @@ class LcmNode {
 
  private:
   struct RawSubscription;
+  struct FdWatch {
+    int fd;
+    std::function<void()> on_readable;
+  };
   struct Timer {
     int64_t period_us;
     int64_t next_utime;
@@ -94,6 +102,7 @@ class LcmNode {
   void fire_due_timers();
   int next_wait_ms(int max_wait_ms) const;
   void publish_status_if_due();
+  void wait_and_dispatch(int wait_ms);
   service_status_t make_status();
 
   std::string name_;
@@ -101,6 +110,7 @@ class LcmNode {
   NodeClock clock_;
   std::vector<std::unique_ptr<RawSubscription>> subscriptions_;
   std::vector<Timer> timers_;
+  std::vector<FdWatch> fd_watches_;
   std::vector<std::function<void()>> shutdown_hooks_;
   bool stop_ = false;
 

@@ -1,0 +1,11 @@
+add_library(slamnav_lidar
+  rplidar_protocol.cpp
+  scan_stream_parser.cpp
+  scan_assembler.cpp
+  rplidar_device.cpp)
+slamnav_set_warnings(slamnav_lidar)
+target_include_directories(slamnav_lidar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slamnav_lidar PUBLIC slamnav::common)
+
+slamnav_add_executable(slamnav-lidar main.cpp)
+target_link_libraries(slamnav-lidar PRIVATE slamnav_lidar)
