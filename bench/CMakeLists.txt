@@ -11,3 +11,5 @@ function(slamnav_add_bench target)
 endfunction()
 
 slamnav_add_bench(bench_common bench_common.cpp)
+slamnav_add_bench(bench_lidar bench_lidar.cpp)
+target_link_libraries(bench_lidar PRIVATE slamnav_lidar)
