@@ -1,7 +1,8 @@
 # Device emulators on pseudo-terminals; used by the simulator and the driver tests.
 add_library(slamnav_emulators
   pseudo_terminal.cpp
-  rplidar_emulator.cpp)
+  rplidar_emulator.cpp
+  odrive_emulator.cpp)
 slamnav_set_warnings(slamnav_emulators)
 target_include_directories(slamnav_emulators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_emulators PUBLIC slamnav_lidar slamnav::common util Threads::Threads)
+target_link_libraries(slamnav_emulators PUBLIC slamnav_lidar slamnav_base slamnav::common util Threads::Threads)

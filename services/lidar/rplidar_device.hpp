@@ -18,11 +18,7 @@
 
 namespace slamnav::lidar {
 
-// The device answered wrongly or not at all; the message says which request and how.
-class DeviceError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using slamnav::DeviceError;
 
 struct DeviceInfo {
   int model = 0;

@@ -1,2 +1,3 @@
 add_subdirectory(status)
 add_subdirectory(lidar)
+add_subdirectory(base)

@@ -11,6 +11,7 @@
 #include "rplidar_emulator.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "square_room.hpp"
+#include "wait_for.hpp"
 
 using slamnav::LaserScan;
 using slamnav::lidar::DeviceError;
@@ -138,18 +139,15 @@ TEST_F(LidarEmulated, UnplugIsReportedAndAReplugReconnects) {
   ASSERT_TRUE(lost);
   device.disconnect();
   emulator.replug();
-  // As the service does: retry until the device is back (bounded).
-  bool reconnected = false;
-  for (int attempt = 0; attempt < 100 && !reconnected; ++attempt) {
+  // As the service does: retry until the emulator thread has re-created the pty.
+  ASSERT_TRUE(slamnav::testing::wait_for([&] {
     try {
       device.connect();
-      reconnected = true;
+      return true;
     } catch (const slamnav::SerialError&) {
-      pollfd none{-1, 0, 0};
-      ::poll(&none, 0, 20);  // the emulator thread re-creates the pty
+      return false;
     }
-  }
-  ASSERT_TRUE(reconnected);
+  }, 3.0));
   EXPECT_EQ(read_scans(device, 2).size(), 2u);
 }
 

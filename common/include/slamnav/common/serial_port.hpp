@@ -13,6 +13,13 @@ class SerialError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The device is there but answered wrongly or not at all (not the expected device, a
+// protocol error); the message names the device and the request.
+class DeviceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class SerialPort {
  public:
   SerialPort() = default;

@@ -1,0 +1,16 @@
+add_library(slamnav_base
+  calibration.cpp
+  motion_limiter.cpp
+  odometry.cpp
+  odrive_ascii.cpp
+  odrive_client.cpp
+  odrive_base.cpp)
+slamnav_set_warnings(slamnav_base)
+target_include_directories(slamnav_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slamnav_base PUBLIC slamnav::common)
+
+slamnav_add_executable(slamnav-base main.cpp)
+target_link_libraries(slamnav-base PRIVATE slamnav_base)
+
+slamnav_add_executable(slamnav-base-calibrate calibrate_main.cpp)
+target_link_libraries(slamnav-base-calibrate PRIVATE slamnav_base)

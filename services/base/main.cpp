@@ -1,0 +1,120 @@
+// slamnav-base: ODrive wheel encoders -> wheel_odometry_t at >= 50 Hz, and velocity_command_t
+// -> wheel velocities, limited, with a command watchdog and stops on lost localisation.
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "base_config.hpp"
+#include "motion_limiter.hpp"
+#include "odrive_base.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/service.hpp"
+#include "slamnav/pose_estimate_t.hpp"
+#include "slamnav/velocity_command_t.hpp"
+#include "slamnav/wheel_odometry_t.hpp"
+
+namespace {
+
+using slamnav::service_status_t;
+
+slamnav::wheel_odometry_t to_message(const slamnav::base::OdometryState& s) {
+  slamnav::wheel_odometry_t m;
+  m.utime = s.utime;
+  m.left_distance = s.left_distance;
+  m.right_distance = s.right_distance;
+  m.left_velocity = s.left_velocity;
+  m.right_velocity = s.right_velocity;
+  m.x = s.pose.x;
+  m.y = s.pose.y;
+  m.theta = s.pose.theta;
+  m.v = s.v;
+  m.omega = s.omega;
+  return m;
+}
+
+class BaseService {
+ public:
+  BaseService(const slamnav::base::BaseConfig& config, slamnav::LcmNode& node)
+      : config_(config), device_(config), limiter_(config.limits), node_(node) {
+    // The watchdog counts from when a command arrived here (node clock): senders on other
+    // machines have other clocks, and a stale command must stop the robot either way.
+    node_.subscribe<slamnav::velocity_command_t>(
+        slamnav::channels::kVelocityCommand,
+        [this](const slamnav::velocity_command_t& c) { limiter_.command(c.v, c.omega, node_.now_utime()); });
+    node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate,
+                                              [this](const slamnav::pose_estimate_t& p) {
+                                                limiter_.set_lost(config_.stop_when_lost &&
+                                                                  p.status == slamnav::pose_estimate_t::STATUS_LOST);
+                                              });
+    node_.every(1.0 / config_.rate, [this] { tick(); });
+    node_.every(config_.reconnect_period, [this] { check_device(); });
+    node_.on_shutdown([this] { device_.disconnect(); });
+    check_device();
+  }
+
+ private:
+  void check_device() {
+    if (device_.connected()) return;
+    try {
+      device_.connect();
+      node_.set_state(service_status_t::STATE_OK);
+      last_failure_.clear();
+    } catch (const std::exception& e) {
+      node_.set_state(service_status_t::STATE_ERROR);
+      if (e.what() != last_failure_) node_.report_error(std::string(e.what()) + "; retrying");
+      last_failure_ = e.what();
+    }
+  }
+
+  void tick() {
+    if (!device_.connected()) return;
+    try {
+      const int64_t now = node_.now_utime();
+      if (const auto odometry = device_.read_odometry(now)) {
+        node_.publish(slamnav::channels::kWheelOdometry, to_message(*odometry));
+      } else if (device_.missed_reads() >= config_.max_missed_reads) {
+        return lose(fmt::format("{} encoder reads in a row failed", device_.missed_reads()));
+      }
+      const auto out = limiter_.step(now);
+      device_.drive(out.v, out.omega);
+      const auto stats = device_.stats();
+      node_.set_detail(fmt::format("v={:.3f} omega={:.3f} {} timeouts={} bad_lines={}", out.v, out.omega,
+                                   out.stop_reason.empty() ? "driving" : "stopped: " + out.stop_reason,
+                                   stats.timeouts, stats.bad_lines));
+    } catch (const slamnav::SerialError& e) {
+      lose(e.what());
+    }
+  }
+
+  void lose(const std::string& reason) {
+    device_.disconnect();
+    node_.set_state(service_status_t::STATE_ERROR);
+    node_.report_error("base lost: " + reason + "; retrying");
+  }
+
+  slamnav::base::BaseConfig config_;
+  slamnav::base::OdriveBase device_;
+  slamnav::base::MotionLimiter limiter_;
+  slamnav::LcmNode& node_;
+  std::string last_failure_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return slamnav::run_guarded("slamnav-base", [&] {
+    CLI::App app{"ODrive base: wheel odometry and velocity commands"};
+    slamnav::ServiceOptions options;
+    slamnav::add_service_options(app, options);
+    std::string device;
+    app.add_option("--device", device, "serial device (overrides the config's 'device')");
+    app.parse(argc, argv);
+
+    auto config = slamnav::start_service<slamnav::base::BaseConfig>("base", options);
+    if (!device.empty()) config.device = device;
+    slamnav::LcmNode node("base", slamnav::resolve_lcm_url(options.lcm_url));
+    slamnav::LcmNode::install_signal_handlers();
+    BaseService service(config, node);
+    return node.run();
+  });
+}

@@ -1,0 +1,43 @@
+#pragma once
+// Differential-drive odometry from cumulative wheel distances (thesis eq. 2.1-2.4):
+//   dtheta = (dR - dL) / wheelbase,  D = (dR + dL) / 2,
+//   dx = D cos(theta_mid), dy = D sin(theta_mid), theta_mid = theta + dtheta / 2.
+#include <cstdint>
+
+#include "slamnav/common/pose2.hpp"
+
+namespace slamnav::base {
+
+struct OdometryState {
+  int64_t utime = 0;
+  double left_distance = 0.0;   // m since start
+  double right_distance = 0.0;
+  double left_velocity = 0.0;   // m/s
+  double right_velocity = 0.0;
+  Pose2 pose;
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+class DiffDriveOdometry {
+ public:
+  explicit DiffDriveOdometry(double wheelbase_m);
+
+  // Cumulative wheel travel (m) and wheel speeds (m/s) at `utime`. The first call sets the
+  // origin; later calls integrate the increments.
+  void update(double left_m, double right_m, double left_mps, double right_mps, int64_t utime);
+  // The encoders restarted (a reconnect, a power cycle): take these readings as the current
+  // cumulative distances, so the pose and distances carry on without a jump.
+  void continue_from(double left_m, double right_m);
+  const OdometryState& state() const { return state_; }
+  bool initialised() const { return initialised_; }
+
+ private:
+  double wheelbase_;
+  bool initialised_ = false;
+  double left_origin_ = 0.0;
+  double right_origin_ = 0.0;
+  OdometryState state_;
+};
+
+}  // namespace slamnav::base

@@ -1,0 +1,112 @@
+#pragma once
+// An ODrive (two axes, hoverboard hub motors with hall sensors) on a pseudo-terminal,
+// speaking the ASCII protocol: f, v, u, r, w with optional checksums. Motors follow velocity
+// setpoints with an acceleration limit; positions are quantised to the hall states (90 per
+// revolution); its own axis watchdog trips as the real one does. Faults can be injected.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "pseudo_terminal.hpp"
+
+namespace slamnav::emulators {
+
+struct OdriveEmulatorConfig {
+  int states_per_turn = 90;        // 15 pole pairs x 6 hall states
+  double max_accel = 20.0;         // turns/s^2 the motor can follow
+  double vbus_voltage = 36.4;
+  uint32_t seed = 1;
+};
+
+struct OdriveFaults {
+  double garbage_probability = 0.0;  // per reply: a line of junk before it
+  double drop_probability = 0.0;     // per reply: one of its bytes lost
+  double reply_delay_s = 0.0;
+  bool mute = false;                 // answers nothing, ignores commands
+};
+
+struct VelocityCommandRecord {
+  int64_t utime;     // emulator clock
+  int axis;
+  double turns_s;
+};
+
+class OdriveEmulator {
+ public:
+  using Clock = std::function<int64_t()>;
+
+  OdriveEmulator(std::string link_path, OdriveEmulatorConfig config = {}, Clock clock = {});
+  ~OdriveEmulator();
+  OdriveEmulator(const OdriveEmulator&) = delete;
+  OdriveEmulator& operator=(const OdriveEmulator&) = delete;
+
+  const std::string& device_path() const { return link_path_; }
+  void set_faults(const OdriveFaults& faults);
+  void unplug();
+  void replug();
+
+  // The wheel is moved from outside at this speed (pushed by hand, or the simulator's own
+  // wheel model); nullopt hands it back to the motor controller.
+  void set_external_velocity(int axis, std::optional<double> turns_s);
+  double position_turns(int axis) const;    // true position, not quantised
+  double velocity_turns_s(int axis) const;
+  int axis_state(int axis) const;
+  std::vector<VelocityCommandRecord> velocity_commands() const;
+
+ private:
+  struct Axis {
+    int state = 1;  // 1 idle, 8 closed loop
+    uint32_t error = 0;
+    double target = 0.0;
+    double velocity = 0.0;
+    double position = 0.0;
+    std::optional<double> external;
+    bool watchdog_enabled = false;
+    double watchdog_timeout = 0.0;
+    int64_t last_feed_us = 0;
+    int control_mode = 2;
+  };
+
+  void run();
+  void step_physics(int64_t now_us);
+  void handle_line(const std::string& line);
+  std::optional<std::string> execute(const std::vector<std::string>& words, int64_t now_us);
+  std::optional<std::string> read_property(const std::string& name);
+  bool write_property(const std::string& name, double value, int64_t now_us);
+  Axis* axis_from_property(const std::string& name, std::string& rest);
+  void respond(const std::string& text, bool with_checksum);
+  void send(std::string bytes);
+  OdriveFaults faults() const;
+
+  std::string link_path_;
+  OdriveEmulatorConfig config_;
+  Clock clock_;
+  PseudoTerminal pty_;
+
+  mutable std::mutex mutex_;  // guards axes_, faults_, commands_
+  std::array<Axis, 2> axes_;
+  OdriveFaults faults_;
+  std::vector<VelocityCommandRecord> commands_;
+  std::mt19937 rng_;
+
+  std::string partial_line_;
+  struct Delayed {
+    int64_t due_us;
+    std::string bytes;
+  };
+  std::deque<Delayed> delayed_;
+  int64_t last_physics_us_ = 0;
+  std::atomic<int> plug_request_{0};
+  std::atomic<bool> running_{true};
+  std::thread thread_;
+};
+
+}  // namespace slamnav::emulators

@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "odometry.hpp"
+
+using slamnav::base::DiffDriveOdometry;
+
+namespace {
+// Feeds constant wheel speeds for `seconds` at 50 Hz.
+void drive(DiffDriveOdometry& odo, double left_mps, double right_mps, double seconds, double& left, double& right,
+           int64_t& utime) {
+  for (long i = 0; i < std::lround(seconds * 50); ++i) {
+    left += left_mps / 50.0;
+    right += right_mps / 50.0;
+    utime += 20000;
+    odo.update(left, right, left_mps, right_mps, utime);
+  }
+}
+}  // namespace
+
+TEST(DiffDriveOdometry, StraightLine) {
+  DiffDriveOdometry odo(0.5);
+  double l = 3.0, r = -2.0;  // arbitrary encoder origins
+  int64_t t = 0;
+  odo.update(l, r, 0, 0, t);
+  drive(odo, 0.2, 0.2, 5.0, l, r, t);
+  EXPECT_NEAR(odo.state().pose.x, 1.0, 1e-9);
+  EXPECT_NEAR(odo.state().pose.y, 0.0, 1e-9);
+  EXPECT_NEAR(odo.state().left_distance, 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(odo.state().v, 0.2);
+}
+
+TEST(DiffDriveOdometry, ConstantWheelSpeedsDriveACircle) {
+  // Radius R = b/2 (vr + vl) / (vr - vl); here b = 0.5, vl = 0.1, vr = 0.2 -> R = 0.75 m.
+  DiffDriveOdometry odo(0.5);
+  double l = 0, r = 0;
+  int64_t t = 0;
+  odo.update(l, r, 0, 0, t);
+  const double omega = (0.2 - 0.1) / 0.5;
+  drive(odo, 0.1, 0.2, 7.84, l, r, t);  // 392 steps of 20 ms: about a quarter circle
+  // Counter-clockwise from the origin heading +x around the centre (0, 0.75).
+  const double theta = 392 * 0.02 * omega;
+  EXPECT_NEAR(odo.state().pose.x, 0.75 * std::sin(theta), 1e-6);
+  EXPECT_NEAR(odo.state().pose.y, 0.75 * (1 - std::cos(theta)), 1e-6);
+  EXPECT_NEAR(odo.state().pose.theta, theta, 1e-9);
+  EXPECT_NEAR(odo.state().omega, omega, 1e-12);
+}
+
+TEST(DiffDriveOdometry, SpinInPlaceKeepsPosition) {
+  DiffDriveOdometry odo(0.52);
+  double l = 0, r = 0;
+  int64_t t = 0;
+  odo.update(l, r, 0, 0, t);
+  drive(odo, -0.1, 0.1, 2 * M_PI * 0.26 / 0.1, l, r, t);  // one full turn
+  EXPECT_NEAR(odo.state().pose.x, 0.0, 1e-9);
+  EXPECT_NEAR(odo.state().pose.y, 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(odo.state().pose.theta), 0.0, 0.02);
+}
+
+TEST(DiffDriveOdometry, ContinueFromKeepsThePoseAcrossAnEncoderRestart) {
+  DiffDriveOdometry odo(0.5);
+  double l = 0, r = 0;
+  int64_t t = 0;
+  odo.update(l, r, 0, 0, t);
+  drive(odo, 0.2, 0.2, 1.0, l, r, t);
+  const double x = odo.state().pose.x;
+  odo.continue_from(0.0, 0.0);  // the ODrive rebooted: counts start again at zero
+  odo.update(0.1, 0.1, 0.2, 0.2, t + 20000);
+  EXPECT_NEAR(odo.state().pose.x, x + 0.1, 1e-9);
+}
