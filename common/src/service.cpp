@@ -11,11 +11,15 @@ void add_service_options(CLI::App& app, ServiceOptions& options) {
   app.add_option("--lcm-url", options.lcm_url,
                  std::string("LCM URL (default: $LCM_DEFAULT_URL, else ") + kDefaultLcmUrl + ")");
   app.add_option("--log-level", options.log_level, std::string("one of: ") + kLogLevels);
+  app.add_flag("--check-config", options.check_config,
+               "validate the config, print the effective config (defaults included) and exit");
 }
 
 int run_guarded(const std::string& program, const std::function<int()>& body) {
   try {
     return body();
+  } catch (const CleanExit& e) {
+    return e.code;
   } catch (const CLI::ParseError& e) {
     // --help, --version and bad options: CLI11 prints them in its own format.
     CLI::App app{program};

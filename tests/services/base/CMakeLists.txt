@@ -12,3 +12,8 @@ slamnav_add_gtest(test_base_service test_base_service.cpp)
 target_link_libraries(test_base_service PRIVATE slamnav_emulators)
 target_compile_definitions(test_base_service PRIVATE SLAMNAV_BASE_BIN="$<TARGET_FILE:slamnav-base>")
 add_dependencies(test_base_service slamnav-base)
+
+slamnav_add_gtest(test_base_calibrate test_base_calibrate.cpp)
+target_link_libraries(test_base_calibrate PRIVATE slamnav_emulators)
+target_compile_definitions(test_base_calibrate PRIVATE SLAMNAV_CALIBRATE_BIN="$<TARGET_FILE:slamnav-base-calibrate>")
+add_dependencies(test_base_calibrate slamnav-base-calibrate)

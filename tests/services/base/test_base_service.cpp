@@ -108,7 +108,7 @@ TEST_F(BaseService, WatchdogStopsTheMotorsWithin300msOfTheLastCommand) {
   }
   ASSERT_GT(zero_at, 0);
   const double stop_ms = (zero_at - last_command) / 1000.0;
-  std::printf("base.watchdog_stop_ms %.1f\n", stop_ms);
+  RecordProperty("watchdog_stop_ms", std::to_string(stop_ms));
   EXPECT_LE(stop_ms, 300.0);
   EXPECT_GE(stop_ms, 200.0) << "not before the 0.25 s command timeout";
 }

@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <functional>
 #include <string>
 
@@ -28,6 +29,12 @@ struct ServiceOptions {
   std::string config_path;  // "" = defaults
   std::string lcm_url;      // "" = $LCM_DEFAULT_URL or the local-only default
   std::string log_level = "info";
+  bool check_config = false;  // print the effective config and exit
+};
+
+// Thrown to end main early and cleanly with `code` (e.g. after --check-config).
+struct CleanExit {
+  int code = 0;
 };
 
 void add_service_options(CLI::App& app, ServiceOptions& options);
@@ -37,10 +44,15 @@ void add_service_options(CLI::App& app, ServiceOptions& options);
 int run_guarded(const std::string& program, const std::function<int()>& body);
 
 // Sets up logging, loads and validates the config, and logs the effective config once.
+// With --check-config it prints the effective config on stdout and ends main (CleanExit).
 template <class C>
 C start_service(const std::string& name, const ServiceOptions& options) {
   init_logging(name, options.log_level);
   C config = config::load_file<C>(options.config_path);
+  if (options.check_config) {
+    std::printf("%s\n", config::to_yaml(config).c_str());
+    throw CleanExit{0};
+  }
   spdlog::info("config ({}):\n{}",
                options.config_path.empty() ? "defaults" : options.config_path,
                config::to_yaml(config));
