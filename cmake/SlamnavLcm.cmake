@@ -29,8 +29,13 @@ function(slamnav_lcm_library)
   add_custom_target(${ARG_TARGET}_cpp DEPENDS ${headers})
   add_library(${ARG_TARGET} INTERFACE)
   add_dependencies(${ARG_TARGET} ${ARG_TARGET}_cpp)
-  target_include_directories(${ARG_TARGET} INTERFACE ${cpp_dir})
+  # SYSTEM: warnings inside lcm-gen's code are not ours to fix (and -Werror must not trip on them).
+  target_include_directories(${ARG_TARGET} SYSTEM INTERFACE ${cpp_dir})
   target_link_libraries(${ARG_TARGET} INTERFACE PkgConfig::LCM)
+  # LCM 1.3.1's lcm_coretypes.h decodes doubles through int64_t* (and floats through
+  # int32_t*): with strict aliasing GCC may drop those stores and a decoded message reads
+  # back zeros. Every user of the generated types is compiled without that assumption.
+  target_compile_options(${ARG_TARGET} INTERFACE -fno-strict-aliasing)
 
   if(Java_JAVAC_EXECUTABLE AND Java_JAR_EXECUTABLE AND EXISTS ${SLAMNAV_LCM_JAR})
     set(java_dir ${CMAKE_CURRENT_BINARY_DIR}/java)

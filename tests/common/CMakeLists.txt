@@ -3,7 +3,8 @@ slamnav_add_gtest(test_common
   test_grid2.cpp
   test_config.cpp
   test_node_clock.cpp
-  test_lcm_node.cpp)
+  test_lcm_node.cpp
+  test_lcm_types.cpp)
 
 slamnav_add_gtest(test_lcm_multiprocess test_lcm_multiprocess.cpp)
 target_compile_definitions(test_lcm_multiprocess PRIVATE

@@ -1,3 +1,4 @@
 add_subdirectory(status)
 add_subdirectory(lidar)
 add_subdirectory(base)
+add_subdirectory(evaluation)

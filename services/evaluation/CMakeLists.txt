@@ -1,0 +1,28 @@
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# Readers of real logs, metrics and the offline runner.
+add_library(slamnav_evaluation
+  dataset.cpp
+  line_reader.cpp
+  carmen_reader.cpp
+  wheel_logs_reader.cpp
+  mrclam_reader.cpp
+  rplidar_c1_reader.cpp
+  lcm_log_reader.cpp
+  g2o_reader.cpp
+  read_dataset.cpp
+  trajectory_io.cpp
+  metrics.cpp
+  odometry_noise.cpp
+  offline_runner.cpp)
+slamnav_set_warnings(slamnav_evaluation)
+target_include_directories(slamnav_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slamnav_evaluation PUBLIC slamnav::common nlohmann_json::nlohmann_json ZLIB::ZLIB)
+
+slamnav_add_executable(slamnav-offline offline_main.cpp)
+target_link_libraries(slamnav-offline PRIVATE slamnav_evaluation)
+slamnav_add_executable(slamnav-eval eval_main.cpp)
+target_link_libraries(slamnav-eval PRIVATE slamnav_evaluation)
+slamnav_add_executable(slamnav-log log_main.cpp)
+target_link_libraries(slamnav-log PRIVATE slamnav_evaluation)

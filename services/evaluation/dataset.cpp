@@ -1,0 +1,21 @@
+#include "dataset.hpp"
+
+namespace slamnav::eval {
+
+void ReadReport::skip(const std::string& file, size_t line, const std::string& reason) {
+  ++skipped;
+  if (problems.size() < kMaxProblems) problems.push_back(file + ":" + std::to_string(line) + ": " + reason);
+}
+
+size_t Dataset::scan_count() const {
+  size_t n = 0;
+  for (const auto& e : events) n += e.kind == Event::Kind::kScan;
+  return n;
+}
+
+double Dataset::duration_s() const {
+  if (events.empty()) return 0.0;
+  return static_cast<double>(events.back().utime - events.front().utime) * 1e-6;
+}
+
+}  // namespace slamnav::eval

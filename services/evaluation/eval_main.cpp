@@ -1,0 +1,106 @@
+// slamnav-eval relations --trajectory T --relations R [--json]
+// slamnav-eval ate --trajectory T --reference R [--json]
+// slamnav-eval rpe --trajectory T --reference R [--distances 1,5,10] [--json]
+// slamnav-eval make-relations --reference R --out F [--window N] [--random N] [--seed S]
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "metrics.hpp"
+#include "slamnav/common/service.hpp"
+#include "trajectory_io.hpp"
+
+namespace {
+
+using namespace slamnav::eval;
+
+nlohmann::json to_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+
+void print_relations(const RelationsResult& r, bool json) {
+  if (json) {
+    nlohmann::json j = {{"matched", r.matched},
+                        {"total", r.total},
+                        {"translational_error_m", to_json(r.translational_m)},
+                        {"rotational_error_deg", to_json(r.rotational_deg)},
+                        {"squared", {{"translational_error_m2", to_json(r.translational_sq_m2)},
+                                     {"rotational_error_deg2", to_json(r.rotational_sq_deg2)}}}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("relations: %zu matched of %zu\n", r.matched, r.total);
+  std::printf("translational error (m):     %.4f +- %.4f\n", r.translational_m.mean, r.translational_m.std);
+  std::printf("rotational error (deg):      %.4f +- %.4f\n", r.rotational_deg.mean, r.rotational_deg.std);
+  std::printf("squared translational (m2):  %.6f +- %.6f\n", r.translational_sq_m2.mean, r.translational_sq_m2.std);
+  std::printf("squared rotational (deg2):   %.4f +- %.4f\n", r.rotational_sq_deg2.mean, r.rotational_sq_deg2.std);
+}
+
+void print_ate(const AteResult& a, bool json) {
+  if (json) {
+    nlohmann::json j = {{"matched", a.matched}, {"rmse_m", a.rmse_m}, {"mean_m", a.mean_m}, {"max_m", a.max_m},
+                        {"rotational_mean_deg", a.rotational_mean_deg},
+                        {"alignment", {a.alignment.x, a.alignment.y, a.alignment.theta}}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("ate: %zu poses matched\nrmse (m): %.4f\nmean (m): %.4f\nmax (m):  %.4f\nrotational mean (deg): %.4f\n",
+              a.matched, a.rmse_m, a.mean_m, a.max_m, a.rotational_mean_deg);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return slamnav::run_guarded("slamnav-eval", [&] {
+    CLI::App app{"Accuracy metrics for slamnav trajectories"};
+    app.require_subcommand(1);
+    std::string trajectory, relations, reference, out;
+    bool json = false;
+    std::vector<double> distances{1.0, 5.0, 10.0};
+    RelationsOptions options;
+
+    auto* rel = app.add_subcommand("relations", "Kuemmerle et al. 2009 relations error");
+    rel->add_option("--trajectory", trajectory)->required();
+    rel->add_option("--relations", relations)->required();
+    rel->add_flag("--json", json);
+    auto* ate = app.add_subcommand("ate", "absolute trajectory error after the best SE(2) alignment");
+    ate->add_option("--trajectory", trajectory)->required();
+    ate->add_option("--reference", reference)->required();
+    ate->add_flag("--json", json);
+    auto* rpe = app.add_subcommand("rpe", "relative pose error over fixed path lengths");
+    rpe->add_option("--trajectory", trajectory)->required();
+    rpe->add_option("--reference", reference)->required();
+    rpe->add_option("--distances", distances)->delimiter(',');
+    rpe->add_flag("--json", json);
+    auto* make = app.add_subcommand("make-relations", "relations from a reference trajectory");
+    make->add_option("--reference", reference)->required();
+    make->add_option("--out", out)->required();
+    make->add_option("--window", options.window, "every pair up to N poses apart (default 5)");
+    make->add_option("--random", options.random_pairs, "random long pairs (default 1000)");
+    make->add_option("--seed", options.seed);
+    app.parse(argc, argv);
+
+    if (rel->parsed()) {
+      print_relations(relations_error(read_trajectory(trajectory), read_relations(relations)), json);
+    } else if (ate->parsed()) {
+      print_ate(absolute_trajectory_error(read_trajectory(trajectory), read_trajectory(reference)), json);
+    } else if (rpe->parsed()) {
+      const auto est = read_trajectory(trajectory);
+      const auto ref = read_trajectory(reference);
+      nlohmann::json j = nlohmann::json::array();
+      for (double d : distances) {
+        const auto r = relative_pose_error(est, ref, d);
+        if (json) {
+          j.push_back({{"distance_m", d}, {"pairs", r.pairs}, {"translational_rmse_m", r.translational_rmse_m},
+                       {"rotational_mean_deg", r.rotational_mean_deg}});
+        } else {
+          std::printf("rpe over %.1f m: %zu pairs, translational rmse %.4f m, rotational mean %.4f deg\n", d, r.pairs,
+                      r.translational_rmse_m, r.rotational_mean_deg);
+        }
+      }
+      if (json) std::printf("%s\n", j.dump(2).c_str());
+    } else {
+      const auto rels = make_relations(read_trajectory(reference), options);
+      write_relations(out, rels);
+      std::printf("%zu relations written to %s\n", rels.size(), out.c_str());
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,106 @@
+#include "offline_runner.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "slamnav/common/process_stats.hpp"
+
+namespace slamnav::eval {
+namespace {
+
+// Dead reckoning: the odometry pose at the scan's time (the last reading, carried forward).
+class OdometryMethod : public OfflineMethod {
+ public:
+  void on_odometry(int64_t, const OdometryReading& odometry) override { pose_ = odometry.pose; }
+  Pose2 on_scan(const LaserScan&) override { return pose_; }
+  Pose2 on_landmarks(int64_t, const std::vector<LandmarkObservation>&) override { return pose_; }
+
+ private:
+  Pose2 pose_;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+const std::map<std::string, MethodFactory>& offline_methods() {
+  static const std::map<std::string, MethodFactory> methods = {
+      {"odometry", [](const OfflineConfig&) { return std::make_unique<OdometryMethod>(); }},
+  };
+  return methods;
+}
+
+std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name, const OfflineConfig& config) {
+  const auto& methods = offline_methods();
+  const auto it = methods.find(name);
+  if (it == methods.end()) {
+    std::string known;
+    for (const auto& [n, f] : methods) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("--method '" + name + "' is not known (known methods: " + known + ")");
+  }
+  return it->second(config);
+}
+
+RunResult run_offline(const Dataset& dataset, OfflineMethod& method, const std::function<void(size_t, size_t)>& progress) {
+  RunResult result;
+  const bool has_scans = dataset.scan_count() > 0;
+  const int64_t start = monotonic_us();
+  int64_t next_progress = start + 2'000'000;
+  for (size_t i = 0; i < dataset.events.size(); ++i) {
+    const Event& e = dataset.events[i];
+    const int64_t t0 = monotonic_us();
+    switch (e.kind) {
+      case Event::Kind::kOdometry:
+        method.on_odometry(e.utime, e.odometry);
+        break;
+      case Event::Kind::kScan: {
+        const Pose2 pose = method.on_scan(e.scan);
+        result.update_ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
+        result.trajectory.push_back({e.utime, pose});
+        break;
+      }
+      case Event::Kind::kLandmarks: {
+        const Pose2 pose = method.on_landmarks(e.utime, e.landmarks);
+        if (!has_scans) {
+          result.update_ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
+          result.trajectory.push_back({e.utime, pose});
+        }
+        break;
+      }
+    }
+    if (progress && monotonic_us() >= next_progress) {
+      progress(i + 1, dataset.events.size());
+      next_progress += 2'000'000;
+    }
+  }
+  result.wall_s = static_cast<double>(monotonic_us() - start) / 1e6;
+  return result;
+}
+
+std::string stats_json(const Dataset& dataset, const RunResult& result, const std::string& method) {
+  nlohmann::json j;
+  j["method"] = method;
+  j["input"] = dataset.source;
+  j["format"] = dataset.format;
+  j["scans"] = dataset.scan_count();
+  j["poses"] = result.trajectory.size();
+  j["lines"] = dataset.report.lines;
+  j["skipped_lines"] = dataset.report.skipped;
+  j["problems"] = dataset.report.problems;
+  j["data_duration_s"] = dataset.duration_s();
+  j["wall_time_s"] = result.wall_s;
+  j["realtime_factor"] = result.wall_s > 0.0 ? dataset.duration_s() / result.wall_s : 0.0;
+  j["per_scan_ms"] = {{"median", percentile(result.update_ms, 0.5)},
+                      {"p95", percentile(result.update_ms, 0.95)},
+                      {"max", result.update_ms.empty() ? 0.0 : *std::max_element(result.update_ms.begin(), result.update_ms.end())}};
+  j["peak_rss_mb"] = peak_resident_mb();
+  return j.dump(2) + "\n";
+}
+
+}  // namespace slamnav::eval

@@ -1,0 +1,55 @@
+#pragma once
+// Runs a localisation method over a dataset as fast as possible and collects what the
+// offline tool writes: the trajectory, timings and memory. Methods are the same libraries
+// the services run; each is wrapped in an OfflineMethod.
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dataset.hpp"
+#include "odometry_noise.hpp"
+
+namespace slamnav::eval {
+
+class OfflineMethod {
+ public:
+  virtual ~OfflineMethod() = default;
+  virtual void on_odometry(int64_t utime, const OdometryReading& odometry) = 0;
+  // Returns the robot pose at the scan's time.
+  virtual Pose2 on_scan(const LaserScan& scan) = 0;
+  virtual Pose2 on_landmarks(int64_t utime, const std::vector<LandmarkObservation>& observations) = 0;
+  // Writes method-specific outputs (map.png + map.yaml, landmarks.txt) into `dir`.
+  virtual void write_outputs(const std::string& dir) const { (void)dir; }
+};
+
+struct OfflineConfig {
+  OdometryNoise odometry_noise;
+  template <class V>
+  void visit(V& v) {
+    v.section("odometry_noise", odometry_noise);
+  }
+};
+
+using MethodFactory = std::function<std::unique_ptr<OfflineMethod>(const OfflineConfig&)>;
+// Every method the offline tool knows, by name.
+const std::map<std::string, MethodFactory>& offline_methods();
+// Throws std::invalid_argument listing the known methods.
+std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name, const OfflineConfig& config);
+
+struct RunResult {
+  Trajectory trajectory;            // one pose per scan (landmark event when the log has no scans)
+  std::vector<double> update_ms;    // time the method spent per scan
+  double wall_s = 0.0;
+};
+
+// `progress` is called about every 2 s of wall time with (events done, events in all).
+RunResult run_offline(const Dataset& dataset, OfflineMethod& method,
+                      const std::function<void(size_t, size_t)>& progress = {});
+
+// stats.json's content.
+std::string stats_json(const Dataset& dataset, const RunResult& result, const std::string& method);
+
+}  // namespace slamnav::eval

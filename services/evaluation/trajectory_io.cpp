@@ -1,0 +1,79 @@
+#include "trajectory_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "line_reader.hpp"
+
+namespace slamnav::eval {
+namespace {
+
+using File = std::unique_ptr<FILE, int (*)(FILE*)>;
+
+File open_for_writing(const std::string& path) {
+  File f(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!f) throw ReadError(path + ": cannot write");
+  return f;
+}
+
+// Reads lines of exactly `columns` numbers.
+template <class Row>
+void read_numbers(const std::string& path, size_t columns, ReadReport* report, Row row) {
+  ReadReport local;
+  ReadReport& r = report ? *report : local;
+  LineReader in(path);
+  std::string line;
+  while (in.next(line)) {
+    ++r.lines;
+    const auto f = split_fields(line);
+    if (f.empty() || f[0][0] == '#') continue;
+    std::vector<double> v(columns);
+    bool ok = f.size() == columns;
+    for (size_t i = 0; ok && i < columns; ++i) ok = parse_double(f[i], v[i]);
+    if (!ok) {
+      r.skip(path, in.line_number(), "expected " + std::to_string(columns) + " finite numbers");
+      continue;
+    }
+    row(v);
+  }
+}
+
+}  // namespace
+
+void write_trajectory(const std::string& path, const Trajectory& trajectory) {
+  auto f = open_for_writing(path);
+  for (const auto& p : trajectory) {
+    // Microsecond times and full double precision for the pose.
+    std::fprintf(f.get(), "%.6f %.17g %.17g %.17g\n", static_cast<double>(p.utime) * 1e-6, p.pose.x, p.pose.y,
+                 p.pose.theta);
+  }
+}
+
+Trajectory read_trajectory(const std::string& path, ReadReport* report) {
+  Trajectory t;
+  read_numbers(path, 4, report, [&](const std::vector<double>& v) {
+    t.push_back({std::llround(v[0] * 1e6), {v[1], v[2], v[3]}});
+  });
+  if (t.empty()) throw ReadError(path + ": no 't x y theta' line in this trajectory file");
+  return t;
+}
+
+void write_relations(const std::string& path, const std::vector<Relation>& relations) {
+  auto f = open_for_writing(path);
+  for (const auto& r : relations) {
+    std::fprintf(f.get(), "%.6f %.6f %.17g %.17g 0 0 0 %.17g\n", static_cast<double>(r.t1) * 1e-6,
+                 static_cast<double>(r.t2) * 1e-6, r.motion.x, r.motion.y, r.motion.theta);
+  }
+}
+
+std::vector<Relation> read_relations(const std::string& path, ReadReport* report) {
+  std::vector<Relation> out;
+  read_numbers(path, 8, report, [&](const std::vector<double>& v) {
+    out.push_back({std::llround(v[0] * 1e6), std::llround(v[1] * 1e6), {v[2], v[3], v[7]}});
+  });
+  if (out.empty()) throw ReadError(path + ": no 't1 t2 x y z roll pitch yaw' line in this relations file");
+  return out;
+}
+
+}  // namespace slamnav::eval

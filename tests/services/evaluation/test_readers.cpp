@@ -1,0 +1,198 @@
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "pose_graph.hpp"
+#include "readers.hpp"
+
+using namespace slamnav::eval;
+
+namespace {
+
+std::string temp_dir() {
+  char pattern[] = "/tmp/slamnav-readers-XXXXXX";
+  return mkdtemp(pattern);
+}
+
+std::string write(const std::string& path, const std::string& text, bool gzip = false) {
+  if (gzip) {
+    gzFile f = gzopen(path.c_str(), "wb");
+    gzwrite(f, text.data(), static_cast<unsigned>(text.size()));
+    gzclose(f);
+  } else {
+    std::ofstream(path) << text;
+  }
+  return path;
+}
+
+std::string flaser(int n, double range, double x, double t, const std::string& tail = " host 1") {
+  std::string line = "FLASER " + std::to_string(n);
+  for (int i = 0; i < n; ++i) line += " " + std::to_string(range);
+  line += " " + std::to_string(x) + " 0 0 " + std::to_string(x) + " 0 0 " + std::to_string(t) + tail;
+  return line + "\n";
+}
+
+std::string replace_first(std::string s, const std::string& from, const std::string& to) {
+  return s.replace(s.find(from), from.size(), to);
+}
+
+bool has_problem(const Dataset& d, const std::string& line_marker, const std::string& text) {
+  for (const auto& p : d.report.problems) {
+    if (p.find(line_marker) != std::string::npos && p.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(CarmenReader, ReadsFlaserWithPosesTimesAndBeamAngles) {
+  const std::string dir = temp_dir();
+  const std::string log = "# comment\nPARAM robot_frontlaser_offset 0.1 nohost 0\n" + flaser(181, 2.0, 0.5, 100.25) +
+                          flaser(180, 3.0, 0.7, 100.75);
+  const auto d = read_carmen(write(dir + "/a.log.gz", log, true));
+  ASSERT_EQ(d.scan_count(), 2u);
+  EXPECT_EQ(d.report.skipped, 0u);
+  const auto& first = d.events[1].scan;  // odometry event first, then its scan
+  ASSERT_EQ(first.size(), 181u);
+  EXPECT_EQ(first.utime, 100'250'000);
+  EXPECT_NEAR(first.angles.front(), -M_PI / 2, 1e-6);  // 181 beams: -90..+90 inclusive
+  EXPECT_NEAR(first.angles.back(), M_PI / 2 - 0, 1e-5);
+  EXPECT_DOUBLE_EQ(first.sensor_pose.x, 0.1);
+  const auto& second = d.events[3].scan;
+  EXPECT_NEAR(second.angles[1] - second.angles[0], M_PI / 180, 1e-6);  // 180 beams: 1 degree apart
+  EXPECT_NEAR(second.angles.back(), M_PI / 2 - M_PI / 180, 1e-5);
+  ASSERT_EQ(d.reference.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.reference[1].pose.x, 0.7);
+  EXPECT_EQ(d.events[2].kind, Event::Kind::kOdometry);
+  EXPECT_DOUBLE_EQ(d.events[2].odometry.pose.x, 0.7);
+}
+
+TEST(CarmenReader, FieldOfViewFromParamAndRobotLaser) {
+  const std::string dir = temp_dir();
+  // 5 beams from -1.5 rad every 0.75 rad, max 8 m; no remissions; laser pose (1.5, 1, 0),
+  // robot pose (1, 1, 0); tv rv and three safety fields; timestamp, host, logger timestamp.
+  std::string robot = "ROBOTLASER1 0 -1.5 3.0 0.75 8.0 0.01 0 5 1 2 9 3 4 0 1.5 1 0 1 1 0 0 0 0 0 0 5.5 host 5.5\n";
+  const auto d = read_carmen(write(dir + "/b.log", "PARAM laser_front_laser_fov 90 h 0\n" + flaser(181, 1.0, 0, 1) + robot));
+  ASSERT_EQ(d.scan_count(), 2u);
+  EXPECT_NEAR(d.events[1].scan.angles.front(), -M_PI / 4, 1e-6);
+  const auto& rl = d.events[3].scan;
+  EXPECT_EQ(rl.size(), 4u) << "the 9 m beam is beyond max range 8";
+  EXPECT_NEAR(rl.angles[0], -1.5, 1e-6);
+  EXPECT_NEAR(rl.angles[1], -0.75, 1e-6);
+  EXPECT_NEAR(rl.sensor_pose.x, 0.5, 1e-9) << "laser pose relative to the robot pose";
+}
+
+TEST(CarmenReader, BadLinesAreReportedWithLineNumbersAndSkipped) {
+  const std::string dir = temp_dir();
+  std::string log = flaser(180, 1.0, 0, 1);                        // 1: good
+  log += "FLASER 180 1 2 3\n";                                      // 2: truncated
+  log += replace_first(flaser(180, 1.0, 0, 2), " 1.000000", " 1.0abc");  // 3: non-numeric range
+  log += replace_first(flaser(180, 1.0, 0, 3), " 1.000000", " nan");     // 4: NaN
+  log += "FLASER -5 1 2\n";                                         // 5: bad count
+  log += "ODOM 1 2 3 0 0 0 x host 1\n";                             // 6: bad timestamp
+  log += flaser(180, 1.0, 0, 4, "");                                // 7: wrong field count
+  log += flaser(180, 1.0, 0, 5);                                    // 8: good
+  const auto d = read_carmen(write(dir + "/bad.log", log));
+  EXPECT_EQ(d.scan_count(), 2u);
+  EXPECT_EQ(d.report.skipped, 6u);
+  EXPECT_TRUE(has_problem(d, "bad.log:2:", "expected 191 fields"));
+  EXPECT_TRUE(has_problem(d, "bad.log:3:", "not a finite number"));
+  EXPECT_TRUE(has_problem(d, "bad.log:4:", "not a finite number"));
+  EXPECT_TRUE(has_problem(d, "bad.log:5:", "positive integer"));
+  EXPECT_TRUE(has_problem(d, "bad.log:6:", "timestamp"));
+  EXPECT_TRUE(has_problem(d, "bad.log:7:", "expected 191 fields"));
+}
+
+TEST(CarmenReader, AFileThatIsNotALogIsOneClearError) {
+  const std::string dir = temp_dir();
+  const auto path = write(dir + "/notes.txt", "hello world\nthis is text\n");
+  try {
+    read_dataset(path);
+    FAIL();
+  } catch (const ReadError& e) {
+    EXPECT_NE(std::string(e.what()).find("notes.txt: not a log slamnav can read"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_carmen(path), ReadError);
+  EXPECT_THROW(read_dataset(dir + "/missing.log"), ReadError);
+}
+
+TEST(SlambotReader, TicksBecomeOdometryAndACutLastLineIsSkipped) {
+  const std::string dir = temp_dir();
+  auto line = [](long l, long r, long t, int ray_mm) {
+    std::string s = std::to_string(l) + " " + std::to_string(r) + " " + std::to_string(t);
+    for (int deg = 0; deg < 360; ++deg) s += " " + std::to_string(deg == 90 ? ray_mm : 0);
+    return s + "\n";
+  };
+  // One wheel turn on both sides: 1000/3 ticks, pi * 58.2 mm forward.
+  std::string log = line(1000, 2000, 100, 1500) + line(1000 + 1000 / 3, 2000 + 1000 / 3, 200, 1500);
+  log += line(0, 0, 300, 1500).substr(0, 40);  // cut off
+  const auto d = read_slambot(write(dir + "/s.log", log));
+  ASSERT_EQ(d.scan_count(), 2u);
+  EXPECT_EQ(d.report.skipped, 1u);
+  EXPECT_TRUE(has_problem(d, "s.log:3:", "cut off"));
+  const auto& scan = d.events[1].scan;
+  ASSERT_EQ(scan.size(), 1u);
+  EXPECT_NEAR(scan.angles[0], -M_PI / 2, 1e-6) << "RPLIDAR degree 90 is to the right";
+  EXPECT_FLOAT_EQ(scan.ranges[0], 1.5f);
+  EXPECT_NEAR(d.events[2].odometry.pose.x, 333.0 / (1000.0 / 3.0) * M_PI * 0.0582, 1e-9);
+  EXPECT_EQ(d.events[2].utime, 200'000);
+}
+
+TEST(BreezyslamReader, RangesOverTwoHundredFortyDegrees) {
+  const std::string dir = temp_dir();
+  std::string line = "1000000 0 2000 2000";
+  for (int i = 0; i < 20; ++i) line += " 0";
+  for (int i = 0; i < 682; ++i) line += i == 0 || i == 681 ? " 1000" : " 0";
+  line += " 0\n";
+  const auto d = read_breezyslam(write(dir + "/exp.dat", line + "12 0 1\n"));
+  ASSERT_EQ(d.scan_count(), 1u);
+  EXPECT_EQ(d.report.skipped, 1u);
+  const auto& scan = d.events[1].scan;
+  ASSERT_EQ(scan.size(), 2u);
+  EXPECT_NEAR(scan.angles[0], -120.0 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(scan.angles[1], 120.0 * M_PI / 180, 1e-6);
+}
+
+TEST(RealDatasets, EveryShippedLogReads) {
+  const std::string root = SLAMNAV_DATASETS;
+  if (!std::filesystem::exists(root)) GTEST_SKIP() << "no datasets at " << root;
+  const auto intel = read_dataset(root + "/carmen-corrected/intel-corrected.log.gz");
+  EXPECT_EQ(intel.scan_count(), 910u);
+  EXPECT_EQ(intel.report.skipped, 0u);
+  EXPECT_NEAR(intel.duration_s(), 2650.0, 10.0);
+  const auto cut = read_dataset(root + "/rplidar-a1-slambot/data_1AUG14_30m.log.gz");
+  EXPECT_EQ(cut.scan_count(), 6308u);
+  EXPECT_EQ(cut.report.skipped, 1u) << "the README's cut-off last line";
+  EXPECT_EQ(read_dataset(root + "/hokuyo-breezyslam/exp2.dat.gz").scan_count(), 641u);
+  const auto mrclam = read_dataset(root + "/utias-mrclam6/Robot1_Odometry.dat.gz");
+  EXPECT_EQ(mrclam.landmark_truth.size(), 15u);
+  EXPECT_GT(mrclam.reference.size(), 1000u);
+  size_t observations = 0;
+  for (const auto& e : mrclam.events) {
+    for (const auto& o : e.landmarks) {
+      ++observations;
+      EXPECT_GT(o.id, 5) << "robots are not landmarks";
+    }
+  }
+  EXPECT_GT(observations, 100u);
+  const auto c1 = read_dataset(root + "/rplidar-c1-static/kitchenette__scans_2025-09-04-16-43-09.json");
+  EXPECT_GE(c1.scan_count(), 4u);
+  const auto graph = read_g2o(root + "/posegraph-2d/intel.g2o.gz");
+  EXPECT_EQ(graph.vertices.size(), 1728u);
+  EXPECT_EQ(graph.edges.size(), 2512u);
+}
+
+TEST(G2oReader, EdgesWithInformationAndBadLines) {
+  const std::string dir = temp_dir();
+  const auto g = read_g2o(write(dir + "/g.g2o", "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0.1\n"
+                                                "EDGE_SE2 0 1 1 0 0.1 10 0 0 20 0 30\nEDGE_SE2 0 1 1\n"));
+  EXPECT_EQ(g.vertices.size(), 2u);
+  ASSERT_EQ(g.edges.size(), 1u);
+  EXPECT_DOUBLE_EQ(g.edges[0].information(1, 1), 20.0);
+  EXPECT_DOUBLE_EQ(g.edges[0].information(2, 2), 30.0);
+  EXPECT_EQ(g.report.skipped, 1u);
+}
