@@ -18,3 +18,11 @@ target_include_directories(bench_base PRIVATE ${PROJECT_SOURCE_DIR}/tests/suppor
 target_link_libraries(bench_base PRIVATE slamnav_emulators)
 target_compile_definitions(bench_base PRIVATE SLAMNAV_BASE_BIN="$<TARGET_FILE:slamnav-base>")
 add_dependencies(bench_base slamnav-base)
+slamnav_add_bench(bench_eval bench_eval.cpp)
+target_include_directories(bench_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(bench_eval PRIVATE slamnav_evaluation)
+target_compile_definitions(bench_eval PRIVATE
+  SLAMNAV_OFFLINE_BIN="$<TARGET_FILE:slamnav-offline>"
+  SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets"
+  SLAMNAV_DOCS="${PROJECT_SOURCE_DIR}/docs")
+add_dependencies(bench_eval slamnav-offline)

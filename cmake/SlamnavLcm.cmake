@@ -24,7 +24,8 @@ function(slamnav_lcm_library)
   add_custom_command(
     OUTPUT ${headers}
     COMMAND ${LCM_GEN_EXECUTABLE} --cpp --cpp-hpath ${cpp_dir} ${lcm_paths}
-    DEPENDS ${lcm_paths}
+    COMMAND ${CMAKE_COMMAND} -DDIR=${cpp_dir} -P ${PROJECT_SOURCE_DIR}/cmake/FixLcmCpp.cmake
+    DEPENDS ${lcm_paths} ${PROJECT_SOURCE_DIR}/cmake/FixLcmCpp.cmake
     COMMENT "lcm-gen C++ for ${ARG_TARGET}")
   add_custom_target(${ARG_TARGET}_cpp DEPENDS ${headers})
   add_library(${ARG_TARGET} INTERFACE)

@@ -1,5 +1,6 @@
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # Readers of real logs, metrics and the offline runner.
 add_library(slamnav_evaluation
@@ -15,10 +16,12 @@ add_library(slamnav_evaluation
   trajectory_io.cpp
   metrics.cpp
   odometry_noise.cpp
-  offline_runner.cpp)
+  offline_runner.cpp
+  plot.cpp)
 slamnav_set_warnings(slamnav_evaluation)
 target_include_directories(slamnav_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_evaluation PUBLIC slamnav::common nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(slamnav_evaluation PUBLIC slamnav::common nlohmann_json::nlohmann_json ZLIB::ZLIB
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 slamnav_add_executable(slamnav-offline offline_main.cpp)
 target_link_libraries(slamnav-offline PRIVATE slamnav_evaluation)

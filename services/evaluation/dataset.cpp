@@ -13,6 +13,19 @@ size_t Dataset::scan_count() const {
   return n;
 }
 
+size_t Dataset::non_increasing_scan_steps() const {
+  size_t count = 0;
+  int64_t last = 0;
+  bool first = true;
+  for (const auto& e : events) {
+    if (e.kind != Event::Kind::kScan) continue;
+    if (!first && e.utime <= last) ++count;
+    last = e.utime;
+    first = false;
+  }
+  return count;
+}
+
 double Dataset::duration_s() const {
   if (events.empty()) return 0.0;
   return static_cast<double>(events.back().utime - events.front().utime) * 1e-6;

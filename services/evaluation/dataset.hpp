@@ -52,6 +52,7 @@ struct ReadReport {
   size_t skipped = 0;     // bad lines skipped
   size_t ignored = 0;     // well-formed lines of kinds the reader does not use
   std::vector<std::string> problems;  // "file:line: reason", the first kMaxProblems
+  std::vector<std::string> warnings;  // about the log as a whole (e.g. unusable timestamps)
   static constexpr size_t kMaxProblems = 50;
 
   void skip(const std::string& file, size_t line, const std::string& reason);
@@ -60,12 +61,17 @@ struct ReadReport {
 struct Dataset {
   std::string source;  // the path it was read from
   std::string format;  // "carmen", "slambot", "breezyslam", "mrclam", "rplidar-c1", "lcm"
-  std::vector<Event> events;      // sorted by utime (stable: the log's order on ties)
+  std::vector<Event> events;      // in the log's order (merged by time for multi-file logs)
   Trajectory reference;           // ground truth or a corrected trajectory; may be empty
   std::vector<LandmarkTruth> landmark_truth;
   ReadReport report;
 
   size_t scan_count() const;
+  // How many scans are not later than the scan before them. A few (Intel has 4 of 910)
+  // only blur time-based matching there; many mean the log's clock is broken.
+  size_t non_increasing_scan_steps() const;
+  // More than 1 % of the steps go back or stand still: match poses by order, not time.
+  bool clock_broken() const { return non_increasing_scan_steps() * 100 > scan_count(); }
   double duration_s() const;
 };
 

@@ -14,7 +14,8 @@ struct Matched {
   std::vector<Pose2> reference;
 };
 
-Matched match(const Trajectory& estimate, const Trajectory& reference) {
+Matched match(const Trajectory& estimate, const Trajectory& reference_in) {
+  const Trajectory reference = sorted_by_time(reference_in);
   Matched m;
   for (const auto& p : estimate) {
     if (const auto r = pose_at(reference, p.utime)) {
@@ -26,6 +27,12 @@ Matched match(const Trajectory& estimate, const Trajectory& reference) {
 }
 
 }  // namespace
+
+Trajectory sorted_by_time(Trajectory trajectory) {
+  std::stable_sort(trajectory.begin(), trajectory.end(),
+                   [](const StampedPose& a, const StampedPose& b) { return a.utime < b.utime; });
+  return trajectory;
+}
 
 std::optional<Pose2> pose_at(const Trajectory& t, int64_t utime, int64_t tolerance_us) {
   if (t.empty()) return std::nullopt;
@@ -60,7 +67,8 @@ MeanStd mean_std(const std::vector<double>& values) {
   return r;
 }
 
-RelationsResult relations_error(const Trajectory& estimate, const std::vector<Relation>& relations) {
+RelationsResult relations_error(const Trajectory& estimate_in, const std::vector<Relation>& relations) {
+  const Trajectory estimate = sorted_by_time(estimate_in);
   RelationsResult out;
   out.total = relations.size();
   std::vector<double> trans, rot, trans_sq, rot_sq;

@@ -10,6 +10,9 @@
 
 namespace slamnav::eval {
 
+// A copy sorted by time (stable): lookups need it, and a few logs step back in time.
+Trajectory sorted_by_time(Trajectory trajectory);
+
 // The pose of a time-sorted trajectory at `utime`: the nearest pose when one is within
 // `tolerance_us`, else interpolated between the poses around it; nullopt outside the span.
 std::optional<Pose2> pose_at(const Trajectory& trajectory, int64_t utime, int64_t tolerance_us = 100000);

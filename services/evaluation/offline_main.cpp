@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     auto runner = slamnav::eval::make_offline_method(method, config);
     auto dataset = slamnav::eval::read_dataset(input, format);
     for (const auto& p : dataset.report.problems) spdlog::warn("skipped {}", p);
+    for (const auto& w : dataset.report.warnings) spdlog::warn("{}", w);
     if (dataset.report.skipped > dataset.report.problems.size()) {
       spdlog::warn("... {} bad lines skipped in all", dataset.report.skipped);
     }

@@ -93,6 +93,7 @@ std::string stats_json(const Dataset& dataset, const RunResult& result, const st
   j["lines"] = dataset.report.lines;
   j["skipped_lines"] = dataset.report.skipped;
   j["problems"] = dataset.report.problems;
+  j["warnings"] = dataset.report.warnings;
   j["data_duration_s"] = dataset.duration_s();
   j["wall_time_s"] = result.wall_s;
   j["realtime_factor"] = result.wall_s > 0.0 ? dataset.duration_s() / result.wall_s : 0.0;

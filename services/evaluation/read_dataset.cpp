@@ -37,10 +37,21 @@ std::string sniff(const std::string& path) {
   throw ReadError(path + ": no data line in the first 200 lines");
 }
 
-void sort_events(Dataset& d) {
+// Only logs assembled from several files need merging by time; a single-stream log keeps
+// its own order, which is the truth even when its clock is broken.
+void merge_by_time(Dataset& d) {
   std::stable_sort(d.events.begin(), d.events.end(), [](const Event& a, const Event& b) { return a.utime < b.utime; });
   std::stable_sort(d.reference.begin(), d.reference.end(),
                    [](const StampedPose& a, const StampedPose& b) { return a.utime < b.utime; });
+}
+
+void check_times(Dataset& d) {
+  const size_t steps = d.non_increasing_scan_steps();
+  if (steps == 0) return;
+  d.report.warnings.push_back(d.source + ": " + std::to_string(steps) + " of " + std::to_string(d.scan_count()) +
+                              " scans are not later than the scan before (repeated, zero or earlier timestamps); "
+                              "the log's order is kept" +
+                              (d.clock_broken() ? "; its poses cannot be matched by time" : ""));
 }
 
 }  // namespace
@@ -66,7 +77,8 @@ Dataset read_dataset(const std::string& path, const std::string& format) {
   else if (f == "rplidar-c1") d = read_rplidar_c1(path);
   else if (f == "lcm") d = read_lcm_log(path);
   else throw ReadError("--format '" + format + "' is not known (formats: " + dataset_formats() + ")");
-  sort_events(d);
+  if (f == "mrclam") merge_by_time(d);
+  check_times(d);
   return d;
 }
 

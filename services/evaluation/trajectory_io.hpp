@@ -17,7 +17,8 @@ struct Relation {
 };
 
 void write_trajectory(const std::string& path, const Trajectory& trajectory);
-// Skips and reports bad lines in `report`; throws ReadError when nothing valid is left.
+// The poses in the file's order. Skips and reports bad lines in `report`; throws ReadError
+// when nothing valid is left.
 Trajectory read_trajectory(const std::string& path, ReadReport* report = nullptr);
 void write_relations(const std::string& path, const std::vector<Relation>& relations);
 std::vector<Relation> read_relations(const std::string& path, ReadReport* report = nullptr);

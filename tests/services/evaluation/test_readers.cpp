@@ -164,6 +164,9 @@ TEST(RealDatasets, EveryShippedLogReads) {
   EXPECT_EQ(intel.scan_count(), 910u);
   EXPECT_EQ(intel.report.skipped, 0u);
   EXPECT_NEAR(intel.duration_s(), 2650.0, 10.0);
+  EXPECT_EQ(intel.non_increasing_scan_steps(), 4u) << "Intel steps back in time 4 times";
+  EXPECT_FALSE(intel.clock_broken());
+  EXPECT_TRUE(read_dataset(root + "/carmen-corrected/orebro-corrected.log.gz").clock_broken()) << "all-zero times";
   const auto cut = read_dataset(root + "/rplidar-a1-slambot/data_1AUG14_30m.log.gz");
   EXPECT_EQ(cut.scan_count(), 6308u);
   EXPECT_EQ(cut.report.skipped, 1u) << "the README's cut-off last line";
@@ -195,4 +198,17 @@ TEST(G2oReader, EdgesWithInformationAndBadLines) {
   EXPECT_DOUBLE_EQ(g.edges[0].information(1, 1), 20.0);
   EXPECT_DOUBLE_EQ(g.edges[0].information(2, 2), 30.0);
   EXPECT_EQ(g.report.skipped, 1u);
+}
+
+TEST(CarmenReader, KeepsTheLogsOrderWhenItsClockGoesBack) {
+  const std::string dir = temp_dir();
+  const auto d = read_dataset(write(dir + "/back.log", flaser(180, 1.0, 0.0, -0.4) + flaser(180, 1.0, 1.0, -0.9) +
+                                                           flaser(180, 1.0, 2.0, -1.3)));
+  ASSERT_EQ(d.scan_count(), 3u);
+  EXPECT_DOUBLE_EQ(d.reference[0].pose.x, 0.0) << "not re-sorted by time";
+  EXPECT_DOUBLE_EQ(d.reference[2].pose.x, 2.0);
+  EXPECT_EQ(d.non_increasing_scan_steps(), 2u);
+  EXPECT_TRUE(d.clock_broken());
+  ASSERT_EQ(d.report.warnings.size(), 1u);
+  EXPECT_NE(d.report.warnings[0].find("cannot be matched by time"), std::string::npos) << d.report.warnings[0];
 }
