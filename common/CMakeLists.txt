@@ -15,3 +15,10 @@ slamnav_set_warnings(slamnav_common)
 target_include_directories(slamnav_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slamnav_common PUBLIC
   slamnav::lcmtypes Eigen3::Eigen spdlog::spdlog yaml-cpp CLI11::CLI11 Threads::Threads)
+
+# Map files (PNG + YAML, map_server convention): worlds, saved maps, map accuracy.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+add_library(slamnav_map_io src/occupancy_map.cpp)
+add_library(slamnav::map_io ALIAS slamnav_map_io)
+slamnav_set_warnings(slamnav_map_io)
+target_link_libraries(slamnav_map_io PUBLIC slamnav::common PRIVATE opencv_core opencv_imgcodecs)

@@ -17,10 +17,11 @@ add_library(slamnav_evaluation
   metrics.cpp
   odometry_noise.cpp
   offline_runner.cpp
-  plot.cpp)
+  plot.cpp
+  map_accuracy.cpp)
 slamnav_set_warnings(slamnav_evaluation)
 target_include_directories(slamnav_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_evaluation PUBLIC slamnav::common nlohmann_json::nlohmann_json ZLIB::ZLIB
+target_link_libraries(slamnav_evaluation PUBLIC slamnav::common slamnav::map_io nlohmann_json::nlohmann_json ZLIB::ZLIB
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 slamnav_add_executable(slamnav-offline offline_main.cpp)

@@ -2,9 +2,11 @@
 // slamnav-eval ate --trajectory T --reference R [--json]
 // slamnav-eval rpe --trajectory T --reference R [--distances 1,5,10] [--json]
 // slamnav-eval make-relations --reference R --out F [--window N] [--random N] [--seed S]
+// slamnav-eval map-distances --map MAP.yaml --spans SPANS.txt [--json]
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "map_accuracy.hpp"
 #include "metrics.hpp"
 #include "slamnav/common/service.hpp"
 #include "trajectory_io.hpp"
@@ -75,9 +77,31 @@ int main(int argc, char** argv) {
     make->add_option("--window", options.window, "every pair up to N poses apart (default 5)");
     make->add_option("--random", options.random_pairs, "random long pairs (default 1000)");
     make->add_option("--seed", options.seed);
+    std::string map_path, spans_path;
+    auto* distances_cmd = app.add_subcommand("map-distances", "wall-to-wall distances in a map against the truth");
+    distances_cmd->add_option("--map", map_path, "map_server YAML")->required();
+    distances_cmd->add_option("--spans", spans_path, "'name x y direction length' per line")->required();
+    distances_cmd->add_flag("--json", json);
     app.parse(argc, argv);
 
-    if (rel->parsed()) {
+    if (distances_cmd->parsed()) {
+      const auto errors = map_accuracy(slamnav::load_map(map_path), read_spans(spans_path));
+      nlohmann::json j = nlohmann::json::array();
+      double worst = 0.0;
+      for (const auto& e : errors) {
+        if (e.measured) worst = std::max(worst, std::abs(e.error()));
+        if (json) {
+          j.push_back({{"name", e.name}, {"truth_m", e.truth}, {"measured_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()},
+                       {"error_m", e.measured ? nlohmann::json(e.error()) : nlohmann::json()}});
+        } else if (e.measured) {
+          std::printf("%-20s truth %.3f m  map %.3f m  error %+.3f m\n", e.name.c_str(), e.truth, *e.measured, e.error());
+        } else {
+          std::printf("%-20s truth %.3f m  map: no wall found\n", e.name.c_str(), e.truth);
+        }
+      }
+      if (json) std::printf("%s\n", j.dump(2).c_str());
+      else std::printf("largest error: %.3f m\n", worst);
+    } else if (rel->parsed()) {
       print_relations(relations_error(read_trajectory(trajectory), read_relations(relations)), json);
     } else if (ate->parsed()) {
       print_ate(absolute_trajectory_error(read_trajectory(trajectory), read_trajectory(reference)), json);

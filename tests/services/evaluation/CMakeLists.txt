@@ -1,6 +1,7 @@
 slamnav_add_gtest(test_evaluation
   test_readers.cpp
-  test_metrics.cpp)
+  test_metrics.cpp
+  test_map_accuracy.cpp)
 target_link_libraries(test_evaluation PRIVATE slamnav_evaluation)
 target_compile_definitions(test_evaluation PRIVATE SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets")
 

@@ -1,0 +1,39 @@
+#pragma once
+// Map accuracy as the thesis measured it (Table 4.9): distances between walls in the map
+// against the same distances measured in the world. A span is a free point between two
+// walls and a direction; its length is wall to wall through the point.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "slamnav/common/occupancy_map.hpp"
+
+namespace slamnav::eval {
+
+struct FeatureSpan {
+  std::string name;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  // a free point between the two walls (m)
+  double direction = 0.0;                           // rad
+  double length = 0.0;                              // true wall-to-wall distance (m)
+};
+
+// Wall-to-wall distance through `point` along `direction` in `map`: each side ends half way
+// between the last free sample and the first occupied one (samples every resolution / 4).
+// nullopt when a side meets no wall within max_length or leaves the map.
+std::optional<double> measure_span(const OccupancyMap& map, const Eigen::Vector2d& point, double direction,
+                                   double max_length = 100.0);
+
+struct SpanError {
+  std::string name;
+  double truth = 0.0;
+  std::optional<double> measured;
+  double error() const { return measured ? *measured - truth : 0.0; }
+};
+std::vector<SpanError> map_accuracy(const OccupancyMap& map, const std::vector<FeatureSpan>& spans);
+
+// Spans file: one span per line, "name x y direction_rad length_m" ('#' comments).
+std::vector<FeatureSpan> read_spans(const std::string& path);
+void write_spans(const std::string& path, const std::vector<FeatureSpan>& spans);
+
+}  // namespace slamnav::eval

@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "map_accuracy.hpp"
+
+using namespace slamnav;
+
+namespace {
+// A 4 x 3 m room with 5 cm walls on a 5 cm grid, origin (-1, -1).
+OccupancyMap room() {
+  OccupancyMap map(GridGeometry(0.05, {-1.0, -1.0}, 140, 120), kCellFree);
+  for (int c = 0; c < 140; ++c) {
+    for (int r = 0; r < 120; ++r) {
+      const Eigen::Vector2d p = map.geometry().cell_center({c, r});
+      const bool inside = p.x() > 0.0 && p.x() < 4.0 && p.y() > 0.0 && p.y() < 3.0;
+      const bool wall = !inside && p.x() > -0.05 && p.x() < 4.05 && p.y() > -0.05 && p.y() < 3.05;
+      map.at({c, r}) = wall ? kCellOccupied : (inside ? kCellFree : kCellUnknown);
+    }
+  }
+  return map;
+}
+}  // namespace
+
+TEST(MapAccuracy, MeasuresWallToWallWithinACell) {
+  const auto map = room();
+  const auto width = eval::measure_span(map, {1.3, 1.7}, 0.0);
+  const auto height = eval::measure_span(map, {2.2, 0.4}, M_PI / 2);
+  ASSERT_TRUE(width && height);
+  EXPECT_NEAR(*width, 4.0, 0.05);
+  EXPECT_NEAR(*height, 3.0, 0.05);
+  const auto diagonal = eval::measure_span(map, {2.0, 1.5}, std::atan2(3.0, 4.0));
+  ASSERT_TRUE(diagonal);
+  EXPECT_NEAR(*diagonal, 5.0, 0.1);
+}
+
+TEST(MapAccuracy, NoWallMeansNoMeasurement) {
+  OccupancyMap open(GridGeometry(0.05, {0, 0}, 40, 40), kCellFree);
+  EXPECT_FALSE(eval::measure_span(open, {1.0, 1.0}, 0.0));
+  const auto errors = eval::map_accuracy(room(), {{"width", {1.0, 1.0}, 0.0, 4.0}, {"outside", {-0.5, 1.0}, 0.0, 1.0}});
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NEAR(errors[0].error(), 0.0, 0.05);
+  EXPECT_FALSE(errors[1].measured);
+}
+
+TEST(OccupancyMapFiles, SaveThenLoadIsTheSameMap) {
+  char pattern[] = "/tmp/slamnav-map-XXXXXX";
+  const std::string stem = std::string(mkdtemp(pattern)) + "/office";
+  const auto map = room();
+  save_map(map, stem);
+  const auto back = load_map(stem + ".yaml");
+  ASSERT_EQ(back.geometry().width(), map.geometry().width());
+  ASSERT_EQ(back.geometry().height(), map.geometry().height());
+  EXPECT_DOUBLE_EQ(back.geometry().resolution(), 0.05);
+  EXPECT_NEAR(back.geometry().origin().x(), -1.0, 1e-12);
+  EXPECT_EQ(back.cells(), map.cells());
+  EXPECT_THROW(load_map(stem + "-missing.yaml"), std::runtime_error);
+}
