@@ -37,6 +37,16 @@ class ConfigError : public std::runtime_error {
 template <class T>
 using Check = std::function<std::string(const T&)>;
 
+namespace detail {
+// Keeps T out of deduction, so a plain lambda can be passed where a Check<T> is expected.
+template <class T>
+struct Identity {
+  using type = T;
+};
+template <class T>
+using CheckOf = Check<typename Identity<T>::type>;
+}  // namespace detail
+
 template <class T>
 Check<T> positive() {
   return [](const T& v) { return v > T{0} ? std::string{} : std::string("must be > 0"); };
@@ -88,7 +98,7 @@ class Loader {
   Loader(YAML::Node node, std::string file, std::string prefix);
 
   template <class T>
-  void operator()(const char* key, T& value, const Check<T>& check = {}) {
+  void operator()(const char* key, T& value, const detail::CheckOf<T>& check = {}) {
     used_.insert(key);
     const YAML::Node child = node_[key];
     if (!child) {
@@ -142,7 +152,7 @@ class Dumper {
  public:
   explicit Dumper(YAML::Emitter& out) : out_(out) {}
   template <class T>
-  void operator()(const char* key, const T& value, const Check<T>& = {}) {
+  void operator()(const char* key, const T& value, const detail::CheckOf<T>& = {}) {
     out_ << YAML::Key << key << YAML::Value;
     if constexpr (std::is_floating_point_v<T>) {
       out_ << YAML::Precision(10) << value;

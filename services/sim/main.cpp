@@ -1,0 +1,180 @@
+// slamnav-sim: the robot and its world, so the whole stack runs with no hardware.
+// Direct mode publishes laser_scan_t and wheel_odometry_t on LCM; SIM_CLOCK carries the
+// simulated time that every process follows, so --speed 10 looks like 1x to all of them.
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "odometry.hpp"
+#include "render.hpp"
+#include "simulation.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_convert.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/service.hpp"
+#include "slamnav/ground_truth_t.hpp"
+#include "slamnav/sim_clock_t.hpp"
+#include "slamnav/velocity_command_t.hpp"
+#include "slamnav/wheel_odometry_t.hpp"
+#include "trajectory_io.hpp"
+
+namespace {
+
+using namespace slamnav;
+
+// Simulated time starts here (1 s), not at 0, so "no time yet" stays distinguishable.
+constexpr int64_t kEpochUs = 1'000'000;
+constexpr int64_t kClockPeriodUs = 10'000;   // SIM_CLOCK at 100 Hz simulated
+constexpr int64_t kTruthPeriodUs = 20'000;   // GROUND_TRUTH at 50 Hz simulated
+
+struct Options {
+  double speed = 1.0;
+  double duration = 0.0;  // simulated seconds; 0 = until stopped
+  std::string out;
+  // What the base's config believes (the true wheels differ: robot.*_circumference).
+  double odometry_circumference = 0.5;
+  double odometry_wheelbase = 0.52;
+};
+
+class SimService {
+ public:
+  SimService(sim::Simulation& simulation, LcmNode& node, const Options& options)
+      : sim_(simulation), node_(node), options_(options), odometry_(options.odometry_wheelbase),
+        script_(simulation.config().command_steps()) {
+    if (script_.empty()) {
+      node_.subscribe<velocity_command_t>(channels::kVelocityCommand,
+                                          [this](const velocity_command_t& c) { sim_.set_command(c.v, c.omega); });
+    }
+  }
+
+  // Advances the simulation to where the wall clock (times the speed) says it should be.
+  // Returns false when the scenario's duration is over.
+  bool advance(int64_t wall_elapsed_us) {
+    const auto target = static_cast<int64_t>(static_cast<double>(wall_elapsed_us) * options_.speed);
+    const int64_t end = options_.duration > 0.0 ? static_cast<int64_t>(options_.duration * 1e6) : INT64_MAX;
+    while (sim_.utime() < std::min(target, end)) {
+      apply_script();
+      out_ = {};
+      sim_.step(physics_step_us(), out_);
+      publish(out_);
+    }
+    return sim_.utime() < end;
+  }
+
+  void finish() {
+    if (options_.out.empty()) return;
+    std::filesystem::create_directories(options_.out);
+    sim::render_world(options_.out + "/world.png", sim_.world(), truth_);
+    eval::Trajectory t;
+    for (const auto& s : truth_) t.push_back({kEpochUs + s.utime, s.pose});
+    eval::write_trajectory(options_.out + "/ground_truth.txt", t);
+    eval::write_spans(options_.out + "/spans.txt", sim_.world().spans);
+    std::ofstream(options_.out + "/sim.json") << "{\"world\": \"" << sim_.world().name << "\", \"duration_s\": "
+                                              << sim_.utime() * 1e-6 << ", \"collisions\": " << sim_.collisions() << "}\n";
+    spdlog::info("wrote {}/world.png, ground_truth.txt, spans.txt", options_.out);
+  }
+
+ private:
+  int64_t physics_step_us() const { return static_cast<int64_t>(1e6 / sim_.config().physics_rate); }
+
+  // Open-loop scenarios only; otherwise VELOCITY_COMMAND drives.
+  void apply_script() {
+    if (script_.empty()) return;
+    double t = 0.0;
+    for (const auto& s : script_) {
+      t += s.duration;
+      if (sim_.utime() * 1e-6 < t) return sim_.set_command(s.v, s.omega);
+    }
+    sim_.set_command(0.0, 0.0);
+  }
+
+  void publish(const sim::StepOutput& out) {
+    for (const auto& e : out.encoders) {
+      const double left = e.left_turns * options_.odometry_circumference;
+      const double right = e.right_turns * options_.odometry_circumference;
+      odometry_.update(left, right, e.left_velocity * options_.odometry_circumference,
+                       e.right_velocity * options_.odometry_circumference, kEpochUs + e.utime);
+      const auto& s = odometry_.state();
+      wheel_odometry_t m{};
+      m.utime = s.utime;
+      m.left_distance = s.left_distance;
+      m.right_distance = s.right_distance;
+      m.left_velocity = s.left_velocity;
+      m.right_velocity = s.right_velocity;
+      m.x = s.pose.x;
+      m.y = s.pose.y;
+      m.theta = s.pose.theta;
+      m.v = s.v;
+      m.omega = s.omega;
+      node_.publish(channels::kWheelOdometry, m);
+    }
+    for (auto scan : out.scans) {
+      scan.utime += kEpochUs;
+      node_.publish(channels::kLidarScan, to_message(scan));
+    }
+    for (const auto& s : out.truth) {
+      truth_.push_back(s);
+      if (s.utime >= next_clock_us_) {
+        sim_clock_t c{};
+        c.utime = kEpochUs + s.utime;
+        c.speed = options_.speed;
+        node_.publish(channels::kSimClock, c);
+        next_clock_us_ += kClockPeriodUs;
+      }
+      if (s.utime >= next_truth_us_) {
+        ground_truth_t g{};
+        g.utime = kEpochUs + s.utime;
+        g.x = s.pose.x;
+        g.y = s.pose.y;
+        g.theta = s.pose.theta;
+        g.v = s.v;
+        g.omega = s.omega;
+        g.in_collision = s.in_collision;
+        g.collisions = sim_.collisions();
+        node_.publish(channels::kGroundTruth, g);
+        next_truth_us_ += kTruthPeriodUs;
+      }
+    }
+  }
+
+  sim::Simulation& sim_;
+  LcmNode& node_;
+  Options options_;
+  base::DiffDriveOdometry odometry_;
+  std::vector<sim::CommandStep> script_;
+  std::vector<sim::TruthSample> truth_;
+  sim::StepOutput out_;
+  int64_t next_clock_us_ = 0;
+  int64_t next_truth_us_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_guarded("slamnav-sim", [&] {
+    CLI::App app{"Simulated robot, LIDAR and world (direct mode: scans and odometry on LCM)"};
+    ServiceOptions service;
+    add_service_options(app, service);
+    Options options;
+    std::string world;
+    app.add_option("--speed", options.speed, "simulated seconds per wall-clock second (default 1)")->check(CLI::PositiveNumber);
+    app.add_option("--duration", options.duration, "simulated seconds to run (default: until stopped)");
+    app.add_option("--world", world, std::string("overrides the scenario's world: ") + sim::builtin_world_names());
+    app.add_option("--out", options.out, "write world.png with the true trajectory, ground_truth.txt, spans.txt");
+    app.parse(argc, argv);
+
+    auto config = start_service<sim::SimConfig>("sim", service);
+    if (!world.empty()) config.world = world;
+    sim::Simulation simulation(sim::builtin_world(config.world), config);
+    LcmNode node("sim", resolve_lcm_url(service.lcm_url));
+    LcmNode::install_signal_handlers();
+    SimService sim_service(simulation, node, options);
+    node.set_state(service_status_t::STATE_OK);
+    const int64_t start = monotonic_us();
+    while (node.spin_once(1) && sim_service.advance(monotonic_us() - start)) {
+    }
+    sim_service.finish();
+    return 0;
+  });
+}

@@ -1,0 +1,112 @@
+#pragma once
+// Everything a simulated run depends on; a scenario file is this struct in YAML, so the same
+// file and seed give the same run.
+#include <string>
+#include <vector>
+
+#include "slamnav/common/config.hpp"
+
+namespace slamnav::sim {
+
+struct RobotConfig {
+  double wheelbase = 0.52;             // m, true
+  double left_circumference = 0.501;   // m, true (the thesis measured 501 / 496 mm)
+  double right_circumference = 0.496;
+  double radius = 0.30;                // footprint: 60 cm wide
+  double max_accel = 0.5;              // m/s^2 the motors follow commands with
+  int encoder_states_per_turn = 90;    // hall sensors: 15 pole pairs x 6 states
+  double encoder_noise = 0.0005;       // m, sigma of each wheel's travel per reading
+  template <class V>
+  void visit(V& v) {
+    v("wheelbase", wheelbase, config::in_range(0.05, 5.0));
+    v("left_circumference", left_circumference, config::in_range(0.05, 5.0));
+    v("right_circumference", right_circumference, config::in_range(0.05, 5.0));
+    v("radius", radius, config::in_range(0.05, 2.0));
+    v("max_accel", max_accel, config::in_range(0.01, 50.0));
+    v("encoder_states_per_turn", encoder_states_per_turn, config::in_range(1, 100000));
+    v("encoder_noise", encoder_noise, config::in_range(0.0, 0.1));
+  }
+};
+
+struct LidarConfig {
+  double rotation_hz = 10.0;
+  int samples_per_turn = 650;          // ~6500 samples/s as the thesis read them
+  double range_min = 0.15;             // m
+  double range_max = 25.0;             // m
+  double range_noise = 0.008;          // m sigma (thesis Table 3.1: 5.1-11.0 mm at 5 m)
+  double dropout = 0.01;               // share of samples with no return
+  double angle_jitter = 0.0005;        // rad sigma
+  double mount_x = 0.0;                // sensor pose on the robot
+  double mount_y = 0.0;
+  double mount_theta = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v("rotation_hz", rotation_hz, config::in_range(1.0, 50.0));
+    v("samples_per_turn", samples_per_turn, config::in_range(16, 100000));
+    v("range_min", range_min, config::in_range(0.0, 10.0));
+    v("range_max", range_max, config::in_range(0.5, 100.0));
+    v("range_noise", range_noise, config::in_range(0.0, 1.0));
+    v("dropout", dropout, config::in_range(0.0, 1.0));
+    v("angle_jitter", angle_jitter, config::in_range(0.0, 0.1));
+    v("mount_x", mount_x);
+    v("mount_y", mount_y);
+    v("mount_theta", mount_theta);
+  }
+};
+
+// A cable taped across the floor: a wheel crossing it slips, so its encoder counts `slip`
+// metres that the ground did not move (the thesis's 3.5 mm cable disturbance).
+struct CableConfig {
+  bool enabled = false;
+  std::vector<double> from = {0.0, 0.0};  // m
+  std::vector<double> to = {0.0, 0.0};
+  double slip = 0.01;                     // m of encoder travel per wheel crossing
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled);
+    v("from", from, points());
+    v("to", to, points());
+    v("slip", slip, config::in_range(0.0, 0.5));
+  }
+  static config::Check<std::vector<double>> points() {
+    return [](const std::vector<double>& p) { return p.size() == 2 ? std::string{} : std::string("must be [x, y]"); };
+  }
+};
+
+// Open-loop driving for scenarios: each step holds (v, omega) for `duration` seconds.
+struct CommandStep {
+  double duration = 0.0;
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+struct SimConfig {
+  std::string world = "office";        // a built-in world
+  std::vector<double> start = {};      // [x, y, theta]; empty = the world's own start
+  int seed = 1;
+  double physics_rate = 200.0;         // Hz of integration
+  double odometry_rate = 50.0;         // Hz of encoder readings
+  RobotConfig robot;
+  LidarConfig lidar;
+  CableConfig cable;
+  std::vector<double> commands = {};   // flat list of (duration, v, omega) steps, open loop
+  template <class V>
+  void visit(V& v) {
+    v("world", world);
+    v("start", start, [](const std::vector<double>& s) {
+      return s.empty() || s.size() == 3 ? std::string{} : std::string("must be [x, y, theta] or empty");
+    });
+    v("seed", seed, config::non_negative<int>());
+    v("physics_rate", physics_rate, config::in_range(20.0, 5000.0));
+    v("odometry_rate", odometry_rate, config::in_range(1.0, 1000.0));
+    v.section("robot", robot);
+    v.section("lidar", lidar);
+    v.section("cable", cable);
+    v("commands", commands, [](const std::vector<double>& c) {
+      return c.size() % 3 == 0 ? std::string{} : std::string("must be a list of (duration, v, omega) triples");
+    });
+  }
+  std::vector<CommandStep> command_steps() const;
+};
+
+}  // namespace slamnav::sim

@@ -1,0 +1,149 @@
+#include "simulation.hpp"
+
+#include <cmath>
+
+namespace slamnav::sim {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool segments_cross(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& q1,
+                    const Eigen::Vector2d& q2) {
+  const double d1 = cross(q2 - q1, p1 - q1);
+  const double d2 = cross(q2 - q1, p2 - q1);
+  const double d3 = cross(p2 - p1, q1 - p1);
+  const double d4 = cross(p2 - p1, q2 - p1);
+  return d1 * d2 < 0.0 && d3 * d4 < 0.0;
+}
+
+double approach(double current, double target, double max_step) {
+  return current + std::clamp(target - current, -max_step, max_step);
+}
+
+}  // namespace
+
+std::vector<CommandStep> SimConfig::command_steps() const {
+  std::vector<CommandStep> steps;
+  for (size_t i = 0; i + 2 < commands.size(); i += 3) steps.push_back({commands[i], commands[i + 1], commands[i + 2]});
+  return steps;
+}
+
+Simulation::Simulation(World world, SimConfig config)
+    : world_(std::move(world)),
+      config_(std::move(config)),
+      rng_(static_cast<uint32_t>(config_.seed)),
+      mount_(config_.lidar.mount_x, config_.lidar.mount_y, config_.lidar.mount_theta),
+      physics_dt_us_(static_cast<int64_t>(std::llround(1e6 / config_.physics_rate))),
+      encoder_period_us_(static_cast<int64_t>(std::llround(1e6 / config_.odometry_rate))) {
+  pose_ = config_.start.size() == 3 ? Pose2(config_.start[0], config_.start[1], config_.start[2]) : world_.start;
+  scan_.sensor = "sim_rplidar_a3";
+  scan_.range_min = static_cast<float>(config_.lidar.range_min);
+  scan_.range_max = static_cast<float>(config_.lidar.range_max);
+  scan_.sensor_pose = mount_;
+}
+
+void Simulation::set_command(double v, double omega) {
+  cmd_v_ = std::isfinite(v) ? v : 0.0;
+  cmd_omega_ = std::isfinite(omega) ? omega : 0.0;
+}
+
+void Simulation::step(int64_t dt_us, StepOutput& out) {
+  const int64_t end = utime_ + dt_us;
+  while (utime_ + physics_dt_us_ <= end) physics_step(static_cast<double>(physics_dt_us_) * 1e-6, out);
+}
+
+void Simulation::move_wheels(double dt) {
+  const double b = config_.robot.wheelbase;
+  const double step = config_.robot.max_accel * dt;
+  left_speed_ = approach(left_speed_, cmd_v_ - cmd_omega_ * b / 2.0, step);
+  right_speed_ = approach(right_speed_, cmd_v_ + cmd_omega_ * b / 2.0, step);
+}
+
+void Simulation::cross_cable(const Pose2& before, const Pose2& after) {
+  if (!config_.cable.enabled) return;
+  const Eigen::Vector2d a(config_.cable.from[0], config_.cable.from[1]);
+  const Eigen::Vector2d c(config_.cable.to[0], config_.cable.to[1]);
+  const double half = config_.robot.wheelbase / 2.0;
+  // A wheel crossing the cable spins a little without moving the robot.
+  if (segments_cross(before.transform({0, half}), after.transform({0, half}), a, c)) {
+    left_travel_ += std::copysign(config_.cable.slip, left_speed_);
+  }
+  if (segments_cross(before.transform({0, -half}), after.transform({0, -half}), a, c)) {
+    right_travel_ += std::copysign(config_.cable.slip, right_speed_);
+  }
+}
+
+void Simulation::physics_step(double dt, StepOutput& out) {
+  const int64_t t0 = utime_;
+  const int64_t t1 = utime_ + physics_dt_us_;
+  move_wheels(dt);
+  const double dl = left_speed_ * dt;
+  const double dr = right_speed_ * dt;
+  const double dtheta = (dr - dl) / config_.robot.wheelbase;
+  const double mid = pose_.theta + dtheta / 2.0;
+  const Pose2 before = pose_;
+  Pose2 after(pose_.x + (dl + dr) / 2.0 * std::cos(mid), pose_.y + (dl + dr) / 2.0 * std::sin(mid),
+              wrap_angle(pose_.theta + dtheta));
+  const bool touching = world_.clearance(after.translation()) < config_.robot.radius;
+  if (touching) {
+    if (!in_collision_) ++collisions_;
+    after = before;  // the footprint stops at the obstacle; the wheels spin on the spot
+  } else {
+    cross_cable(before, after);
+  }
+  in_collision_ = touching;
+  left_travel_ += dl;
+  right_travel_ += dr;
+  sample_lidar(before, after, t0, t1, out);
+  pose_ = after;
+  utime_ = t1;
+
+  while (next_encoder_us_ <= utime_) {
+    left_travel_ += config_.robot.encoder_noise * gauss_(rng_);
+    right_travel_ += config_.robot.encoder_noise * gauss_(rng_);
+    const double states = config_.robot.encoder_states_per_turn;
+    EncoderReading r;
+    r.utime = next_encoder_us_;
+    r.left_turns = std::floor(left_travel_ / config_.robot.left_circumference * states) / states;
+    r.right_turns = std::floor(right_travel_ / config_.robot.right_circumference * states) / states;
+    r.left_velocity = left_speed_ / config_.robot.left_circumference;
+    r.right_velocity = right_speed_ / config_.robot.right_circumference;
+    out.encoders.push_back(r);
+    next_encoder_us_ += encoder_period_us_;
+  }
+  out.truth.push_back({utime_, pose_, (left_speed_ + right_speed_) / 2.0,
+                       (right_speed_ - left_speed_) / config_.robot.wheelbase, in_collision_});
+}
+
+void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1, StepOutput& out) {
+  const auto& l = config_.lidar;
+  const double rate = l.samples_per_turn * l.rotation_hz;  // samples per second
+  for (;;) {
+    const auto t = static_cast<int64_t>(std::llround(static_cast<double>(lidar_sample_) / rate * 1e6));
+    if (t >= t1) break;
+    const uint64_t k = lidar_sample_ % static_cast<uint64_t>(l.samples_per_turn);
+    if (k == 0) {
+      if (!scan_.ranges.empty()) {
+        scan_.scan_duration = static_cast<float>(static_cast<double>(t - scan_.utime) * 1e-6);
+        out.scans.push_back(scan_);
+      }
+      scan_.clear();
+      scan_.utime = t;
+    }
+    ++lidar_sample_;
+    if (t < t0) continue;
+    // The turret turns clockwise, as an RPLIDAR's does; angles are counter-clockwise.
+    const double angle = wrap_angle(-2.0 * M_PI * static_cast<double>(k) / l.samples_per_turn);
+    const double f = static_cast<double>(t - t0) / static_cast<double>(t1 - t0);
+    const Pose2 sensor = interpolate(from, to, f) * mount_;
+    const double jitter = l.angle_jitter * gauss_(rng_);
+    const auto hit = world_.cast(sensor.translation(), sensor.theta + angle + jitter, l.range_max);
+    const bool dropped = uniform_(rng_) < l.dropout;
+    if (!hit || dropped) continue;
+    const double range = *hit + l.range_noise * gauss_(rng_);
+    if (range < l.range_min || range > l.range_max) continue;
+    scan_.push_back(static_cast<float>(range), static_cast<float>(angle), 200);
+  }
+}
+
+}  // namespace slamnav::sim

@@ -1,0 +1,81 @@
+#pragma once
+// The simulated robot in its world, with no LCM: step it with a time increment and it yields
+// encoder readings and LIDAR revolutions at their own simulated times. Seeded: the same
+// config, seed and commands give the same run, whatever the wall clock does.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "sim_config.hpp"
+#include "slamnav/common/laser_scan.hpp"
+#include "world.hpp"
+
+namespace slamnav::sim {
+
+struct EncoderReading {
+  int64_t utime = 0;
+  double left_turns = 0.0;   // wheel turns counted by the encoder (quantised), forward positive
+  double right_turns = 0.0;
+  double left_velocity = 0.0;   // turns/s
+  double right_velocity = 0.0;
+};
+
+struct TruthSample {
+  int64_t utime = 0;
+  Pose2 pose;
+  double v = 0.0;
+  double omega = 0.0;
+  bool in_collision = false;
+};
+
+struct StepOutput {
+  std::vector<EncoderReading> encoders;
+  std::vector<LaserScan> scans;
+  std::vector<TruthSample> truth;  // one per physics step
+};
+
+class Simulation {
+ public:
+  Simulation(World world, SimConfig config);
+
+  // The body velocity the motors should reach (they follow at robot.max_accel).
+  void set_command(double v, double omega);
+  // Advances by dt_us of simulated time in physics steps; appends what the sensors produced.
+  void step(int64_t dt_us, StepOutput& out);
+
+  int64_t utime() const { return utime_; }
+  const Pose2& pose() const { return pose_; }
+  int collisions() const { return collisions_; }
+  bool in_collision() const { return in_collision_; }
+  const World& world() const { return world_; }
+  const SimConfig& config() const { return config_; }
+  // The sensor's pose at a time within the last physics step (for the LIDAR emulator).
+  Pose2 sensor_pose() const { return pose_ * mount_; }
+
+ private:
+  void physics_step(double dt, StepOutput& out);
+  void move_wheels(double dt);
+  void sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1, StepOutput& out);
+  void cross_cable(const Pose2& before, const Pose2& after);
+
+  World world_;
+  SimConfig config_;
+  std::mt19937 rng_;
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  Pose2 mount_;
+  int64_t utime_ = 0;
+  int64_t physics_dt_us_;
+  int64_t next_encoder_us_ = 0;
+  int64_t encoder_period_us_;
+  Pose2 pose_;
+  double cmd_v_ = 0.0, cmd_omega_ = 0.0;
+  double left_speed_ = 0.0, right_speed_ = 0.0;       // ground speed of each wheel (m/s)
+  double left_travel_ = 0.0, right_travel_ = 0.0;     // encoder travel (m), includes slip and noise
+  uint64_t lidar_sample_ = 0;                         // index of the next sample since start
+  LaserScan scan_;
+  bool in_collision_ = false;
+  int collisions_ = 0;
+};
+
+}  // namespace slamnav::sim

@@ -1,0 +1,191 @@
+#include "world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace slamnav::sim {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Ray (origin, unit dir) against segment [a, b]: distance, if it hits.
+std::optional<double> ray_segment(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Segment& s) {
+  const Eigen::Vector2d e = s.b - s.a;
+  const double denom = cross(d, e);
+  if (std::abs(denom) < 1e-12) return std::nullopt;  // parallel
+  const Eigen::Vector2d w = s.a - o;
+  const double t = cross(w, e) / denom;
+  const double u = cross(w, d) / denom;
+  if (t <= 1e-9 || u < 0.0 || u > 1.0) return std::nullopt;
+  return t;
+}
+
+std::optional<double> ray_circle(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Circle& c) {
+  const Eigen::Vector2d oc = o - c.centre;
+  const double b = oc.dot(d);
+  const double disc = b * b - (oc.squaredNorm() - c.radius * c.radius);
+  if (disc < 0.0) return std::nullopt;
+  const double t = -b - std::sqrt(disc);
+  if (t <= 1e-9) return std::nullopt;
+  return t;
+}
+
+double point_segment(const Eigen::Vector2d& p, const Segment& s) {
+  const Eigen::Vector2d e = s.b - s.a;
+  const double t = std::clamp((p - s.a).dot(e) / std::max(e.squaredNorm(), 1e-18), 0.0, 1.0);
+  return (p - (s.a + t * e)).norm();
+}
+
+}  // namespace
+
+void World::box(double x1, double y1, double x2, double y2) {
+  wall(x1, y1, x2, y1);
+  wall(x2, y1, x2, y2);
+  wall(x2, y2, x1, y2);
+  wall(x1, y2, x1, y1);
+}
+
+void World::wall_with_doors(double x1, double y1, double x2, double y2, const std::vector<double>& gaps, double door) {
+  const bool along_x = std::abs(y2 - y1) < 1e-9;
+  const double from = along_x ? std::min(x1, x2) : std::min(y1, y2);
+  const double to = along_x ? std::max(x1, x2) : std::max(y1, y2);
+  std::vector<double> sorted = gaps;
+  std::sort(sorted.begin(), sorted.end());
+  double cursor = from;
+  auto piece = [&](double a, double b) {
+    if (b - a < 1e-6) return;
+    if (along_x) wall(a, y1, b, y1); else wall(x1, a, x1, b);
+  };
+  for (double g : sorted) {
+    piece(cursor, g - door / 2.0);
+    cursor = g + door / 2.0;
+  }
+  piece(cursor, to);
+}
+
+std::optional<double> World::cast(const Eigen::Vector2d& origin, double angle, double max_range) const {
+  const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& s : segments) {
+    const auto t = ray_segment(origin, d, s);
+    if (!t || *t >= best) continue;
+    if (s.glass) {
+      // Glass returns only near normal incidence; otherwise the beam passes through.
+      const Eigen::Vector2d e = (s.b - s.a).normalized();
+      if (std::abs(d.dot(e)) > std::sin(10.0 * M_PI / 180.0)) continue;
+    }
+    best = *t;
+  }
+  for (const auto& c : circles) {
+    if (const auto t = ray_circle(origin, d, c); t && *t < best) best = *t;
+  }
+  if (best > max_range) return std::nullopt;
+  return best;
+}
+
+double World::clearance(const Eigen::Vector2d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& s : segments) best = std::min(best, point_segment(p, s));
+  for (const auto& c : circles) best = std::min(best, (p - c.centre).norm() - c.radius);
+  return best;
+}
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> World::bounds() const {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector2d hi = -lo;
+  for (const auto& s : segments) {
+    lo = lo.cwiseMin(s.a).cwiseMin(s.b);
+    hi = hi.cwiseMax(s.a).cwiseMax(s.b);
+  }
+  for (const auto& c : circles) {
+    lo = lo.cwiseMin(c.centre - Eigen::Vector2d::Constant(c.radius));
+    hi = hi.cwiseMax(c.centre + Eigen::Vector2d::Constant(c.radius));
+  }
+  return {lo, hi};
+}
+
+World office_world() {
+  World w;
+  w.name = "office";
+  w.box(0, 0, 30, 30);                                            // closed perimeter
+  // A corridor along y = 13.5..16.5 with rooms north and south, and a cross corridor.
+  w.wall_with_doors(0, 13.5, 30, 13.5, {4, 11, 19, 26}, 1.0);     // south corridor wall
+  w.wall_with_doors(0, 16.5, 30, 16.5, {4, 11, 19, 26}, 0.9);     // north corridor wall
+  for (double x : {7.5, 15.0, 22.5}) {
+    w.wall(x, 0, x, 13.5);                                        // south rooms
+    w.wall(x, 16.5, x, 30);                                       // north rooms
+  }
+  // Desks (0.8 x 1.6 m) and shelves (0.4 m deep) in the rooms.
+  for (double x0 : {0.0, 7.5, 15.0, 22.5}) {
+    w.box(x0 + 1.5, 3.0, x0 + 3.1, 3.8);
+    w.box(x0 + 4.0, 7.0, x0 + 5.6, 7.8);
+    w.box(x0 + 0.0, 10.0, x0 + 0.4, 12.5);
+    w.box(x0 + 2.0, 20.0, x0 + 3.6, 20.8);
+    w.box(x0 + 3.5, 25.0, x0 + 5.1, 25.8);
+    w.box(x0 + 7.1, 18.0, x0 + 7.5, 21.0);
+  }
+  w.start = {2.0, 15.0, 0.0};
+  // Lines chosen to miss doors and furniture. The corridor runs wall to wall over 30 m (the
+  // thesis measured a 26.6 m span).
+  w.spans = {{"corridor_length", {12.0, 15.0}, 0.0, 30.0},
+             {"corridor_width", {9.0, 15.0}, M_PI / 2, 3.0},
+             {"room_sw_width", {5.0, 5.5}, 0.0, 7.5},
+             {"room_ne_depth", {23.0, 23.0}, M_PI / 2, 13.5}};
+  return w;
+}
+
+World small_room_world() {
+  World w;
+  w.name = "small_room";
+  w.box(0, 0, 6, 4);
+  w.wall(3.0, 2.6, 3.8, 1.8);  // a V-shaped obstacle
+  w.wall(3.8, 1.8, 4.6, 2.6);
+  w.circles.push_back({{1.8, 2.8}, 0.025});  // the office chair's pole
+  w.start = {1.0, 1.0, 0.0};
+  w.spans = {{"room_width", {1.0, 1.0}, 0.0, 6.0}, {"room_depth", {1.0, 1.0}, M_PI / 2, 4.0}};
+  return w;
+}
+
+World corridor_world() {
+  World w;
+  w.name = "corridor";
+  w.box(0, 0, 40, 2);
+  w.start = {1.0, 1.0, 0.0};
+  w.spans = {{"corridor_length", {20.0, 1.0}, 0.0, 40.0}, {"corridor_width", {20.0, 1.0}, M_PI / 2, 2.0}};
+  return w;
+}
+
+World semi_closed_world() {
+  World w;
+  w.name = "semi_closed";
+  w.box(0, 0, 12, 10);
+  // Two 3 x 3 m inner spaces, each entered through a 1 m opening: an explorer that only
+  // follows the outside of the known map never maps them.
+  w.wall(2, 6, 5, 6);
+  w.wall(2, 6, 2, 9);
+  w.wall(5, 6, 5, 9);
+  w.wall(2, 9, 3, 9);
+  w.wall(4, 9, 5, 9);
+  w.wall(7, 2, 10, 2);
+  w.wall(7, 2, 7, 5);
+  w.wall(10, 2, 10, 5);
+  w.wall(7, 5, 8, 5);
+  w.wall(9, 5, 10, 5);
+  w.start = {1.0, 1.0, 0.0};
+  w.spans = {{"room_width", {6.0, 0.8}, 0.0, 12.0}, {"inner_a_width", {3.5, 7.5}, 0.0, 3.0}, {"room_depth", {6.0, 5.0}, M_PI / 2, 10.0}};
+  return w;
+}
+
+const char* builtin_world_names() { return "office, small_room, corridor, semi_closed"; }
+
+World builtin_world(const std::string& name) {
+  if (name == "office") return office_world();
+  if (name == "small_room") return small_room_world();
+  if (name == "corridor") return corridor_world();
+  if (name == "semi_closed") return semi_closed_world();
+  throw std::invalid_argument("world '" + name + "' is not built in (built-in worlds: " + builtin_world_names() + ")");
+}
+
+}  // namespace slamnav::sim

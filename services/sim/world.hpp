@@ -1,0 +1,62 @@
+#pragma once
+// The simulated world: walls and furniture as line segments, thin poles as circles, so ray
+// casting is exact geometry. Built-in worlds carry feature spans (true wall-to-wall distances)
+// for map-accuracy checks.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "map_accuracy.hpp"
+#include "slamnav/common/pose2.hpp"
+
+namespace slamnav::sim {
+
+struct Segment {
+  Eigen::Vector2d a;
+  Eigen::Vector2d b;
+  bool glass = false;  // a glass door: the LIDAR sees through it unless the beam is near-normal
+};
+
+struct Circle {
+  Eigen::Vector2d centre;
+  double radius;
+};
+
+class World {
+ public:
+  std::string name;
+  std::vector<Segment> segments;
+  std::vector<Circle> circles;
+  std::vector<eval::FeatureSpan> spans;  // true distances for map-accuracy checks
+  Pose2 start;                           // where the robot starts
+
+  void wall(double x1, double y1, double x2, double y2) { segments.push_back({{x1, y1}, {x2, y2}, false}); }
+  // An axis-aligned box (desk, shelf, pillar) of its four sides.
+  void box(double x1, double y1, double x2, double y2);
+  // A wall along x or y with door gaps of `door` width centred at `gaps`.
+  void wall_with_doors(double x1, double y1, double x2, double y2, const std::vector<double>& gaps, double door);
+
+  // Distance along the ray to the first surface, or nullopt within max_range.
+  std::optional<double> cast(const Eigen::Vector2d& origin, double angle, double max_range) const;
+  // Distance from `p` to the nearest surface (for footprint collisions).
+  double clearance(const Eigen::Vector2d& p) const;
+  // Axis-aligned bounds of everything in the world: (min, max).
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const;
+};
+
+// (a) office/lab like the thesis's test area: about 30 x 30 m, corridors, rooms with 0.9-1.2 m
+// doors, desks and shelves, a closed perimeter.
+World office_world();
+// (b) a small room with a V-shaped obstacle and an office chair (a 5 cm pole; its wheels are
+// below the scan plane).
+World small_room_world();
+// (c) a long featureless corridor, the hard case for scan matching.
+World corridor_world();
+// (d) a room with inner semi-closed spaces (the thesis's "incomplete map" case).
+World semi_closed_world();
+// By name: "office", "small_room", "corridor", "semi_closed". Throws listing the names.
+World builtin_world(const std::string& name);
+const char* builtin_world_names();
+
+}  // namespace slamnav::sim

@@ -1,0 +1,6 @@
+slamnav_add_gtest(test_sim test_world.cpp test_simulation.cpp)
+target_link_libraries(test_sim PRIVATE slamnav_sim)
+
+slamnav_add_gtest(test_sim_service test_sim_service.cpp)
+target_compile_definitions(test_sim_service PRIVATE SLAMNAV_SIM_BIN="$<TARGET_FILE:slamnav-sim>")
+add_dependencies(test_sim_service slamnav-sim)

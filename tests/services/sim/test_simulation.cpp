@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "simulation.hpp"
+
+using namespace slamnav::sim;
+
+namespace {
+
+SimConfig quiet() {
+  SimConfig c;
+  c.robot.encoder_noise = 0.0;
+  c.lidar.range_noise = 0.0;
+  c.lidar.dropout = 0.0;
+  c.lidar.angle_jitter = 0.0;
+  return c;
+}
+
+StepOutput run(Simulation& s, double seconds) {
+  StepOutput out;
+  s.step(static_cast<int64_t>(seconds * 1e6), out);
+  return out;
+}
+
+}  // namespace
+
+TEST(Simulation, ConstantCommandDrivesTheExpectedArc) {
+  SimConfig c = quiet();
+  c.start = {2.0, 2.0, 0.0};
+  World empty;
+  empty.box(-50, -50, 50, 50);
+  Simulation s(empty, c);
+  s.set_command(0.2, 0.2);  // radius 1 m
+  const auto out = run(s, 12.0);
+  // After the motors reached the command (0.5 s), samples lie on a circle of radius 1 m.
+  const auto& a = out.truth[static_cast<size_t>(2.0 * c.physics_rate)];
+  const auto& b = out.truth.back();
+  EXPECT_NEAR(a.v, 0.2, 1e-9);
+  EXPECT_NEAR(a.omega, 0.2, 1e-9);
+  const double turned = slamnav::wrap_angle(b.pose.theta - a.pose.theta);
+  const double chord = (b.pose.translation() - a.pose.translation()).norm();
+  EXPECT_NEAR(chord, 2.0 * 1.0 * std::sin(std::abs(turned) / 2.0), 1e-6);
+  EXPECT_NEAR(std::abs(turned), 0.2 * (b.utime - a.utime) * 1e-6, 1e-6);
+}
+
+TEST(Simulation, SameSeedSameRunOtherSeedOtherNoise) {
+  SimConfig c;
+  c.world = "small_room";
+  auto go = [](SimConfig cfg) {
+    Simulation s(small_room_world(), cfg);
+    s.set_command(0.15, 0.1);
+    return run(s, 5.0);
+  };
+  const auto a = go(c);
+  const auto b = go(c);
+  ASSERT_EQ(a.truth.size(), b.truth.size());
+  ASSERT_EQ(a.scans.size(), b.scans.size());
+  EXPECT_DOUBLE_EQ(a.truth.back().pose.x, b.truth.back().pose.x);
+  EXPECT_EQ(a.scans.back().ranges, b.scans.back().ranges);
+  c.seed = 2;
+  const auto d = go(c);
+  EXPECT_DOUBLE_EQ(d.truth.back().pose.x, a.truth.back().pose.x) << "noise is in the sensors, not the motion";
+  EXPECT_NE(d.scans.back().ranges, a.scans.back().ranges);
+}
+
+TEST(Simulation, EncoderErrorIsUnbiasedQuantisedAndGrowsAsARandomWalk) {
+  // 20 seeded 10 m straight runs: encoder distance (turns x true circumference) minus truth.
+  std::vector<double> errors;
+  size_t readings = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    SimConfig c;
+    c.seed = seed;
+    c.start = {0, 0, 0};
+    World empty;
+    empty.box(-50, -50, 50, 50);
+    Simulation s(empty, c);
+    s.set_command(0.2, 0.0);
+    const auto out = run(s, 50.0);
+    readings = out.encoders.size();
+    for (const auto& e : out.encoders) {
+      ASSERT_NEAR(e.left_turns * 90.0, std::round(e.left_turns * 90.0), 1e-9) << "1/90 turn steps";
+    }
+    const double truth = out.truth.back().pose.x;
+    errors.push_back(out.encoders.back().left_turns * c.robot.left_circumference - truth);
+  }
+  const double mean = std::accumulate(errors.begin(), errors.end(), 0.0) / errors.size();
+  double var = 0.0;
+  for (double e : errors) var += (e - mean) * (e - mean);
+  const double sigma = std::sqrt(var / (errors.size() - 1));
+  const double expected_sigma = 0.0005 * std::sqrt(static_cast<double>(readings));  // ~0.025 m
+  EXPECT_NEAR(sigma, expected_sigma, expected_sigma * 0.6);
+  // Quantisation floors by up to one state (5.6 mm) on top of the random walk.
+  EXPECT_NEAR(mean, -0.0028, 3.0 * expected_sigma / std::sqrt(20.0) + 0.003);
+}
+
+TEST(Simulation, TheCableMakesBothWheelsSlip) {
+  SimConfig c = quiet();
+  c.start = {0, 0, 0};
+  c.cable.enabled = true;
+  c.cable.from = {2.0, -1.0};
+  c.cable.to = {2.0, 1.0};
+  c.cable.slip = 0.01;
+  World empty;
+  empty.box(-50, -50, 50, 50);
+  Simulation s(empty, c);
+  s.set_command(0.2, 0.0);
+  const auto out = run(s, 20.0);
+  const double truth = out.truth.back().pose.x;
+  const double left = out.encoders.back().left_turns * c.robot.left_circumference;
+  EXPECT_NEAR(left - truth, 0.01, 0.006) << "one slip, less the quantisation";
+}
+
+TEST(Simulation, DrivingIntoAWallIsOneCollisionAndTheRobotStops) {
+  SimConfig c = quiet();
+  c.start = {1.0, 2.0, 0.0};
+  Simulation s(small_room_world(), c);
+  s.set_command(0.2, 0.0);
+  const auto out = run(s, 30.0);
+  EXPECT_EQ(s.collisions(), 1);
+  EXPECT_TRUE(s.in_collision());
+  EXPECT_LT(s.pose().x, 6.0 - 0.3 + 0.01) << "the footprint stops at the wall";
+}
+
+TEST(Simulation, ScansMatchTheWorldFromTheSensor) {
+  SimConfig c = quiet();
+  c.start = {1.0, 1.0, 0.3};
+  const World w = small_room_world();
+  Simulation s(w, c);
+  const auto out = run(s, 1.05);
+  ASSERT_GE(out.scans.size(), 9u);
+  const auto& scan = out.scans[3];
+  EXPECT_EQ(scan.size(), 650u);
+  EXPECT_NEAR(scan.scan_duration, 0.1, 0.002);
+  for (size_t i = 0; i < scan.size(); i += 13) {
+    const auto expected = w.cast({1.0, 1.0}, 0.3 + scan.angles[i], 25.0);
+    ASSERT_TRUE(expected);
+    EXPECT_NEAR(scan.ranges[i], *expected, 1e-5) << i;
+  }
+  EXPECT_GT(scan.angles[1], -0.02) << "first samples sweep clockwise from 0";
+  EXPECT_LT(scan.angles[1], 0.0);
+}
