@@ -14,7 +14,7 @@ add_subdirectory(common)
 add_subdirectory(services)
 
 # Every shipped config loads with its service (catches a renamed or removed key).
-foreach(service lidar base status)
+foreach(service lidar base status sim)
   add_test(NAME config_${service}_yaml_loads
            COMMAND slamnav-${service} --check-config --config ${PROJECT_SOURCE_DIR}/deploy/config/${service}.yaml)
 endforeach()
