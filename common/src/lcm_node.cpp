@@ -57,8 +57,13 @@ LcmNode::LcmNode(std::string service_name, const std::string& url)
                              "' (a udpm URL needs a multicast route; see README, 'Networking')");
   }
   subscribe<sim_clock_t>(channels::kSimClock, [this](const sim_clock_t& tick) {
-    if (!clock_.simulated()) spdlog::info("following the simulator's clock (speed {}x)", tick.speed);
+    const bool switching = !clock_.simulated();
     clock_.on_sim_clock(tick.utime, tick.speed);
+    if (switching) {
+      spdlog::info("following the simulator's clock (speed {}x)", tick.speed);
+      // Timers set in wall-clock time would wait decades of simulated time.
+      for (auto& t : timers_) t.next_utime = clock_.now_utime() + t.period_us;
+    }
   });
   next_status_monotonic_us_ = monotonic_us() + kStatusPeriodUs;
 }

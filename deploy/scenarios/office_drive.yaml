@@ -1,6 +1,6 @@
-# A scripted drive through the simulated office: 9 m along the corridor, through the 0.9 m
-# door at x = 11 into a room, back out and home, crossing the thesis's cable twice.
-# Open loop (no planner yet).
+# A scripted drive in the simulated office: 16 m east along the 3 m corridor, a half turn,
+# and back, crossing the thesis's cable twice. Open loop (the planner and controller will
+# close it), so the route keeps to the corridor rather than threading 0.9 m doors blind.
 world: office
 start: [2.0, 15.0, 0.0]
 seed: 1
@@ -10,10 +10,6 @@ cable:
   to: [10.0, 16.4]
   slip: 0.01
 # (duration s, v m/s, omega rad/s) steps
-commands: [45.0, 0.2, 0.0,     # east along the corridor to the door
-           7.85, 0.0, 0.2,     # a quarter turn left
-           20.0, 0.2, 0.0,     # north through the door, 4 m into the room
-           15.7, 0.0, 0.2,     # a half turn
-           20.0, 0.2, 0.0,     # back south into the corridor
-           7.85, 0.0, -0.2,    # a quarter turn right: facing west
-           45.0, 0.2, 0.0]     # home
+commands: [80.0, 0.2, 0.0,     # east along the corridor
+           15.7, 0.0, 0.2,     # a half turn in place
+           80.0, 0.2, 0.0]     # back west

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "emulated_devices.hpp"
+#include "base_config.hpp"
 #include "odometry.hpp"
 #include "render.hpp"
 #include "simulation.hpp"
@@ -32,16 +34,24 @@ struct Options {
   double speed = 1.0;
   double duration = 0.0;  // simulated seconds; 0 = until stopped
   std::string out;
-  // What the base's config believes (the true wheels differ: robot.*_circumference).
-  double odometry_circumference = 0.5;
-  double odometry_wheelbase = 0.52;
+  // Direct mode integrates odometry as slamnav-base would with its default config.
+  base::BaseConfig base;
+  // Emulator mode: device links for slamnav-lidar and slamnav-base; empty = direct mode.
+  std::string device_dir;
 };
 
 class SimService {
  public:
   SimService(sim::Simulation& simulation, LcmNode& node, const Options& options)
-      : sim_(simulation), node_(node), options_(options), odometry_(options.odometry_wheelbase),
+      : sim_(simulation), node_(node), options_(options), odometry_(options.base.wheelbase),
         script_(simulation.config().command_steps()) {
+    if (!options_.device_dir.empty()) {
+      std::filesystem::create_directories(options_.device_dir);
+      devices_ = std::make_unique<sim::EmulatedDevices>(
+          sim_, sim::DevicePaths{options_.device_dir + "/ttyUSB0", options_.device_dir + "/ttyACM0"}, kEpochUs);
+      spdlog::info("emulated RPLIDAR on {0}/ttyUSB0 and ODrive on {0}/ttyACM0", options_.device_dir);
+      return;  // the base service drives the motors; the drivers publish the sensor data
+    }
     if (script_.empty()) {
       node_.subscribe<velocity_command_t>(channels::kVelocityCommand,
                                           [this](const velocity_command_t& c) { sim_.set_command(c.v, c.omega); });
@@ -54,9 +64,18 @@ class SimService {
     const auto target = static_cast<int64_t>(static_cast<double>(wall_elapsed_us) * options_.speed);
     const int64_t end = options_.duration > 0.0 ? static_cast<int64_t>(options_.duration * 1e6) : INT64_MAX;
     while (sim_.utime() < std::min(target, end)) {
-      apply_script();
       out_ = {};
-      sim_.step(physics_step_us(), out_);
+      if (devices_) {
+        publish_script_command();
+        devices_->before_step();
+        sim_.step(physics_step_us(), out_);
+        devices_->after_step();
+        out_.encoders.clear();  // the drivers read the emulators instead
+        out_.scans.clear();
+      } else {
+        apply_script();
+        sim_.step(physics_step_us(), out_);
+      }
       publish(out_);
     }
     return sim_.utime() < end;
@@ -78,23 +97,43 @@ class SimService {
  private:
   int64_t physics_step_us() const { return static_cast<int64_t>(1e6 / sim_.config().physics_rate); }
 
-  // Open-loop scenarios only; otherwise VELOCITY_COMMAND drives.
-  void apply_script() {
-    if (script_.empty()) return;
+  // The scripted (v, omega) at the current time; (0, 0) after the script.
+  std::pair<double, double> script_command() const {
     double t = 0.0;
     for (const auto& s : script_) {
       t += s.duration;
-      if (sim_.utime() * 1e-6 < t) return sim_.set_command(s.v, s.omega);
+      if (sim_.utime() * 1e-6 < t) return {s.v, s.omega};
     }
-    sim_.set_command(0.0, 0.0);
+    return {0.0, 0.0};
+  }
+
+  // Direct mode: an open-loop scenario drives the simulated motors itself.
+  void apply_script() {
+    if (script_.empty()) return;
+    const auto [v, omega] = script_command();
+    sim_.set_command(v, omega);
+  }
+
+  // Emulator mode: the scenario speaks as a teleop would, at 20 Hz of simulated time, and
+  // the base service drives the emulated ODrive.
+  void publish_script_command() {
+    if (script_.empty() || sim_.utime() < next_script_us_) return;
+    next_script_us_ = sim_.utime() + 50'000;
+    const auto [v, omega] = script_command();
+    velocity_command_t c{};
+    c.utime = kEpochUs + sim_.utime();
+    c.v = v;
+    c.omega = omega;
+    c.source = "scenario";
+    node_.publish(channels::kVelocityCommand, c);
   }
 
   void publish(const sim::StepOutput& out) {
     for (const auto& e : out.encoders) {
-      const double left = e.left_turns * options_.odometry_circumference;
-      const double right = e.right_turns * options_.odometry_circumference;
-      odometry_.update(left, right, e.left_velocity * options_.odometry_circumference,
-                       e.right_velocity * options_.odometry_circumference, kEpochUs + e.utime);
+      const double lc = options_.base.left_circumference;
+      const double rc = options_.base.right_circumference;
+      odometry_.update(e.left_turns * lc, e.right_turns * rc, e.left_velocity * lc, e.right_velocity * rc,
+                       kEpochUs + e.utime);
       const auto& s = odometry_.state();
       wheel_odometry_t m{};
       m.utime = s.utime;
@@ -147,6 +186,8 @@ class SimService {
   sim::StepOutput out_;
   int64_t next_clock_us_ = 0;
   int64_t next_truth_us_ = 0;
+  std::unique_ptr<sim::EmulatedDevices> devices_;
+  int64_t next_script_us_ = 0;
 };
 
 }  // namespace
@@ -162,6 +203,9 @@ int main(int argc, char** argv) {
     app.add_option("--duration", options.duration, "simulated seconds to run (default: until stopped)");
     app.add_option("--world", world, std::string("overrides the scenario's world: ") + sim::builtin_world_names());
     app.add_option("--out", options.out, "write world.png with the true trajectory, ground_truth.txt, spans.txt");
+    app.add_option("--devices", options.device_dir,
+                   "emulator mode: an RPLIDAR on DIR/ttyUSB0 and an ODrive on DIR/ttyACM0 for slamnav-lidar and "
+                   "slamnav-base (default: direct mode, scans and odometry on LCM)");
     app.parse(argc, argv);
 
     auto config = start_service<sim::SimConfig>("sim", service);

@@ -47,12 +47,19 @@ void Simulation::set_command(double v, double omega) {
   cmd_omega_ = std::isfinite(omega) ? omega : 0.0;
 }
 
+void Simulation::set_wheel_speeds(double left, double right) {
+  external_wheels_ = true;
+  left_speed_ = std::isfinite(left) ? left : 0.0;
+  right_speed_ = std::isfinite(right) ? right : 0.0;
+}
+
 void Simulation::step(int64_t dt_us, StepOutput& out) {
   const int64_t end = utime_ + dt_us;
   while (utime_ + physics_dt_us_ <= end) physics_step(static_cast<double>(physics_dt_us_) * 1e-6, out);
 }
 
 void Simulation::move_wheels(double dt) {
+  if (external_wheels_) return;
   const double b = config_.robot.wheelbase;
   const double step = config_.robot.max_accel * dt;
   left_speed_ = approach(left_speed_, cmd_v_ - cmd_omega_ * b / 2.0, step);

@@ -40,6 +40,8 @@ class Simulation {
 
   // The body velocity the motors should reach (they follow at robot.max_accel).
   void set_command(double v, double omega);
+  // The wheels' ground speeds (m/s) come from outside instead (emulated motors): no ramp.
+  void set_wheel_speeds(double left, double right);
   // Advances by dt_us of simulated time in physics steps; appends what the sensors produced.
   void step(int64_t dt_us, StepOutput& out);
 
@@ -70,6 +72,7 @@ class Simulation {
   int64_t encoder_period_us_;
   Pose2 pose_;
   double cmd_v_ = 0.0, cmd_omega_ = 0.0;
+  bool external_wheels_ = false;
   double left_speed_ = 0.0, right_speed_ = 0.0;       // ground speed of each wheel (m/s)
   double left_travel_ = 0.0, right_travel_ = 0.0;     // encoder travel (m), includes slip and noise
   uint64_t lidar_sample_ = 0;                         // index of the next sample since start

@@ -73,6 +73,20 @@ TEST(LcmNode, TimersFollowTheSimulatorClock) {
   EXPECT_EQ(fired.size(), 1u);
 }
 
+TEST(LcmNode, TimersMadeBeforeTheSimulatorAppearsStillFire) {
+  slamnav::LcmNode node("test", "memq://");
+  int fired = 0;
+  node.every(0.05, [&] { ++fired; });  // scheduled in wall-clock time
+  slamnav::sim_clock_t tick{};
+  tick.utime = 1'000'000;
+  tick.speed = 1.0;
+  node.publish(slamnav::channels::kSimClock, tick);
+  ASSERT_TRUE(spin_until(node, [&] { return node.clock().simulated(); }));
+  tick.utime = 1'200'000;
+  node.publish(slamnav::channels::kSimClock, tick);
+  EXPECT_TRUE(spin_until(node, [&] { return fired > 0; }));
+}
+
 TEST(LcmNode, HandlerExceptionsAreReportedAndTheLoopGoesOn) {
   slamnav::LcmNode node("test", "memq://");
   int calls = 0;

@@ -1,0 +1,61 @@
+#pragma once
+// Emulator mode: the simulated robot behind an RPLIDAR emulator and an ODrive emulator on
+// pseudo-terminals, so slamnav-lidar and slamnav-base run exactly as on the robot. The
+// emulators run on the simulation's clock.
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <string>
+
+#include "odrive_emulator.hpp"
+#include "rplidar_emulator.hpp"
+#include "simulation.hpp"
+
+namespace slamnav::sim {
+
+// What the emulated LIDAR sees: the world from the sensor's pose at the sample's time.
+class WorldRangeSource : public emulators::RangeSource {
+ public:
+  WorldRangeSource(const World& world, const LidarConfig& lidar, uint32_t seed);
+  // Called by the simulation after each physics step (sim thread).
+  void record(int64_t utime, const Pose2& sensor_pose);
+  // Called by the emulator thread.
+  double range(double angle_rad, int64_t utime) override;
+
+ private:
+  Pose2 pose_at(int64_t utime);
+
+  const World& world_;
+  LidarConfig lidar_;
+  std::mutex mutex_;
+  std::deque<std::pair<int64_t, Pose2>> history_;  // the last second of sensor poses
+  std::mt19937 rng_;
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+};
+
+struct DevicePaths {
+  std::string lidar;  // e.g. /tmp/slamnav-sim/ttyUSB0
+  std::string base;   // e.g. /tmp/slamnav-sim/ttyACM0
+};
+
+class EmulatedDevices {
+ public:
+  EmulatedDevices(Simulation& simulation, const DevicePaths& paths, int64_t epoch_us);
+  // After each physics step: the robot follows the motors; the LIDAR sees the new pose.
+  void after_step();
+  // Before each physics step: wheel speeds from the emulated motors.
+  void before_step();
+
+ private:
+  Simulation& sim_;
+  int64_t epoch_us_;
+  std::atomic<int64_t> now_us_;
+  WorldRangeSource source_;
+  std::unique_ptr<emulators::RplidarEmulator> lidar_;
+  std::unique_ptr<emulators::OdriveEmulator> odrive_;
+};
+
+}  // namespace slamnav::sim
