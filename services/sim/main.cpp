@@ -201,7 +201,9 @@ int main(int argc, char** argv) {
     std::string world;
     app.add_option("--speed", options.speed, "simulated seconds per wall-clock second (default 1)")->check(CLI::PositiveNumber);
     app.add_option("--duration", options.duration, "simulated seconds to run (default: until stopped)");
-    app.add_option("--world", world, std::string("overrides the scenario's world: ") + sim::builtin_world_names());
+    app.add_option("--world", world,
+                   std::string("overrides the scenario's world: ") + sim::builtin_world_names() +
+                       ", or a map_server map.yaml");
     app.add_option("--out", options.out, "write world.png with the true trajectory, ground_truth.txt, spans.txt");
     app.add_option("--devices", options.device_dir,
                    "emulator mode: an RPLIDAR on DIR/ttyUSB0 and an ODrive on DIR/ttyACM0 for slamnav-lidar and "
@@ -210,7 +212,7 @@ int main(int argc, char** argv) {
 
     auto config = start_service<sim::SimConfig>("sim", service);
     if (!world.empty()) config.world = world;
-    sim::Simulation simulation(sim::builtin_world(config.world), config);
+    sim::Simulation simulation(sim::load_world(config.world), config);
     LcmNode node("sim", resolve_lcm_url(service.lcm_url));
     LcmNode::install_signal_handlers();
     SimService sim_service(simulation, node, options);

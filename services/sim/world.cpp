@@ -65,9 +65,51 @@ void World::wall_with_doors(double x1, double y1, double x2, double y2, const st
   piece(cursor, to);
 }
 
+namespace {
+
+bool blocked(const OccupancyMap& map, const Eigen::Vector2d& p) {
+  const Cell c = map.geometry().world_to_cell(p);
+  return !map.geometry().contains(c) || map.at(c) != kCellFree;
+}
+
+// Marches the ray in quarter cells; the hit is where it enters a blocked cell.
+std::optional<double> grid_cast(const OccupancyMap& map, const Eigen::Vector2d& o, const Eigen::Vector2d& d,
+                                double max_range) {
+  const double step = map.geometry().resolution() / 4.0;
+  for (double t = 0.0; t <= max_range; t += step) {
+    if (blocked(map, o + t * d)) return t;
+  }
+  return std::nullopt;
+}
+
+double grid_clearance(const OccupancyMap& map, const Eigen::Vector2d& p, double search) {
+  const auto& g = map.geometry();
+  const Cell centre = g.world_to_cell(p);
+  const int reach = static_cast<int>(std::ceil(search / g.resolution()));
+  double best = search;
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const Cell c{centre.col + dc, centre.row + dr};
+      if (g.contains(c) && map.at(c) == kCellFree) continue;
+      // Distance to the cell's square, not its centre.
+      const Eigen::Vector2d q = g.cell_center(c);
+      const double h = g.resolution() / 2.0;
+      const double dx = std::max(0.0, std::abs(p.x() - q.x()) - h);
+      const double dy = std::max(0.0, std::abs(p.y() - q.y()) - h);
+      best = std::min(best, std::hypot(dx, dy));
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 std::optional<double> World::cast(const Eigen::Vector2d& origin, double angle, double max_range) const {
   const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
   double best = std::numeric_limits<double>::infinity();
+  if (grid) {
+    if (const auto t = grid_cast(*grid, origin, d, max_range)) best = *t;
+  }
   for (const auto& s : segments) {
     const auto t = ray_segment(origin, d, s);
     if (!t || *t >= best) continue;
@@ -87,6 +129,7 @@ std::optional<double> World::cast(const Eigen::Vector2d& origin, double angle, d
 
 double World::clearance(const Eigen::Vector2d& p) const {
   double best = std::numeric_limits<double>::infinity();
+  if (grid) best = grid_clearance(*grid, p, 1.0);  // collisions only need the near field
   for (const auto& s : segments) best = std::min(best, point_segment(p, s));
   for (const auto& c : circles) best = std::min(best, (p - c.centre).norm() - c.radius);
   return best;
@@ -95,6 +138,11 @@ double World::clearance(const Eigen::Vector2d& p) const {
 std::pair<Eigen::Vector2d, Eigen::Vector2d> World::bounds() const {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max());
   Eigen::Vector2d hi = -lo;
+  if (grid) {
+    const auto& g = grid->geometry();
+    lo = g.origin();
+    hi = g.origin() + Eigen::Vector2d(g.width(), g.height()) * g.resolution();
+  }
   for (const auto& s : segments) {
     lo = lo.cwiseMin(s.a).cwiseMin(s.b);
     hi = hi.cwiseMax(s.a).cwiseMax(s.b);
@@ -176,6 +224,37 @@ World semi_closed_world() {
   w.start = {1.0, 1.0, 0.0};
   w.spans = {{"room_width", {6.0, 0.8}, 0.0, 12.0}, {"inner_a_width", {3.5, 7.5}, 0.0, 3.0}, {"room_depth", {6.0, 5.0}, M_PI / 2, 10.0}};
   return w;
+}
+
+World map_world(const std::string& yaml_path) {
+  World w;
+  w.name = yaml_path;
+  w.grid = load_map(yaml_path);
+  const auto& g = w.grid->geometry();
+  // The free cell with 0.3 m of room nearest the map's centre.
+  const Eigen::Vector2d centre = g.origin() + Eigen::Vector2d(g.width(), g.height()) * (g.resolution() / 2.0);
+  double best = std::numeric_limits<double>::infinity();
+  bool found = false;
+  for (size_t i = 0; i < g.cell_count(); i += 3) {
+    const Eigen::Vector2d p = g.cell_center(g.cell_of_index(i));
+    const double d = (p - centre).squaredNorm();
+    if (d < best && (*w.grid)[i] == kCellFree && w.clearance(p) > 0.35) {
+      best = d;
+      w.start = {p.x(), p.y(), 0.0};
+      found = true;
+    }
+  }
+  if (!found) throw std::runtime_error(yaml_path + ": no free space with room for the robot in this map");
+  return w;
+}
+
+World load_world(const std::string& name_or_path) {
+  const std::string suffix = ".yaml";
+  if (name_or_path.size() > suffix.size() &&
+      name_or_path.compare(name_or_path.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return map_world(name_or_path);
+  }
+  return builtin_world(name_or_path);
 }
 
 const char* builtin_world_names() { return "office, small_room, corridor, semi_closed"; }

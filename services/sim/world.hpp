@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "map_accuracy.hpp"
+#include "slamnav/common/occupancy_map.hpp"
 #include "slamnav/common/pose2.hpp"
 
 namespace slamnav::sim {
@@ -30,6 +31,7 @@ class World {
   std::vector<Circle> circles;
   std::vector<eval::FeatureSpan> spans;  // true distances for map-accuracy checks
   Pose2 start;                           // where the robot starts
+  std::optional<OccupancyMap> grid;      // a loaded map_server world: occupied cells are walls
 
   void wall(double x1, double y1, double x2, double y2) { segments.push_back({{x1, y1}, {x2, y2}, false}); }
   // An axis-aligned box (desk, shelf, pillar) of its four sides.
@@ -57,6 +59,12 @@ World corridor_world();
 World semi_closed_world();
 // By name: "office", "small_room", "corridor", "semi_closed". Throws listing the names.
 World builtin_world(const std::string& name);
+// A world from a map_server map (image + YAML); unknown cells count as walls, since the
+// robot must not drive where the map says nothing. Starts at the first free cell with room
+// for a 0.3 m footprint near the map's centre, unless the scenario gives a start.
+World map_world(const std::string& yaml_path);
+// A built-in name, or a path ending in .yaml.
+World load_world(const std::string& name_or_path);
 const char* builtin_world_names();
 
 }  // namespace slamnav::sim

@@ -4,6 +4,8 @@
 
 #include "world.hpp"
 
+#include <cstdlib>
+
 using namespace slamnav::sim;
 
 TEST(World, RayCastingMatchesTheRectanglesGeometry) {
@@ -62,4 +64,24 @@ TEST(World, OfficeDoorsLetTheRobotThrough) {
   // The 0.9 m door at x = 4 on the north corridor wall: its centre has 0.45 m clearance.
   EXPECT_NEAR(w.clearance({4.0, 16.5}), 0.45, 1e-9);
   EXPECT_GE(w.clearance({4.0, 16.5}), 0.30);
+}
+
+TEST(World, AMapServerMapIsAWorldToo) {
+  // A 6 x 4 m room drawn on a 5 cm grid, saved and loaded back as a world.
+  slamnav::OccupancyMap map(slamnav::GridGeometry(0.05, {-0.5, -0.5}, 140, 100), slamnav::kCellFree);
+  for (size_t i = 0; i < map.cells().size(); ++i) {
+    const Eigen::Vector2d p = map.geometry().cell_center(map.geometry().cell_of_index(i));
+    if (p.x() < 0.0 || p.x() > 6.0 || p.y() < 0.0 || p.y() > 4.0) map[i] = slamnav::kCellOccupied;
+  }
+  char pattern[] = "/tmp/slamnav-mapworld-XXXXXX";
+  const std::string stem = std::string(mkdtemp(pattern)) + "/room";
+  slamnav::save_map(map, stem);
+  const World w = load_world(stem + ".yaml");
+  ASSERT_TRUE(w.grid);
+  EXPECT_GT(w.clearance(w.start.translation()), 0.35);
+  const auto east = w.cast({1.0, 2.0}, 0.0, 25.0);
+  ASSERT_TRUE(east);
+  EXPECT_NEAR(*east, 5.0, 0.06) << "within a cell of the drawn wall";
+  EXPECT_NEAR(w.clearance({1.0, 2.0}), 1.0, 0.06);
+  EXPECT_THROW(load_world("/nonexistent/map.yaml"), std::runtime_error);
 }
