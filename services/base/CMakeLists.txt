@@ -9,8 +9,13 @@ slamnav_set_warnings(slamnav_base)
 target_include_directories(slamnav_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slamnav_base PUBLIC slamnav::common)
 
+# The odometry message, for the base service and the simulator's direct mode.
+add_library(slamnav_base_messages odometry_message.cpp)
+slamnav_set_warnings(slamnav_base_messages)
+target_link_libraries(slamnav_base_messages PUBLIC slamnav_base)
+
 slamnav_add_executable(slamnav-base main.cpp)
-target_link_libraries(slamnav-base PRIVATE slamnav_base)
+target_link_libraries(slamnav-base PRIVATE slamnav_base_messages)
 
 slamnav_add_executable(slamnav-base-calibrate calibrate_main.cpp)
 target_link_libraries(slamnav-base-calibrate PRIVATE slamnav_base)

@@ -5,9 +5,11 @@
 
 #include "base_config.hpp"
 #include "motion_limiter.hpp"
+#include "odometry_message.hpp"
 #include "odrive_base.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/retry_reporter.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/velocity_command_t.hpp"
@@ -16,21 +18,6 @@
 namespace {
 
 using slamnav::service_status_t;
-
-slamnav::wheel_odometry_t to_message(const slamnav::base::OdometryState& s) {
-  slamnav::wheel_odometry_t m;
-  m.utime = s.utime;
-  m.left_distance = s.left_distance;
-  m.right_distance = s.right_distance;
-  m.left_velocity = s.left_velocity;
-  m.right_velocity = s.right_velocity;
-  m.x = s.pose.x;
-  m.y = s.pose.y;
-  m.theta = s.pose.theta;
-  m.v = s.v;
-  m.omega = s.omega;
-  return m;
-}
 
 class BaseService {
  public:
@@ -57,12 +44,9 @@ class BaseService {
     if (device_.connected()) return;
     try {
       device_.connect();
-      node_.set_state(service_status_t::STATE_OK);
-      last_failure_.clear();
+      retry_.succeeded(node_);
     } catch (const std::exception& e) {
-      node_.set_state(service_status_t::STATE_ERROR);
-      if (e.what() != last_failure_) node_.report_error(std::string(e.what()) + "; retrying");
-      last_failure_ = e.what();
+      retry_.failed(node_, e.what());
     }
   }
 
@@ -71,7 +55,7 @@ class BaseService {
     try {
       const int64_t now = node_.now_utime();
       if (const auto odometry = device_.read_odometry(now)) {
-        node_.publish(slamnav::channels::kWheelOdometry, to_message(*odometry));
+        node_.publish(slamnav::channels::kWheelOdometry, slamnav::base::to_message(*odometry));
       } else if (device_.missed_reads() >= config_.max_missed_reads) {
         return lose(fmt::format("{} encoder reads in a row failed", device_.missed_reads()));
       }
@@ -96,7 +80,7 @@ class BaseService {
   slamnav::base::OdriveBase device_;
   slamnav::base::MotionLimiter limiter_;
   slamnav::LcmNode& node_;
-  std::string last_failure_;
+  slamnav::RetryReporter retry_;
 };
 
 }  // namespace

@@ -46,17 +46,9 @@ void fill_beams(LaserScan& scan, const std::vector<double>& ranges, double start
 }
 
 void add_scan_and_odometry(Dataset& d, int64_t utime, LaserScan scan, const Pose2& pose, const Pose2& odom) {
-  Event o;
-  o.kind = Event::Kind::kOdometry;
-  o.utime = utime;
-  o.odometry.pose = odom;
-  d.events.push_back(o);
-  Event s;
-  s.kind = Event::Kind::kScan;
-  s.utime = utime;
-  scan.utime = utime;
-  s.scan = std::move(scan);
-  d.events.push_back(std::move(s));
+  OdometryReading reading;
+  reading.pose = odom;
+  d.add_odometry_and_scan(utime, reading, std::move(scan));
   d.reference.push_back({utime, pose});
 }
 

@@ -7,6 +7,20 @@ void ReadReport::skip(const std::string& file, size_t line, const std::string& r
   if (problems.size() < kMaxProblems) problems.push_back(file + ":" + std::to_string(line) + ": " + reason);
 }
 
+void Dataset::add_odometry_and_scan(int64_t utime, const OdometryReading& odometry, LaserScan scan) {
+  Event o;
+  o.kind = Event::Kind::kOdometry;
+  o.utime = utime;
+  o.odometry = odometry;
+  events.push_back(o);
+  Event s;
+  s.kind = Event::Kind::kScan;
+  s.utime = utime;
+  scan.utime = utime;
+  s.scan = std::move(scan);
+  events.push_back(std::move(s));
+}
+
 size_t Dataset::scan_count() const {
   size_t n = 0;
   for (const auto& e : events) n += e.kind == Event::Kind::kScan;

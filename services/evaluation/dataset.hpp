@@ -66,6 +66,8 @@ struct Dataset {
   std::vector<LandmarkTruth> landmark_truth;
   ReadReport report;
 
+  // Appends an odometry reading and the scan taken with it, both at `utime`.
+  void add_odometry_and_scan(int64_t utime, const OdometryReading& odometry, LaserScan scan);
   size_t scan_count() const;
   // How many scans are not later than the scan before them. A few (Intel has 4 of 910)
   // only blur time-based matching there; many mean the log's clock is broken.

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "dataset.hpp"
+
 namespace slamnav::eval {
 
 class ReadError : public std::runtime_error {
@@ -33,10 +35,34 @@ class LineReader {
   std::vector<char> buffer_;
 };
 
+// Calls `row` with the numbers of every data line of `path` that has exactly `columns`
+// finite numbers; other lines are reported in `report` and skipped ('#' lines are comments).
+template <class Row>
+void read_number_rows(const std::string& path, size_t columns, ReadReport& report, Row row);
+
 // Whitespace-separated fields of a line.
 std::vector<std::string> split_fields(const std::string& line);
 // Strict numbers: the whole field must parse and be finite. False otherwise.
 bool parse_double(const std::string& field, double& out);
 bool parse_int(const std::string& field, long& out);
+
+template <class Row>
+void read_number_rows(const std::string& path, size_t columns, ReadReport& report, Row row) {
+  LineReader in(path);
+  std::string line;
+  std::vector<double> v(columns);
+  while (in.next(line)) {
+    ++report.lines;
+    const auto f = split_fields(line);
+    if (f.empty() || f[0][0] == '#') continue;
+    bool ok = f.size() == columns;
+    for (size_t i = 0; ok && i < columns; ++i) ok = parse_double(f[i], v[i]);
+    if (!ok) {
+      report.skip(path, in.line_number(), "expected " + std::to_string(columns) + " finite numbers");
+      continue;
+    }
+    row(v);
+  }
+}
 
 }  // namespace slamnav::eval

@@ -33,24 +33,9 @@ std::string shared_file(const std::string& odometry_path, const std::string& nam
   return (dir / name).string();
 }
 
-// Calls `row` with the numeric fields of every data line (comments '#' skipped).
 template <class Row>
 void read_table(Dataset& d, const std::string& path, size_t columns, Row row) {
-  LineReader in(path);
-  std::string line;
-  while (in.next(line)) {
-    ++d.report.lines;
-    const auto f = split_fields(line);
-    if (f.empty() || f[0][0] == '#') continue;
-    std::vector<double> v(columns);
-    bool ok = f.size() == columns;
-    for (size_t i = 0; ok && i < columns; ++i) ok = parse_double(f[i], v[i]);
-    if (!ok) {
-      d.report.skip(path, in.line_number(), "expected " + std::to_string(columns) + " numbers");
-      continue;
-    }
-    row(v);
-  }
+  read_number_rows(path, columns, d.report, row);
 }
 
 int64_t us(double seconds) { return std::llround(seconds * 1e6); }

@@ -21,22 +21,7 @@ File open_for_writing(const std::string& path) {
 template <class Row>
 void read_numbers(const std::string& path, size_t columns, ReadReport* report, Row row) {
   ReadReport local;
-  ReadReport& r = report ? *report : local;
-  LineReader in(path);
-  std::string line;
-  while (in.next(line)) {
-    ++r.lines;
-    const auto f = split_fields(line);
-    if (f.empty() || f[0][0] == '#') continue;
-    std::vector<double> v(columns);
-    bool ok = f.size() == columns;
-    for (size_t i = 0; ok && i < columns; ++i) ok = parse_double(f[i], v[i]);
-    if (!ok) {
-      r.skip(path, in.line_number(), "expected " + std::to_string(columns) + " finite numbers");
-      continue;
-    }
-    row(v);
-  }
+  read_number_rows(path, columns, report ? *report : local, row);
 }
 
 }  // namespace

@@ -51,20 +51,6 @@ class TickOdometry {
   OdometryReading reading_;
 };
 
-void push_pair(Dataset& d, int64_t utime, const OdometryReading& odometry, LaserScan scan) {
-  Event o;
-  o.kind = Event::Kind::kOdometry;
-  o.utime = utime;
-  o.odometry = odometry;
-  d.events.push_back(o);
-  Event s;
-  s.kind = Event::Kind::kScan;
-  s.utime = utime;
-  scan.utime = utime;
-  s.scan = std::move(scan);
-  d.events.push_back(std::move(s));
-}
-
 void require_some(const Dataset& d, const std::string& path, const char* what) {
   if (d.scan_count() == 0) {
     throw ReadError(path + ": not a " + std::string(what) + " log (no valid line in " +
@@ -113,7 +99,7 @@ Dataset read_slambot(const std::string& path) {
       d.report.skip(path, in.line_number(), "a range is not a non-negative integer (mm)");
       continue;
     }
-    push_pair(d, t_ms * 1000, odometry.update(left, right), std::move(scan));
+    d.add_odometry_and_scan(t_ms * 1000, odometry.update(left, right), std::move(scan));
   }
   require_some(d, path, "SLAMbot");
   return d;
@@ -160,7 +146,7 @@ Dataset read_breezyslam(const std::string& path) {
       d.report.skip(path, in.line_number(), "a range is not a non-negative integer (mm)");
       continue;
     }
-    push_pair(d, t_us, odometry.update(left, right), std::move(scan));
+    d.add_odometry_and_scan(t_us, odometry.update(left, right), std::move(scan));
   }
   require_some(d, path, "BreezySLAM");
   return d;

@@ -8,6 +8,7 @@
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/retry_reporter.hpp"
 #include "slamnav/common/service.hpp"
 
 namespace {
@@ -37,13 +38,9 @@ class LidarService {
       device_.connect();
       connected_utime_ = node_.now_utime();
       node_.watch_fd(device_.fd(), [this] { read_device(); });
-      node_.set_state(service_status_t::STATE_OK);
-      last_failure_.clear();
+      retry_.succeeded(node_);
     } catch (const std::exception& e) {
-      node_.set_state(service_status_t::STATE_ERROR);
-      // Say it once per distinct reason; the retry goes on quietly.
-      if (e.what() != last_failure_) node_.report_error(std::string(e.what()) + "; retrying");
-      last_failure_ = e.what();
+      retry_.failed(node_, e.what());
     }
   }
 
@@ -79,7 +76,7 @@ class LidarService {
   std::string channel_;
   std::vector<slamnav::LaserScan> scans_;
   int64_t connected_utime_ = 0;
-  std::string last_failure_;
+  slamnav::RetryReporter retry_;
 };
 
 }  // namespace

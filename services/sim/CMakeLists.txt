@@ -6,4 +6,4 @@ target_include_directories(slamnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slamnav_sim PUBLIC slamnav::common slamnav::map_io slamnav_evaluation slamnav_emulators PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 slamnav_add_executable(slamnav-sim main.cpp)
-target_link_libraries(slamnav-sim PRIVATE slamnav_sim slamnav_base)
+target_link_libraries(slamnav-sim PRIVATE slamnav_sim slamnav_base_messages)

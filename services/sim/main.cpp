@@ -9,6 +9,7 @@
 #include "emulated_devices.hpp"
 #include "base_config.hpp"
 #include "odometry.hpp"
+#include "odometry_message.hpp"
 #include "render.hpp"
 #include "simulation.hpp"
 #include "slamnav/common/channels.hpp"
@@ -134,19 +135,7 @@ class SimService {
       const double rc = options_.base.right_circumference;
       odometry_.update(e.left_turns * lc, e.right_turns * rc, e.left_velocity * lc, e.right_velocity * rc,
                        kEpochUs + e.utime);
-      const auto& s = odometry_.state();
-      wheel_odometry_t m{};
-      m.utime = s.utime;
-      m.left_distance = s.left_distance;
-      m.right_distance = s.right_distance;
-      m.left_velocity = s.left_velocity;
-      m.right_velocity = s.right_velocity;
-      m.x = s.pose.x;
-      m.y = s.pose.y;
-      m.theta = s.pose.theta;
-      m.v = s.v;
-      m.omega = s.omega;
-      node_.publish(channels::kWheelOdometry, m);
+      node_.publish(channels::kWheelOdometry, base::to_message(odometry_.state()));
     }
     for (auto scan : out.scans) {
       scan.utime += kEpochUs;
