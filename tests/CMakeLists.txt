@@ -12,6 +12,7 @@ endfunction()
 add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(services)
+add_subdirectory(deploy)
 
 # Every shipped config loads with its service (catches a renamed or removed key).
 foreach(service lidar base status sim)

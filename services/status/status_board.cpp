@@ -37,11 +37,13 @@ std::vector<std::string> StatusBoard::render(int64_t now_monotonic_us) const {
   std::vector<std::string> lines;
   lines.push_back(fmt::format("{:<14} {:<12} {:>7} {:<9} {:>9} {:>9} {:>6} {:>8} {:>6}  {}", "service",
                               "host", "pid", "state", "loop_ms", "max_ms", "cpu%", "rss_MB",
-                              "errors", "last error / detail"));
+                              "errors", "detail (ok) / last error"));
   for (const auto& [key, row] : rows_) {
     const auto& s = row.status;
     const char* state = is_silent(row, now_monotonic_us) ? "silent" : state_name(s.state);
-    const std::string& note = s.last_error.empty() ? s.detail : s.last_error;
+    // A recovered service's last error is history: show what it is doing instead.
+    const bool ok = s.state == service_status_t::STATE_OK && !is_silent(row, now_monotonic_us);
+    const std::string& note = ok || s.last_error.empty() ? s.detail : s.last_error;
     lines.push_back(fmt::format("{:<14} {:<12} {:>7} {:<9} {:>9.3f} {:>9.3f} {:>6.1f} {:>8.1f} {:>6}  {}",
                                 s.name, s.host, s.pid, state, s.loop_ms_mean, s.loop_ms_max,
                                 s.cpu_pct, s.rss_mb, s.error_count, note));

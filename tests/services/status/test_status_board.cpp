@@ -38,6 +38,18 @@ TEST(StatusBoard, ServiceWithoutRecentStatusIsSilent) {
   EXPECT_NE(board.render(3'000'000)[1].find("silent"), std::string::npos);
 }
 
+TEST(StatusBoard, ShowsTheDetailWhenOkAndTheLastErrorOtherwise) {
+  StatusBoard board(StatusConfig{});
+  auto s = status_of("lidar", "pi", service_status_t::STATE_OK);
+  s.detail = "scans=12";
+  s.last_error = "no such device; retrying";
+  board.update(s, 0);
+  EXPECT_NE(board.render(1)[1].find("scans=12"), std::string::npos);
+  s.state = service_status_t::STATE_ERROR;
+  board.update(s, 0);
+  EXPECT_NE(board.render(1)[1].find("no such device"), std::string::npos);
+}
+
 TEST(StatusConfig, RejectsNonPositivePeriods) {
   EXPECT_THROW(slamnav::config::load_string<StatusConfig>("print_period: 0"),
                slamnav::config::ConfigError);

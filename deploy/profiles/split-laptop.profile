@@ -1,0 +1,4 @@
+# Robot + laptop, the laptop's half: the heavy services (mapper, planner, controller, as they
+# arrive) and a status monitor, with LCM on the LAN (ttl=1).
+lcm_url udpm://239.255.76.67:7667?ttl=1
+status slamnav-status --config {root}/deploy/config/status.yaml

@@ -1,0 +1,3 @@
+add_test(NAME deploy_sim_profile_starts_records_and_stops
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_deploy_sim.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
+set_tests_properties(deploy_sim_profile_starts_records_and_stops PROPERTIES TIMEOUT 120)

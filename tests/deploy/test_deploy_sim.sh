@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# deploy/slamnav start sim --record; all services report ok; stop leaves nothing running;
+# the recording holds scans from the real lidar service.
+set -uo pipefail
+root=$1
+bin=$2
+run=$(mktemp -d)
+port=$((20000 + $$ % 10000))
+url="udpm://239.255.76.67:$port?ttl=0"
+export SLAMNAV_BIN=$bin
+fail() { echo "FAIL: $*"; "$root/deploy/slamnav" stop "$run" >/dev/null 2>&1; exit 1; }
+
+"$root/deploy/slamnav" start sim --run-dir "$run" --lcm-url "$url" --record || fail "start"
+ok=0
+for attempt in 1 2 3 4 5 6 7 8 9 10; do
+  table=$("$bin/slamnav-status" --lcm-url "$url" --once 2)
+  states=$(awk 'NR > 1 && $4 == "ok" { print $1 }' <<<"$table" | sort | tr '\n' ' ')
+  if [ "$states" = "base lidar sim " ]; then ok=1; break; fi
+done
+echo "$table"
+[ "$ok" = 1 ] || fail "not every service reported ok: '$states'"
+# Scans flow from the real lidar service through LCM.
+grep -q "scans=[1-9]" <<<"$table" || fail "the lidar service published no scan"
+
+"$root/deploy/slamnav" stop "$run" || fail "stop"
+for name in sim lidar base; do
+  [ -s "$run/$name.log" ] || [ -e "$run/$name.log" ] || fail "no log for $name"
+done
+if ls "$run"/*.pid >/dev/null 2>&1; then fail "pid files left"; fi
+for pid in $(pgrep -f -- "--lcm-url $url" || true); do fail "process $pid still running"; done
+[ -f "$run/sim/world.png" ] || fail "the simulator wrote no world.png on SIGTERM"
+"$bin/slamnav-offline" --method odometry --input "$run/run.lcm" --out "$run/offline" --log-level warn || fail "offline"
+scans=$(grep -o '"scans": [0-9]*' "$run/offline/stats.json" | grep -o '[0-9]*$')
+[ "${scans:-0}" -gt 0 ] || fail "the recording holds no scans"
+echo "PASS: 3 services ok, stopped cleanly, $scans scans recorded"
+rm -rf "$run"
