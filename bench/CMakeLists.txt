@@ -23,6 +23,8 @@ target_include_directories(bench_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/suppor
 target_link_libraries(bench_eval PRIVATE slamnav_evaluation)
 target_compile_definitions(bench_eval PRIVATE
   SLAMNAV_OFFLINE_BIN="$<TARGET_FILE:slamnav-offline>"
+  SLAMNAV_SIM_BIN="$<TARGET_FILE:slamnav-sim>"
+  SLAMNAV_SCENARIOS="${PROJECT_SOURCE_DIR}/deploy/scenarios"
   SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets"
   SLAMNAV_DOCS="${PROJECT_SOURCE_DIR}/docs")
-add_dependencies(bench_eval slamnav-offline)
+add_dependencies(bench_eval slamnav-offline slamnav-sim)

@@ -23,9 +23,10 @@ using namespace slamnav::eval;
 namespace {
 
 struct Case {
-  std::string name;     // short dataset name
-  std::string input;    // the log
-  std::string kind;     // "semi-real", "real", "no reference"
+  std::string name;       // short dataset name
+  std::string input;      // the log
+  std::string kind;       // "semi-real", "real", "simulated", "no reference"
+  std::string reference;  // "simulated": the simulator's ground truth file
 };
 
 struct Row {
@@ -36,6 +37,27 @@ struct Row {
   std::optional<AteResult> ate;
   nlohmann::json stats;
 };
+
+// Runs every scenario headless (direct mode, unpaced), logging scans and odometry.
+std::vector<Case> simulated_cases(const fs::path& scenarios, const fs::path& work) {
+  std::vector<Case> cases;
+  if (!fs::exists(scenarios)) return cases;
+  for (const auto& e : fs::directory_iterator(scenarios)) {
+    if (e.path().extension() != ".yaml") continue;
+    const std::string name = "sim-" + e.path().stem().string();
+    const fs::path out = work / name;
+    slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--config", e.path().string(), "--speed", "0", "--log",
+                                        (out.string() + ".lcm"), "--out", out.string(), "--lcm-url", "memq://",
+                                        "--log-level", "warn"});
+    if (sim.wait() != 0) {
+      std::fprintf(stderr, "bench_eval: scenario %s failed\n", e.path().c_str());
+      continue;
+    }
+    cases.push_back({name, out.string() + ".lcm", "simulated", (out / "ground_truth.txt").string()});
+  }
+  std::sort(cases.begin(), cases.end(), [](const Case& a, const Case& b) { return a.name < b.name; });
+  return cases;
+}
 
 std::vector<Case> find_cases(const fs::path& root) {
   std::vector<Case> cases;
@@ -50,16 +72,18 @@ std::vector<Case> find_cases(const fs::path& root) {
   for (const auto& f : sorted(root / "carmen-corrected")) {
     std::string name = f.filename().string();
     name = name.substr(0, name.find("-corrected"));
-    cases.push_back({name, f.string(), "semi-real"});
+    cases.push_back({name, f.string(), "semi-real", ""});
   }
   for (const auto& f : sorted(root / "utias-mrclam6")) {
     const std::string file = f.filename().string();
-    if (file.find("_Odometry.dat") != std::string::npos) cases.push_back({"mrclam6-" + file.substr(0, 6), f.string(), "real"});
+    if (file.find("_Odometry.dat") != std::string::npos) {
+      cases.push_back({"mrclam6-" + file.substr(0, 6), f.string(), "real", ""});
+    }
   }
   for (const auto& dir : {"rplidar-a1-slambot", "hokuyo-breezyslam"}) {
     for (const auto& f : sorted(root / dir)) {
       std::string name = f.filename().string();
-      cases.push_back({name.substr(0, name.find('.')), f.string(), "no reference"});
+      cases.push_back({name.substr(0, name.find('.')), f.string(), "no reference", ""});
     }
   }
   return cases;
@@ -68,6 +92,7 @@ std::vector<Case> find_cases(const fs::path& root) {
 // The reference trajectory of a case. Also says whether its scan times increase.
 std::optional<Trajectory> reference_of(const Case& c, bool& clock_broken) {
   if (c.kind == "no reference") return std::nullopt;
+  if (c.kind == "simulated") return read_trajectory(c.reference);
   const Dataset d = read_dataset(c.input);
   clock_broken = d.clock_broken();
   if (c.kind == "semi-real") {
@@ -114,7 +139,9 @@ std::string table(const std::vector<Row>& rows, const std::string& commit, const
   md += "Each row is one run of `slamnav-offline` on one log. *Semi-real*: the carmen-corrected logs have real\n"
         "scans and a GMapping-corrected trajectory but no raw odometry, so odometry is rebuilt from the corrected\n"
         "increments with seeded noise (model below) and methods are scored against the corrected trajectory.\n"
-        "*Real*: MRCLAM with its own odometry, scored against Vicon ground truth. Relations are generated from the\n"
+        "*Real*: MRCLAM with its own odometry, scored against Vicon ground truth. *Simulated*: the scenarios in\n"
+        "`deploy/scenarios/` run headless by `slamnav-sim` (direct mode), scored against its ground truth.\n"
+        "Relations are generated from the\n"
         "reference (`slamnav-eval make-relations`: every pair up to 5 scans apart plus 1000 random pairs, seed 1);\n"
         "the published tables use the hand-checked Freiburg relations, which weigh local motion more, so compare\n"
         "our rows with each other first. ATE is after the best SE(2) alignment.\n\n";
@@ -146,8 +173,7 @@ std::string table(const std::vector<Row>& rows, const std::string& commit, const
         "Per increment between consecutive odometry readings: translation scaled by 1 + N(0, trans_per_m) plus\n"
         "N(0, trans_per_rad·|Δθ|) along the motion; rotation + N(0, rot_per_rad·|Δθ| + rot_per_m·d)\n"
         "(`services/evaluation/odometry_noise.hpp`).\n\n";
-  md += "Simulated scenarios join this table with the simulator (issue 4). Plots of each run's trajectory (red,\n"
-        "aligned) over its reference (black): `docs/benchmarks/`.\n";
+  md += "Plots of each run's trajectory (red, aligned) over its reference (black): `docs/benchmarks/`.\n";
   return md;
 }
 
@@ -168,7 +194,9 @@ int main(int argc, char** argv) {
   std::ofstream(work / "noise.yaml") << noise_yaml << "\n";
 
   std::vector<Row> rows;
-  for (const auto& c : find_cases(datasets)) {
+  auto cases = find_cases(datasets);
+  for (auto& c : simulated_cases(SLAMNAV_SCENARIOS, work)) cases.push_back(c);
+  for (const auto& c : cases) {
     bool clock_broken = false;
     auto reference = reference_of(c, clock_broken);
     if (reference && clock_broken) reference = stamped_by_index(*reference);

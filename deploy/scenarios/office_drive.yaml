@@ -4,6 +4,7 @@
 world: office
 start: [2.0, 15.0, 0.0]
 seed: 1
+duration: 180
 cable:
   enabled: true
   from: [10.0, 13.6]

@@ -32,7 +32,8 @@ constexpr int64_t kClockPeriodUs = 10'000;   // SIM_CLOCK at 100 Hz simulated
 constexpr int64_t kTruthPeriodUs = 20'000;   // GROUND_TRUTH at 50 Hz simulated
 
 struct Options {
-  double speed = 1.0;
+  double speed = 1.0;     // 0 = as fast as the machine goes (needs a duration)
+  std::string log;        // also write every published message to this LCM log
   double duration = 0.0;  // simulated seconds; 0 = until stopped
   std::string out;
   // Direct mode integrates odometry as slamnav-base would with its default config.
@@ -46,6 +47,10 @@ class SimService {
   SimService(sim::Simulation& simulation, LcmNode& node, const Options& options)
       : sim_(simulation), node_(node), options_(options), odometry_(options.base.wheelbase),
         script_(simulation.config().command_steps()) {
+    if (!options_.log.empty()) {
+      log_ = std::make_unique<lcm::LogFile>(options_.log, "w");
+      if (!log_->good()) throw std::runtime_error(options_.log + ": cannot create the LCM log");
+    }
     if (!options_.device_dir.empty()) {
       std::filesystem::create_directories(options_.device_dir);
       devices_ = std::make_unique<sim::EmulatedDevices>(
@@ -62,8 +67,10 @@ class SimService {
   // Advances the simulation to where the wall clock (times the speed) says it should be.
   // Returns false when the scenario's duration is over.
   bool advance(int64_t wall_elapsed_us) {
-    const auto target = static_cast<int64_t>(static_cast<double>(wall_elapsed_us) * options_.speed);
     const int64_t end = options_.duration > 0.0 ? static_cast<int64_t>(options_.duration * 1e6) : INT64_MAX;
+    // Unpaced: a chunk of 0.1 s per call, so commands and signals are still handled.
+    const auto target = options_.speed > 0.0 ? static_cast<int64_t>(static_cast<double>(wall_elapsed_us) * options_.speed)
+                                             : sim_.utime() + 100'000;
     while (sim_.utime() < std::min(target, end)) {
       out_ = {};
       if (devices_) {
@@ -129,17 +136,32 @@ class SimService {
     node_.publish(channels::kVelocityCommand, c);
   }
 
+  // Publishes, and writes the message into the log with its own time when --log is given.
+  template <class Msg>
+  void emit(const char* channel, const Msg& msg) {
+    node_.publish(channel, msg);
+    if (!log_) return;
+    std::vector<uint8_t> buffer(static_cast<size_t>(msg.getEncodedSize()));
+    msg.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
+    lcm::LogEvent event{};
+    event.timestamp = msg.utime;
+    event.channel = channel;
+    event.datalen = static_cast<int32_t>(buffer.size());
+    event.data = buffer.data();
+    if (log_->writeEvent(&event) != 0) throw std::runtime_error(options_.log + ": cannot write");
+  }
+
   void publish(const sim::StepOutput& out) {
     for (const auto& e : out.encoders) {
       const double lc = options_.base.left_circumference;
       const double rc = options_.base.right_circumference;
       odometry_.update(e.left_turns * lc, e.right_turns * rc, e.left_velocity * lc, e.right_velocity * rc,
                        kEpochUs + e.utime);
-      node_.publish(channels::kWheelOdometry, base::to_message(odometry_.state()));
+      emit(channels::kWheelOdometry, base::to_message(odometry_.state()));
     }
     for (auto scan : out.scans) {
       scan.utime += kEpochUs;
-      node_.publish(channels::kLidarScan, to_message(scan));
+      emit(channels::kLidarScan, to_message(scan));
     }
     for (const auto& s : out.truth) {
       truth_.push_back(s);
@@ -147,7 +169,7 @@ class SimService {
         sim_clock_t c{};
         c.utime = kEpochUs + s.utime;
         c.speed = options_.speed;
-        node_.publish(channels::kSimClock, c);
+        emit(channels::kSimClock, c);
         next_clock_us_ += kClockPeriodUs;
       }
       if (s.utime >= next_truth_us_) {
@@ -160,7 +182,7 @@ class SimService {
         g.omega = s.omega;
         g.in_collision = s.in_collision;
         g.collisions = sim_.collisions();
-        node_.publish(channels::kGroundTruth, g);
+        emit(channels::kGroundTruth, g);
         next_truth_us_ += kTruthPeriodUs;
       }
     }
@@ -176,6 +198,7 @@ class SimService {
   int64_t next_clock_us_ = 0;
   int64_t next_truth_us_ = 0;
   std::unique_ptr<sim::EmulatedDevices> devices_;
+  std::unique_ptr<lcm::LogFile> log_;
   int64_t next_script_us_ = 0;
 };
 
@@ -188,7 +211,10 @@ int main(int argc, char** argv) {
     add_service_options(app, service);
     Options options;
     std::string world;
-    app.add_option("--speed", options.speed, "simulated seconds per wall-clock second (default 1)")->check(CLI::PositiveNumber);
+    app.add_option("--speed", options.speed,
+                   "simulated seconds per wall-clock second (default 1; 0 = as fast as possible, with --duration)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--log", options.log, "also write every published message to this LCM log (direct mode)");
     app.add_option("--duration", options.duration, "simulated seconds to run (default: until stopped)");
     app.add_option("--world", world,
                    std::string("overrides the scenario's world: ") + sim::builtin_world_names() +
@@ -200,6 +226,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
 
     auto config = start_service<sim::SimConfig>("sim", service);
+    if (options.duration <= 0.0) options.duration = config.duration;
+    if (options.speed == 0.0 && options.duration <= 0.0) {
+      throw std::invalid_argument("--speed 0 needs a duration (--duration or the scenario's 'duration')");
+    }
     if (!world.empty()) config.world = world;
     sim::Simulation simulation(sim::load_world(config.world), config);
     LcmNode node("sim", resolve_lcm_url(service.lcm_url));

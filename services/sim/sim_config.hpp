@@ -84,6 +84,7 @@ struct SimConfig {
   std::string world = "office";        // a built-in world
   std::vector<double> start = {};      // [x, y, theta]; empty = the world's own start
   int seed = 1;
+  double duration = 0.0;               // simulated seconds to run; 0 = until stopped (--duration overrides)
   double physics_rate = 200.0;         // Hz of integration
   double odometry_rate = 50.0;         // Hz of encoder readings
   RobotConfig robot;
@@ -97,6 +98,7 @@ struct SimConfig {
       return s.empty() || s.size() == 3 ? std::string{} : std::string("must be [x, y, theta] or empty");
     });
     v("seed", seed, config::non_negative<int>());
+    v("duration", duration, config::non_negative<double>());
     v("physics_rate", physics_rate, config::in_range(20.0, 5000.0));
     v("odometry_rate", odometry_rate, config::in_range(1.0, 1000.0));
     v.section("robot", robot);
