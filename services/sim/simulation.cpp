@@ -73,10 +73,12 @@ void Simulation::cross_cable(const Pose2& before, const Pose2& after) {
   const double half = config_.robot.wheelbase / 2.0;
   // A wheel crossing the cable spins a little without moving the robot.
   if (segments_cross(before.transform({0, half}), after.transform({0, half}), a, c)) {
-    left_travel_ += std::copysign(config_.cable.slip, left_speed_);
+    if (external_wheels_) left_ground_loss_ += config_.cable.slip;
+    else left_travel_ += std::copysign(config_.cable.slip, left_speed_);
   }
   if (segments_cross(before.transform({0, -half}), after.transform({0, -half}), a, c)) {
-    right_travel_ += std::copysign(config_.cable.slip, right_speed_);
+    if (external_wheels_) right_ground_loss_ += config_.cable.slip;
+    else right_travel_ += std::copysign(config_.cable.slip, right_speed_);
   }
 }
 
@@ -84,8 +86,13 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   const int64_t t0 = utime_;
   const int64_t t1 = utime_ + physics_dt_us_;
   move_wheels(dt);
-  const double dl = left_speed_ * dt;
-  const double dr = right_speed_ * dt;
+  const auto slip = [](double d, double& loss) {
+    const double taken = std::min(std::abs(d), loss);
+    loss -= taken;
+    return d - std::copysign(taken, d);
+  };
+  const double dl = slip(left_speed_ * dt, left_ground_loss_);
+  const double dr = slip(right_speed_ * dt, right_ground_loss_);
   const double dtheta = (dr - dl) / config_.robot.wheelbase;
   const double mid = pose_.theta + dtheta / 2.0;
   const Pose2 before = pose_;

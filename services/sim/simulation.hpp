@@ -73,6 +73,9 @@ class Simulation {
   Pose2 pose_;
   double cmd_v_ = 0.0, cmd_omega_ = 0.0;
   bool external_wheels_ = false;
+  // With emulated motors the encoder is the ODrive's: a slip is ground the wheel does not
+  // cover, taken off its next motion.
+  double left_ground_loss_ = 0.0, right_ground_loss_ = 0.0;
   double left_speed_ = 0.0, right_speed_ = 0.0;       // ground speed of each wheel (m/s)
   double left_travel_ = 0.0, right_travel_ = 0.0;     // encoder travel (m), includes slip and noise
   uint64_t lidar_sample_ = 0;                         // index of the next sample since start

@@ -141,3 +141,21 @@ TEST(Simulation, ScansMatchTheWorldFromTheSensor) {
   EXPECT_GT(scan.angles[1], -0.02) << "first samples sweep clockwise from 0";
   EXPECT_LT(scan.angles[1], 0.0);
 }
+
+TEST(Simulation, WithEmulatedMotorsTheCableCostsGroundNotCounts) {
+  SimConfig c = quiet();
+  c.start = {0, 0, 0};
+  c.cable.enabled = true;
+  c.cable.from = {2.0, -1.0};
+  c.cable.to = {2.0, 1.0};
+  c.cable.slip = 0.01;
+  World empty;
+  empty.box(-50, -50, 50, 50);
+  Simulation s(empty, c);
+  StepOutput out;
+  for (int i = 0; i < 4000; ++i) {  // 20 s at 200 Hz, wheels driven from outside at 0.2 m/s
+    s.set_wheel_speeds(0.2, 0.2);
+    s.step(5000, out);
+  }
+  EXPECT_NEAR(s.pose().x, 0.2 * 20.0 - 0.01, 1e-6) << "both wheels slipped 1 cm on the cable";
+}
