@@ -51,6 +51,19 @@ class TickOdometry {
   OdometryReading reading_;
 };
 
+// Ranges in integer millimetres at fields [first, first + count); those within
+// [min_mm, max_mm] join the scan at angle(i). False when a field is not a non-negative integer.
+template <class Angle>
+bool parse_mm_ranges(const std::vector<std::string>& f, size_t first, size_t count, long min_mm, long max_mm,
+                     Angle angle, LaserScan& scan) {
+  for (size_t i = 0; i < count; ++i) {
+    long mm = 0;
+    if (!parse_int(f[first + i], mm) || mm < 0) return false;
+    if (mm >= min_mm && mm <= max_mm) scan.push_back(static_cast<float>(mm) * 1e-3f, static_cast<float>(angle(i)), 0);
+  }
+  return true;
+}
+
 void require_some(const Dataset& d, const std::string& path, const char* what) {
   if (d.scan_count() == 0) {
     throw ReadError(path + ": not a " + std::string(what) + " log (no valid line in " +
@@ -87,15 +100,9 @@ Dataset read_slambot(const std::string& path) {
     scan.sensor = "rplidar_a1";
     scan.range_min = 0.1f;
     scan.range_max = 6.0f;
-    bool ok = true;
-    for (size_t deg = 0; deg < 360 && ok; ++deg) {
-      long mm = 0;
-      ok = parse_int(f[3 + deg], mm) && mm >= 0;
-      if (ok && mm >= 100 && mm <= 6000) {
-        scan.push_back(static_cast<float>(mm) * 1e-3f, static_cast<float>(wrap_angle(-static_cast<double>(deg) * M_PI / 180.0)), 0);
-      }
-    }
-    if (!ok) {
+    // One range per degree, clockwise as the RPLIDAR measures.
+    const auto angle = [](size_t deg) { return wrap_angle(-static_cast<double>(deg) * M_PI / 180.0); };
+    if (!parse_mm_ranges(f, 3, 360, 100, 6000, angle, scan)) {
       d.report.skip(path, in.line_number(), "a range is not a non-negative integer (mm)");
       continue;
     }
@@ -133,16 +140,8 @@ Dataset read_breezyslam(const std::string& path) {
     scan.range_min = 0.02f;
     scan.range_max = 4.0f;
     const double fov = 240.0 * M_PI / 180.0;
-    bool ok = true;
-    for (size_t i = 0; i < kRanges && ok; ++i) {
-      long mm = 0;
-      ok = parse_int(f[kFirstRange + i], mm) && mm >= 0;
-      if (ok && mm >= 20 && mm <= 4000) {
-        scan.push_back(static_cast<float>(mm) * 1e-3f,
-                       static_cast<float>(-fov / 2 + fov * static_cast<double>(i) / (kRanges - 1)), 0);
-      }
-    }
-    if (!ok) {
+    const auto angle = [&](size_t i) { return -fov / 2 + fov * static_cast<double>(i) / (kRanges - 1); };
+    if (!parse_mm_ranges(f, kFirstRange, kRanges, 20, 4000, angle, scan)) {
       d.report.skip(path, in.line_number(), "a range is not a non-negative integer (mm)");
       continue;
     }

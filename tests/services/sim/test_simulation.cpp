@@ -18,6 +18,23 @@ SimConfig quiet() {
   return c;
 }
 
+// A quiet robot at the origin in open space, with a cable across its path at x = 2 m.
+SimConfig with_cable_at_two_metres() {
+  SimConfig c = quiet();
+  c.start = {0, 0, 0};
+  c.cable.enabled = true;
+  c.cable.from = {2.0, -1.0};
+  c.cable.to = {2.0, 1.0};
+  c.cable.slip = 0.01;
+  return c;
+}
+
+World open_space() {
+  World w;
+  w.box(-50, -50, 50, 50);
+  return w;
+}
+
 StepOutput run(Simulation& s, double seconds) {
   StepOutput out;
   s.step(static_cast<int64_t>(seconds * 1e6), out);
@@ -96,15 +113,8 @@ TEST(Simulation, EncoderErrorIsUnbiasedQuantisedAndGrowsAsARandomWalk) {
 }
 
 TEST(Simulation, TheCableMakesBothWheelsSlip) {
-  SimConfig c = quiet();
-  c.start = {0, 0, 0};
-  c.cable.enabled = true;
-  c.cable.from = {2.0, -1.0};
-  c.cable.to = {2.0, 1.0};
-  c.cable.slip = 0.01;
-  World empty;
-  empty.box(-50, -50, 50, 50);
-  Simulation s(empty, c);
+  const SimConfig c = with_cable_at_two_metres();
+  Simulation s(open_space(), c);
   s.set_command(0.2, 0.0);
   const auto out = run(s, 20.0);
   const double truth = out.truth.back().pose.x;
@@ -143,15 +153,7 @@ TEST(Simulation, ScansMatchTheWorldFromTheSensor) {
 }
 
 TEST(Simulation, WithEmulatedMotorsTheCableCostsGroundNotCounts) {
-  SimConfig c = quiet();
-  c.start = {0, 0, 0};
-  c.cable.enabled = true;
-  c.cable.from = {2.0, -1.0};
-  c.cable.to = {2.0, 1.0};
-  c.cable.slip = 0.01;
-  World empty;
-  empty.box(-50, -50, 50, 50);
-  Simulation s(empty, c);
+  Simulation s(open_space(), with_cable_at_two_metres());
   StepOutput out;
   for (int i = 0; i < 4000; ++i) {  // 20 s at 200 Hz, wheels driven from outside at 0.2 m/s
     s.set_wheel_speeds(0.2, 0.2);
