@@ -46,7 +46,7 @@ std::vector<Case> simulated_cases(const fs::path& scenarios, const fs::path& wor
     if (e.path().extension() != ".yaml") continue;
     const std::string name = "sim-" + e.path().stem().string();
     const fs::path out = work / name;
-    slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--config", e.path().string(), "--speed", "0", "--log",
+    slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--direct", "--config", e.path().string(), "--speed", "0", "--log",
                                         (out.string() + ".lcm"), "--out", out.string(), "--lcm-url", "memq://",
                                         "--log-level", "warn"});
     if (sim.wait() != 0) {

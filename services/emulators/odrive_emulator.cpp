@@ -9,6 +9,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "odrive_ascii.hpp"
+#include "pseudo_terminal.hpp"
 #include "slamnav/common/process_stats.hpp"
 
 namespace slamnav::emulators {
@@ -47,6 +48,12 @@ void OdriveEmulator::replug() { plug_request_ = +1; }
 void OdriveEmulator::set_external_velocity(int axis, std::optional<double> turns_s) {
   std::lock_guard<std::mutex> lock(mutex_);
   axes_.at(static_cast<size_t>(axis)).external = turns_s;
+}
+
+void OdriveEmulator::set_external_velocities(std::optional<double> axis0, std::optional<double> axis1) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  axes_[0].external = axis0;
+  axes_[1].external = axis1;
 }
 
 double OdriveEmulator::position_turns(int axis) const {
@@ -259,8 +266,7 @@ void OdriveEmulator::respond(const std::string& text, bool with_checksum) {
 }
 
 void OdriveEmulator::send(std::string bytes) {
-  if (!pty_.plugged()) return;
-  [[maybe_unused]] const ssize_t n = ::write(pty_.master_fd(), bytes.data(), bytes.size());
+  if (pty_.plugged()) write_patiently(pty_.master_fd(), reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
 }
 
 }  // namespace slamnav::emulators

@@ -56,6 +56,8 @@ class OdriveEmulator {
   // The wheel is moved from outside at this speed (pushed by hand, or the simulator's own
   // wheel model); nullopt hands it back to the motor controller.
   void set_external_velocity(int axis, std::optional<double> turns_s);
+  // Both wheels at once (no instant where only one of them moves).
+  void set_external_velocities(std::optional<double> axis0_turns_s, std::optional<double> axis1_turns_s);
   double position_turns(int axis) const;    // true position, not quantised
   double velocity_turns_s(int axis) const;
   int axis_state(int axis) const;

@@ -1,6 +1,7 @@
 #include "pseudo_terminal.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <pty.h>
 #include <termios.h>
 #include <unistd.h>
@@ -43,6 +44,21 @@ void PseudoTerminal::unplug() {
   ::close(master_fd_);
   master_fd_ = -1;
   slave_fd_ = -1;
+}
+
+size_t write_patiently(int fd, const uint8_t* data, size_t size, int patience_ms) {
+  size_t written = 0;
+  while (written < size) {
+    const ssize_t n = ::write(fd, data + written, size - written);
+    if (n > 0) {
+      written += static_cast<size_t>(n);
+      continue;
+    }
+    if (n < 0 && errno != EAGAIN && errno != EINTR) break;
+    pollfd pfd{fd, POLLOUT, 0};
+    if (::poll(&pfd, 1, patience_ms) <= 0) break;
+  }
+  return written;
 }
 
 void PseudoTerminal::replug() {

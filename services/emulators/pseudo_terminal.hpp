@@ -2,6 +2,8 @@
 // A pseudo-terminal that looks like a USB serial device: the emulator holds the master side
 // and a symlink (e.g. /tmp/x/ttyUSB0) points at the slave that a driver opens.
 // unplug() makes the device vanish as a USB unplug does; replug() brings a new one back.
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace slamnav::emulators {
@@ -30,5 +32,10 @@ class PseudoTerminal {
   int master_fd_ = -1;
   int slave_fd_ = -1;  // held open so the master does not see EIO before a driver connects
 };
+
+// Writes to a non-blocking fd, waiting up to `patience_ms` for a slow reader; what still does
+// not fit is lost, as in a UART nobody reads. Returns the bytes written. (Loss a test wants
+// comes from fault injection, not from a reader that is merely busy.)
+size_t write_patiently(int fd, const uint8_t* data, size_t size, int patience_ms = 200);
 
 }  // namespace slamnav::emulators

@@ -357,9 +357,8 @@ void RplidarEmulator::send(std::vector<uint8_t> bytes, bool is_frame) {
     for (auto& b : junk) b = static_cast<uint8_t>(rng_());
     bytes.insert(bytes.begin(), junk.begin(), junk.end());
   }
-  // Non-blocking: when nobody reads, bytes are lost as in a real UART.
-  const ssize_t n = ::write(pty_.master_fd(), bytes.data(), bytes.size());
-  if (is_frame && n == static_cast<ssize_t>(bytes.size())) ++frames_sent_;
+  const size_t n = write_patiently(pty_.master_fd(), bytes.data(), bytes.size());
+  if (is_frame && n == bytes.size()) ++frames_sent_;
 }
 
 }  // namespace slamnav::emulators

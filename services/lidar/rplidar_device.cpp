@@ -17,6 +17,7 @@ namespace conf = rplidar::conf;
 
 // After STOP the device may still send for a moment; this long of silence means it stopped.
 constexpr int kStopDrainMs = 20;
+constexpr int kHealthAttempts = 3;
 // Health and info answers are 3 and 20 bytes; refuse absurd sizes from a device gone wrong.
 constexpr uint32_t kMaxAnswerSize = 1024;
 
@@ -185,15 +186,22 @@ void RplidarDevice::connect() {
   // A-series USB adapters drive the motor enable from DTR (low = run); a pty has no DTR.
   port_.set_dtr(false);
   try {
-    port_.write_all(rplidar::encode_request(cmd::kStop).data(), 2);
-    uint8_t buf[512];
-    while (port_.read_some(buf, sizeof(buf), kStopDrainMs) > 0) {
-    }
+    // A device that was scanning may go on for a moment after STOP, and scan bytes can look
+    // like an answer: stop, drain, ask; a few times before concluding nothing is there.
     std::vector<uint8_t> health;
-    try {
-      health = request(cmd::kGetHealth, {}, ans::kHealth, "GET_HEALTH");
-    } catch (const DeviceError& e) {
-      throw DeviceError(fmt::format("no RPLIDAR answered on {} ({})", config_.device, e.what()));
+    for (int attempt = 1; health.empty(); ++attempt) {
+      port_.write_all(rplidar::encode_request(cmd::kStop).data(), 2);
+      uint8_t buf[512];
+      while (port_.read_some(buf, sizeof(buf), kStopDrainMs) > 0) {
+      }
+      pending_.clear();
+      try {
+        health = request(cmd::kGetHealth, {}, ans::kHealth, "GET_HEALTH");
+      } catch (const DeviceError& e) {
+        if (attempt >= kHealthAttempts) {
+          throw DeviceError(fmt::format("no RPLIDAR answered on {} ({})", config_.device, e.what()));
+        }
+      }
     }
     if (health.size() >= 3 && health[0] == 2) {
       port_.write_all(rplidar::encode_request(cmd::kReset).data(), 2);

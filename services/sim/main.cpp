@@ -1,6 +1,7 @@
 // slamnav-sim: the robot and its world, so the whole stack runs with no hardware.
-// Direct mode publishes laser_scan_t and wheel_odometry_t on LCM; SIM_CLOCK carries the
-// simulated time that every process follows, so --speed 10 looks like 1x to all of them.
+// By default it runs an emulated RPLIDAR and ODrive for the real drivers; --direct publishes
+// laser_scan_t and wheel_odometry_t on LCM itself. SIM_CLOCK carries the simulated time that
+// every process follows, so --speed 10 looks like 1x to all of them.
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -214,17 +215,21 @@ int main(int argc, char** argv) {
     app.add_option("--speed", options.speed,
                    "simulated seconds per wall-clock second (default 1; 0 = as fast as possible, with --duration)")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--log", options.log, "also write every published message to this LCM log (direct mode)");
+    app.add_option("--log", options.log, "also write every published message to this LCM log");
     app.add_option("--duration", options.duration, "simulated seconds to run (default: until stopped)");
     app.add_option("--world", world,
                    std::string("overrides the scenario's world: ") + sim::builtin_world_names() +
                        ", or a map_server map.yaml");
     app.add_option("--out", options.out, "write world.png with the true trajectory, ground_truth.txt, spans.txt");
+    options.device_dir = "/tmp/slamnav-sim";
+    bool direct = false;
     app.add_option("--devices", options.device_dir,
-                   "emulator mode: an RPLIDAR on DIR/ttyUSB0 and an ODrive on DIR/ttyACM0 for slamnav-lidar and "
-                   "slamnav-base (default: direct mode, scans and odometry on LCM)");
+                   "emulator mode (the default): an RPLIDAR on DIR/ttyUSB0 and an ODrive on DIR/ttyACM0 for "
+                   "slamnav-lidar and slamnav-base (default DIR: /tmp/slamnav-sim)");
+    app.add_flag("--direct", direct, "direct mode: publish scans and wheel odometry on LCM, no emulators");
     app.parse(argc, argv);
 
+    if (direct) options.device_dir.clear();
     auto config = start_service<sim::SimConfig>("sim", service);
     if (options.duration <= 0.0) options.duration = config.duration;
     if (options.speed == 0.0 && options.duration <= 0.0) {

@@ -63,12 +63,10 @@ TEST_F(BaseEmulated, OdometryIntegratesAKnownWheelMotion) {
   const double right0 = odrive.position_turns(1);
   // The robot is pushed along an arc: left wheel 1.0 turn/s, right 1.25 turn/s forward
   // (the right motor is mounted mirrored: direction -1).
-  odrive.set_external_velocity(0, 1.0);
-  odrive.set_external_velocity(1, -1.25);
+  odrive.set_external_velocities(1.0, -1.25);
   const auto state = read_until(base, [](const auto& s) { return s.left_distance > 1.0; });
   ASSERT_TRUE(state);
-  odrive.set_external_velocity(0, 0.0);
-  odrive.set_external_velocity(1, 0.0);
+  odrive.set_external_velocities(0.0, 0.0);
   // Truth from the wheel travel the odometry saw (quantised to 1/90 turn per wheel).
   const double dl = state->left_distance;
   const double dr = state->right_distance;
@@ -145,8 +143,7 @@ TEST_F(BaseEmulated, UnplugThrowsAndReplugReconnectsWithoutAJump) {
   OdriveEmulator odrive(link);
   OdriveBase base(config);
   base.connect();
-  odrive.set_external_velocity(0, 1.0);
-  odrive.set_external_velocity(1, -1.0);
+  odrive.set_external_velocities(1.0, -1.0);
   const auto before = read_until(base, [](const auto& s) { return s.left_distance > 0.3; });
   ASSERT_TRUE(before);
   odrive.unplug();

@@ -2,6 +2,7 @@
 // base services reading its emulated RPLIDAR and ODrive over pseudo-terminals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,13 +26,17 @@ TEST(SimEmulated, DriversReadTheEmulatedDevicesAndTheRobotFollowsTheMotors) {
   std::vector<slamnav::laser_scan_t> scans;
   std::vector<slamnav::wheel_odometry_t> odometry;
   slamnav::ground_truth_t truth{};
+  std::vector<slamnav::ground_truth_t> truths;
   slamnav::sim_clock_t clock{};
   node.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan,
                                         [&](const slamnav::laser_scan_t& s) { scans.push_back(s); });
   node.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry,
                                             [&](const slamnav::wheel_odometry_t& m) { odometry.push_back(m); });
   node.subscribe<slamnav::ground_truth_t>(slamnav::channels::kGroundTruth,
-                                          [&](const slamnav::ground_truth_t& g) { truth = g; });
+                                          [&](const slamnav::ground_truth_t& g) {
+                                            truth = g;
+                                            truths.push_back(g);
+                                          });
   node.subscribe<slamnav::sim_clock_t>(slamnav::channels::kSimClock, [&](const slamnav::sim_clock_t& c) { clock = c; });
 
   slamnav::testing::ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--world", "small_room", "--devices", devices,
@@ -63,7 +68,13 @@ TEST(SimEmulated, DriversReadTheEmulatedDevicesAndTheRobotFollowsTheMotors) {
     node.publish(slamnav::channels::kVelocityCommand, c);
     return truth.x > x0 + 0.5;
   }, 30.0)) << "truth x " << truth.x;
-  EXPECT_NEAR(odometry.back().x, truth.x - 1.0, 0.05) << "odometry from the emulated encoders";
+  // Odometry and truth at the same simulated time (the two streams arrive independently).
+  const auto& last = odometry.back();
+  const auto same_time = std::min_element(truths.begin(), truths.end(), [&](const auto& a, const auto& b) {
+    return std::llabs(a.utime - last.utime) < std::llabs(b.utime - last.utime);
+  });
+  ASSERT_LT(std::llabs(same_time->utime - last.utime), 50'000);
+  EXPECT_NEAR(last.x, same_time->x - 1.0, 0.05) << "odometry from the emulated encoders";
   EXPECT_EQ(truth.collisions, 0);
   EXPECT_EQ(base.stop(SIGTERM), 0);
   EXPECT_EQ(lidar.stop(SIGTERM), 0);

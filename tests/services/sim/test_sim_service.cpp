@@ -35,7 +35,7 @@ TEST(SimService, ClosedLoopArcAtTenTimesSpeed) {
   char pattern[] = "/tmp/slamnav-sim-svc-XXXXXX";
   const std::string scenario = std::string(mkdtemp(pattern)) + "/arc.yaml";
   std::ofstream(scenario) << "world: office\nstart: [2.0, 5.0, 0.0]\n";
-  slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--config", scenario, "--speed", "10", "--duration", "30",
+  slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--direct", "--config", scenario, "--speed", "10", "--duration", "30",
                                       "--lcm-url", url, "--log-level", "warn"});
   // Command (0.2, 0.2) whenever the simulator's clock moves: a closed loop on its time.
   int64_t last_tick = 0;
