@@ -11,16 +11,15 @@ export SLAMNAV_BIN=$bin
 fail() { echo "FAIL: $*"; "$root/deploy/slamnav" stop "$run" >/dev/null 2>&1; exit 1; }
 
 "$root/deploy/slamnav" start sim --run-dir "$run" --lcm-url "$url" --record || fail "start"
+# Every service ok, and scans flowing from the real lidar service (each look collects 2 s).
 ok=0
 for attempt in 1 2 3 4 5 6 7 8 9 10; do
   table=$("$bin/slamnav-status" --lcm-url "$url" --once 2)
   states=$(awk 'NR > 1 && $4 == "ok" { print $1 }' <<<"$table" | sort | tr '\n' ' ')
-  if [ "$states" = "base lidar sim " ]; then ok=1; break; fi
+  if [ "$states" = "base lidar sim " ] && grep -q "scans=[1-9]" <<<"$table"; then ok=1; break; fi
 done
 echo "$table"
-[ "$ok" = 1 ] || fail "not every service reported ok: '$states'"
-# Scans flow from the real lidar service through LCM.
-grep -q "scans=[1-9]" <<<"$table" || fail "the lidar service published no scan"
+[ "$ok" = 1 ] || fail "not every service ok with scans flowing: '$states'"
 
 "$root/deploy/slamnav" stop "$run" || fail "stop"
 for name in sim lidar base; do
