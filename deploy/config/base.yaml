@@ -3,7 +3,7 @@
 device: /dev/ttyACM0
 baud: 115200
 use_checksum: true
-reply_timeout: 0.02
+reply_timeout: 0.05
 rate: 50
 reconnect_period: 1
 max_missed_reads: 10

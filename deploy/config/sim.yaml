@@ -3,6 +3,7 @@
 world: office
 start: []
 seed: 1
+duration: 0
 physics_rate: 200
 odometry_rate: 50
 robot:
@@ -10,6 +11,8 @@ robot:
   left_circumference: 0.501
   right_circumference: 0.496
   radius: 0.3
+  max_speed: 0.2
+  max_omega: 1
   max_accel: 0.5
   encoder_states_per_turn: 90
   encoder_noise: 0.0005
@@ -29,4 +32,9 @@ cable:
   from: [0, 0]
   to: [0, 0]
   slip: 0.01
+person:
+  enabled: false
+  path: []
+  speed: 1
+  radius: 0.2
 commands: []

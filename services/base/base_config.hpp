@@ -10,7 +10,7 @@ struct BaseConfig {
   std::string device = "/dev/ttyACM0";
   int baud = 115200;
   bool use_checksum = true;
-  double reply_timeout = 0.02;       // s per request
+  double reply_timeout = 0.05;       // s per request (an ODrive answers in ~1 ms; only failures wait this)
   double rate = 50.0;                // Hz of encoder reads and odometry (>= 50)
   double reconnect_period = 1.0;     // s between attempts while the ODrive is missing
   int max_missed_reads = 10;         // consecutive failed reads before reconnecting

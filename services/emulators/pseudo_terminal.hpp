@@ -36,6 +36,6 @@ class PseudoTerminal {
 // Writes to a non-blocking fd, waiting up to `patience_ms` for a slow reader; what still does
 // not fit is lost, as in a UART nobody reads. Returns the bytes written. (Loss a test wants
 // comes from fault injection, not from a reader that is merely busy.)
-size_t write_patiently(int fd, const uint8_t* data, size_t size, int patience_ms = 200);
+size_t write_patiently(int fd, const uint8_t* data, size_t size, int patience_ms = 20);
 
 }  // namespace slamnav::emulators

@@ -11,8 +11,8 @@ constexpr double kRightDirection = -1.0;
 constexpr int64_t kHistoryUs = 1'000'000;
 }  // namespace
 
-WorldRangeSource::WorldRangeSource(const World& world, const LidarConfig& lidar, uint32_t seed)
-    : world_(world), lidar_(lidar), rng_(seed) {}
+WorldRangeSource::WorldRangeSource(const World& world, const SimConfig& config, int64_t epoch_us, uint32_t seed)
+    : world_(world), lidar_(config.lidar), person_(config.person), epoch_us_(epoch_us), rng_(seed) {}
 
 void WorldRangeSource::record(int64_t utime, const Pose2& sensor_pose) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -36,8 +36,10 @@ Pose2 WorldRangeSource::pose_at(int64_t utime) {
 
 double WorldRangeSource::range(double angle_rad, int64_t utime) {
   const Pose2 sensor = pose_at(utime);
+  // The person's position depends on time alone: no state shared with the sim thread.
+  const auto person = person_at(person_, utime - epoch_us_);
   const auto hit = world_.cast(sensor.translation(), sensor.theta + angle_rad + lidar_.angle_jitter * gauss_(rng_),
-                               lidar_.range_max);
+                               lidar_.range_max, person ? &*person : nullptr);
   if (!hit || uniform_(rng_) < lidar_.dropout) return 0.0;
   return *hit + lidar_.range_noise * gauss_(rng_);
 }
@@ -46,7 +48,7 @@ EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& path
     : sim_(simulation),
       epoch_us_(epoch_us),
       now_us_(epoch_us + simulation.utime()),
-      source_(simulation.world(), simulation.config().lidar, static_cast<uint32_t>(simulation.config().seed) + 17) {
+      source_(simulation.world(), simulation.config(), epoch_us, static_cast<uint32_t>(simulation.config().seed) + 17) {
   const auto clock = [this] { return now_us_.load(); };
   emulators::RplidarEmulatorConfig lidar;
   lidar.rotation_hz = sim_.config().lidar.rotation_hz;

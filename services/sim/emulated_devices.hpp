@@ -18,7 +18,8 @@ namespace slamnav::sim {
 // What the emulated LIDAR sees: the world from the sensor's pose at the sample's time.
 class WorldRangeSource : public emulators::RangeSource {
  public:
-  WorldRangeSource(const World& world, const LidarConfig& lidar, uint32_t seed);
+  // `epoch_us`: the emulator clock's time at simulation time zero.
+  WorldRangeSource(const World& world, const SimConfig& config, int64_t epoch_us, uint32_t seed);
   // Called by the simulation after each physics step (sim thread).
   void record(int64_t utime, const Pose2& sensor_pose);
   // Called by the emulator thread.
@@ -29,6 +30,8 @@ class WorldRangeSource : public emulators::RangeSource {
 
   const World& world_;
   LidarConfig lidar_;
+  PersonConfig person_;
+  int64_t epoch_us_;
   std::mutex mutex_;
   std::deque<std::pair<int64_t, Pose2>> history_;  // the last second of sensor poses
   std::mt19937 rng_;

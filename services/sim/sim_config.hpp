@@ -13,6 +13,8 @@ struct RobotConfig {
   double left_circumference = 0.501;   // m, true (the thesis measured 501 / 496 mm)
   double right_circumference = 0.496;
   double radius = 0.30;                // footprint: 60 cm wide
+  double max_speed = 0.2;              // m/s (direct mode; with emulators the base service clamps)
+  double max_omega = 1.0;              // rad/s
   double max_accel = 0.5;              // m/s^2 the motors follow commands with
   int encoder_states_per_turn = 90;    // hall sensors: 15 pole pairs x 6 states
   double encoder_noise = 0.0005;       // m, sigma of each wheel's travel per reading
@@ -22,6 +24,8 @@ struct RobotConfig {
     v("left_circumference", left_circumference, config::in_range(0.05, 5.0));
     v("right_circumference", right_circumference, config::in_range(0.05, 5.0));
     v("radius", radius, config::in_range(0.05, 2.0));
+    v("max_speed", max_speed, config::in_range(0.0, 5.0));
+    v("max_omega", max_omega, config::in_range(0.0, 20.0));
     v("max_accel", max_accel, config::in_range(0.01, 50.0));
     v("encoder_states_per_turn", encoder_states_per_turn, config::in_range(1, 100000));
     v("encoder_noise", encoder_noise, config::in_range(0.0, 0.1));
@@ -73,6 +77,25 @@ struct CableConfig {
   }
 };
 
+// A person walking back and forth along a path (a moving obstacle the LIDAR sees as a
+// circle). Their position is a function of simulated time alone.
+struct PersonConfig {
+  bool enabled = false;
+  std::vector<double> path = {};  // x1, y1, x2, y2, ... (m), at least two points
+  double speed = 1.0;             // m/s
+  double radius = 0.2;            // m
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled);
+    v("path", path, [](const std::vector<double>& p) {
+      return p.empty() || (p.size() >= 4 && p.size() % 2 == 0) ? std::string{}
+                                                                 : std::string("must be x, y pairs, at least two points");
+    });
+    v("speed", speed, config::in_range(0.0, 5.0));
+    v("radius", radius, config::in_range(0.01, 2.0));
+  }
+};
+
 // Open-loop driving for scenarios: each step holds (v, omega) for `duration` seconds.
 struct CommandStep {
   double duration = 0.0;
@@ -90,6 +113,7 @@ struct SimConfig {
   RobotConfig robot;
   LidarConfig lidar;
   CableConfig cable;
+  PersonConfig person;
   std::vector<double> commands = {};   // flat list of (duration, v, omega) steps, open loop
   template <class V>
   void visit(V& v) {
@@ -104,6 +128,7 @@ struct SimConfig {
     v.section("robot", robot);
     v.section("lidar", lidar);
     v.section("cable", cable);
+    v.section("person", person);
     v("commands", commands, [](const std::vector<double>& c) {
       return c.size() % 3 == 0 ? std::string{} : std::string("must be a list of (duration, v, omega) triples");
     });

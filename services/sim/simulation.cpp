@@ -43,8 +43,9 @@ Simulation::Simulation(World world, SimConfig config)
 }
 
 void Simulation::set_command(double v, double omega) {
-  cmd_v_ = std::isfinite(v) ? v : 0.0;
-  cmd_omega_ = std::isfinite(omega) ? omega : 0.0;
+  const auto& r = config_.robot;
+  cmd_v_ = std::isfinite(v) ? std::clamp(v, -r.max_speed, r.max_speed) : 0.0;
+  cmd_omega_ = std::isfinite(omega) ? std::clamp(omega, -r.max_omega, r.max_omega) : 0.0;
 }
 
 void Simulation::set_wheel_speeds(double left, double right) {
@@ -98,7 +99,8 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   const Pose2 before = pose_;
   Pose2 after(pose_.x + (dl + dr) / 2.0 * std::cos(mid), pose_.y + (dl + dr) / 2.0 * std::sin(mid),
               wrap_angle(pose_.theta + dtheta));
-  const bool touching = world_.clearance(after.translation()) < config_.robot.radius;
+  const auto person = person_at(config_.person, t1);
+  const bool touching = world_.clearance(after.translation(), person ? &*person : nullptr) < config_.robot.radius;
   if (touching) {
     if (!in_collision_) ++collisions_;
     after = before;  // the footprint stops at the obstacle; the wheels spin on the spot
@@ -151,7 +153,8 @@ void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, in
     const double f = static_cast<double>(t - t0) / static_cast<double>(t1 - t0);
     const Pose2 sensor = interpolate(from, to, f) * mount_;
     const double jitter = l.angle_jitter * gauss_(rng_);
-    const auto hit = world_.cast(sensor.translation(), sensor.theta + angle + jitter, l.range_max);
+    const auto person = person_at(config_.person, t);
+    const auto hit = world_.cast(sensor.translation(), sensor.theta + angle + jitter, l.range_max, person ? &*person : nullptr);
     const bool dropped = uniform_(rng_) < l.dropout;
     if (!hit || dropped) continue;
     const double range = *hit + l.range_noise * gauss_(rng_);

@@ -104,7 +104,8 @@ double grid_clearance(const OccupancyMap& map, const Eigen::Vector2d& p, double 
 
 }  // namespace
 
-std::optional<double> World::cast(const Eigen::Vector2d& origin, double angle, double max_range) const {
+std::optional<double> World::cast(const Eigen::Vector2d& origin, double angle, double max_range,
+                                  const Circle* extra) const {
   const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
   double best = std::numeric_limits<double>::infinity();
   if (grid) {
@@ -123,13 +124,17 @@ std::optional<double> World::cast(const Eigen::Vector2d& origin, double angle, d
   for (const auto& c : circles) {
     if (const auto t = ray_circle(origin, d, c); t && *t < best) best = *t;
   }
+  if (extra) {
+    if (const auto t = ray_circle(origin, d, *extra); t && *t < best) best = *t;
+  }
   if (best > max_range) return std::nullopt;
   return best;
 }
 
-double World::clearance(const Eigen::Vector2d& p) const {
+double World::clearance(const Eigen::Vector2d& p, const Circle* extra) const {
   double best = std::numeric_limits<double>::infinity();
-  if (grid) best = grid_clearance(*grid, p, 1.0);  // collisions only need the near field
+  if (extra) best = (p - extra->centre).norm() - extra->radius;
+  if (grid) best = std::min(best, grid_clearance(*grid, p, 1.0));  // collisions only need the near field
   for (const auto& s : segments) best = std::min(best, point_segment(p, s));
   for (const auto& c : circles) best = std::min(best, (p - c.centre).norm() - c.radius);
   return best;
@@ -255,6 +260,27 @@ World load_world(const std::string& name_or_path) {
     return map_world(name_or_path);
   }
   return builtin_world(name_or_path);
+}
+
+std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
+  if (!person.enabled || person.path.size() < 4) return std::nullopt;
+  std::vector<Eigen::Vector2d> points;
+  for (size_t i = 0; i + 1 < person.path.size(); i += 2) points.emplace_back(person.path[i], person.path[i + 1]);
+  double length = 0.0;
+  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  if (length <= 0.0) return Circle{points.front(), person.radius};
+  // Back and forth: the distance walked folded into [0, length].
+  double s = std::fmod(person.speed * static_cast<double>(utime) * 1e-6, 2.0 * length);
+  if (s > length) s = 2.0 * length - s;
+  for (size_t i = 1; i < points.size(); ++i) {
+    const double leg = (points[i] - points[i - 1]).norm();
+    if (s <= leg || i + 1 == points.size()) {
+      const double f = leg > 0.0 ? std::min(1.0, s / leg) : 0.0;
+      return Circle{points[i - 1] + f * (points[i] - points[i - 1]), person.radius};
+    }
+    s -= leg;
+  }
+  return Circle{points.back(), person.radius};
 }
 
 const char* builtin_world_names() { return "office, small_room, corridor, semi_closed"; }

@@ -9,6 +9,7 @@
 
 #include "map_accuracy.hpp"
 #include "slamnav/common/occupancy_map.hpp"
+#include "sim_config.hpp"
 #include "slamnav/common/pose2.hpp"
 
 namespace slamnav::sim {
@@ -39,10 +40,12 @@ class World {
   // A wall along x or y with door gaps of `door` width centred at `gaps`.
   void wall_with_doors(double x1, double y1, double x2, double y2, const std::vector<double>& gaps, double door);
 
-  // Distance along the ray to the first surface, or nullopt within max_range.
-  std::optional<double> cast(const Eigen::Vector2d& origin, double angle, double max_range) const;
+  // Distance along the ray to the first surface, or nullopt within max_range. `extra` is a
+  // moving obstacle where it is at the ray's time.
+  std::optional<double> cast(const Eigen::Vector2d& origin, double angle, double max_range,
+                             const Circle* extra = nullptr) const;
   // Distance from `p` to the nearest surface (for footprint collisions).
-  double clearance(const Eigen::Vector2d& p) const;
+  double clearance(const Eigen::Vector2d& p, const Circle* extra = nullptr) const;
   // Axis-aligned bounds of everything in the world: (min, max).
   std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const;
 };
@@ -65,6 +68,9 @@ World builtin_world(const std::string& name);
 World map_world(const std::string& yaml_path);
 // A built-in name, or a path ending in .yaml.
 World load_world(const std::string& name_or_path);
+
+// Where the walking person is at simulated time `utime` (us since the simulation started).
+std::optional<Circle> person_at(const PersonConfig& person, int64_t utime);
 const char* builtin_world_names();
 
 }  // namespace slamnav::sim

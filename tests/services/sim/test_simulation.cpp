@@ -161,3 +161,39 @@ TEST(Simulation, WithEmulatedMotorsTheCableCostsGroundNotCounts) {
   }
   EXPECT_NEAR(s.pose().x, 0.2 * 20.0 - 0.01, 1e-6) << "both wheels slipped 1 cm on the cable";
 }
+
+TEST(Simulation, AWalkingPersonIsSeenWhereTheyAreAtEachScan) {
+  SimConfig c = quiet();
+  c.start = {1.0, 1.0, 0.0};
+  c.person.enabled = true;
+  c.person.path = {3.0, 0.5, 3.0, 3.5};  // across the small room, north and back
+  c.person.speed = 1.0;
+  const World w = small_room_world();
+  Simulation s(w, c);
+  const auto out = run(s, 3.0);
+  int seen_moving = 0;
+  for (const auto& scan : out.scans) {
+    // The sample pointing straight east (angle 0) of each scan, taken at the scan's start.
+    const auto person = person_at(c.person, scan.utime);
+    ASSERT_TRUE(person);
+    const auto expected = w.cast({1.0, 1.0}, 0.0, 25.0, &*person);
+    ASSERT_TRUE(expected);
+    EXPECT_NEAR(scan.ranges[0], *expected, 1e-5);
+    seen_moving += std::abs(*expected - *w.cast({1.0, 1.0}, 0.0, 25.0)) > 1e-6;
+  }
+  EXPECT_GT(seen_moving, 0) << "the person crossed the east beam in 3 s";
+  EXPECT_LT(seen_moving, static_cast<int>(out.scans.size())) << "and walked on";
+  // Back and forth: at 1 m/s over a 3 m path they are back at the start after 6 s.
+  EXPECT_NEAR(person_at(c.person, 6'000'000)->centre.y(), 0.5, 1e-9);
+  EXPECT_NEAR(person_at(c.person, 3'000'000)->centre.y(), 3.5, 1e-9);
+}
+
+TEST(Simulation, TheRobotNeverExceedsItsMaximumSpeed) {
+  SimConfig c = quiet();
+  c.start = {0, 0, 0};
+  Simulation s(open_space(), c);
+  s.set_command(5.0, 0.0);
+  const auto out = run(s, 5.0);
+  for (const auto& t : out.truth) ASSERT_LE(t.v, 0.2 + 1e-12);
+  EXPECT_NEAR(out.truth.back().v, 0.2, 1e-12);
+}
