@@ -1,6 +1,7 @@
 // base.watchdog_stop_ms: time from the last velocity command a sender published to the zero
 // velocity reaching the ODrive, through the real slamnav-base process, LCM and the emulator.
 #include <algorithm>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -16,14 +17,6 @@
 namespace {
 
 constexpr int kTrials = 10;
-
-// When the ODrive first got a zero velocity for the left axis after `after`; 0 if not yet.
-int64_t first_zero_after(const slamnav::emulators::OdriveEmulator& odrive, int64_t after) {
-  for (const auto& c : odrive.velocity_commands()) {
-    if (c.axis == 0 && c.utime > after && c.turns_s == 0.0) return c.utime;
-  }
-  return 0;
-}
 
 }  // namespace
 
@@ -55,10 +48,11 @@ int main() {
     }
     const int64_t last = slamnav::monotonic_us();
     command(0.1);
-    int64_t zero_at = 0;
+    // The first zero velocity the ODrive got for the left axis after the last command.
+    std::optional<int64_t> zero_at;
     const int64_t deadline = last + 2'000'000;
-    while (slamnav::monotonic_us() < deadline && (zero_at = first_zero_after(odrive, last)) == 0) node.spin_once(2);
-    if (zero_at > 0) stops_ms.push_back((zero_at - last) / 1000.0);
+    while (slamnav::monotonic_us() < deadline && !(zero_at = odrive.first_command_after(0, last, 0.0))) node.spin_once(2);
+    if (zero_at) stops_ms.push_back((*zero_at - last) / 1000.0);
   }
   base.stop(SIGTERM);
   if (stops_ms.empty()) {

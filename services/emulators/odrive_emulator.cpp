@@ -76,6 +76,14 @@ std::vector<VelocityCommandRecord> OdriveEmulator::velocity_commands() const {
   return commands_;
 }
 
+std::optional<int64_t> OdriveEmulator::first_command_after(int axis, int64_t after, double turns_s) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& c : commands_) {
+    if (c.axis == axis && c.utime > after && c.turns_s == turns_s) return c.utime;
+  }
+  return std::nullopt;
+}
+
 void OdriveEmulator::run() {
   while (running_) {
     if (const int plug = plug_request_.exchange(0); plug != 0) {

@@ -7,6 +7,7 @@
 
 #include "readers.hpp"
 #include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/laser_scan_t.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
@@ -25,7 +26,7 @@ Dataset read_lcm_log(const std::string& path) {
     ++d.report.lines;
     if (ev->channel == channels::kLidarScan) {
       laser_scan_t msg{};
-      if (msg.decode(ev->data, 0, ev->datalen) != ev->datalen) {
+      if (!decode_exact(ev->data, ev->datalen, msg)) {
         d.report.skip(path, index, "event on LIDAR_SCAN is not a valid laser_scan_t");
         continue;
       }
@@ -41,7 +42,7 @@ Dataset read_lcm_log(const std::string& path) {
       d.events.push_back(std::move(e));
     } else if (ev->channel == channels::kWheelOdometry) {
       wheel_odometry_t msg{};
-      if (msg.decode(ev->data, 0, ev->datalen) != ev->datalen) {
+      if (!decode_exact(ev->data, ev->datalen, msg)) {
         d.report.skip(path, index, "event on WHEEL_ODOMETRY is not a valid wheel_odometry_t");
         continue;
       }

@@ -7,26 +7,11 @@
 
 #include "readers.hpp"
 #include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
 
-namespace {
-
-template <class Msg>
-void write_event(lcm::LogFile& log, const std::string& channel, int64_t utime, const Msg& msg) {
-  std::vector<uint8_t> buffer(static_cast<size_t>(msg.getEncodedSize()));
-  msg.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
-  lcm::LogEvent event;
-  event.eventnum = 0;
-  event.timestamp = utime;
-  event.channel = channel;
-  event.datalen = static_cast<int32_t>(buffer.size());
-  event.data = buffer.data();
-  if (log.writeEvent(&event) != 0) throw std::runtime_error("cannot write the LCM log");
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   return slamnav::run_guarded("slamnav-log", [&] {
@@ -46,7 +31,7 @@ int main(int argc, char** argv) {
     size_t scans = 0, odometry = 0;
     for (const auto& e : dataset.events) {
       if (e.kind == slamnav::eval::Event::Kind::kScan) {
-        write_event(log, slamnav::channels::kLidarScan, e.utime, slamnav::to_message(e.scan));
+        slamnav::write_log_event(log, slamnav::channels::kLidarScan, e.utime, slamnav::to_message(e.scan), out);
         ++scans;
       } else if (e.kind == slamnav::eval::Event::Kind::kOdometry) {
         slamnav::wheel_odometry_t m{};
@@ -58,7 +43,7 @@ int main(int argc, char** argv) {
         m.theta = e.odometry.pose.theta;
         m.v = e.odometry.v;
         m.omega = e.odometry.omega;
-        write_event(log, slamnav::channels::kWheelOdometry, e.utime, m);
+        slamnav::write_log_event(log, slamnav::channels::kWheelOdometry, e.utime, m, out);
         ++odometry;
       }
     }

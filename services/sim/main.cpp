@@ -14,6 +14,7 @@
 #include "render.hpp"
 #include "simulation.hpp"
 #include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/service.hpp"
@@ -141,15 +142,7 @@ class SimService {
   template <class Msg>
   void emit(const char* channel, const Msg& msg) {
     node_.publish(channel, msg);
-    if (!log_) return;
-    std::vector<uint8_t> buffer(static_cast<size_t>(msg.getEncodedSize()));
-    msg.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
-    lcm::LogEvent event{};
-    event.timestamp = msg.utime;
-    event.channel = channel;
-    event.datalen = static_cast<int32_t>(buffer.size());
-    event.data = buffer.data();
-    if (log_->writeEvent(&event) != 0) throw std::runtime_error(options_.log + ": cannot write");
+    if (log_) write_log_event(*log_, channel, msg.utime, msg, options_.log);
   }
 
   void publish(const sim::StepOutput& out) {

@@ -99,15 +99,9 @@ TEST_F(BaseService, WatchdogStopsTheMotorsWithin300msOfTheLastCommand) {
   const int64_t last_command = slamnav::monotonic_us();
   ASSERT_TRUE(spin_until([&] { return left_wheel_mps() == 0.0; }, 2.0));
   // The emulator stamps commands with the same monotonic clock.
-  int64_t zero_at = 0;
-  for (const auto& c : odrive.velocity_commands()) {
-    if (c.axis == 0 && c.turns_s == 0.0 && c.utime > last_command) {
-      zero_at = c.utime;
-      break;
-    }
-  }
-  ASSERT_GT(zero_at, 0);
-  const double stop_ms = (zero_at - last_command) / 1000.0;
+  const auto zero_at = odrive.first_command_after(0, last_command, 0.0);
+  ASSERT_TRUE(zero_at);
+  const double stop_ms = (*zero_at - last_command) / 1000.0;
   RecordProperty("watchdog_stop_ms", std::to_string(stop_ms));
   EXPECT_LE(stop_ms, 300.0);
   EXPECT_GE(stop_ms, 200.0) << "not before the 0.25 s command timeout";

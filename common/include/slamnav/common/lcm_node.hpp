@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/node_clock.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "slamnav/service_status_t.hpp"
@@ -35,7 +36,7 @@ class LcmNode {
     add_raw_subscription(channel, [this, channel, handler = std::move(handler)](
                                       const lcm::ReceiveBuffer* rbuf) {
       Msg msg;
-      if (msg.decode(rbuf->data, 0, rbuf->data_size) != static_cast<int>(rbuf->data_size)) {
+      if (!decode_exact(rbuf->data, rbuf->data_size, msg)) {
         report_decode_error(channel, Msg::getTypeName(), rbuf->data_size);
         return;
       }
