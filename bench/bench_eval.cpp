@@ -12,7 +12,7 @@
 #include "bench_support.hpp"
 #include "child_process.hpp"
 #include "metrics.hpp"
-#include "offline_runner.hpp"
+#include "offline_methods.hpp"
 #include "plot.hpp"
 #include "readers.hpp"
 #include "trajectory_io.hpp"

@@ -24,8 +24,13 @@ target_include_directories(slamnav_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(slamnav_evaluation PUBLIC slamnav::common slamnav::map_io nlohmann_json::nlohmann_json ZLIB::ZLIB
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
+# The methods by name: the evaluation tools plus every service's algorithm library.
+add_library(slamnav_offline_methods offline_methods.cpp)
+slamnav_set_warnings(slamnav_offline_methods)
+target_link_libraries(slamnav_offline_methods PUBLIC slamnav_evaluation slamnav_mapper)
+
 slamnav_add_executable(slamnav-offline offline_main.cpp)
-target_link_libraries(slamnav-offline PRIVATE slamnav_evaluation)
+target_link_libraries(slamnav-offline PRIVATE slamnav_offline_methods)
 slamnav_add_executable(slamnav-eval eval_main.cpp)
 target_link_libraries(slamnav-eval PRIVATE slamnav_evaluation)
 slamnav_add_executable(slamnav-log log_main.cpp)

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "offline_runner.hpp"
+#include "offline_methods.hpp"
 #include "readers.hpp"
 #include "slamnav/common/logging.hpp"
 #include "slamnav/common/service.hpp"
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Run a localisation method over a recorded log"};
     std::string method, input, out, config_path, log_level = "info";
     std::string format = "auto";
-    app.add_option("--method", method, "odometry (more with the mapper and landmark services)")->required();
+    app.add_option("--method", method, "one of: " + slamnav::eval::offline_method_names())->required();
     app.add_option("--input", input, "the log")->required();
     app.add_option("--format", format, std::string("one of: ") + slamnav::eval::dataset_formats());
     app.add_option("--config", config_path, "YAML: odometry_noise and the methods' settings");

@@ -9,17 +9,6 @@
 namespace slamnav::eval {
 namespace {
 
-// Dead reckoning: the odometry pose at the scan's time (the last reading, carried forward).
-class OdometryMethod : public OfflineMethod {
- public:
-  void on_odometry(int64_t, const OdometryReading& odometry) override { pose_ = odometry.pose; }
-  Pose2 on_scan(const LaserScan&) override { return pose_; }
-  Pose2 on_landmarks(int64_t, const std::vector<LandmarkObservation>&) override { return pose_; }
-
- private:
-  Pose2 pose_;
-};
-
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
@@ -28,24 +17,6 @@ double percentile(std::vector<double> v, double p) {
 }
 
 }  // namespace
-
-const std::map<std::string, MethodFactory>& offline_methods() {
-  static const std::map<std::string, MethodFactory> methods = {
-      {"odometry", [](const OfflineConfig&) { return std::make_unique<OdometryMethod>(); }},
-  };
-  return methods;
-}
-
-std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name, const OfflineConfig& config) {
-  const auto& methods = offline_methods();
-  const auto it = methods.find(name);
-  if (it == methods.end()) {
-    std::string known;
-    for (const auto& [n, f] : methods) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("--method '" + name + "' is not known (known methods: " + known + ")");
-  }
-  return it->second(config);
-}
 
 RunResult run_offline(const Dataset& dataset, OfflineMethod& method, const std::function<void(size_t, size_t)>& progress) {
   RunResult result;

@@ -3,14 +3,11 @@
 // offline tool writes: the trajectory, timings and memory. Methods are the same libraries
 // the services run; each is wrapped in an OfflineMethod.
 #include <functional>
-#include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "dataset.hpp"
-#include "odometry_noise.hpp"
 
 namespace slamnav::eval {
 
@@ -24,20 +21,6 @@ class OfflineMethod {
   // Writes method-specific outputs (map.png + map.yaml, landmarks.txt) into `dir`.
   virtual void write_outputs(const std::string& dir) const { (void)dir; }
 };
-
-struct OfflineConfig {
-  OdometryNoise odometry_noise;
-  template <class V>
-  void visit(V& v) {
-    v.section("odometry_noise", odometry_noise);
-  }
-};
-
-using MethodFactory = std::function<std::unique_ptr<OfflineMethod>(const OfflineConfig&)>;
-// Every method the offline tool knows, by name.
-const std::map<std::string, MethodFactory>& offline_methods();
-// Throws std::invalid_argument listing the known methods.
-std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name, const OfflineConfig& config);
 
 struct RunResult {
   Trajectory trajectory;            // one pose per scan (landmark event when the log has no scans)

@@ -1,0 +1,19 @@
+find_package(PCL REQUIRED COMPONENTS common registration kdtree search)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+
+# The ICP mapper's algorithms (no LCM): the service, the offline runner and the benches link it.
+add_library(slamnav_mapper
+  cell_store.cpp
+  scan_map.cpp
+  scan_map_file.cpp
+  point_to_line_icp.cpp
+  correlative_search.cpp
+  pcl_icp.cpp
+  mapper.cpp)
+slamnav_set_warnings(slamnav_mapper)
+target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_mapper SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(slamnav_mapper PUBLIC slamnav::common slamnav::map_io
+  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc)
+# GCC 12 reports -Warray-bounds inside Eigen's SSE code as PCL instantiates it (not our code).
+set_source_files_properties(pcl_icp.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds;-Wno-stringop-overread")

@@ -1,0 +1,110 @@
+#include "cell_store.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace slamnav::mapper {
+namespace {
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+}  // namespace
+
+void CellBounds::include(const Cell& c) {
+  if (empty()) {
+    min_col = max_col = c.col;
+    min_row = max_row = c.row;
+    return;
+  }
+  min_col = std::min(min_col, c.col);
+  max_col = std::max(max_col, c.col);
+  min_row = std::min(min_row, c.row);
+  max_row = std::max(max_row, c.row);
+}
+
+SparseCellStore::SparseCellStore(int block_cells) : block_cells_(block_cells) {
+  if (block_cells <= 0) throw std::invalid_argument("SparseCellStore: block size must be > 0 cells");
+}
+
+int64_t SparseCellStore::key_of(const Cell& c, int& local) const {
+  const int bx = floor_div(c.col, block_cells_);
+  const int by = floor_div(c.row, block_cells_);
+  local = (c.row - by * block_cells_) * block_cells_ + (c.col - bx * block_cells_);
+  return (static_cast<int64_t>(bx) << 32) ^ static_cast<int64_t>(static_cast<uint32_t>(by));
+}
+
+const MapCell* SparseCellStore::find(const Cell& c) const {
+  int local = 0;
+  const int64_t key = key_of(c, local);
+  if (key != last_key_) {
+    const auto it = blocks_.find(key);
+    if (it == blocks_.end()) return nullptr;
+    last_key_ = key;
+    last_block_ = it->second.get();
+  }
+  return &last_block_->cells[static_cast<size_t>(local)];
+}
+
+MapCell* SparseCellStore::get(const Cell& c) {
+  int local = 0;
+  const int64_t key = key_of(c, local);
+  if (key != last_key_) {
+    auto& block = blocks_[key];
+    if (!block) {
+      block = std::make_unique<Block>();
+      block->cells.resize(static_cast<size_t>(block_cells_) * static_cast<size_t>(block_cells_));
+    }
+    last_key_ = key;
+    last_block_ = block.get();
+  }
+  bounds_.include(c);
+  return &last_block_->cells[static_cast<size_t>(local)];
+}
+
+void SparseCellStore::for_each(const std::function<void(const Cell&, const MapCell&)>& f) const {
+  for (const auto& [key, block] : blocks_) {
+    const int bx = static_cast<int>(key >> 32);
+    const int by = static_cast<int>(static_cast<int32_t>(static_cast<uint32_t>(key & 0xffffffff)));
+    for (int r = 0; r < block_cells_; ++r) {
+      for (int col = 0; col < block_cells_; ++col) {
+        f(Cell{bx * block_cells_ + col, by * block_cells_ + r},
+          block->cells[static_cast<size_t>(r * block_cells_ + col)]);
+      }
+    }
+  }
+}
+
+size_t SparseCellStore::memory_bytes() const {
+  const size_t per_block = sizeof(Block) + static_cast<size_t>(block_cells_ * block_cells_) * sizeof(MapCell);
+  return blocks_.size() * (per_block + 32);  // + the hash node
+}
+
+DenseCellStore::DenseCellStore(int first_col, int first_row, int size)
+    : first_col_(first_col), first_row_(first_row), size_(size) {
+  if (size <= 0) throw std::invalid_argument("DenseCellStore: size must be > 0 cells");
+  cells_.resize(static_cast<size_t>(size) * static_cast<size_t>(size));
+  touched_.assign(cells_.size(), 0);
+}
+
+const MapCell* DenseCellStore::find(const Cell& c) const {
+  if (!inside(c)) return nullptr;
+  const size_t i = index(c);
+  return touched_[i] ? &cells_[i] : nullptr;
+}
+
+MapCell* DenseCellStore::get(const Cell& c) {
+  if (!inside(c)) return nullptr;
+  const size_t i = index(c);
+  touched_[i] = 1;
+  bounds_.include(c);
+  return &cells_[i];
+}
+
+void DenseCellStore::for_each(const std::function<void(const Cell&, const MapCell&)>& f) const {
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    if (!touched_[i]) continue;
+    const int s = size_;
+    f(Cell{first_col_ + static_cast<int>(i % static_cast<size_t>(s)), first_row_ + static_cast<int>(i / static_cast<size_t>(s))},
+      cells_[i]);
+  }
+}
+
+}  // namespace slamnav::mapper

@@ -1,0 +1,40 @@
+#include <cmath>
+
+#include "scan_matcher.hpp"
+
+namespace slamnav::mapper {
+
+Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess,
+                         const RecoveryConfig& config) {
+  std::vector<Eigen::Vector2d> subset;
+  const size_t stride = std::max<size_t>(1, points.size() / static_cast<size_t>(config.points));
+  for (size_t i = 0; i < points.size(); i += stride) subset.push_back(points[i]);
+  const double sigma2 = 2.0 * map.resolution() * map.resolution();
+  const int nxy = static_cast<int>(std::floor(config.window_xy / config.step_xy));
+  const int nth = static_cast<int>(std::floor(config.window_theta / config.step_theta));
+  Pose2 best = guess;
+  double best_score = -1.0;
+  std::vector<Eigen::Vector2d> rotated(subset.size());
+  for (int k = -nth; k <= nth; ++k) {
+    const double theta = guess.theta + k * config.step_theta;
+    const Eigen::Matrix2d rot = Pose2(0, 0, theta).rotation();
+    for (size_t i = 0; i < subset.size(); ++i) rotated[i] = rot * subset[i];
+    for (int iy = -nxy; iy <= nxy; ++iy) {
+      for (int ix = -nxy; ix <= nxy; ++ix) {
+        const Eigen::Vector2d t{guess.x + ix * config.step_xy, guess.y + iy * config.step_xy};
+        double score = 0.0;
+        for (const auto& p : rotated) {
+          const Eigen::Vector2d w = p + t;
+          if (const ReferencePoint* ref = map.nearest(w)) score += std::exp(-(w - ref->position).squaredNorm() / sigma2);
+        }
+        if (score > best_score) {
+          best_score = score;
+          best = Pose2(t.x(), t.y(), wrap_angle(theta));
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace slamnav::mapper

@@ -1,0 +1,180 @@
+#include "mapper.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <spdlog/spdlog.h>
+
+namespace slamnav::mapper {
+
+const char* to_string(TrackingStatus status) {
+  switch (status) {
+    case TrackingStatus::kOk:
+      return "ok";
+    case TrackingStatus::kDegraded:
+      return "degraded";
+    case TrackingStatus::kLost:
+      return "lost";
+  }
+  return "?";
+}
+
+Mapper::Mapper(const MapperConfig& config) : Mapper(config, ScanMap(config.map), Pose2()) {}
+
+Mapper::Mapper(const MapperConfig& config, ScanMap map, const Pose2& map_from_odom)
+    : config_(config), map_(std::move(map)), matcher_(make_matcher(config.match)), map_from_odom_(map_from_odom) {}
+
+void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
+  if (!odometry_.empty() && utime < odometry_.back().first) odometry_.clear();  // a log restarted: start again
+  odometry_.emplace_back(utime, odometry_pose);
+  const auto keep = static_cast<int64_t>(config_.odometry_buffer * 1e6);
+  while (odometry_.size() > 2 && odometry_.front().first < utime - keep) odometry_.pop_front();
+}
+
+// Interpolated between the readings around `utime`; the nearest end outside them.
+std::optional<Pose2> Mapper::odometry_at(int64_t utime) const {
+  if (odometry_.empty()) return std::nullopt;
+  if (utime <= odometry_.front().first) return odometry_.front().second;
+  if (utime >= odometry_.back().first) return odometry_.back().second;
+  auto after = std::lower_bound(odometry_.begin(), odometry_.end(), utime,
+                                [](const auto& e, int64_t t) { return e.first < t; });
+  const auto before = std::prev(after);
+  const double span = static_cast<double>(after->first - before->first);
+  const double f = span > 0.0 ? static_cast<double>(utime - before->first) / span : 0.0;
+  return interpolate(before->second, after->second, f);
+}
+
+std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(scan.size());
+  const auto n = scan.size();
+  const double duration = scan.scan_duration > 0.0f ? scan.scan_duration : 0.0;
+  const auto start = odometry_at(scan.utime);
+  const auto end = odometry_at(scan.utime + static_cast<int64_t>(duration * 1e6));
+  const Pose2 motion = config_.deskew && start && end ? between(*start, *end) : Pose2();
+  const bool moving = std::abs(motion.x) + std::abs(motion.y) + std::abs(motion.theta) > 1e-9;
+  for (size_t i = 0; i < n; ++i) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || !std::isfinite(scan.angles[i]) || r < config_.range_min || r > config_.range_max) continue;
+    if (scan.range_max > 0.0f && r >= scan.range_max) continue;  // "no return" readings
+    const Eigen::Vector2d in_sensor{r * std::cos(scan.angles[i]), r * std::sin(scan.angles[i])};
+    Eigen::Vector2d p = scan.sensor_pose.transform(in_sensor);
+    // Samples come evenly in time over the revolution; the robot moved meanwhile.
+    if (moving) p = interpolate(Pose2(), motion, static_cast<double>(i) / static_cast<double>(n)).transform(p);
+    points.push_back(p);
+  }
+  return points;
+}
+
+ScanUpdate Mapper::on_scan(const LaserScan& scan) {
+  const std::optional<Pose2> odometry = odometry_at(scan.utime);
+  Pose2 prior;
+  if (last_pose_ && last_odometry_ && odometry) {
+    prior = *last_pose_ * between(*last_odometry_, *odometry);
+  } else if (odometry) {
+    prior = map_from_odom_ * *odometry;
+  } else if (last_pose_) {
+    prior = *last_pose_;
+  }
+  const auto points = scan_points(scan);
+  ScanUpdate update = localise(points, prior);
+  update.utime = scan.utime;
+  if (config_.update_map && (update.matched || map_.reference_size() < static_cast<size_t>(config_.match.min_points))) {
+    const Eigen::Vector2d origin = update.pose.transform(scan.sensor_pose.translation());
+    std::vector<Eigen::Vector2d> world;
+    transform_points(update.pose, points, world);
+    map_.integrate(origin, world, true);
+    update.map_updated = true;
+  }
+  last_pose_ = update.pose;
+  if (odometry) {
+    last_odometry_ = *odometry;
+    map_from_odom_ = update.pose * odometry->inverse();
+  }
+  return update;
+}
+
+ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior) {
+  ScanUpdate u;
+  u.prior = prior;
+  u.pose = prior;
+  if (map_.reference_size() < static_cast<size_t>(config_.match.min_points)) {
+    u.matched = true;  // nothing to match against yet: the first scan starts the map
+    u.fit.quality = 1.0;
+    return u;
+  }
+  map_.refresh_normals();
+  const auto good = [&](const MatchResult& m, const Pose2& from) {
+    const double jump = (m.pose.translation() - from.translation()).norm();
+    return m.fit.covered >= config_.match.min_points && m.fit.quality >= config_.match.min_quality &&
+           m.fit.overlap >= config_.match.min_overlap &&
+           jump <= config_.match.max_correction;
+  };
+  MatchResult m = matcher_->match(map_, points, prior);
+  bool ok = good(m, prior);
+  if (!ok && config_.recovery.enabled) {  // a poor match: before counting it, look wider
+    const Pose2 start = correlative_search(map_, points, prior, config_.recovery);
+    MatchResult again = matcher_->match(map_, points, start);
+    if (good(again, start) && again.fit.overlap >= config_.recovery.min_overlap) {
+      m = again;
+      ok = true;
+      u.recovered = true;
+    }
+  }
+  u.fit = m.fit;
+  spdlog::trace("match quality {:.3f} overlap {:.3f} covered {}", m.fit.quality, m.fit.overlap, m.fit.covered);
+  u.covariance = m.covariance;
+  if (ok) {
+    u.pose = m.pose;
+    u.matched = true;
+    poor_in_a_row_ = 0;
+  } else {
+    ++poor_in_a_row_;  // the prior stands; the scan adds nothing to the map
+    spdlog::debug("poor match: quality {:.2f} of {} covered points, jump {:.3f} m", m.fit.quality, m.fit.covered,
+                  (m.pose.translation() - prior.translation()).norm());
+  }
+  u.poor_in_a_row = poor_in_a_row_;
+  u.status = poor_in_a_row_ == 0                       ? TrackingStatus::kOk
+             : poor_in_a_row_ >= config_.lost_after ? TrackingStatus::kLost
+                                                     : TrackingStatus::kDegraded;
+  return u;
+}
+
+namespace {
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error(tmp + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+}  // namespace
+
+void Mapper::save(const std::string& dir) const {
+  std::filesystem::create_directories(dir);
+  map_.save_raw(dir + "/map.cells");
+  write_atomically(dir + "/map_from_odom.txt", std::to_string(map_from_odom_.x) + " " + std::to_string(map_from_odom_.y) +
+                                                   " " + std::to_string(map_from_odom_.theta) + "\n");
+  save_map(map_.visual_map(), dir + "/visual");
+  save_map(map_.pathing_map(), dir + "/pathing");
+}
+
+bool Mapper::has_saved_map(const std::string& dir) {
+  return std::filesystem::exists(dir + "/map.cells") && std::filesystem::exists(dir + "/map_from_odom.txt");
+}
+
+Mapper Mapper::load(const std::string& dir, const MapperConfig& config) {
+  ScanMap map = ScanMap::load_raw(dir + "/map.cells", config.map);
+  const std::string pose_file = dir + "/map_from_odom.txt";
+  std::ifstream in(pose_file);
+  Pose2 map_from_odom;
+  if (!(in >> map_from_odom.x >> map_from_odom.y >> map_from_odom.theta)) {
+    throw std::runtime_error(pose_file + ": expected three numbers: x y theta");
+  }
+  return Mapper(config, std::move(map), map_from_odom);
+}
+
+}  // namespace slamnav::mapper

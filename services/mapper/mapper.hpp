@@ -1,0 +1,70 @@
+#pragma once
+// The ICP mapper (thesis 3.5) as a plain library: odometry in, scans in, a pose per scan and
+// a growing map out. Time comes from the inputs' timestamps only.
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "mapper_config.hpp"
+#include "scan_map.hpp"
+#include "scan_matcher.hpp"
+#include "slamnav/common/laser_scan.hpp"
+
+namespace slamnav::mapper {
+
+enum class TrackingStatus { kOk, kDegraded, kLost };
+
+struct ScanUpdate {
+  int64_t utime = 0;
+  Pose2 pose;                // robot pose in the map frame at the scan's start
+  Pose2 prior;               // what odometry alone said
+  TrackingStatus status = TrackingStatus::kOk;
+  MatchQuality fit;
+  bool matched = false;      // a good match corrected the pose
+  bool recovered = false;    // ... found by the wider search after poor matches
+  bool map_updated = false;
+  int poor_in_a_row = 0;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 1e-2;
+};
+
+class Mapper {
+ public:
+  explicit Mapper(const MapperConfig& config);
+  // Goes on from a saved map: the pose is map_from_odom applied to the odometry pose.
+  Mapper(const MapperConfig& config, ScanMap map, const Pose2& map_from_odom);
+
+  void on_odometry(int64_t utime, const Pose2& odometry_pose);
+  ScanUpdate on_scan(const LaserScan& scan);
+
+  const ScanMap& map() const { return map_; }
+  const MapperConfig& config() const { return config_; }
+  // map_T_odom after the last scan: where the odometry frame lies in the map.
+  const Pose2& map_from_odom() const { return map_from_odom_; }
+
+  // Writes map.cells (raw state), map_from_odom.txt, visual.{png,yaml} and pathing.{png,yaml}
+  // into `dir`, each atomically.
+  void save(const std::string& dir) const;
+  // Throws std::runtime_error when `dir` holds no complete saved map.
+  static Mapper load(const std::string& dir, const MapperConfig& config);
+  static bool has_saved_map(const std::string& dir);
+
+  // The scan as points in the robot frame at the scan's start (range-filtered, deskewed).
+  std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan) const;
+
+ private:
+  std::optional<Pose2> odometry_at(int64_t utime) const;
+  ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
+
+  MapperConfig config_;
+  ScanMap map_;
+  std::unique_ptr<ScanMatcher> matcher_;
+  std::deque<std::pair<int64_t, Pose2>> odometry_;
+  Pose2 map_from_odom_;
+  std::optional<Pose2> last_pose_, last_odometry_;
+  int poor_in_a_row_ = 0;
+};
+
+const char* to_string(TrackingStatus status);
+
+}  // namespace slamnav::mapper

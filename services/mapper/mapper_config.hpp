@@ -1,0 +1,114 @@
+#pragma once
+// Settings of the ICP mapper (thesis 3.5 and what goes beyond it); docs/mapper.md explains each.
+#include <string>
+
+#include "slamnav/common/config.hpp"
+
+namespace slamnav::mapper {
+
+struct MapConfig {
+  double resolution = 0.05;      // m per cell (the thesis's 5 cm)
+  std::string storage = "sparse";  // "sparse": 1 x 1 m blocks in a hash map; "dense": a fixed window
+  double dense_size = 30.0;      // m, side of the dense window centred on the start
+  int obstacle_hits = 5;         // observations before a cell is an obstacle (suppresses glass)
+  double robot_radius = 0.30;    // m, pathing map: every cell this close to an obstacle is blocked
+  bool ray_clearing = true;      // free space along each beam lowers a cell's evidence (log-odds)
+  double log_odds_hit = 0.85;    // added at a beam's end
+  double log_odds_miss = -0.4;   // added to each cell a beam passes through
+  double log_odds_min = -2.0;
+  double log_odds_max = 3.5;
+  double nearest_radius = 0.35;  // m, how far the nearest-reference field reaches from each point
+  double normal_radius = 0.15;   // m, neighbours used for a reference point's normal
+  template <class V>
+  void visit(V& v) {
+    v("resolution", resolution, config::in_range(0.005, 1.0));
+    v("storage", storage, config::one_of({"sparse", "dense"}));
+    v("dense_size", dense_size, config::in_range(1.0, 1000.0));
+    v("obstacle_hits", obstacle_hits, config::in_range(1, 60000));
+    v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
+    v("ray_clearing", ray_clearing);
+    v("log_odds_hit", log_odds_hit, config::in_range(0.01, 10.0));
+    v("log_odds_miss", log_odds_miss, config::in_range(-10.0, -0.01));
+    v("log_odds_min", log_odds_min, config::in_range(-100.0, -0.01));
+    v("log_odds_max", log_odds_max, config::in_range(0.01, 100.0));
+    v("nearest_radius", nearest_radius, config::in_range(0.01, 5.0));
+    v("normal_radius", normal_radius, config::in_range(0.01, 1.0));
+  }
+};
+
+struct MatchConfig {
+  std::string matcher = "icp";   // "icp" (ours: point-to-line, grid-indexed) or "icp-pcl" (reference)
+  int max_iterations = 30;
+  double max_correspondence = 0.3;  // m, first iterations; shrinks to min_correspondence
+  double min_correspondence = 0.3;  // m (equal to max: no shrinking; shrinking drifted more on the carmen logs)
+  int point_to_point_iterations = 10;  // the first iterations match point to point (wider basin)
+  double robust_scale = 0.05;    // m, least Cauchy weight scale (it follows half the gate down to this)
+  double prior_weight = 1e-3;    // pull towards the odometry prior (keeps corridors well posed)
+  double inlier_distance = 0.10; // m, a point nearer than this to its match is an inlier
+  double min_quality = 0.5;      // inlier share of the covered points below which a match is poor
+  double min_overlap = 0.25;     // inlier share of all points below which a match is poor
+  double max_correction = 0.5;   // m, a larger jump from the prior counts as a poor match
+  int min_points = 30;           // fewer usable points: a poor match
+  template <class V>
+  void visit(V& v) {
+    v("matcher", matcher, config::one_of({"icp", "icp-pcl"}));
+    v("max_iterations", max_iterations, config::in_range(1, 1000));
+    v("max_correspondence", max_correspondence, config::in_range(0.01, 5.0));
+    v("min_correspondence", min_correspondence, config::in_range(0.01, 5.0));
+    v("point_to_point_iterations", point_to_point_iterations, config::in_range(0, 1000));
+    v("robust_scale", robust_scale, config::in_range(0.001, 5.0));
+    v("prior_weight", prior_weight, config::in_range(0.0, 1e6));
+    v("inlier_distance", inlier_distance, config::in_range(0.001, 5.0));
+    v("min_quality", min_quality, config::in_range(0.0, 1.0));
+    v("min_overlap", min_overlap, config::in_range(0.0, 1.0));
+    v("max_correction", max_correction, config::in_range(0.01, 100.0));
+    v("min_points", min_points, config::in_range(3, 100000));
+  }
+};
+
+// Correlative search over a wider window, tried after each poor match (then ICP from its best).
+struct RecoveryConfig {
+  bool enabled = true;
+  double window_xy = 0.5;        // m, half-width
+  double window_theta = 0.35;    // rad, half-width
+  double step_xy = 0.05;         // m
+  double step_theta = 0.02;      // rad
+  int points = 120;              // scan points used for the search
+  double min_overlap = 0.5;      // a jump is a big claim: more of the scan must fit than usual
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled);
+    v("min_overlap", min_overlap, config::in_range(0.0, 1.0));
+    v("window_xy", window_xy, config::in_range(0.0, 10.0));
+    v("window_theta", window_theta, config::in_range(0.0, 3.2));
+    v("step_xy", step_xy, config::in_range(0.005, 1.0));
+    v("step_theta", step_theta, config::in_range(0.001, 1.0));
+    v("points", points, config::in_range(10, 100000));
+  }
+};
+
+struct MapperConfig {
+  MapConfig map;
+  MatchConfig match;
+  RecoveryConfig recovery;
+  int lost_after = 5;            // poor matches in a row before the status is lost
+  bool update_map = true;        // false: localise in a loaded map without changing it
+  bool deskew = true;            // move each sample to the scan's start time with odometry
+  double range_min = 0.15;       // m, closer samples are dropped (the robot's own body)
+  double range_max = 25.0;       // m
+  double odometry_buffer = 5.0;  // s of odometry kept for interpolation
+  template <class V>
+  void visit(V& v) {
+    v.section("map", map);
+    v.section("match", match);
+    v.section("recovery", recovery);
+    v("lost_after", lost_after, config::in_range(1, 10000));
+    v("update_map", update_map);
+    v("deskew", deskew);
+    v("range_min", range_min, config::in_range(0.0, 100.0));
+    v("range_max", range_max, config::in_range(0.1, 1000.0));
+    v("odometry_buffer", odometry_buffer, config::in_range(0.1, 600.0));
+  }
+};
+
+}  // namespace slamnav::mapper

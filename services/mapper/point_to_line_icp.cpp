@@ -1,0 +1,112 @@
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "scan_matcher.hpp"
+
+namespace slamnav::mapper {
+
+MatchQuality evaluate_match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& pose,
+                            double inlier_distance) {
+  MatchQuality q;
+  const Eigen::Matrix2d rot = pose.rotation();
+  const Eigen::Vector2d t = pose.translation();
+  int inliers = 0;
+  double sum2 = 0.0;
+  for (const auto& p : points) {
+    const Eigen::Vector2d w = rot * p + t;
+    const ReferencePoint* ref = map.nearest(w);
+    if (ref == nullptr) continue;  // new ground: says nothing about the fit
+    ++q.covered;
+    // Along a wall the distance that counts is the one across it: sparse far beams land
+    // between reference points.
+    const Eigen::Vector2d e = w - ref->position;
+    const double across = ref->normal.dot(e);
+    const double d2 = ref->normal.isZero() ? e.squaredNorm() : across * across;
+    if (d2 > inlier_distance * inlier_distance) continue;
+    ++inliers;
+    sum2 += d2;
+  }
+  q.quality = q.covered > 0 ? static_cast<double>(inliers) / q.covered : 0.0;
+  q.overlap = points.empty() ? 0.0 : static_cast<double>(inliers) / static_cast<double>(points.size());
+  q.rms = inliers > 0 ? std::sqrt(sum2 / inliers) : 0.0;
+  return q;
+}
+
+MatchResult PointToLineIcp::match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess) {
+  MatchResult result;
+  Pose2 pose = guess;
+  
+  Eigen::Matrix3d h = Eigen::Matrix3d::Identity();
+  double residual2 = 0.0;
+  int used = 0;
+  for (int it = 0; it < config_.max_iterations; ++it) {
+    // The gate shrinks over the first half: far matches pull a bad prior in, near ones refine.
+    const double f = std::min(1.0, 2.0 * it / std::max(1, config_.max_iterations));
+    const double gate = config_.max_correspondence + f * (config_.min_correspondence - config_.max_correspondence);
+    const double gate2 = gate * gate;
+    // Point-to-point first: a wider basin for a poor prior; point-to-line then slides along walls.
+    const bool point_to_point = it < config_.point_to_point_iterations;
+    const double k = std::max(config_.robust_scale, 0.5 * gate);
+    const double k2 = k * k;
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    h.setZero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    residual2 = 0.0;
+    used = 0;
+    for (const auto& p : points) {
+      const Eigen::Vector2d w{c * p.x() - s * p.y() + pose.x, s * p.x() + c * p.y() + pose.y};
+      const ReferencePoint* ref = map.nearest(w);
+      if (ref == nullptr) continue;
+      const Eigen::Vector2d e = w - ref->position;
+      if (e.squaredNorm() > gate2) continue;
+      const Eigen::Vector2d dw{-s * p.x() - c * p.y(), c * p.x() - s * p.y()};  // d w / d theta
+      if (point_to_point || ref->normal.isZero()) {
+        // Corners and clutter have no line to slide along: point-to-point there.
+        const double w_robust = 1.0 / (1.0 + e.squaredNorm() / k2);
+        Eigen::Matrix<double, 2, 3> j;
+        j << 1.0, 0.0, dw.x(), 0.0, 1.0, dw.y();
+        h.noalias() += w_robust * j.transpose() * j;
+        g.noalias() += w_robust * j.transpose() * e;
+        residual2 += e.squaredNorm();
+        ++used;
+        continue;
+      }
+      const Eigen::Vector2d& n = ref->normal;
+      const double r = n.dot(e);
+      const double w_robust = 1.0 / (1.0 + r * r / k2);
+      const Eigen::Vector3d j{n.x(), n.y(), n.dot(dw)};
+      h.noalias() += w_robust * j * j.transpose();
+      g.noalias() += w_robust * r * j;
+      residual2 += r * r;
+      ++used;
+    }
+    result.iterations = it + 1;
+    if (used < 3) break;
+    // A weak pull to the prior: directions the scan cannot fix (a corridor's length) keep odometry.
+    const double lambda = config_.prior_weight * used;
+    const Eigen::Vector3d off{pose.x - guess.x, pose.y - guess.y, wrap_angle(pose.theta - guess.theta)};
+    h += lambda * Eigen::Matrix3d::Identity();
+    g += lambda * off;
+    const Eigen::Vector3d delta = -h.ldlt().solve(g);
+    pose = Pose2(pose.x + delta.x(), pose.y + delta.y(), wrap_angle(pose.theta + delta.z()));
+    if (f >= 1.0 && !point_to_point && delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5) break;
+  }
+  result.pose = pose;
+  result.fit = evaluate_match(map, points, pose, config_.inlier_distance);
+  if (used >= 3) {
+    const double sigma2 = std::max(1e-6, residual2 / std::max(1, used - 3));
+    result.covariance = sigma2 * h.inverse();
+  }
+  return result;
+}
+
+std::unique_ptr<ScanMatcher> make_matcher(const MatchConfig& config) {
+  if (config.matcher == "icp") return std::make_unique<PointToLineIcp>(config);
+  if (config.matcher == "icp-pcl") return make_pcl_icp(config);
+  throw std::invalid_argument("matcher '" + config.matcher + "' is not known (icp, icp-pcl)");
+}
+
+}  // namespace slamnav::mapper

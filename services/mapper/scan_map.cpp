@@ -1,0 +1,215 @@
+#include "scan_map.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace slamnav::mapper {
+
+ScanMap::ScanMap(const MapConfig& config)
+    : config_(config),
+      nearest_reach_cells_(static_cast<int>(std::ceil(config.nearest_radius / config.resolution))),
+      normal_reach_cells_(static_cast<int>(std::ceil(config.normal_radius / config.resolution))) {
+  if (config.storage == "dense") {
+    const int size = static_cast<int>(std::ceil(config.dense_size / config.resolution));
+    store_ = std::make_unique<DenseCellStore>(-size / 2, -size / 2, size);
+  } else {
+    store_ = std::make_unique<SparseCellStore>(std::max(1, static_cast<int>(std::lround(1.0 / config.resolution))));
+  }
+}
+
+Cell ScanMap::cell_of(const Eigen::Vector2d& p) const {
+  return {static_cast<int>(std::floor(p.x() / config_.resolution)),
+          static_cast<int>(std::floor(p.y() / config_.resolution))};
+}
+
+Eigen::Vector2d ScanMap::center_of(const Cell& c) const {
+  return {(c.col + 0.5) * config_.resolution, (c.row + 0.5) * config_.resolution};
+}
+
+void ScanMap::integrate(const Eigen::Vector2d& sensor_origin, const std::vector<Eigen::Vector2d>& points,
+                        bool add_reference) {
+  const Cell origin = cell_of(sensor_origin);
+  const auto hit = static_cast<float>(config_.log_odds_hit);
+  const auto most = static_cast<float>(config_.log_odds_max);
+  for (const auto& p : points) {
+    const Cell end = cell_of(p);
+    if (config_.ray_clearing) clear_along(origin, end);
+    MapCell* cell = store_->get(end);
+    if (cell == nullptr) continue;  // outside a dense window
+    if (cell->hits < UINT16_MAX) ++cell->hits;
+    cell->log_odds = std::min(most, cell->log_odds + hit);
+    if (!add_reference) continue;
+    const bool has_point = cell->own_point >= 0 && !reference_[static_cast<size_t>(cell->own_point)].removed;
+    if (!has_point && cell->log_odds > 0.0f) add_reference_point(end, *cell, p);
+  }
+}
+
+// Bresenham from `from` to `to`, leaving out `to` (the beam's end).
+void ScanMap::clear_along(const Cell& from, const Cell& to) {
+  int x = from.col, y = from.row;
+  const int dx = std::abs(to.col - x), dy = -std::abs(to.row - y);
+  const int sx = x < to.col ? 1 : -1, sy = y < to.row ? 1 : -1;
+  int err = dx + dy;
+  while (x != to.col || y != to.row) {
+    if (MapCell* c = store_->get({x, y})) lower_evidence(*c);
+    const int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y += sy;
+    }
+  }
+}
+
+void ScanMap::lower_evidence(MapCell& cell) {
+  cell.log_odds = std::max(static_cast<float>(config_.log_odds_min), cell.log_odds + static_cast<float>(config_.log_odds_miss));
+  if (cell.log_odds >= 0.0f || cell.own_point < 0) return;
+  ReferencePoint& point = reference_[static_cast<size_t>(cell.own_point)];
+  if (point.removed) return;
+  point.removed = true;  // something that was here has moved away
+  ++removed_count_;
+  ++reference_version_;
+}
+
+void ScanMap::add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p) {
+  const auto index = static_cast<int32_t>(reference_.size());
+  reference_.push_back({p});
+  map_cell.own_point = index;  // store cells never move: blocks are held by pointer
+  ++reference_version_;
+  const double reach2 = config_.nearest_radius * config_.nearest_radius;
+  const int r = nearest_reach_cells_;
+  for (int dr = -r; dr <= r; ++dr) {
+    for (int dc = -r; dc <= r; ++dc) {
+      const Cell c{cell.col + dc, cell.row + dr};
+      const double d2 = (center_of(c) - p).squaredNorm();
+      if (d2 > reach2) continue;
+      MapCell* m = store_->get(c);
+      if (m == nullptr) continue;
+      const bool replace = m->nearest < 0 || d2 < m->nearest_d2 || reference_[static_cast<size_t>(m->nearest)].removed;
+      if (replace) {
+        m->nearest = index;
+        m->nearest_d2 = static_cast<float>(d2);
+      }
+    }
+  }
+  const int n = normal_reach_cells_;
+  for (int dr = -n; dr <= n; ++dr) {
+    for (int dc = -n; dc <= n; ++dc) {
+      const MapCell* m = store_->find({cell.col + dc, cell.row + dr});
+      if (m == nullptr || m->own_point < 0) continue;
+      ReferencePoint& q = reference_[static_cast<size_t>(m->own_point)];
+      if (q.normal_dirty && m->own_point != index) continue;  // already queued
+      q.normal_dirty = true;
+      dirty_normals_.push_back(m->own_point);
+    }
+  }
+}
+
+const ReferencePoint* ScanMap::nearest(const Eigen::Vector2d& p) const {
+  const MapCell* c = store_->find(cell_of(p));
+  if (c == nullptr || c->nearest < 0) return nullptr;
+  const ReferencePoint& r = reference_[static_cast<size_t>(c->nearest)];
+  return r.removed ? nullptr : &r;
+}
+
+void ScanMap::refresh_normals() {
+  for (const int32_t i : dirty_normals_) {
+    ReferencePoint& p = reference_[static_cast<size_t>(i)];
+    if (!p.normal_dirty) continue;
+    compute_normal(p);
+    p.normal_dirty = false;
+  }
+  dirty_normals_.clear();
+}
+
+// The normal of the line through the neighbours (principal axes of their scatter).
+void ScanMap::compute_normal(ReferencePoint& point) const {
+  const Cell center = cell_of(point.position);
+  const double reach2 = config_.normal_radius * config_.normal_radius;
+  const int n = normal_reach_cells_;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+  int count = 0;
+  for (int dr = -n; dr <= n; ++dr) {
+    for (int dc = -n; dc <= n; ++dc) {
+      const MapCell* m = store_->find({center.col + dc, center.row + dr});
+      if (m == nullptr || m->own_point < 0) continue;
+      const ReferencePoint& q = reference_[static_cast<size_t>(m->own_point)];
+      if (q.removed || (q.position - point.position).squaredNorm() > reach2) continue;
+      sum += q.position;
+      outer += q.position * q.position.transpose();
+      ++count;
+    }
+  }
+  point.normal.setZero();
+  if (count < 3) return;
+  const Eigen::Vector2d mean = sum / count;
+  const Eigen::Matrix2d cov = outer / count - mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  // A blob (both axes alike) has no line direction to trust.
+  if (eig.eigenvalues()(0) > 0.3 * eig.eigenvalues()(1)) return;
+  point.normal = eig.eigenvectors().col(0).normalized();
+}
+
+bool ScanMap::is_obstacle(const MapCell& cell) const {
+  if (cell.hits < config_.obstacle_hits) return false;
+  return !config_.ray_clearing || cell.log_odds > 0.0f;
+}
+
+OccupancyMap ScanMap::visual_map(int margin) const {
+  // Over the cells with evidence (the nearest field's cells reach further and hold none).
+  CellBounds b;
+  store_->for_each([&](const Cell& c, const MapCell& m) {
+    if (m.hits > 0 || m.log_odds != 0.0f) b.include(c);
+  });
+  if (b.empty()) return OccupancyMap(GridGeometry(config_.resolution, {0.0, 0.0}, 1, 1), kCellUnknown);
+  const Cell first{b.min_col - margin, b.min_row - margin};
+  const GridGeometry geometry(config_.resolution, {first.col * config_.resolution, first.row * config_.resolution},
+                              b.max_col - b.min_col + 1 + 2 * margin, b.max_row - b.min_row + 1 + 2 * margin);
+  OccupancyMap map(geometry, kCellUnknown);
+  store_->for_each([&](const Cell& c, const MapCell& m) {
+    const Cell local{c.col - first.col, c.row - first.row};
+    if (!geometry.contains(local)) return;  // a block's cells that were never written
+    uint8_t value = kCellUnknown;
+    if (is_obstacle(m)) {
+      value = kCellOccupied;
+    } else if (config_.ray_clearing && m.log_odds < 0.0f) {
+      value = kCellFree;
+    } else if (m.hits > 0) {
+      value = static_cast<uint8_t>(std::min(99, 100 * m.hits / config_.obstacle_hits));
+    }
+    map.at(local) = value;
+  });
+  return map;
+}
+
+OccupancyMap ScanMap::pathing_map(int margin) const {
+  OccupancyMap map = visual_map(margin);
+  const GridGeometry& g = map.geometry();
+  cv::Mat not_obstacle(g.height(), g.width(), CV_8U);
+  for (size_t i = 0; i < g.cell_count(); ++i) not_obstacle.data[i] = map[i] == kCellOccupied ? 0 : 1;
+  cv::Mat distance;
+  cv::distanceTransform(not_obstacle, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const auto reach = static_cast<float>(config_.robot_radius / config_.resolution + 1e-6);
+  const auto* d = distance.ptr<float>();
+  for (size_t i = 0; i < g.cell_count(); ++i) {
+    if (d[i] <= reach) {
+      map[i] = kCellOccupied;
+    } else if (map[i] != kCellUnknown) {
+      map[i] = kCellFree;
+    }
+  }
+  return map;
+}
+
+size_t ScanMap::memory_bytes() const {
+  return store_->memory_bytes() + reference_.capacity() * sizeof(ReferencePoint) +
+         dirty_normals_.capacity() * sizeof(int32_t);
+}
+
+}  // namespace slamnav::mapper

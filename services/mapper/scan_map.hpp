@@ -1,0 +1,82 @@
+#pragma once
+// The mapper's map (thesis 3.5): a 5 cm grid whose cells count the beam ends seen in them and,
+// beyond the thesis, keep log-odds evidence that beams passing through lower. The first point
+// seen in a cell joins the reference cloud the scan matcher aligns against. Each cell also
+// knows the reference point nearest to its centre (within `nearest_radius`), so a matcher's
+// nearest-neighbour query is one cell lookup.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "cell_store.hpp"
+#include "mapper_config.hpp"
+#include "slamnav/common/occupancy_map.hpp"
+#include "slamnav/common/pose2.hpp"
+
+namespace slamnav::mapper {
+
+struct ReferencePoint {
+  Eigen::Vector2d position;
+  Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // unit; zero when too few neighbours
+  bool removed = false;   // its cell was cleared by passing beams (a moved obstacle)
+  bool normal_dirty = true;
+};
+
+class ScanMap {
+ public:
+  explicit ScanMap(const MapConfig& config);
+
+  const MapConfig& config() const { return config_; }
+  double resolution() const { return config_.resolution; }
+  Cell cell_of(const Eigen::Vector2d& p) const;
+  Eigen::Vector2d center_of(const Cell& c) const;
+
+  // Adds one scan seen from `sensor_origin`: beam ends count as hits; with ray clearing the
+  // cells on the way lose evidence. New reference points are added only when
+  // `add_reference` (a good match, or the first scan). Points are in the map frame.
+  void integrate(const Eigen::Vector2d& sensor_origin, const std::vector<Eigen::Vector2d>& points,
+                 bool add_reference);
+
+  // The reference point nearest to `p` as the grid knows it; nullptr when none within reach
+  // or when it was removed.
+  const ReferencePoint* nearest(const Eigen::Vector2d& p) const;
+  // Recomputes the normals that new neighbours made stale. Matchers call it before matching.
+  void refresh_normals();
+
+  const std::vector<ReferencePoint>& reference() const { return reference_; }
+  size_t reference_size() const { return reference_.size() - removed_count_; }
+  // Bumped whenever the reference cloud changes (matchers that build an index rebuild it).
+  uint64_t reference_version() const { return reference_version_; }
+
+  bool is_obstacle(const MapCell& cell) const;
+  // Dense windows over every cell ever written (plus `margin` cells), in the
+  // occupancy_grid_t values: visual = 0 free .. 100 obstacle (hit counts below the obstacle
+  // threshold show as 100 * hits / obstacle_hits), 255 unknown; pathing = 100 within
+  // robot_radius of an obstacle, else 0 where seen and 255 where not.
+  OccupancyMap visual_map(int margin = 0) const;
+  OccupancyMap pathing_map(int margin = 0) const;
+  const CellStore& cells() const { return *store_; }
+  size_t memory_bytes() const;
+
+  // Raw state (counts, evidence, reference points) for restarts: binary, atomic write.
+  void save_raw(const std::string& path) const;
+  // Throws std::runtime_error naming the file and what is wrong with it.
+  static ScanMap load_raw(const std::string& path, const MapConfig& config);
+
+ private:
+  void add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p);
+  void clear_along(const Cell& from, const Cell& to);
+  void lower_evidence(MapCell& cell);
+  void compute_normal(ReferencePoint& point) const;
+
+  MapConfig config_;
+  std::unique_ptr<CellStore> store_;
+  std::vector<ReferencePoint> reference_;
+  std::vector<int32_t> dirty_normals_;
+  size_t removed_count_ = 0;
+  uint64_t reference_version_ = 0;
+  int nearest_reach_cells_;
+  int normal_reach_cells_;
+};
+
+}  // namespace slamnav::mapper

@@ -1,0 +1,108 @@
+// ScanMap's raw file: what a restarted mapper needs to go on where it stopped.
+// Layout (little-endian): "SLAMNAV-SCANMAP 1\n", f64 resolution, u64 cell count, u64 point
+// count, then per cell i32 col, i32 row, u16 hits, f32 log-odds, then per reference point
+// f64 x, f64 y, then "END\n". Removed reference points are not saved.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "scan_map.hpp"
+
+namespace slamnav::mapper {
+namespace {
+
+constexpr char kMagic[] = "SLAMNAV-SCANMAP 1\n";
+constexpr char kEnd[] = "END\n";
+
+template <class T>
+void put(std::ofstream& out, const T& v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+struct Reader {
+  std::ifstream in;
+  std::string path;
+  template <class T>
+  T get(const char* what) {
+    T v{};
+    if (!in.read(reinterpret_cast<char*>(&v), sizeof(T))) {
+      throw std::runtime_error(path + ": truncated (ends inside " + what + ")");
+    }
+    return v;
+  }
+  void expect(const char* text, const char* what) {
+    std::string got(std::strlen(text), '\0');
+    if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != text) {
+      throw std::runtime_error(path + ": " + what);
+    }
+  }
+};
+
+}  // namespace
+
+void ScanMap::save_raw(const std::string& path) const {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
+    std::vector<std::pair<Cell, MapCell>> cells;
+    store_->for_each([&](const Cell& c, const MapCell& m) {
+      if (m.hits > 0 || m.log_odds != 0.0f) cells.emplace_back(c, m);
+    });
+    out.write(kMagic, static_cast<std::streamsize>(std::strlen(kMagic)));
+    put(out, config_.resolution);
+    put(out, static_cast<uint64_t>(cells.size()));
+    put(out, static_cast<uint64_t>(reference_size()));
+    for (const auto& [c, m] : cells) {
+      put(out, static_cast<int32_t>(c.col));
+      put(out, static_cast<int32_t>(c.row));
+      put(out, m.hits);
+      put(out, m.log_odds);
+    }
+    for (const auto& p : reference_) {
+      if (p.removed) continue;
+      put(out, p.position.x());
+      put(out, p.position.y());
+    }
+    out.write(kEnd, static_cast<std::streamsize>(std::strlen(kEnd)));
+    if (!out.flush()) throw std::runtime_error(tmp + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename " + tmp + " into place");
+}
+
+ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
+  Reader r{std::ifstream(path, std::ios::binary), path};
+  if (!r.in) throw std::runtime_error(path + ": cannot open");
+  r.expect(kMagic, "not a slamnav scan map (bad header)");
+  const auto resolution = r.get<double>("the header");
+  if (std::abs(resolution - config.resolution) > 1e-9) {
+    throw std::runtime_error(path + ": resolution " + std::to_string(resolution) + " m differs from the config's " +
+                             std::to_string(config.resolution) + " m");
+  }
+  const auto cell_count = r.get<uint64_t>("the header");
+  const auto point_count = r.get<uint64_t>("the header");
+  ScanMap map(config);
+  for (uint64_t i = 0; i < cell_count; ++i) {
+    const Cell c{r.get<int32_t>("a cell"), r.get<int32_t>("a cell")};
+    const auto hits = r.get<uint16_t>("a cell");
+    const auto log_odds = r.get<float>("a cell");
+    if (!std::isfinite(log_odds)) throw std::runtime_error(path + ": cell " + std::to_string(i) + " has non-finite evidence");
+    if (MapCell* m = map.store_->get(c)) {
+      m->hits = hits;
+      m->log_odds = log_odds;
+    }
+  }
+  for (uint64_t i = 0; i < point_count; ++i) {
+    const Eigen::Vector2d p{r.get<double>("a reference point"), r.get<double>("a reference point")};
+    if (!p.allFinite()) throw std::runtime_error(path + ": reference point " + std::to_string(i) + " is not finite");
+    const Cell c = map.cell_of(p);
+    if (MapCell* m = map.store_->get(c)) map.add_reference_point(c, *m, p);
+  }
+  r.expect(kEnd, "truncated (no end marker)");
+  map.refresh_normals();
+  return map;
+}
+
+}  // namespace slamnav::mapper

@@ -1,0 +1,146 @@
+// The mapper as the service runs it: odometry priors, the match-quality gate, lost status.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "mapper.hpp"
+#include "scan_fixtures.hpp"
+
+namespace slamnav::mapper {
+namespace {
+
+LaserScan stamped(LaserScan scan, int64_t utime) {
+  scan.utime = utime;
+  return scan;
+}
+
+TEST(Mapper, FiveBadMatchesInARowMeanLostAndAGoodOneRecovers) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  const auto corridor = sim::corridor_world();
+  int64_t t = 0;
+  for (int i = 0; i < 3; ++i) {
+    mapper.on_odometry(t, Pose2());
+    EXPECT_EQ(mapper.on_scan(stamped(testing::scan_of(office, office.start, 650, 0.005, i), t)).status, TrackingStatus::kOk);
+    t += 100000;
+  }
+  const size_t points = mapper.map().reference_size();
+  for (int i = 1; i <= 5; ++i) {
+    mapper.on_odometry(t, Pose2());
+    const auto u = mapper.on_scan(stamped(testing::scan_of(corridor, corridor.start, 650, 0.005, i), t));
+    EXPECT_EQ(u.status, i < 5 ? TrackingStatus::kDegraded : TrackingStatus::kLost) << "bad match " << i << ": quality " << u.fit.quality << " overlap " << u.fit.overlap;
+    EXPECT_FALSE(u.map_updated);
+    t += 100000;
+  }
+  EXPECT_EQ(mapper.map().reference_size(), points) << "poor matches add no points";
+  mapper.on_odometry(t, Pose2());
+  const auto back = mapper.on_scan(stamped(testing::scan_of(office, office.start, 650, 0.005, 7), t));
+  EXPECT_EQ(back.status, TrackingStatus::kOk);
+}
+
+// The robot was carried aside (wheels slipping on a cable): odometry saw nothing.
+ScanUpdate after_a_jump(bool recovery, const Pose2& moved) {
+  MapperConfig c;
+  c.lost_after = 1;  // try the wider search at the first poor match
+  c.recovery.enabled = recovery;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  mapper.on_odometry(0, Pose2());
+  mapper.on_scan(stamped(testing::scan_of(office, office.start), 0));
+  mapper.on_odometry(100000, Pose2());
+  return mapper.on_scan(stamped(testing::scan_of(office, office.start * moved, 650, 0.005, 3), 100000));
+}
+
+TEST(Mapper, TheWiderSearchRecoversFromJumpsTheIcpCannotBridge) {
+  // Jumps in the map frame (where the robot started); ICP alone bridges some of them.
+  const std::vector<Pose2> jumps = {{0.45, 0.2, 0.33}, {-0.4, 0.3, -0.33}, {0.2, -0.45, 0.3}, {0.45, 0.45, 0.0}};
+  int beyond_icp = 0;
+  for (const Pose2& moved : jumps) {
+    const auto without = after_a_jump(false, moved);
+    if ((without.pose.translation() - moved.translation()).norm() < 0.05 && without.matched) continue;
+    ++beyond_icp;
+    const auto u = after_a_jump(true, moved);
+    EXPECT_TRUE(u.recovered) << moved.x << " " << moved.y << " " << moved.theta;
+    EXPECT_EQ(u.status, TrackingStatus::kOk);
+    EXPECT_NEAR(u.pose.x, moved.x, 0.02);
+    EXPECT_NEAR(u.pose.y, moved.y, 0.02);
+    EXPECT_NEAR(u.pose.theta, moved.theta, 0.01);
+  }
+  EXPECT_GE(beyond_icp, 1) << "no jump was beyond ICP: the test shows nothing";
+}
+
+TEST(Mapper, OdometryIsThePriorAndTheMatchCorrectsIt) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  Pose2 truth = office.start;
+  Pose2 odometry;
+  double worst = 0.0;
+  for (int i = 0; i < 30; ++i) {
+    const int64_t t = i * 100000;
+    mapper.on_odometry(t, odometry);
+    const auto u = mapper.on_scan(stamped(testing::scan_of(office, truth, 650, 0.008, i), t));
+    const Pose2 in_map = office.start.inverse() * truth;  // the map frame starts at the robot
+    worst = std::max(worst, (u.pose.translation() - in_map.translation()).norm());
+    const Pose2 step(0.05, 0.0, 0.03);
+    truth = truth * step;
+    odometry = odometry * Pose2(0.055, 0.003, 0.033);  // 10 % too long, and a drift
+  }
+  EXPECT_LT(worst, 0.03);
+}
+
+TEST(Mapper, ALoadedMapIsNotChangedWhenUpdatesAreOff) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  mapper.on_odometry(0, Pose2());
+  mapper.on_scan(testing::scan_of(office, office.start));
+  const auto dir = std::filesystem::temp_directory_path() / ("slamnav-frozen-" + std::to_string(::getpid()));
+  mapper.save(dir.string());
+  MapperConfig frozen = c;
+  frozen.update_map = false;
+  Mapper localiser = Mapper::load(dir.string(), frozen);
+  std::filesystem::remove_all(dir);
+  const size_t before = localiser.map().reference_size();
+  const Pose2 truth(0.3, 0.0, 0.0);  // in the map frame
+  localiser.on_odometry(0, Pose2(0.28, 0.02, 0.0));
+  const auto u = localiser.on_scan(testing::scan_of(office, office.start * truth, 650, 0.005, 2));
+  EXPECT_NEAR(u.pose.x, truth.x, 0.02);
+  EXPECT_NEAR(u.pose.y, truth.y, 0.02);
+  EXPECT_EQ(localiser.map().reference_size(), before);
+}
+
+TEST(Mapper, NanAndOutOfRangeSamplesAreDropped) {
+  MapperConfig c;
+  Mapper mapper(c);
+  LaserScan scan;
+  scan.range_max = 12.0f;
+  scan.push_back(std::numeric_limits<float>::quiet_NaN(), 0.0f, 10);
+  scan.push_back(1.0f, std::numeric_limits<float>::infinity(), 10);
+  scan.push_back(0.05f, 0.1f, 10);   // on the robot
+  scan.push_back(12.0f, 0.2f, 10);   // "no return"
+  scan.push_back(2.0f, 0.3f, 10);
+  EXPECT_EQ(mapper.scan_points(scan).size(), 1u);
+}
+
+TEST(Mapper, DeskewingUndoesTheMotionDuringARevolution) {
+  MapperConfig c;
+  Mapper mapper(c);
+  // Odometry: 0.2 m forward during the 0.1 s revolution. A sample at the end, 1 m ahead of the
+  // sensor then, is 1.2 m ahead of where the scan started.
+  mapper.on_odometry(0, Pose2());
+  mapper.on_odometry(100000, Pose2(0.2, 0.0, 0.0));
+  LaserScan scan;
+  scan.scan_duration = 0.1f;
+  scan.range_max = 25.0f;
+  for (int i = 0; i < 10; ++i) scan.push_back(1.0f, 0.0f, 10);
+  const auto points = mapper.scan_points(scan);
+  ASSERT_EQ(points.size(), 10u);
+  EXPECT_NEAR(points.front().x(), 1.0, 1e-9);
+  EXPECT_NEAR(points.back().x(), 1.0 + 0.2 * 9 / 10, 1e-9);
+}
+
+}  // namespace
+}  // namespace slamnav::mapper

@@ -1,0 +1,189 @@
+// The map's rules on hand-made scans: 5 hits make an obstacle, the pathing map blocks 30 cm
+// around it, beams clear what moved away, sparse and dense storage agree, files round-trip.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "mapper.hpp"
+#include "scan_fixtures.hpp"
+
+namespace slamnav::mapper {
+namespace {
+
+// The value of the cell holding world point (x, y) in `map`, or -1 outside it.
+int value_at(const OccupancyMap& map, double x, double y) {
+  const Cell c = map.geometry().world_to_cell({x, y});
+  return map.geometry().contains(c) ? map.at(c) : -1;
+}
+
+constexpr double kRes = 0.05;
+Eigen::Vector2d center(int col, int row) { return {(col + 0.5) * kRes, (row + 0.5) * kRes}; }
+
+TEST(ScanMap, ACellIsAnObstacleAfterFiveHits) {
+  ScanMap map{MapConfig{}};
+  const Eigen::Vector2d sensor{-1.0, 0.025};
+  for (int i = 1; i <= 5; ++i) {
+    map.integrate(sensor, {center(0, 0)}, true);
+    const int value = value_at(map.visual_map(), 0.025, 0.025);
+    if (i < 5) {
+      EXPECT_EQ(value, 100 * i / 5) << i << " hits";
+    } else {
+      EXPECT_EQ(value, kCellOccupied);
+    }
+  }
+  EXPECT_EQ(value_at(map.visual_map(), -0.5, 0.025), kCellFree);  // the beam's way
+}
+
+TEST(ScanMap, ThePathingMapBlocksEveryCellWithinTheRobotRadius) {
+  ScanMap map{MapConfig{}};  // robot_radius 0.30 m = 6 cells
+  for (int i = 0; i < 5; ++i) map.integrate({-1.0, 0.025}, {center(0, 0)}, true);
+  const OccupancyMap pathing = map.pathing_map(10);
+  const auto at = [&](int col, int row) { return value_at(pathing, center(col, row).x(), center(col, row).y()); };
+  EXPECT_EQ(at(0, 0), kCellOccupied);
+  EXPECT_EQ(at(-6, 0), kCellOccupied);   // 0.30 m
+  EXPECT_EQ(at(4, 4), kCellOccupied);    // 0.28 m
+  EXPECT_EQ(at(0, 6), kCellOccupied);
+  EXPECT_NE(at(-7, 0), kCellOccupied);   // 0.35 m
+  EXPECT_EQ(at(-7, 0), kCellFree);       // ... and seen free by the beam
+  EXPECT_NE(at(5, 4), kCellOccupied);    // 0.32 m
+  EXPECT_EQ(at(7, 0), kCellUnknown);     // behind the obstacle: never seen
+}
+
+TEST(ScanMap, BeamsClearAnObstacleThatMovedAway) {
+  const auto room = testing::test_room();
+  const sim::Circle person{{0.32, 0.0}, 0.2};  // its front at x = 0.12
+  const Pose2 robot(-1.2, 0.0, 0.0);
+  for (const bool clearing : {true, false}) {
+    MapConfig config;
+    config.ray_clearing = clearing;
+    MapperConfig mc;
+    mc.map = config;
+    Mapper mapper(mc);
+    mapper.on_odometry(0, robot);  // the map frame is the room's
+    for (int i = 0; i < 10; ++i) mapper.on_scan(testing::scan_of(room, robot, 650, 0.0, 1, &person));
+    ASSERT_EQ(value_at(mapper.map().visual_map(), 0.125, 0.0), kCellOccupied);
+    for (int i = 0; i < 20; ++i) mapper.on_scan(testing::scan_of(room, robot));
+    const int visual = value_at(mapper.map().visual_map(), 0.125, 0.0);
+    const int pathing = value_at(mapper.map().pathing_map(), 0.125, 0.0);
+    if (clearing) {
+      EXPECT_EQ(visual, kCellFree);
+      EXPECT_EQ(pathing, kCellFree);
+    } else {
+      EXPECT_EQ(visual, kCellOccupied);
+      EXPECT_EQ(pathing, kCellOccupied);
+    }
+    EXPECT_EQ(value_at(mapper.map().visual_map(), 1.975, 0.0), kCellOccupied) << "the wall stays";
+  }
+}
+
+OccupancyMap visual_after_a_walk(const std::string& storage) {
+  MapperConfig c;
+  c.map.storage = storage;
+  c.map.dense_size = 80.0;  // the office's 30 x 30 m wherever it lies
+  Mapper mapper(c);
+  const auto world = sim::office_world();
+  Pose2 pose = world.start;
+  for (int i = 0; i < 20; ++i) {
+    mapper.on_odometry(i * 100000, pose);
+    LaserScan scan = testing::scan_of(world, pose, 650, 0.005, static_cast<unsigned>(i));
+    scan.utime = i * 100000;
+    mapper.on_scan(scan);
+    pose = pose * Pose2(0.1, 0.0, 0.02);
+  }
+  return mapper.map().visual_map();
+}
+
+TEST(ScanMap, SparseAndDenseStorageMakeTheSameMap) {
+  const OccupancyMap sparse = visual_after_a_walk("sparse");
+  const OccupancyMap dense = visual_after_a_walk("dense");
+  ASSERT_EQ(sparse.geometry().width(), dense.geometry().width());
+  ASSERT_EQ(sparse.geometry().height(), dense.geometry().height());
+  EXPECT_EQ(sparse.geometry().origin(), dense.geometry().origin());
+  EXPECT_EQ(sparse.cells(), dense.cells());
+  size_t obstacles = 0;
+  for (const auto v : sparse.cells()) obstacles += v == kCellOccupied;
+  EXPECT_GT(obstacles, 500u);
+}
+
+TEST(ScanMap, ADenseWindowDropsWhatLiesOutside) {
+  MapConfig c;
+  c.storage = "dense";
+  c.dense_size = 2.0;
+  ScanMap map(c);
+  map.integrate({0.0, 0.0}, {{0.5, 0.0}, {5.0, 0.0}}, true);
+  EXPECT_EQ(map.reference_size(), 1u);
+}
+
+TEST(ScanMap, SparseMemoryGrowsWithTheArea) {
+  ScanMap map{MapConfig{}};
+  map.integrate({0.0, 0.0}, {{0.5, 0.0}}, true);
+  const size_t small = map.memory_bytes();
+  map.integrate({0.0, 0.0}, {{20.5, 0.0}}, true);  // a 20 m beam: about 20 more blocks
+  EXPECT_GT(map.memory_bytes(), 10 * small / 2);
+  EXPECT_LT(map.memory_bytes(), 1u << 22);  // far from a dense 40 x 40 m window
+}
+
+class TempDir {
+ public:
+  TempDir() : path_(std::filesystem::temp_directory_path() / ("slamnav-mapper-" + std::to_string(::getpid()) + "-" +
+                                                              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string str() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+TEST(ScanMap, SaveThenLoadGivesTheSameMap) {
+  TempDir dir;
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto world = sim::office_world();
+  for (int i = 0; i < 5; ++i) {
+    mapper.on_odometry(i * 100000, Pose2(0.05 * i, 0, 0));
+    LaserScan scan = testing::scan_of(world, world.start * Pose2(0.05 * i, 0, 0), 650, 0.005, static_cast<unsigned>(i));
+    scan.utime = i * 100000;
+    mapper.on_scan(scan);
+  }
+  mapper.save(dir.str());
+  EXPECT_TRUE(std::filesystem::exists(dir.str() + "/visual.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir.str() + "/pathing.yaml"));
+  Mapper loaded = Mapper::load(dir.str(), c);
+  EXPECT_EQ(loaded.map().visual_map().cells(), mapper.map().visual_map().cells());
+  EXPECT_EQ(loaded.map().pathing_map().cells(), mapper.map().pathing_map().cells());
+  EXPECT_EQ(loaded.map().reference_size(), mapper.map().reference_size());
+  EXPECT_NEAR(loaded.map_from_odom().x, mapper.map_from_odom().x, 1e-5);
+  // Both go on alike: the next scan lands on the same pose.
+  auto next = testing::scan_of(world, world.start * Pose2(0.3, 0, 0), 650, 0.005, 9);
+  next.utime = 600000;
+  mapper.on_odometry(next.utime, Pose2(0.29, 0.01, 0));
+  loaded.on_odometry(next.utime, Pose2(0.29, 0.01, 0));
+  const auto a = mapper.on_scan(next).pose;
+  const auto b = loaded.on_scan(next).pose;
+  EXPECT_NEAR(a.x, b.x, 2e-3);  // normals are recomputed in another order: sub-millimetre
+  EXPECT_NEAR(a.y, b.y, 2e-3);
+}
+
+TEST(ScanMap, ATruncatedMapFileIsAClearError) {
+  TempDir dir;
+  ScanMap map{MapConfig{}};
+  map.integrate({0.0, 0.0}, {{1.0, 0.0}, {1.0, 0.5}}, true);
+  const std::string path = dir.str() + "/map.cells";
+  map.save_raw(path);
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 10);
+  try {
+    ScanMap::load_raw(path, MapConfig{});
+    FAIL() << "a truncated file loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << "P5 not a map\n";
+  EXPECT_THROW(ScanMap::load_raw(path, MapConfig{}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace slamnav::mapper
