@@ -18,7 +18,8 @@ target_link_libraries(slamnav_common PUBLIC
 
 # Map files (PNG + YAML, map_server convention): worlds, saved maps, map accuracy.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
-add_library(slamnav_map_io src/occupancy_map.cpp)
+find_package(ZLIB REQUIRED)
+add_library(slamnav_map_io src/occupancy_map.cpp src/grid_message.cpp)
 add_library(slamnav::map_io ALIAS slamnav_map_io)
 slamnav_set_warnings(slamnav_map_io)
-target_link_libraries(slamnav_map_io PUBLIC slamnav::common PRIVATE opencv_core opencv_imgcodecs)
+target_link_libraries(slamnav_map_io PUBLIC slamnav::common PRIVATE opencv_core opencv_imgcodecs ZLIB::ZLIB)

@@ -5,3 +5,4 @@ lcm_url udpm://239.255.76.67:7667?ttl=0
 sim    slamnav-sim --config {root}/deploy/scenarios/office_drive.yaml --devices {run}/devices --out {run}/sim
 lidar  slamnav-lidar --config {root}/deploy/config/lidar.yaml --device {run}/devices/ttyUSB0
 base   slamnav-base --config {root}/deploy/config/base.yaml --device {run}/devices/ttyACM0
+mapper slamnav-mapper --config {root}/deploy/config/mapper.yaml --map-dir {run}/map

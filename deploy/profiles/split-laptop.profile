@@ -2,3 +2,4 @@
 # arrive) and a status monitor, with LCM on the LAN (ttl=1).
 lcm_url udpm://239.255.76.67:7667?ttl=1
 status slamnav-status --config {root}/deploy/config/status.yaml
+mapper slamnav-mapper --config {root}/deploy/config/mapper.yaml --map-dir {run}/map

@@ -17,3 +17,6 @@ target_link_libraries(slamnav_mapper PUBLIC slamnav::common slamnav::map_io
   PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc)
 # GCC 12 reports -Warray-bounds inside Eigen's SSE code as PCL instantiates it (not our code).
 set_source_files_properties(pcl_icp.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds;-Wno-stringop-overread")
+
+slamnav_add_executable(slamnav-mapper main.cpp)
+target_link_libraries(slamnav-mapper PRIVATE slamnav_mapper)

@@ -16,20 +16,21 @@ ok=0
 for attempt in 1 2 3 4 5 6 7 8 9 10; do
   table=$("$bin/slamnav-status" --lcm-url "$url" --once 2)
   states=$(awk 'NR > 1 && $4 == "ok" { print $1 }' <<<"$table" | sort | tr '\n' ' ')
-  if [ "$states" = "base lidar sim " ] && grep -q "scans=[1-9]" <<<"$table"; then ok=1; break; fi
+  if [ "$states" = "base lidar mapper sim " ] && grep -q "scans=[1-9]" <<<"$table"; then ok=1; break; fi
 done
 echo "$table"
 [ "$ok" = 1 ] || fail "not every service ok with scans flowing: '$states'"
 
 "$root/deploy/slamnav" stop "$run" || fail "stop"
-for name in sim lidar base; do
+for name in sim lidar base mapper; do
   [ -s "$run/$name.log" ] || [ -e "$run/$name.log" ] || fail "no log for $name"
 done
 if ls "$run"/*.pid >/dev/null 2>&1; then fail "pid files left"; fi
 for pid in $(pgrep -f -- "--lcm-url $url" || true); do fail "process $pid still running"; done
 [ -f "$run/sim/world.png" ] || fail "the simulator wrote no world.png on SIGTERM"
+[ -f "$run/map/visual.png" ] || fail "the mapper saved no map on SIGTERM"
 "$bin/slamnav-offline" --method odometry --input "$run/run.lcm" --out "$run/offline" --log-level warn || fail "offline"
 scans=$(grep -o '"scans": [0-9]*' "$run/offline/stats.json" | grep -o '[0-9]*$')
 [ "${scans:-0}" -gt 0 ] || fail "the recording holds no scans"
-echo "PASS: 3 services ok, stopped cleanly, $scans scans recorded"
+echo "PASS: 4 services ok, stopped cleanly, $scans scans recorded"
 rm -rf "$run"

@@ -47,7 +47,7 @@ class ChildProcess {
   ~ChildProcess() {
     if (stdin_fd_ >= 0) close(stdin_fd_);
     if (stdout_fd_ >= 0) close(stdout_fd_);
-    if (pid_ > 0) {
+    if (pid_ > 0 && !exited_) {
       kill(pid_, SIGKILL);
       waitpid(pid_, nullptr, 0);
     }
@@ -74,16 +74,24 @@ class ChildProcess {
   std::string read_output(int timeout_ms) { return read_output_until("", timeout_ms); }
   // Waits for the exit; returns the exit code, or -1 if killed by a signal.
   int wait() {
-    int status = 0;
-    waitpid(pid_, &status, 0);
+    if (!exited_) waitpid(pid_, &status_, 0);
+    exited_ = true;
     pid_ = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
+  }
+  // True until the child has exited; after that wait() returns its code at once.
+  bool running() {
+    if (pid_ < 0 || exited_) return false;
+    const pid_t r = waitpid(pid_, &status_, WNOHANG);
+    exited_ = r == pid_;
+    return !exited_;
   }
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   // Sends `signal` and waits for the exit; returns the exit code, or -1 if killed by a signal.
   int stop(int signal = SIGTERM) {
+    if (exited_) return wait();
     kill(pid_, signal);
     int status = 0;
     waitpid(pid_, &status, 0);
@@ -93,6 +101,8 @@ class ChildProcess {
 
  private:
   pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
   int stdin_fd_ = -1;
   int stdout_fd_ = -1;
   std::string output_;

@@ -1,0 +1,141 @@
+// slamnav-mapper: LIDAR_SCAN + WHEEL_ODOMETRY -> POSE_ESTIMATE on every scan, MAP_VISUAL and
+// MAP_PATHING every publish_period of scan time, and the map saved into map_dir.
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "mapper.hpp"
+#include "mapper_service_config.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/grid_message.hpp"
+#include "slamnav/common/lcm_convert.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/service.hpp"
+#include "slamnav/laser_scan_t.hpp"
+#include "slamnav/pose_estimate_t.hpp"
+#include "slamnav/wheel_odometry_t.hpp"
+
+namespace {
+
+using slamnav::mapper::Mapper;
+using slamnav::mapper::MapperServiceConfig;
+using slamnav::mapper::TrackingStatus;
+
+Mapper make_mapper(const MapperServiceConfig& config) {
+  if (!config.load_map.empty()) {
+    spdlog::info("localising in the map in {}", config.load_map);
+    return Mapper::load(config.load_map, config.mapper);
+  }
+  if (config.resume && !config.map_dir.empty() && Mapper::has_saved_map(config.map_dir)) {
+    spdlog::info("resuming from the map saved in {}", config.map_dir);
+    return Mapper::load(config.map_dir, config.mapper);
+  }
+  return Mapper(config.mapper);
+}
+
+int8_t to_message_status(TrackingStatus s) {
+  switch (s) {
+    case TrackingStatus::kOk:
+      return slamnav::pose_estimate_t::STATUS_OK;
+    case TrackingStatus::kDegraded:
+      return slamnav::pose_estimate_t::STATUS_DEGRADED;
+    case TrackingStatus::kLost:
+      return slamnav::pose_estimate_t::STATUS_LOST;
+  }
+  return slamnav::pose_estimate_t::STATUS_LOST;
+}
+
+class MapperService {
+ public:
+  MapperService(const MapperServiceConfig& config, slamnav::LcmNode& node)
+      : config_(config), mapper_(make_mapper(config)), node_(node) {
+    node_.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
+      mapper_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
+    });
+    node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this, &MapperService::on_scan);
+    node_.on_shutdown([this] { save(); });
+  }
+
+ private:
+  void on_scan(const slamnav::laser_scan_t& msg) {
+    const slamnav::LaserScan scan = slamnav::from_message(msg);
+    const int64_t t0 = slamnav::monotonic_us();
+    const auto update = mapper_.on_scan(scan);
+    const double ms = static_cast<double>(slamnav::monotonic_us() - t0) / 1e3;
+    publish_pose(update);
+    if (update.status == TrackingStatus::kLost && last_status_ != TrackingStatus::kLost) {
+      node_.report_error(fmt::format("lost: {} poor matches in a row (quality {:.2f})", update.poor_in_a_row, update.fit.quality));
+    }
+    last_status_ = update.status;
+    if (scan.utime - last_publish_ >= static_cast<int64_t>(config_.publish_period * 1e6)) {
+      publish_maps(scan.utime);
+      last_publish_ = scan.utime;
+    }
+    if (!config_.map_dir.empty() && scan.utime - last_save_ >= static_cast<int64_t>(config_.save_period * 1e6)) {
+      if (last_save_ != 0) save();
+      last_save_ = scan.utime;
+    }
+    node_.set_detail(fmt::format("{} q={:.2f} {:.2f} ms ref={} mem={:.1f} MB", slamnav::mapper::to_string(update.status),
+                                 update.fit.quality, ms, mapper_.map().reference_size(),
+                                 static_cast<double>(mapper_.map().memory_bytes()) / 1e6));
+  }
+
+  void publish_pose(const slamnav::mapper::ScanUpdate& u) {
+    slamnav::pose_estimate_t p{};
+    p.utime = u.utime;
+    p.x = u.pose.x;
+    p.y = u.pose.y;
+    p.theta = slamnav::wrap_angle(u.pose.theta);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) p.covariance[r * 3 + c] = u.covariance(r, c);
+    }
+    p.source = config_.mapper.match.matcher;
+    p.status = to_message_status(u.status);
+    p.match_quality = static_cast<float>(u.fit.quality);
+    node_.publish(slamnav::channels::kPoseEstimate, p);
+  }
+
+  void publish_maps(int64_t utime) {
+    const auto& map = mapper_.map();
+    node_.publish(slamnav::channels::kMapVisual, slamnav::to_message(map.visual_map(config_.publish_margin), "visual", utime));
+    node_.publish(slamnav::channels::kMapPathing, slamnav::to_message(map.pathing_map(config_.publish_margin), "pathing", utime));
+  }
+
+  void save() {
+    if (config_.map_dir.empty() || mapper_.map().reference_size() == 0) return;
+    try {
+      mapper_.save(config_.map_dir);
+    } catch (const std::exception& e) {
+      node_.report_error(std::string("saving the map failed: ") + e.what());
+    }
+  }
+
+  MapperServiceConfig config_;
+  Mapper mapper_;
+  slamnav::LcmNode& node_;
+  int64_t last_publish_ = INT64_MIN / 2;
+  int64_t last_save_ = 0;
+  TrackingStatus last_status_ = TrackingStatus::kOk;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return slamnav::run_guarded("slamnav-mapper", [&] {
+    CLI::App app{"ICP mapper: pose estimates and occupancy maps from scans and odometry"};
+    slamnav::ServiceOptions options;
+    slamnav::add_service_options(app, options);
+    std::string map_dir, load_map;
+    app.add_option("--map-dir", map_dir, "save (and resume) the map here (overrides the config's map_dir)");
+    app.add_option("--load-map", load_map, "localise in this saved map (overrides load_map)");
+    app.parse(argc, argv);
+
+    auto config = slamnav::start_service<MapperServiceConfig>("mapper", options);
+    if (!map_dir.empty()) config.map_dir = map_dir;
+    if (!load_map.empty()) config.load_map = load_map;
+    slamnav::LcmNode node("mapper", slamnav::resolve_lcm_url(options.lcm_url));
+    slamnav::LcmNode::install_signal_handlers();
+    MapperService service(config, node);
+    return node.run();
+  });
+}

@@ -1,0 +1,29 @@
+#pragma once
+// slamnav-mapper's settings: the algorithm's (section `mapper`) and the service's own.
+#include <string>
+
+#include "mapper_config.hpp"
+
+namespace slamnav::mapper {
+
+struct MapperServiceConfig {
+  double publish_period = 1.0;   // s of scan time between MAP_VISUAL / MAP_PATHING messages
+  int publish_margin = 10;       // cells of unknown around the published window
+  std::string map_dir;           // where the map is saved ("" = never); a restart resumes from it
+  double save_period = 10.0;     // s of scan time between saves (and one at shutdown)
+  bool resume = true;            // start from the map in map_dir when there is one
+  std::string load_map;          // a saved map folder to localise in (with mapper.update_map)
+  MapperConfig mapper;
+  template <class V>
+  void visit(V& v) {
+    v("publish_period", publish_period, config::in_range(0.05, 3600.0));
+    v("publish_margin", publish_margin, config::in_range(0, 1000));
+    v("map_dir", map_dir);
+    v("save_period", save_period, config::in_range(0.1, 86400.0));
+    v("resume", resume);
+    v("load_map", load_map);
+    v.section("mapper", mapper);
+  }
+};
+
+}  // namespace slamnav::mapper

@@ -1,0 +1,105 @@
+// slamnav-mapper as a process fed by the simulator over LCM: its pose follows the truth, it
+// publishes both maps, saves on SIGTERM, and a restarted mapper resumes from the saved map.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "child_process.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/grid_message.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/pose2.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "slamnav/service_status_t.hpp"
+#include "slamnav/ground_truth_t.hpp"
+#include "slamnav/occupancy_grid_t.hpp"
+#include "slamnav/pose_estimate_t.hpp"
+#include "test_lcm_url.hpp"
+
+namespace {
+
+using slamnav::testing::ChildProcess;
+
+struct Observed {
+  std::vector<slamnav::ground_truth_t> truth;
+  std::vector<slamnav::pose_estimate_t> poses;
+  std::optional<slamnav::occupancy_grid_t> visual, pathing;
+};
+
+size_t count(const slamnav::OccupancyMap& map, uint8_t value) {
+  return static_cast<size_t>(std::count(map.cells().begin(), map.cells().end(), value));
+}
+
+class MapperService : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("slamnav-mapper-svc-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    // 12 s in the office's corridor: forward, a gentle turn, forward.
+    std::ofstream(dir_ / "drive.yaml") << "world: office\nduration: 12\ncommands: [5.0, 0.2, 0.0, 3.0, 0.2, 0.15, 4.0, 0.2, 0.0]\n";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Runs the simulator to its end at 4x with a mapper beside it; returns what was heard.
+  Observed run(const std::string& url) {
+    slamnav::LcmNode node("tester", url);
+    Observed seen;
+    node.subscribe<slamnav::ground_truth_t>(slamnav::channels::kGroundTruth, [&](const auto& g) { seen.truth.push_back(g); });
+    node.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, [&](const auto& p) { seen.poses.push_back(p); });
+    node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapVisual, [&](const auto& m) { seen.visual = m; });
+    node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing, [&](const auto& m) { seen.pathing = m; });
+    ChildProcess mapper({SLAMNAV_BIN_DIR "/slamnav-mapper", "--map-dir", (dir_ / "map").string(), "--lcm-url", url,
+                         "--log-level", "warn"});
+    // The mapper is up once it reports its status; only then may the scans flow.
+    bool up = false;
+    node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus, [&](const auto& s) { up |= s.name == "mapper"; });
+    const int64_t wait_until = slamnav::monotonic_us() + 10'000'000;
+    while (!up && slamnav::monotonic_us() < wait_until) node.spin_once(20);
+    EXPECT_TRUE(up) << "the mapper never reported";
+    ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--config", (dir_ / "drive.yaml").string(), "--speed", "4",
+                      "--lcm-url", url, "--log-level", "warn"});
+    const int64_t deadline = slamnav::monotonic_us() + 30'000'000;
+    while (slamnav::monotonic_us() < deadline && sim.running()) node.spin_once(10);
+    for (int i = 0; i < 20; ++i) node.spin_once(10);  // what is still in flight
+    EXPECT_EQ(sim.wait(), 0);
+    EXPECT_EQ(mapper.stop(SIGTERM), 0);
+    return seen;
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(MapperService, FollowsTheTruthPublishesMapsAndResumesAfterARestart) {
+  const std::string url = slamnav::testing::loopback_lcm_url();
+  const Observed first = run(url);
+  ASSERT_GT(first.poses.size(), 80u);
+  ASSERT_FALSE(first.truth.empty());
+  // The map frame is where the robot started.
+  const slamnav::Pose2 start(first.truth.front().x, first.truth.front().y, first.truth.front().theta);
+  const auto& last = first.poses.back();
+  const slamnav::ground_truth_t* truth_then = nullptr;
+  for (const auto& g : first.truth) {
+    if (g.utime <= last.utime) truth_then = &g;
+  }
+  ASSERT_NE(truth_then, nullptr);
+  const slamnav::Pose2 truth = start.inverse() * slamnav::Pose2(truth_then->x, truth_then->y, truth_then->theta);
+  EXPECT_NEAR(last.x, truth.x, 0.05);
+  EXPECT_NEAR(last.y, truth.y, 0.05);
+  EXPECT_EQ(last.status, int8_t{slamnav::pose_estimate_t::STATUS_OK});
+  ASSERT_TRUE(first.visual && first.pathing);
+  const auto visual = slamnav::from_message(*first.visual);
+  const auto pathing = slamnav::from_message(*first.pathing);
+  EXPECT_GT(count(visual, slamnav::kCellOccupied), 300u);
+  EXPECT_GT(count(pathing, slamnav::kCellOccupied), 3 * count(visual, slamnav::kCellOccupied)) << "inflated by 30 cm";
+  ASSERT_TRUE(std::filesystem::exists(dir_ / "map" / "map.cells")) << "saved at SIGTERM";
+  ASSERT_TRUE(std::filesystem::exists(dir_ / "map" / "visual.png"));
+
+  // A restarted mapper starts from the saved map: its first map already holds the first run's.
+  const Observed second = run(url);
+  ASSERT_TRUE(second.visual);
+  EXPECT_GE(count(slamnav::from_message(*second.visual), slamnav::kCellOccupied), count(visual, slamnav::kCellOccupied));
+}
+
+}  // namespace
