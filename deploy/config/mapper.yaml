@@ -47,3 +47,4 @@ mapper:
   range_min: 0.15
   range_max: 25
   odometry_buffer: 5
+  initial_pose: []

@@ -8,14 +8,16 @@
 namespace slamnav::eval {
 namespace {
 
-// Distance from `point` to the first occupied cell along `direction`.
+// Distance from `point` along `direction` to the first occupied cell's centre. A mapped wall
+// surface lies somewhere inside the cells its beams ended in; the centre is the unbiased
+// guess (the cell's near edge would make every span about a cell short).
 std::optional<double> to_wall(const OccupancyMap& map, const Eigen::Vector2d& point, double direction, double max_length) {
   const double step = map.geometry().resolution() / 4.0;
   const Eigen::Vector2d d(std::cos(direction), std::sin(direction));
   for (double t = 0.0; t <= max_length; t += step) {
     const Cell c = map.geometry().world_to_cell(point + t * d);
     if (!map.geometry().contains(c)) return std::nullopt;
-    if (map.at(c) == kCellOccupied) return std::max(0.0, t - step / 2.0);
+    if (map.at(c) == kCellOccupied) return std::max(0.0, (map.geometry().cell_center(c) - point).dot(d));
   }
   return std::nullopt;
 }

@@ -18,8 +18,8 @@ struct FeatureSpan {
   double length = 0.0;                              // true wall-to-wall distance (m)
 };
 
-// Wall-to-wall distance through `point` along `direction` in `map`: each side ends half way
-// between the last free sample and the first occupied one (samples every resolution / 4).
+// Wall-to-wall distance through `point` along `direction` in `map`: each side ends at the
+// centre of the first occupied cell, projected on the direction (samples every resolution / 4).
 // nullopt when a side meets no wall within max_length or leaves the map.
 std::optional<double> measure_span(const OccupancyMap& map, const Eigen::Vector2d& point, double direction,
                                    double max_length = 100.0);

@@ -73,9 +73,12 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   if (last_pose_ && last_odometry_ && odometry) {
     prior = *last_pose_ * between(*last_odometry_, *odometry);
   } else if (odometry) {
+    if (map_.reference_size() == 0) map_from_odom_ = config_.initial() * odometry->inverse();  // a new map
     prior = map_from_odom_ * *odometry;
   } else if (last_pose_) {
     prior = *last_pose_;
+  } else if (map_.reference_size() == 0) {
+    prior = config_.initial();
   }
   const auto points = scan_points(scan);
   ScanUpdate update = localise(points, prior);

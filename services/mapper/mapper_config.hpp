@@ -1,6 +1,9 @@
 #pragma once
 // Settings of the ICP mapper (thesis 3.5 and what goes beyond it); docs/mapper.md explains each.
 #include <string>
+#include <vector>
+
+#include "slamnav/common/pose2.hpp"
 
 #include "slamnav/common/config.hpp"
 
@@ -97,6 +100,10 @@ struct MapperConfig {
   double range_min = 0.15;       // m, closer samples are dropped (the robot's own body)
   double range_max = 25.0;       // m
   double odometry_buffer = 5.0;  // s of odometry kept for interpolation
+  // The robot's pose in the map frame at the first scan of a new map (e.g. a simulator's start,
+  // so the map is in world coordinates); empty = the origin.
+  std::vector<double> initial_pose = {};
+  Pose2 initial() const { return initial_pose.size() == 3 ? Pose2(initial_pose[0], initial_pose[1], initial_pose[2]) : Pose2(); }
   template <class V>
   void visit(V& v) {
     v.section("map", map);
@@ -108,6 +115,9 @@ struct MapperConfig {
     v("range_min", range_min, config::in_range(0.0, 100.0));
     v("range_max", range_max, config::in_range(0.1, 1000.0));
     v("odometry_buffer", odometry_buffer, config::in_range(0.1, 600.0));
+    v("initial_pose", initial_pose, [](const std::vector<double>& p) {
+      return p.empty() || p.size() == 3 ? std::string{} : std::string("must be [x, y, theta] or empty");
+    });
   }
 };
 

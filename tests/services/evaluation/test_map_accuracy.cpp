@@ -8,15 +8,16 @@
 using namespace slamnav;
 
 namespace {
-// A 4 x 3 m room with 5 cm walls on a 5 cm grid, origin (-1, -1).
+// A 4 x 3 m room on a 5 cm grid whose cell centres fall on the walls (origin -1.025), as a
+// scanner maps thin walls: the cells the surface passes through are occupied.
 OccupancyMap room() {
-  OccupancyMap map(GridGeometry(0.05, {-1.0, -1.0}, 140, 120), kCellFree);
+  OccupancyMap map(GridGeometry(0.05, {-1.025, -1.025}, 140, 120), kCellFree);
   for (int c = 0; c < 140; ++c) {
     for (int r = 0; r < 120; ++r) {
       const Eigen::Vector2d p = map.geometry().cell_center({c, r});
-      const bool inside = p.x() > 0.0 && p.x() < 4.0 && p.y() > 0.0 && p.y() < 3.0;
-      const bool wall = !inside && p.x() > -0.05 && p.x() < 4.05 && p.y() > -0.05 && p.y() < 3.05;
-      map.at({c, r}) = wall ? kCellOccupied : (inside ? kCellFree : kCellUnknown);
+      const bool inside = p.x() > 0.01 && p.x() < 3.99 && p.y() > 0.01 && p.y() < 2.99;
+      const bool within = p.x() > -0.01 && p.x() < 4.01 && p.y() > -0.01 && p.y() < 3.01;
+      map.at({c, r}) = inside ? kCellFree : (within ? kCellOccupied : kCellUnknown);
     }
   }
   return map;
@@ -28,8 +29,8 @@ TEST(MapAccuracy, MeasuresWallToWallWithinACell) {
   const auto width = eval::measure_span(map, {1.3, 1.7}, 0.0);
   const auto height = eval::measure_span(map, {2.2, 0.4}, M_PI / 2);
   ASSERT_TRUE(width && height);
-  EXPECT_NEAR(*width, 4.0, 0.05);
-  EXPECT_NEAR(*height, 3.0, 0.05);
+  EXPECT_NEAR(*width, 4.0, 0.01);
+  EXPECT_NEAR(*height, 3.0, 0.01);
   const auto diagonal = eval::measure_span(map, {2.0, 1.5}, std::atan2(3.0, 4.0));
   ASSERT_TRUE(diagonal);
   EXPECT_NEAR(*diagonal, 5.0, 0.1);

@@ -9,3 +9,10 @@ slamnav_add_gtest(test_mapper_service test_mapper_service.cpp)
 target_link_libraries(test_mapper_service PRIVATE slamnav::map_io)
 target_compile_definitions(test_mapper_service PRIVATE SLAMNAV_BIN_DIR="$<TARGET_FILE_DIR:slamnav-mapper>")
 add_dependencies(test_mapper_service slamnav-mapper slamnav-sim)
+
+slamnav_add_gtest(test_mapper_scenarios test_mapper_scenarios.cpp)
+target_link_libraries(test_mapper_scenarios PRIVATE slamnav_evaluation)
+target_compile_definitions(test_mapper_scenarios PRIVATE
+  SLAMNAV_BIN_DIR="$<TARGET_FILE_DIR:slamnav-mapper>"
+  SLAMNAV_SCENARIOS="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+add_dependencies(test_mapper_scenarios slamnav-sim slamnav-offline)

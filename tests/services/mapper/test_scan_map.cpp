@@ -59,8 +59,8 @@ TEST(ScanMap, BeamsClearAnObstacleThatMovedAway) {
     config.ray_clearing = clearing;
     MapperConfig mc;
     mc.map = config;
+    mc.initial_pose = {robot.x, robot.y, robot.theta};  // the map frame is the room's
     Mapper mapper(mc);
-    mapper.on_odometry(0, robot);  // the map frame is the room's
     for (int i = 0; i < 10; ++i) mapper.on_scan(testing::scan_of(room, robot, 650, 0.0, 1, &person));
     ASSERT_EQ(value_at(mapper.map().visual_map(), 0.125, 0.0), kCellOccupied);
     for (int i = 0; i < 20; ++i) mapper.on_scan(testing::scan_of(room, robot));

@@ -1,0 +1,99 @@
+// The thesis's accuracy tests on simulated runs, end to end through the tools a user runs:
+// slamnav-sim writes an LCM log, slamnav-offline runs the mapper over it, and the results
+// are compared with the simulator's truth.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "child_process.hpp"
+#include "map_accuracy.hpp"
+#include "metrics.hpp"
+#include "slamnav/common/occupancy_map.hpp"
+#include "test_lcm_url.hpp"
+#include "trajectory_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using slamnav::testing::ChildProcess;
+
+class MapperScenario : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("slamnav-mapper-scenario-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Simulates the scenario as fast as possible into run.lcm, then runs `method` over it with
+  // the map frame set to the world's (initial_pose = the scenario's start).
+  void simulate(const std::string& scenario) {
+    ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--speed", "0", "--config", scenario, "--log",
+                      (dir_ / "run.lcm").string(), "--out", (dir_ / "sim").string(), "--lcm-url",
+                      slamnav::testing::loopback_lcm_url(), "--log-level", "warn"});
+    ASSERT_EQ(sim.wait(), 0);
+  }
+  fs::path run_method(const std::string& method, const std::vector<double>& start) {
+    const fs::path out = dir_ / method;
+    std::ofstream(dir_ / "offline.yaml") << "mapper:\n  initial_pose: [" << start[0] << ", " << start[1] << ", " << start[2]
+                                         << "]\n";
+    ChildProcess run({SLAMNAV_BIN_DIR "/slamnav-offline", "--method", method, "--input", (dir_ / "run.lcm").string(),
+                      "--config", (dir_ / "offline.yaml").string(), "--out", out.string(), "--log-level", "warn"});
+    EXPECT_EQ(run.wait(), 0);
+    return out;
+  }
+  fs::path dir_;
+};
+
+// 10 laps of the 2 m circle with a 5 s stop at the start line after each; a cable on the far side.
+TEST_F(MapperScenario, CircleTestErrorAtTheStartLineIsWithinTwoCentimetres) {
+  simulate(SLAMNAV_SCENARIOS "/circle_10_laps.yaml");
+  const auto truth = slamnav::eval::read_trajectory((dir_ / "sim" / "ground_truth.txt").string());
+  const auto estimate = slamnav::eval::read_trajectory((run_method("icp", {2.0, 5.0, 0.0}) / "trajectory.txt").string());
+  ASSERT_FALSE(truth.empty());
+  ASSERT_FALSE(estimate.empty());
+  const int64_t t0 = truth.front().utime;
+  double sum_x = 0.0, sum_y = 0.0, sum = 0.0, worst = 0.0;
+  constexpr int kLaps = 10;
+  for (int lap = 0; lap < kLaps; ++lap) {
+    // The middle of the stop after lap `lap`: 31.416 s per lap, 5 s per stop.
+    const int64_t t = t0 + static_cast<int64_t>(((lap + 1) * 31.416 + lap * 5.0 + 2.5) * 1e6);
+    const auto e = slamnav::eval::pose_at(estimate, t, 200000);
+    const auto g = slamnav::eval::pose_at(truth, t, 200000);
+    ASSERT_TRUE(e && g) << "no pose at the stop after lap " << lap + 1;
+    const double dx = std::abs(e->x - g->x), dy = std::abs(e->y - g->y);
+    sum_x += dx;
+    sum_y += dy;
+    sum += std::hypot(dx, dy);
+    worst = std::max(worst, std::hypot(dx, dy));
+    std::printf("lap %2d: |dx| %.1f mm  |dy| %.1f mm\n", lap + 1, dx * 1e3, dy * 1e3);
+  }
+  std::printf("mean |dx| %.1f mm, mean |dy| %.1f mm, largest %.1f mm\n", sum_x / kLaps * 1e3, sum_y / kLaps * 1e3,
+              worst * 1e3);
+  EXPECT_LE(sum / kLaps, 0.02);
+}
+
+// The scripted corridor drive: walls 30 m apart in the map within 5 cm of the truth.
+TEST_F(MapperScenario, OfficeMapDistancesAreWithinFiveCentimetres) {
+  simulate(SLAMNAV_SCENARIOS "/office_drive.yaml");
+  const auto out = run_method("icp", {2.0, 15.0, 0.0});
+  const auto map = slamnav::load_map((out / "visual.yaml").string());
+  const auto errors = slamnav::eval::map_accuracy(map, slamnav::eval::read_spans((dir_ / "sim" / "spans.txt").string()));
+  int measured = 0;
+  double longest = 0.0;
+  for (const auto& e : errors) {
+    if (!e.measured) continue;  // the drive does not see every room
+    ++measured;
+    longest = std::max(longest, e.truth);
+    std::printf("%-16s truth %.3f m  map %.3f m\n", e.name.c_str(), e.truth, *e.measured);
+    EXPECT_LE(std::abs(e.error()), 0.05 + 1e-9) << e.name;
+  }
+  EXPECT_GE(measured, 3);
+  EXPECT_GE(longest, 25.0);
+}
+
+}  // namespace
