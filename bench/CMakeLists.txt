@@ -28,3 +28,6 @@ target_compile_definitions(bench_eval PRIVATE
   SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets"
   SLAMNAV_DOCS="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(bench_eval slamnav-offline slamnav-sim)
+slamnav_add_bench(bench_mapper bench_mapper.cpp)
+target_link_libraries(bench_mapper PRIVATE slamnav_mapper slamnav_sim slamnav_evaluation)
+target_compile_definitions(bench_mapper PRIVATE SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets")

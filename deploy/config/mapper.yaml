@@ -26,7 +26,7 @@ mapper:
     max_correspondence: 0.3
     min_correspondence: 0.3
     point_to_point_iterations: 10
-    robust_scale: 0.05
+    robust_scale: 0.15
     prior_weight: 0.001
     inlier_distance: 0.1
     min_quality: 0.5

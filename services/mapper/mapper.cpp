@@ -73,7 +73,8 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   if (last_pose_ && last_odometry_ && odometry) {
     prior = *last_pose_ * between(*last_odometry_, *odometry);
   } else if (odometry) {
-    if (map_.reference_size() == 0) map_from_odom_ = config_.initial() * odometry->inverse();  // a new map
+    // A new map with an initial pose: put the odometry frame where that pose says.
+    if (map_.reference_size() == 0 && !config_.initial_pose.empty()) map_from_odom_ = config_.initial() * odometry->inverse();
     prior = map_from_odom_ * *odometry;
   } else if (last_pose_) {
     prior = *last_pose_;

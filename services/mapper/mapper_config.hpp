@@ -45,7 +45,9 @@ struct MatchConfig {
   double max_correspondence = 0.3;  // m, first iterations; shrinks to min_correspondence
   double min_correspondence = 0.3;  // m (equal to max: no shrinking; shrinking drifted more on the carmen logs)
   int point_to_point_iterations = 10;  // the first iterations match point to point (wider basin)
-  double robust_scale = 0.05;    // m, least Cauchy weight scale (it follows half the gate down to this)
+  // m, Cauchy weight scale. Tighter (0.05) matched single simulated scans 0.3 mm better but
+  // drifted more on every cluttered real log (docs/mapper.md).
+  double robust_scale = 0.15;
   double prior_weight = 1e-3;    // pull towards the odometry prior (keeps corridors well posed)
   double inlier_distance = 0.10; // m, a point nearer than this to its match is an inlier
   double min_quality = 0.5;      // inlier share of the covered points below which a match is poor
@@ -101,7 +103,7 @@ struct MapperConfig {
   double range_max = 25.0;       // m
   double odometry_buffer = 5.0;  // s of odometry kept for interpolation
   // The robot's pose in the map frame at the first scan of a new map (e.g. a simulator's start,
-  // so the map is in world coordinates); empty = the origin.
+  // so the map is in world coordinates); empty = the map frame is the odometry frame.
   std::vector<double> initial_pose = {};
   Pose2 initial() const { return initial_pose.size() == 3 ? Pose2(initial_pose[0], initial_pose[1], initial_pose[2]) : Pose2(); }
   template <class V>

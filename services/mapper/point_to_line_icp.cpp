@@ -47,10 +47,8 @@ MatchResult PointToLineIcp::match(const ScanMap& map, const std::vector<Eigen::V
     const double f = std::min(1.0, 2.0 * it / std::max(1, config_.max_iterations));
     const double gate = config_.max_correspondence + f * (config_.min_correspondence - config_.max_correspondence);
     const double gate2 = gate * gate;
-    // Point-to-point first: a wider basin for a poor prior; point-to-line then slides along walls.
     const bool point_to_point = it < config_.point_to_point_iterations;
-    const double k = std::max(config_.robust_scale, 0.5 * gate);
-    const double k2 = k * k;
+    const double k2 = config_.robust_scale * config_.robust_scale;
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     h.setZero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();

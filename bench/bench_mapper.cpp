@@ -1,0 +1,205 @@
+// The mapper's speed and accuracy, ours against PCL's ICP on the same scans and maps:
+//  - simulated: 650-point scans of the office against a reference cloud of the whole office
+//    (mapped from a grid of true poses), guesses off by ~5 cm / 2 degrees;
+//  - real: Intel Research Lab scans (carmen-corrected) against a map built at the corrected poses;
+//  - the whole per-scan update (match + map update with ray clearing) along a simulated drive.
+#include <spdlog/fmt/fmt.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "bench_support.hpp"
+#include "mapper.hpp"
+#include "readers.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "world.hpp"
+
+namespace {
+
+using namespace slamnav;
+using mapper::MapperConfig;
+using mapper::ScanMap;
+
+LaserScan scan_of(const sim::World& world, const Pose2& pose, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, 0.008);
+  LaserScan scan;
+  scan.range_max = 25.0f;
+  for (int i = 0; i < 650; ++i) {
+    const double a = wrap_angle(-2.0 * M_PI * i / 650);
+    const auto r = world.cast(pose.translation(), pose.theta + a, scan.range_max);
+    scan.push_back(r ? static_cast<float>(*r + noise(rng)) : 0.0f, static_cast<float>(a), 200);
+  }
+  return scan;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
+}
+
+struct Query {
+  std::vector<Eigen::Vector2d> points;  // robot frame
+  Pose2 truth, guess;
+};
+
+struct Result {
+  std::vector<double> ms, error_mm, error_mdeg;
+};
+
+Result run_matcher(const std::string& name, const ScanMap& map, const std::vector<Query>& queries) {
+  mapper::MatchConfig c;
+  c.matcher = name;
+  auto matcher = mapper::make_matcher(c);
+  Result r;
+  matcher->match(map, queries.front().points, queries.front().guess);  // builds PCL's k-d tree outside the timing
+  for (const auto& q : queries) {
+    const int64_t t0 = monotonic_us();
+    const auto m = matcher->match(map, q.points, q.guess);
+    r.ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
+    r.error_mm.push_back((m.pose.translation() - q.truth.translation()).norm() * 1e3);
+    r.error_mdeg.push_back(std::abs(wrap_angle(m.pose.theta - q.truth.theta)) * 180.0 / M_PI * 1e3);
+  }
+  return r;
+}
+
+Pose2 perturbed(const Pose2& p, std::mt19937& rng) {
+  std::normal_distribution<double> xy(0.0, 0.05), th(0.0, 2.0 * M_PI / 180.0);
+  return Pose2(p.x + xy(rng), p.y + xy(rng), wrap_angle(p.theta + th(rng)));
+}
+
+// Four copies of the office side by side (60 x 60 m, ~44 000 reference points: the size of
+// the thesis's final map), so the reference is as large as a real one.
+sim::World four_offices() {
+  const sim::World office = sim::office_world();
+  sim::World w = office;
+  for (const Eigen::Vector2d& shift : {Eigen::Vector2d(31.0, 0.0), Eigen::Vector2d(0.0, 31.0), Eigen::Vector2d(31.0, 31.0)}) {
+    for (auto s : office.segments) {
+      s.a += shift;
+      s.b += shift;
+      w.segments.push_back(s);
+    }
+    for (auto c : office.circles) {
+      c.centre += shift;
+      w.circles.push_back(c);
+    }
+  }
+  return w;
+}
+
+// The world mapped from true poses every 0.5 m wherever the robot fits.
+ScanMap office_reference(const sim::World& world, std::vector<Pose2>& free_poses, std::mt19937& rng) {
+  MapperConfig c;
+  mapper::Mapper helper(c);
+  ScanMap map(c.map);
+  const auto [lo, hi] = world.bounds();
+  for (double x = lo.x() + 0.5; x < hi.x(); x += 0.5) {
+    for (double y = lo.y() + 0.5; y < hi.y(); y += 0.5) {
+      if (world.clearance({x, y}) < 0.4) continue;
+      const Pose2 pose(x, y, 0.0);
+      free_poses.push_back(pose);
+      std::vector<Eigen::Vector2d> w;
+      transform_points(pose, helper.scan_points(scan_of(world, pose, rng)), w);
+      map.integrate(pose.translation(), w, true);
+    }
+  }
+  map.refresh_normals();
+  return map;
+}
+
+void report_pair(const std::string& label, const Result& ours, const Result& pcl, bool headline) {
+  std::printf("%-10s %-8s %9.3f %9.3f %9.2f %9.2f %9.1f\n", label.c_str(), "icp", median(ours.ms), percentile(ours.ms, 0.95),
+              median(ours.error_mm), percentile(ours.error_mm, 0.95), median(ours.error_mdeg));
+  std::printf("%-10s %-8s %9.3f %9.3f %9.2f %9.2f %9.1f\n", label.c_str(), "icp-pcl", median(pcl.ms), percentile(pcl.ms, 0.95),
+              median(pcl.error_mm), percentile(pcl.error_mm, 0.95), median(pcl.error_mdeg));
+  const std::string prefix = headline ? "mapper." : "mapper." + label + ".";
+  bench::report_figure(prefix + "icp_ms_median", median(ours.ms), "ms");
+  bench::report_figure(prefix + "icp_pcl_ms_median", median(pcl.ms), "ms");
+  bench::report_figure(prefix + "icp_speedup_vs_pcl", median(pcl.ms) / median(ours.ms), "x");
+  bench::report_figure(prefix + "icp_error_mm_median", median(ours.error_mm), "mm");
+  bench::report_figure(prefix + "icp_pcl_error_mm_median", median(pcl.error_mm), "mm");
+}
+
+void simulated(std::mt19937& rng) {
+  const auto world = four_offices();
+  std::vector<Pose2> free_poses;
+  const ScanMap map = office_reference(world, free_poses, rng);
+  std::printf("simulated offices: reference cloud of %zu points, %.1f MB of map\n", map.reference_size(),
+              static_cast<double>(map.memory_bytes()) / 1e6);
+  bench::report_figure("mapper.reference_points", static_cast<double>(map.reference_size()), "points");
+  MapperConfig c;
+  mapper::Mapper helper(c);
+  std::vector<Query> queries;
+  std::uniform_int_distribution<size_t> pick(0, free_poses.size() - 1);
+  std::uniform_real_distribution<double> heading(-M_PI, M_PI), shift(-0.2, 0.2);
+  while (queries.size() < 300) {
+    const Pose2& base = free_poses[pick(rng)];
+    const Pose2 truth(base.x + shift(rng), base.y + shift(rng), heading(rng));
+    if (world.clearance(truth.translation()) < 0.3) continue;
+    queries.push_back({helper.scan_points(scan_of(world, truth, rng)), truth, perturbed(truth, rng)});
+  }
+  report_pair("simulated", run_matcher("icp", map, queries), run_matcher("icp-pcl", map, queries), true);
+}
+
+void real(const std::string& datasets, std::mt19937& rng) {
+  const auto data = eval::read_dataset(datasets + "/carmen-corrected/intel-corrected.log.gz");
+  MapperConfig c;
+  mapper::Mapper helper(c);
+  ScanMap map(c.map);
+  std::vector<Query> queries;
+  Pose2 pose;
+  for (const auto& e : data.events) {
+    if (e.kind == eval::Event::Kind::kOdometry) pose = e.odometry.pose;  // the corrected pose
+    if (e.kind != eval::Event::Kind::kScan) continue;
+    auto points = helper.scan_points(e.scan);
+    std::vector<Eigen::Vector2d> w;
+    transform_points(pose, points, w);
+    map.integrate(pose.translation(), w, true);
+    queries.push_back({std::move(points), pose, perturbed(pose, rng)});
+  }
+  map.refresh_normals();
+  std::printf("intel (real): %zu scans against a reference cloud of %zu points\n", queries.size(), map.reference_size());
+  report_pair("intel", run_matcher("icp", map, queries), run_matcher("icp-pcl", map, queries), false);
+}
+
+// The full update per scan (prior, deskew, match, map update with ray clearing) along a drive
+// down the office corridor at 0.2 m/s, 10 scans/s, with 5 % odometry scale error.
+void scan_total(std::mt19937& rng) {
+  const auto world = sim::office_world();
+  MapperConfig c;
+  c.initial_pose = {2.0, 15.0, 0.0};
+  mapper::Mapper m(c);
+  std::vector<double> ms;
+  for (int i = 0; i < 800; ++i) {
+    const int64_t t = i * 100000;
+    const Pose2 truth(2.0 + 0.02 * i, 15.0 + 0.3 * std::sin(i * 0.01), 0.0);
+    m.on_odometry(t, Pose2(0.021 * i, 0.0, 0.0));
+    LaserScan scan = scan_of(world, truth, rng);
+    scan.utime = t;
+    const int64_t t0 = monotonic_us();
+    m.on_scan(scan);
+    ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
+  }
+  std::printf("\nper-scan update along the corridor: median %.3f ms, p95 %.3f ms, max %.3f ms; map %.1f MB, %zu points\n",
+              median(ms), percentile(ms, 0.95), *std::max_element(ms.begin(), ms.end()),
+              static_cast<double>(m.map().memory_bytes()) / 1e6, m.map().reference_size());
+  bench::report_figure("mapper.scan_total_ms_median", median(ms), "ms");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string datasets = argc > 1 ? argv[1] : SLAMNAV_DATASETS;
+  std::mt19937 rng(7);
+  std::printf("%-10s %-8s %9s %9s %9s %9s %9s\n", "scans", "matcher", "ms_med", "ms_p95", "err_mm", "err_p95", "mdeg_med");
+  simulated(rng);
+  real(datasets, rng);
+  scan_total(rng);
+  return 0;
+}
