@@ -27,7 +27,7 @@ target_link_libraries(slamnav_evaluation PUBLIC slamnav::common slamnav::map_io 
 # The methods by name: the evaluation tools plus every service's algorithm library.
 add_library(slamnav_offline_methods offline_methods.cpp)
 slamnav_set_warnings(slamnav_offline_methods)
-target_link_libraries(slamnav_offline_methods PUBLIC slamnav_evaluation slamnav_mapper)
+target_link_libraries(slamnav_offline_methods PUBLIC slamnav_evaluation slamnav_mapper slamnav_landmarks)
 
 slamnav_add_executable(slamnav-offline offline_main.cpp)
 target_link_libraries(slamnav-offline PRIVATE slamnav_offline_methods)

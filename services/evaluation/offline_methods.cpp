@@ -1,7 +1,10 @@
 #include "offline_methods.hpp"
 
+#include <fstream>
 #include <stdexcept>
 
+#include "corner_extractor.hpp"
+#include "landmark_slam.hpp"
 #include "mapper.hpp"
 
 namespace slamnav::eval {
@@ -34,6 +37,51 @@ class MapperMethod : public OfflineMethod {
   Pose2 pose_;
 };
 
+// The landmark service's library: corners from scans, or a log's own landmark observations.
+class LandmarkMethod : public OfflineMethod {
+ public:
+  explicit LandmarkMethod(const landmarks::LandmarkSlamConfig& config)
+      : config_(config), extractor_(config.extraction), slam_(landmarks::make_landmark_slam(config.filter)) {}
+  void on_odometry(int64_t, const OdometryReading& odometry) override { slam_->on_odometry(odometry.pose); }
+  Pose2 on_scan(const LaserScan& scan) override { return pose_ = slam_->update(extractor_.extract(scan).corners).pose; }
+  Pose2 on_landmarks(int64_t, const std::vector<LandmarkObservation>& seen) override {
+    std::vector<landmarks::Observation> obs;
+    const auto& x = config_.extraction;
+    for (const auto& s : seen) {
+      landmarks::Observation o;
+      o.range = s.range;
+      o.bearing = s.bearing;
+      o.id = s.id;
+      o.covariance = Eigen::Vector2d(x.range_sigma * x.range_sigma, x.bearing_sigma * x.bearing_sigma).asDiagonal();
+      obs.push_back(o);
+    }
+    return pose_ = slam_->update(obs).pose;
+  }
+  // landmarks.txt: "id x y cov_xx cov_xy cov_yy" per landmark of the best particle.
+  void write_outputs(const std::string& dir) const override {
+    std::ofstream out(dir + "/landmarks.txt");
+    out << "# id x y cov_xx cov_xy cov_yy\n";
+    for (const auto& l : slam_->landmarks()) {
+      out << l.id << ' ' << l.mean.x() << ' ' << l.mean.y() << ' ' << l.covariance(0, 0) << ' ' << l.covariance(0, 1) << ' '
+          << l.covariance(1, 1) << '\n';
+    }
+  }
+
+ private:
+  landmarks::LandmarkSlamConfig config_;
+  landmarks::CornerExtractor extractor_;
+  std::unique_ptr<landmarks::LandmarkSlam> slam_;
+  Pose2 pose_;
+};
+
+MethodFactory landmarks_with(const std::string& method) {
+  return [method](const OfflineConfig& config) {
+    landmarks::LandmarkSlamConfig c = config.landmarks;
+    c.filter.method = method;
+    return std::make_unique<LandmarkMethod>(c);
+  };
+}
+
 MethodFactory mapper_with(const std::string& matcher) {
   return [matcher](const OfflineConfig& config) {
     mapper::MapperConfig c = config.mapper;
@@ -49,6 +97,9 @@ const std::map<std::string, MethodFactory>& offline_methods() {
       {"odometry", [](const OfflineConfig&) { return std::make_unique<OdometryMethod>(); }},
       {"icp", mapper_with("icp")},
       {"icp-pcl", mapper_with("icp-pcl")},
+      {"fastslam1", landmarks_with("fastslam1")},
+      {"fastslam2", landmarks_with("fastslam2")},
+      {"simpleslam", landmarks_with("simpleslam")},
   };
   return methods;
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "landmark_config.hpp"
 #include "mapper_config.hpp"
 #include "odometry_noise.hpp"
 #include "offline_runner.hpp"
@@ -15,10 +16,12 @@ namespace slamnav::eval {
 struct OfflineConfig {
   OdometryNoise odometry_noise;
   mapper::MapperConfig mapper;  // methods icp and icp-pcl (the matcher is set by the method name)
+  landmarks::LandmarkSlamConfig landmarks;  // fastslam1, fastslam2, simpleslam (filter.method set by the name)
   template <class V>
   void visit(V& v) {
     v.section("odometry_noise", odometry_noise);
     v.section("mapper", mapper);
+    v.section("landmarks", landmarks);
   }
 };
 

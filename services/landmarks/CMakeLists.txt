@@ -1,0 +1,10 @@
+# Landmark SLAM algorithms (no LCM): corner extraction, FastSLAM 1/2, SimpleSLAM.
+add_library(slamnav_landmarks
+  corner_extractor.cpp
+  landmark_slam.cpp
+  resampling.cpp
+  fastslam.cpp
+  simple_slam.cpp)
+slamnav_set_warnings(slamnav_landmarks)
+target_include_directories(slamnav_landmarks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slamnav_landmarks PUBLIC slamnav::common)

@@ -1,0 +1,2 @@
+slamnav_add_gtest(test_landmarks test_landmarks.cpp)
+target_link_libraries(test_landmarks PRIVATE slamnav_landmarks slamnav_sim)
