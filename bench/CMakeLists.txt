@@ -25,6 +25,7 @@ target_compile_definitions(bench_eval PRIVATE
   SLAMNAV_OFFLINE_BIN="$<TARGET_FILE:slamnav-offline>"
   SLAMNAV_SIM_BIN="$<TARGET_FILE:slamnav-sim>"
   SLAMNAV_SCENARIOS="${PROJECT_SOURCE_DIR}/deploy/scenarios"
+  SLAMNAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/deploy/config"
   SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets"
   SLAMNAV_DOCS="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(bench_eval slamnav-offline slamnav-sim)

@@ -204,7 +204,10 @@ int main(int argc, char** argv) {
       const fs::path out = work / (c.name + "-" + method);
       std::vector<std::string> args = {SLAMNAV_OFFLINE_BIN, "--method", method, "--input", c.input, "--out", out.string(),
                                        "--log-level", "warn"};
+      const bool landmark_log = c.name.rfind("mrclam", 0) == 0;
+      if (landmark_log && method.rfind("icp", 0) == 0) continue;  // no scans to match
       if (c.kind == "semi-real") args.insert(args.end(), {"--config", (work / "noise.yaml").string()});
+      if (landmark_log) args.insert(args.end(), {"--config", SLAMNAV_CONFIG_DIR "/offline-mrclam.yaml"});
       slamnav::testing::ChildProcess run(args);
       if (run.wait() != 0) {
         std::fprintf(stderr, "bench_eval: %s on %s failed\n", method.c_str(), c.name.c_str());

@@ -5,6 +5,7 @@ add_library(slamnav_common
   src/lcm_convert.cpp
   src/logging.cpp
   src/node_clock.cpp
+  src/odometry_buffer.cpp
   src/pose2.cpp
   src/process_stats.cpp
   src/serial_baud.cpp

@@ -3,8 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "corner_extractor.hpp"
-#include "landmark_slam.hpp"
+#include "landmark_tracker.hpp"
 #include "mapper.hpp"
 
 namespace slamnav::eval {
@@ -40,13 +39,12 @@ class MapperMethod : public OfflineMethod {
 // The landmark service's library: corners from scans, or a log's own landmark observations.
 class LandmarkMethod : public OfflineMethod {
  public:
-  explicit LandmarkMethod(const landmarks::LandmarkSlamConfig& config)
-      : config_(config), extractor_(config.extraction), slam_(landmarks::make_landmark_slam(config.filter)) {}
-  void on_odometry(int64_t, const OdometryReading& odometry) override { slam_->on_odometry(odometry.pose); }
-  Pose2 on_scan(const LaserScan& scan) override { return pose_ = slam_->update(extractor_.extract(scan).corners).pose; }
-  Pose2 on_landmarks(int64_t, const std::vector<LandmarkObservation>& seen) override {
+  explicit LandmarkMethod(const landmarks::LandmarkSlamConfig& config) : tracker_(config) {}
+  void on_odometry(int64_t utime, const OdometryReading& odometry) override { tracker_.on_odometry(utime, odometry.pose); }
+  Pose2 on_scan(const LaserScan& scan) override { return pose_ = tracker_.on_scan(scan).estimate.pose; }
+  Pose2 on_landmarks(int64_t utime, const std::vector<LandmarkObservation>& seen) override {
     std::vector<landmarks::Observation> obs;
-    const auto& x = config_.extraction;
+    const auto& x = tracker_.config().extraction;
     for (const auto& s : seen) {
       landmarks::Observation o;
       o.range = s.range;
@@ -55,22 +53,20 @@ class LandmarkMethod : public OfflineMethod {
       o.covariance = Eigen::Vector2d(x.range_sigma * x.range_sigma, x.bearing_sigma * x.bearing_sigma).asDiagonal();
       obs.push_back(o);
     }
-    return pose_ = slam_->update(obs).pose;
+    return pose_ = tracker_.on_observations(utime, std::move(obs)).estimate.pose;
   }
   // landmarks.txt: "id x y cov_xx cov_xy cov_yy" per landmark of the best particle.
   void write_outputs(const std::string& dir) const override {
     std::ofstream out(dir + "/landmarks.txt");
     out << "# id x y cov_xx cov_xy cov_yy\n";
-    for (const auto& l : slam_->landmarks()) {
+    for (const auto& l : tracker_.landmarks()) {
       out << l.id << ' ' << l.mean.x() << ' ' << l.mean.y() << ' ' << l.covariance(0, 0) << ' ' << l.covariance(0, 1) << ' '
           << l.covariance(1, 1) << '\n';
     }
   }
 
  private:
-  landmarks::LandmarkSlamConfig config_;
-  landmarks::CornerExtractor extractor_;
-  std::unique_ptr<landmarks::LandmarkSlam> slam_;
+  landmarks::LandmarkTracker tracker_;
   Pose2 pose_;
 };
 

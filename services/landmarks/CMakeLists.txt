@@ -8,3 +8,6 @@ add_library(slamnav_landmarks
 slamnav_set_warnings(slamnav_landmarks)
 target_include_directories(slamnav_landmarks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slamnav_landmarks PUBLIC slamnav::common)
+
+slamnav_add_executable(slamnav-landmarks main.cpp)
+target_link_libraries(slamnav-landmarks PRIVATE slamnav_landmarks)

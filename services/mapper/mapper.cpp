@@ -23,35 +23,21 @@ const char* to_string(TrackingStatus status) {
 Mapper::Mapper(const MapperConfig& config) : Mapper(config, ScanMap(config.map), Pose2()) {}
 
 Mapper::Mapper(const MapperConfig& config, ScanMap map, const Pose2& map_from_odom)
-    : config_(config), map_(std::move(map)), matcher_(make_matcher(config.match)), map_from_odom_(map_from_odom) {}
+    : config_(config),
+      map_(std::move(map)),
+      matcher_(make_matcher(config.match)),
+      odometry_(config.odometry_buffer),
+      map_from_odom_(map_from_odom) {}
 
-void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
-  if (!odometry_.empty() && utime < odometry_.back().first) odometry_.clear();  // a log restarted: start again
-  odometry_.emplace_back(utime, odometry_pose);
-  const auto keep = static_cast<int64_t>(config_.odometry_buffer * 1e6);
-  while (odometry_.size() > 2 && odometry_.front().first < utime - keep) odometry_.pop_front();
-}
-
-// Interpolated between the readings around `utime`; the nearest end outside them.
-std::optional<Pose2> Mapper::odometry_at(int64_t utime) const {
-  if (odometry_.empty()) return std::nullopt;
-  if (utime <= odometry_.front().first) return odometry_.front().second;
-  if (utime >= odometry_.back().first) return odometry_.back().second;
-  auto after = std::lower_bound(odometry_.begin(), odometry_.end(), utime,
-                                [](const auto& e, int64_t t) { return e.first < t; });
-  const auto before = std::prev(after);
-  const double span = static_cast<double>(after->first - before->first);
-  const double f = span > 0.0 ? static_cast<double>(utime - before->first) / span : 0.0;
-  return interpolate(before->second, after->second, f);
-}
+void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) { odometry_.push(utime, odometry_pose); }
 
 std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan.size());
   const auto n = scan.size();
   const double duration = scan.scan_duration > 0.0f ? scan.scan_duration : 0.0;
-  const auto start = odometry_at(scan.utime);
-  const auto end = odometry_at(scan.utime + static_cast<int64_t>(duration * 1e6));
+  const auto start = odometry_.at(scan.utime);
+  const auto end = odometry_.at(scan.utime + static_cast<int64_t>(duration * 1e6));
   const Pose2 motion = config_.deskew && start && end ? between(*start, *end) : Pose2();
   const bool moving = std::abs(motion.x) + std::abs(motion.y) + std::abs(motion.theta) > 1e-9;
   for (size_t i = 0; i < n; ++i) {
@@ -68,7 +54,7 @@ std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
 }
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
-  const std::optional<Pose2> odometry = odometry_at(scan.utime);
+  const std::optional<Pose2> odometry = odometry_.at(scan.utime);
   Pose2 prior;
   if (last_pose_ && last_odometry_ && odometry) {
     prior = *last_pose_ * between(*last_odometry_, *odometry);

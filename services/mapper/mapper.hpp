@@ -1,7 +1,6 @@
 #pragma once
 // The ICP mapper (thesis 3.5) as a plain library: odometry in, scans in, a pose per scan and
 // a growing map out. Time comes from the inputs' timestamps only.
-#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +9,7 @@
 #include "scan_map.hpp"
 #include "scan_matcher.hpp"
 #include "slamnav/common/laser_scan.hpp"
+#include "slamnav/common/odometry_buffer.hpp"
 
 namespace slamnav::mapper {
 
@@ -53,13 +53,12 @@ class Mapper {
   std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan) const;
 
  private:
-  std::optional<Pose2> odometry_at(int64_t utime) const;
   ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
 
   MapperConfig config_;
   ScanMap map_;
   std::unique_ptr<ScanMatcher> matcher_;
-  std::deque<std::pair<int64_t, Pose2>> odometry_;
+  OdometryBuffer odometry_;
   Pose2 map_from_odom_;
   std::optional<Pose2> last_pose_, last_odometry_;
   int poor_in_a_row_ = 0;

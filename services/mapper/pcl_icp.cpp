@@ -18,7 +18,7 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 class PclIcp : public ScanMatcher {
  public:
   explicit PclIcp(const MatchConfig& config) : config_(config) {
-    pcl::console::setVerbosityLevel(pcl::console::L_ERROR);  // "not enough correspondences" is a poor match here
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // "not enough correspondences" is a poor match here
     icp_.setTransformationEstimation(
         std::make_shared<pcl::registration::TransformationEstimation2D<pcl::PointXYZ, pcl::PointXYZ>>());
     icp_.setMaximumIterations(config.max_iterations);

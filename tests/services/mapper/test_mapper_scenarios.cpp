@@ -13,6 +13,7 @@
 #include "metrics.hpp"
 #include "slamnav/common/occupancy_map.hpp"
 #include "test_lcm_url.hpp"
+#include "slamnav/common/pose2.hpp"
 #include "trajectory_io.hpp"
 
 namespace {
@@ -49,32 +50,61 @@ class MapperScenario : public ::testing::Test {
   fs::path dir_;
 };
 
-// 10 laps of the 2 m circle with a 5 s stop at the start line after each; a cable on the far side.
-TEST_F(MapperScenario, CircleTestErrorAtTheStartLineIsWithinTwoCentimetres) {
-  simulate(SLAMNAV_SCENARIOS "/circle_10_laps.yaml");
-  const auto truth = slamnav::eval::read_trajectory((dir_ / "sim" / "ground_truth.txt").string());
-  const auto estimate = slamnav::eval::read_trajectory((run_method("icp", {2.0, 5.0, 0.0}) / "trajectory.txt").string());
-  ASSERT_FALSE(truth.empty());
-  ASSERT_FALSE(estimate.empty());
+struct StopErrors {
+  double mean = 0.0, mean_x = 0.0, mean_y = 0.0, largest = 0.0;
+};
+
+// Position errors at the 10 stops of the circle test, in the frame where the robot started
+// (every method's map frame starts there, or at `initial_pose`, which is the same place).
+StopErrors circle_stop_errors(const fs::path& estimate_file, const fs::path& truth_file, const std::string& label) {
+  const auto truth = slamnav::eval::read_trajectory(truth_file.string());
+  const auto estimate = slamnav::eval::read_trajectory(estimate_file.string());
+  StopErrors s;
+  if (truth.empty() || estimate.empty()) {
+    ADD_FAILURE() << "no trajectory";
+    return s;
+  }
+  const slamnav::Pose2 start = truth.front().pose;
+  const auto first = slamnav::eval::pose_at(estimate, truth.front().utime, 200000);
+  // Methods without an initial pose start at the origin: bring them to the start.
+  const slamnav::Pose2 frame = first && first->translation().norm() < 0.5 ? start : slamnav::Pose2();
   const int64_t t0 = truth.front().utime;
-  double sum_x = 0.0, sum_y = 0.0, sum = 0.0, worst = 0.0;
   constexpr int kLaps = 10;
+  std::printf("%s:", label.c_str());
   for (int lap = 0; lap < kLaps; ++lap) {
     // The middle of the stop after lap `lap`: 31.416 s per lap, 5 s per stop.
     const int64_t t = t0 + static_cast<int64_t>(((lap + 1) * 31.416 + lap * 5.0 + 2.5) * 1e6);
     const auto e = slamnav::eval::pose_at(estimate, t, 200000);
     const auto g = slamnav::eval::pose_at(truth, t, 200000);
-    ASSERT_TRUE(e && g) << "no pose at the stop after lap " << lap + 1;
-    const double dx = std::abs(e->x - g->x), dy = std::abs(e->y - g->y);
-    sum_x += dx;
-    sum_y += dy;
-    sum += std::hypot(dx, dy);
-    worst = std::max(worst, std::hypot(dx, dy));
-    std::printf("lap %2d: |dx| %.1f mm  |dy| %.1f mm\n", lap + 1, dx * 1e3, dy * 1e3);
+    if (!e || !g) {
+      ADD_FAILURE() << "no pose at the stop after lap " << lap + 1;
+      return s;
+    }
+    const slamnav::Pose2 est = frame * *e;
+    const double dx = std::abs(est.x - g->x), dy = std::abs(est.y - g->y);
+    s.mean_x += dx / kLaps;
+    s.mean_y += dy / kLaps;
+    s.mean += std::hypot(dx, dy) / kLaps;
+    s.largest = std::max(s.largest, std::hypot(dx, dy));
+    std::printf(" %.1f/%.1f", dx * 1e3, dy * 1e3);
   }
-  std::printf("mean |dx| %.1f mm, mean |dy| %.1f mm, largest %.1f mm\n", sum_x / kLaps * 1e3, sum_y / kLaps * 1e3,
-              worst * 1e3);
-  EXPECT_LE(sum / kLaps, 0.02);
+  std::printf(" mm; mean |dx| %.1f mm, |dy| %.1f mm, largest %.1f mm\n", s.mean_x * 1e3, s.mean_y * 1e3, s.largest * 1e3);
+  return s;
+}
+
+// 10 laps of the 2 m circle with a 5 s stop at the start line after each; a cable on the far side.
+TEST_F(MapperScenario, CircleTestErrorAtTheStartLine) {
+  simulate(SLAMNAV_SCENARIOS "/circle_10_laps.yaml");
+  const fs::path truth = dir_ / "sim" / "ground_truth.txt";
+  const auto icp = circle_stop_errors(run_method("icp", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "icp");
+  EXPECT_LE(icp.mean, 0.02);
+  const auto fs2 = circle_stop_errors(run_method("fastslam2", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "fastslam2");
+  EXPECT_LE(fs2.mean, 0.03);
+  const auto odometry = circle_stop_errors(run_method("odometry", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "odometry");
+  EXPECT_LT(fs2.mean, odometry.mean);
+  const auto fs1 = circle_stop_errors(run_method("fastslam1", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "fastslam1");
+  EXPECT_LT(fs2.mean, fs1.mean) << "FastSLAM 2 beats FastSLAM 1 at equal particle count";
+  circle_stop_errors(run_method("simpleslam", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "simpleslam");
 }
 
 // The scripted corridor drive: walls 30 m apart in the map within 5 cm of the truth.

@@ -1,0 +1,27 @@
+#pragma once
+// Recent odometry poses by time, for the pose at a scan's time (interpolated between the
+// readings around it). Readings arrive at 50 Hz, scans at 10 Hz and later than their start.
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <utility>
+
+#include "slamnav/common/pose2.hpp"
+
+namespace slamnav {
+
+class OdometryBuffer {
+ public:
+  explicit OdometryBuffer(double keep_s = 5.0) : keep_us_(static_cast<int64_t>(keep_s * 1e6)) {}
+  // A reading older than the newest means the source restarted (a log replayed again): start over.
+  void push(int64_t utime, const Pose2& pose);
+  // Interpolated at `utime`; the nearest end outside the buffer; nullopt when empty.
+  std::optional<Pose2> at(int64_t utime) const;
+  bool empty() const { return readings_.empty(); }
+
+ private:
+  int64_t keep_us_;
+  std::deque<std::pair<int64_t, Pose2>> readings_;
+};
+
+}  // namespace slamnav
