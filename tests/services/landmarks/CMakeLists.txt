@@ -1,2 +1,6 @@
 slamnav_add_gtest(test_landmarks test_landmarks.cpp)
 target_link_libraries(test_landmarks PRIVATE slamnav_landmarks slamnav_sim)
+
+slamnav_add_gtest(test_landmarks_service test_landmarks_service.cpp)
+target_compile_definitions(test_landmarks_service PRIVATE SLAMNAV_BIN_DIR="$<TARGET_FILE_DIR:slamnav-landmarks>")
+add_dependencies(test_landmarks_service slamnav-landmarks slamnav-sim)

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "child_process.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/grid_message.hpp"
 #include "slamnav/common/lcm_node.hpp"
@@ -16,11 +15,10 @@
 #include "slamnav/ground_truth_t.hpp"
 #include "slamnav/occupancy_grid_t.hpp"
 #include "slamnav/pose_estimate_t.hpp"
+#include "service_under_sim.hpp"
 #include "test_lcm_url.hpp"
 
 namespace {
-
-using slamnav::testing::ChildProcess;
 
 struct Observed {
   std::vector<slamnav::ground_truth_t> truth;
@@ -50,21 +48,10 @@ class MapperService : public ::testing::Test {
     node.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, [&](const auto& p) { seen.poses.push_back(p); });
     node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapVisual, [&](const auto& m) { seen.visual = m; });
     node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing, [&](const auto& m) { seen.pathing = m; });
-    ChildProcess mapper({SLAMNAV_BIN_DIR "/slamnav-mapper", "--map-dir", (dir_ / "map").string(), "--lcm-url", url,
-                         "--log-level", "warn"});
-    // The mapper is up once it reports its status; only then may the scans flow.
-    bool up = false;
-    node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus, [&](const auto& s) { up |= s.name == "mapper"; });
-    const int64_t wait_until = slamnav::monotonic_us() + 10'000'000;
-    while (!up && slamnav::monotonic_us() < wait_until) node.spin_once(20);
-    EXPECT_TRUE(up) << "the mapper never reported";
-    ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--config", (dir_ / "drive.yaml").string(), "--speed", "4",
-                      "--lcm-url", url, "--log-level", "warn"});
-    const int64_t deadline = slamnav::monotonic_us() + 30'000'000;
-    while (slamnav::monotonic_us() < deadline && sim.running()) node.spin_once(10);
-    for (int i = 0; i < 20; ++i) node.spin_once(10);  // what is still in flight
-    EXPECT_EQ(sim.wait(), 0);
-    EXPECT_EQ(mapper.stop(SIGTERM), 0);
+    EXPECT_EQ(slamnav::testing::run_service_under_sim(
+                  node, "mapper", {SLAMNAV_BIN_DIR "/slamnav-mapper", "--map-dir", (dir_ / "map").string()},
+                  SLAMNAV_BIN_DIR "/slamnav-sim", (dir_ / "drive.yaml").string(), url),
+              0);
     return seen;
   }
 
