@@ -1,0 +1,65 @@
+#include "frontiers.hpp"
+
+#include <cstdlib>
+#include <deque>
+
+namespace slamnav::planner {
+
+bool is_frontier(const OccupancyMap& map, const Cell& c) {
+  const GridGeometry& g = map.geometry();
+  if (!g.contains(c) || map.at(c) != kCellFree) return false;
+  for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}}) {
+    const Cell n{c.col + d.col, c.row + d.row};
+    if (g.contains(n) && map.at(n) == kCellUnknown) return true;
+  }
+  return false;
+}
+
+namespace {
+// Cells of the frontier through `seed` (8-connected), up to `enough`.
+int frontier_size(const OccupancyMap& map, const Cell& seed, int enough, std::vector<uint8_t>& marked) {
+  const GridGeometry& g = map.geometry();
+  std::vector<Cell> stack = {seed};
+  marked[g.index(seed)] = 1;
+  int size = 0;
+  while (!stack.empty() && size < enough) {
+    const Cell c = stack.back();
+    stack.pop_back();
+    ++size;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const Cell n{c.col + dc, c.row + dr};
+        if (!g.contains(n) || marked[g.index(n)] || !is_frontier(map, n)) continue;
+        marked[g.index(n)] = 1;
+        stack.push_back(n);
+      }
+    }
+  }
+  return size;
+}
+}  // namespace
+
+std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size) {
+  const OccupancyMap& map = grid.map();
+  const GridGeometry& g = map.geometry();
+  if (!g.contains(robot)) return std::nullopt;
+  std::vector<uint8_t> visited(g.cell_count(), 0), marked(g.cell_count(), 0);
+  std::deque<Cell> queue = {robot};
+  visited[g.index(robot)] = 1;
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    if (is_frontier(map, c) && !marked[g.index(c)] && frontier_size(map, c, min_size, marked) >= min_size) return c;
+    for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}}) {
+      const Cell n{c.col + d.col, c.row + d.row};
+      if (!g.contains(n) || visited[g.index(n)]) continue;
+      visited[g.index(n)] = 1;
+          // Through free cells only; near the robot also the padding it may stand in.
+      const bool near_robot = std::abs(n.col - robot.col) <= 7 && std::abs(n.row - robot.row) <= 7;
+      if (map.at(n) == kCellFree || (map.at(n) == kCellOccupied && near_robot)) queue.push_back(n);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace slamnav::planner

@@ -1,0 +1,16 @@
+#pragma once
+// Frontier-based exploration (Yamauchi 1997): a frontier cell is a seen-free cell next to an
+// unknown one. The target is the first frontier cell of a large enough frontier reached by a
+// breadth-first search from the robot over free, unpadded cells.
+#include <optional>
+
+#include "grid_planner.hpp"
+
+namespace slamnav::planner {
+
+// The nearest reachable frontier cell (path distance) of a frontier with at least
+// `min_size` cells; nullopt when the known area is closed (exploration complete).
+std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size);
+bool is_frontier(const OccupancyMap& map, const Cell& c);
+
+}  // namespace slamnav::planner

@@ -1,0 +1,70 @@
+#pragma once
+// Path planning on the pathing map: one interface, A* (8-connected, 1 / sqrt 2 steps), A*+
+// (A* plus the obstacle cost, a soft push away from walls) and RRT* (seeded).
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cost_map.hpp"
+#include "planner_config.hpp"
+#include "slamnav/common/occupancy_map.hpp"
+
+namespace slamnav::planner {
+
+// The map as the planners see it, rebuilt when a new pathing map arrives.
+class PlanningGrid {
+ public:
+  PlanningGrid(const PlannerConfig& config) : config_(config), cost_(config.cost_size) {}
+  void set_map(const OccupancyMap& map);
+  // The same geometry with cells in the given box changed: incremental cost and components.
+  void update_map(const OccupancyMap& map, int col0, int row0, int col1, int row1);
+
+  const OccupancyMap& map() const { return map_; }
+  const CostMap& cost() const { return cost_; }
+  bool has_map() const { return map_.geometry().width() > 1; }
+  bool inside(const Cell& c) const { return map_.geometry().contains(c); }
+  bool passable(const Cell& c) const {
+    const uint8_t v = map_.at(c);
+    return v != kCellOccupied && (v != kCellUnknown || config_.unknown_passable);
+  }
+  // Cells reachable from each other share a component id (0 = not passable).
+  int32_t component(const Cell& c) const { return components_[map_.geometry().index(c)]; }
+  // Whether a path can exist; the start may stand in the padding (a pose near a wall), so any
+  // passable neighbour of it counts.
+  bool connected(const Cell& start, const Cell& goal) const;
+  const PlannerConfig& config() const { return config_; }
+
+ private:
+  void label_components();
+  PlannerConfig config_;
+  OccupancyMap map_;
+  CostMap cost_;
+  std::vector<int32_t> components_;
+};
+
+struct PlanResult {
+  bool found = false;
+  std::vector<Cell> cells;            // start .. goal
+  std::vector<Eigen::Vector2d> path;  // world points (corners of the cell path), start .. goal
+  double length = 0.0;                // m
+  double cost = 0.0;                  // planner's own cost
+  size_t expanded = 0;
+  std::string reason;                 // why not found
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  virtual PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) = 0;
+};
+
+// Throws std::invalid_argument for an unknown name.
+std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerConfig& config);
+
+// The world path of a cell path, with straight runs merged.
+std::vector<Eigen::Vector2d> to_world_path(const OccupancyMap& map, const std::vector<Cell>& cells);
+double path_length(const std::vector<Eigen::Vector2d>& path);
+
+}  // namespace slamnav::planner

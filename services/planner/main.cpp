@@ -1,0 +1,139 @@
+// slamnav-planner: MAP_PATHING + POSE_ESTIMATE + NAVIGATION_COMMAND -> PATH and
+// NAVIGATION_STATUS. Owns the navigation stages (docs/planner.md).
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "navigator.hpp"
+#include "planner_service_config.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/grid_message.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/service.hpp"
+#include "slamnav/navigation_command_t.hpp"
+#include "slamnav/navigation_status_t.hpp"
+#include "slamnav/occupancy_grid_t.hpp"
+#include "slamnav/path_t.hpp"
+#include "slamnav/pose_estimate_t.hpp"
+
+namespace {
+
+using slamnav::planner::Navigator;
+using slamnav::planner::PlannerServiceConfig;
+using slamnav::planner::Stage;
+
+int8_t to_message_stage(Stage s) {
+  switch (s) {
+    case Stage::kIdle: return slamnav::navigation_status_t::STAGE_IDLE;
+    case Stage::kExploring: return slamnav::navigation_status_t::STAGE_EXPLORING;
+    case Stage::kReturning: return slamnav::navigation_status_t::STAGE_RETURNING;
+    case Stage::kDriving: return slamnav::navigation_status_t::STAGE_DRIVING;
+    case Stage::kFollowing: return slamnav::navigation_status_t::STAGE_FOLLOWING;
+    case Stage::kDone: return slamnav::navigation_status_t::STAGE_DONE;
+    case Stage::kFailed: return slamnav::navigation_status_t::STAGE_FAILED;
+  }
+  return slamnav::navigation_status_t::STAGE_FAILED;
+}
+
+class PlannerService {
+ public:
+  PlannerService(const PlannerServiceConfig& config, slamnav::LcmNode& node)
+      : config_(config), navigator_(config.planner, config.navigator), node_(node) {
+    node_.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing, [this](const slamnav::occupancy_grid_t& m) {
+      navigator_.on_map(slamnav::from_message(m));
+    });
+    node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, this, &PlannerService::on_pose);
+    node_.subscribe<slamnav::navigation_command_t>(slamnav::channels::kNavigationCommand, this, &PlannerService::on_command);
+    node_.every(1.0, [this] { publish_status(); });
+  }
+
+ private:
+  void on_pose(const slamnav::pose_estimate_t& p) {
+    last_utime_ = p.utime;
+    if (config_.explore_on_start && !started_) {
+      started_ = true;
+      navigator_.explore(p.utime);
+    }
+    const Stage before = navigator_.status().stage;
+    if (const auto path = navigator_.on_pose(p.utime, slamnav::Pose2(p.x, p.y, p.theta))) publish_path(p.utime, *path);
+    if (navigator_.status().stage != before) publish_status();
+  }
+
+  void on_command(const slamnav::navigation_command_t& c) {
+    using C = slamnav::navigation_command_t;
+    const int64_t t = last_utime_ != 0 ? last_utime_ : c.utime;
+    switch (c.command) {
+      case C::COMMAND_STOP: navigator_.stop(t); break;
+      case C::COMMAND_EXPLORE: navigator_.explore(t); break;
+      case C::COMMAND_GO_TO: navigator_.go_to(t, {c.x, c.y}); break;
+      case C::COMMAND_FOLLOW: {
+        std::vector<Eigen::Vector2d> w;
+        for (int i = 0; i < c.nwaypoints; ++i) w.emplace_back(c.waypoints_x[static_cast<size_t>(i)], c.waypoints_y[static_cast<size_t>(i)]);
+        navigator_.follow(t, w);
+        break;
+      }
+      default:
+        node_.report_error(fmt::format("NAVIGATION_COMMAND: unknown command {}", c.command));
+        return;
+    }
+    publish_status();
+  }
+
+  void publish_path(int64_t utime, const slamnav::planner::PlannedPath& p) {
+    slamnav::path_t m{};
+    m.utime = utime;
+    m.planner = config_.planner.planner;
+    m.status = p.found ? slamnav::path_t::STATUS_OK : (p.points.empty() && p.planning_time == 0.0 ? slamnav::path_t::STATUS_CLEARED : slamnav::path_t::STATUS_NO_PATH);
+    m.goal_x = p.goal.x();
+    m.goal_y = p.goal.y();
+    m.planning_time = static_cast<float>(p.planning_time);
+    m.length = static_cast<float>(p.length);
+    for (const auto& q : p.points) {
+      m.x.push_back(q.x());
+      m.y.push_back(q.y());
+    }
+    m.npoints = static_cast<int32_t>(m.x.size());
+    node_.publish(slamnav::channels::kPath, m);
+  }
+
+  void publish_status() {
+    const auto& s = navigator_.status();
+    slamnav::navigation_status_t m{};
+    m.utime = last_utime_;
+    m.stage = to_message_stage(s.stage);
+    m.detail = s.detail;
+    m.paths_planned = s.paths_planned;
+    m.replans = s.replans;
+    m.goals_reached = s.goals_reached;
+    m.goals_failed = s.goals_failed;
+    m.distance_travelled = s.distance_travelled;
+    m.planning_delay = s.planning_delay;
+    m.elapsed = s.elapsed;
+    node_.publish(slamnav::channels::kNavigationStatus, m);
+    node_.set_detail(fmt::format("{}: {} paths={} replans={}", slamnav::planner::to_string(s.stage), s.detail, s.paths_planned, s.replans));
+  }
+
+  PlannerServiceConfig config_;
+  Navigator navigator_;
+  slamnav::LcmNode& node_;
+  int64_t last_utime_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return slamnav::run_guarded("slamnav-planner", [&] {
+    CLI::App app{"Planner and navigation stages: paths on the pathing map"};
+    slamnav::ServiceOptions options;
+    slamnav::add_service_options(app, options);
+    bool explore = false;
+    app.add_flag("--explore", explore, "start exploring with the first pose (sets explore_on_start)");
+    app.parse(argc, argv);
+    auto config = slamnav::start_service<PlannerServiceConfig>("planner", options);
+    if (explore) config.explore_on_start = true;
+    slamnav::LcmNode node("planner", slamnav::resolve_lcm_url(options.lcm_url));
+    slamnav::LcmNode::install_signal_handlers();
+    PlannerService service(config, node);
+    return node.run();
+  });
+}

@@ -1,0 +1,203 @@
+#include "navigator.hpp"
+
+#include <cmath>
+
+#include "frontiers.hpp"
+#include "slamnav/common/process_stats.hpp"
+
+namespace slamnav::planner {
+
+const char* to_string(Stage s) {
+  switch (s) {
+    case Stage::kIdle: return "idle";
+    case Stage::kExploring: return "exploring";
+    case Stage::kReturning: return "returning";
+    case Stage::kDriving: return "driving";
+    case Stage::kFollowing: return "following";
+    case Stage::kDone: return "done";
+    case Stage::kFailed: return "failed";
+  }
+  return "?";
+}
+
+Navigator::Navigator(const PlannerConfig& planner, const NavigatorConfig& config)
+    : planner_config_(planner), config_(config), grid_(planner), planner_(make_planner(planner.planner, planner)) {}
+
+void Navigator::on_map(const OccupancyMap& pathing) { grid_.set_map(pathing); }
+
+void Navigator::begin(Stage stage, int64_t utime, const std::string& why) {
+  const double travelled = 0.0;
+  status_ = NavigationStatus{};
+  status_.distance_travelled = travelled;
+  command_utime_ = utime;
+  path_.clear();
+  goal_.reset();
+  failures_ = 0;
+  new_command_ = true;
+  last_check_ = INT64_MIN;
+  set(stage, why);
+}
+
+void Navigator::set(Stage stage, const std::string& why) {
+  status_.stage = stage;
+  status_.detail = why;
+}
+
+void Navigator::explore(int64_t utime) {
+  begin(Stage::kExploring, utime, "exploring: nearest frontier first");
+  start_.reset();
+}
+void Navigator::go_to(int64_t utime, const Eigen::Vector2d& goal) {
+  begin(Stage::kDriving, utime, "driving to the goal");
+  waypoints_ = {goal};
+  next_waypoint_ = 0;
+}
+void Navigator::follow(int64_t utime, const std::vector<Eigen::Vector2d>& waypoints) {
+  begin(Stage::kFollowing, utime, "following " + std::to_string(waypoints.size()) + " waypoints");
+  waypoints_ = waypoints;
+  next_waypoint_ = 0;
+}
+void Navigator::stop(int64_t utime) { begin(Stage::kIdle, utime, "stopped by command"); }
+
+std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) {
+  if (pose_) {
+    status_.distance_travelled += (pose.translation() - pose_->translation()).norm();
+    const double dt = static_cast<double>(utime - pose_utime_) * 1e-6;
+    const bool active = status_.stage == Stage::kExploring || status_.stage == Stage::kReturning ||
+                        status_.stage == Stage::kDriving || status_.stage == Stage::kFollowing;
+    if (active && path_.empty() && dt > 0.0 && dt < 1.0) status_.planning_delay += dt;
+  }
+  pose_ = pose;
+  pose_utime_ = utime;
+  if (status_.stage == Stage::kExploring && !start_) start_ = pose.translation();
+  status_.elapsed = static_cast<double>(utime - command_utime_) * 1e-6;
+  if (!new_command_ && utime - last_check_ < static_cast<int64_t>(config_.replan_period * 1e6)) return std::nullopt;
+  last_check_ = utime;
+  const bool was_new = new_command_;
+  new_command_ = false;
+  auto out = check(utime);
+  if (!out && was_new && status_.stage == Stage::kIdle) return PlannedPath{};  // stop: clear the path
+  return out;
+}
+
+std::optional<PlannedPath> Navigator::check(int64_t utime) {
+  if (!grid_.has_map() || !pose_) return std::nullopt;
+  const Eigen::Vector2d here = pose_->translation();
+  const bool at_goal = goal_ && (here - *goal_).norm() <= config_.goal_tolerance;
+  switch (status_.stage) {
+    case Stage::kExploring: {
+      // The target frontier got seen, or reached, or the way there is blocked: the next one.
+      const bool target_gone = goal_ && !is_frontier(grid_.map(), grid_.map().geometry().world_to_cell(*goal_));
+      if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
+        if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
+        return next_exploration_goal(utime);
+      }
+      return std::nullopt;
+    }
+    case Stage::kReturning:
+      if (at_goal) {
+        set(Stage::kDone, "exploration complete and back at the start");
+        path_.clear();
+        goal_.reset();
+        return PlannedPath{};
+      }
+      if (path_ahead_blocked()) {
+        ++status_.replans;
+        return plan_to(*goal_, utime);
+      }
+      return std::nullopt;
+    case Stage::kDriving:
+    case Stage::kFollowing: {
+      if (at_goal || !goal_) {
+        if (goal_) {
+          ++status_.goals_reached;
+          ++next_waypoint_;
+        }
+        if (next_waypoint_ >= waypoints_.size()) {
+          set(Stage::kIdle, goal_ ? "goal reached" : "nothing to do");
+          goal_.reset();
+          path_.clear();
+          return PlannedPath{};
+        }
+        return plan_to(waypoints_[next_waypoint_], utime);
+      }
+      if (path_ahead_blocked()) {
+        ++status_.replans;
+        return plan_to(*goal_, utime);
+      }
+      return std::nullopt;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<PlannedPath> Navigator::next_exploration_goal(int64_t utime) {
+  const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
+  // Frontiers too near the robot would be reached without moving: look past them.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size));
+    if (!frontier) break;
+    auto planned = plan_to(grid_.map().geometry().cell_center(*frontier), utime);
+    if (planned && planned->found) return planned;
+    break;
+  }
+  // No reachable frontier: the area is closed. Go back to the start.
+  set(Stage::kReturning, "no frontier left: returning to the start");
+  return plan_to(start_.value_or(pose_->translation()), utime);
+}
+
+std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal, int64_t utime) {
+  (void)utime;
+  const int64_t t0 = monotonic_us();
+  const PlanResult r = planner_->plan(grid_, pose_->translation(), goal);
+  PlannedPath out;
+  out.goal = goal;
+  out.planning_time = static_cast<double>(monotonic_us() - t0) * 1e-6;
+  ++status_.paths_planned;
+  goal_ = goal;
+  if (!r.found) {
+    path_.clear();
+    if (++failures_ >= config_.max_failures) {
+      ++status_.goals_failed;
+      if (status_.stage == Stage::kDriving || status_.stage == Stage::kFollowing) {
+        ++next_waypoint_;  // reported, not retried forever
+        failures_ = 0;
+        goal_.reset();
+        set(next_waypoint_ >= waypoints_.size() ? Stage::kFailed : status_.stage, "unreachable goal: " + r.reason);
+      } else if (status_.stage == Stage::kReturning) {
+        set(Stage::kFailed, "cannot return to the start: " + r.reason);
+      }
+    }
+    return out;
+  }
+  failures_ = 0;
+  path_ = r.path;
+  out.found = true;
+  out.points = r.path;
+  out.length = r.length;
+  return out;
+}
+
+// Only the first check_distance metres count: farther blockages may clear before the robot
+// gets there (the thesis replanned every 0.5 s and stood still 15 s per run doing so).
+bool Navigator::path_ahead_blocked() const {
+  if (path_.size() < 2 || !pose_) return false;
+  const GridGeometry& g = grid_.map().geometry();
+  double travelled = 0.0;
+  const Cell robot = g.world_to_cell(pose_->translation());
+  for (size_t i = 1; i < path_.size() && travelled < config_.check_distance; ++i) {
+    const Eigen::Vector2d a = path_[i - 1], b = path_[i];
+    const double len = (b - a).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution()))));
+    for (int k = 0; k <= steps && travelled + len * k / steps < config_.check_distance; ++k) {
+      const Cell c = g.world_to_cell(a + (b - a) * (static_cast<double>(k) / steps));
+      const bool near_robot = std::abs(c.col - robot.col) <= 7 && std::abs(c.row - robot.row) <= 7;
+      if (g.contains(c) && !grid_.passable(c) && !near_robot) return true;
+    }
+    travelled += len;
+  }
+  return false;
+}
+
+}  // namespace slamnav::planner

@@ -1,0 +1,80 @@
+#pragma once
+// The navigation stage machine (thesis 2.1.2, 3.7.3, 4.3), owned by the planner service:
+// exploring (frontiers) -> returning to the start -> done; driving to goals; following a
+// fixed waypoint list. Each check (every replan_period of pose time) looks only at the first
+// check_distance metres of the current path and replans when that part is blocked; a new path
+// replaces the old one without a stop.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grid_planner.hpp"
+#include "planner_config.hpp"
+#include "slamnav/common/pose2.hpp"
+
+namespace slamnav::planner {
+
+enum class Stage { kIdle, kExploring, kReturning, kDriving, kFollowing, kDone, kFailed };
+const char* to_string(Stage s);
+
+struct NavigationStatus {
+  Stage stage = Stage::kIdle;
+  std::string detail;
+  int paths_planned = 0;
+  int replans = 0;
+  int goals_reached = 0;
+  int goals_failed = 0;
+  double distance_travelled = 0.0;  // m
+  double planning_delay = 0.0;      // s without a path while a stage wanted one
+  double elapsed = 0.0;             // s since the command
+};
+
+struct PlannedPath {
+  std::vector<Eigen::Vector2d> points;  // empty: stop
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  bool found = false;
+  double planning_time = 0.0;  // s of CPU
+  double length = 0.0;
+};
+
+class Navigator {
+ public:
+  Navigator(const PlannerConfig& planner, const NavigatorConfig& config);
+
+  void on_map(const OccupancyMap& pathing);
+  // Returns a path to publish when the plan changed.
+  std::optional<PlannedPath> on_pose(int64_t utime, const Pose2& pose);
+
+  void explore(int64_t utime);
+  void go_to(int64_t utime, const Eigen::Vector2d& goal);
+  void follow(int64_t utime, const std::vector<Eigen::Vector2d>& waypoints);
+  void stop(int64_t utime);
+
+  const NavigationStatus& status() const { return status_; }
+  const PlanningGrid& grid() const { return grid_; }
+
+ private:
+  std::optional<PlannedPath> check(int64_t utime);
+  std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal, int64_t utime);
+  std::optional<PlannedPath> next_exploration_goal(int64_t utime);
+  bool path_ahead_blocked() const;
+  void begin(Stage stage, int64_t utime, const std::string& why);
+  void set(Stage stage, const std::string& why);
+
+  PlannerConfig planner_config_;
+  NavigatorConfig config_;
+  PlanningGrid grid_;
+  std::unique_ptr<Planner> planner_;
+  NavigationStatus status_;
+  std::optional<Pose2> pose_;
+  int64_t pose_utime_ = 0, command_utime_ = 0, last_check_ = INT64_MIN;
+  std::vector<Eigen::Vector2d> path_;
+  std::optional<Eigen::Vector2d> goal_;
+  std::optional<Eigen::Vector2d> start_;  // where exploring began (the first pose after the command)
+  std::vector<Eigen::Vector2d> waypoints_;
+  size_t next_waypoint_ = 0;
+  int failures_ = 0;
+  bool new_command_ = false;
+};
+
+}  // namespace slamnav::planner

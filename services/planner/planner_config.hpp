@@ -1,0 +1,52 @@
+#pragma once
+// Settings of the planner service (thesis 3.7); docs/planner.md explains each.
+#include <string>
+
+#include "slamnav/common/config.hpp"
+
+namespace slamnav::planner {
+
+struct PlannerConfig {
+  std::string planner = "astar_plus";  // astar, astar_plus, rrt_star
+  int cost_size = 7;                   // N of the obstacle cost matrix (odd: 7, 9, 11)
+  double cost_weight = 1.0;            // how much a unit of obstacle cost weighs against a cell of length
+  bool unknown_passable = true;        // exploring: paths may cross unknown cells
+  double unknown_cost = 2.0;           // extra cost per unknown cell entered (prefers known free space)
+  // RRT*
+  int rrt_iterations = 4000;
+  double rrt_step = 0.5;               // m
+  double rrt_radius = 1.5;             // m, rewiring
+  double rrt_goal_bias = 0.1;
+  int seed = 1;
+  template <class V>
+  void visit(V& v) {
+    v("planner", planner, config::one_of({"astar", "astar_plus", "rrt_star"}));
+    v("cost_size", cost_size, [](const int& n) { return n >= 3 && n % 2 == 1 ? std::string{} : std::string("must be odd and >= 3"); });
+    v("cost_weight", cost_weight, config::in_range(0.0, 1000.0));
+    v("unknown_passable", unknown_passable);
+    v("unknown_cost", unknown_cost, config::in_range(0.0, 1000.0));
+    v("rrt_iterations", rrt_iterations, config::in_range(10, 10000000));
+    v("rrt_step", rrt_step, config::in_range(0.01, 100.0));
+    v("rrt_radius", rrt_radius, config::in_range(0.01, 100.0));
+    v("rrt_goal_bias", rrt_goal_bias, config::in_range(0.0, 1.0));
+    v("seed", seed, config::non_negative<int>());
+  }
+};
+
+struct NavigatorConfig {
+  double check_distance = 2.0;     // m of the path ahead checked against each new map
+  double goal_tolerance = 0.15;    // m, a goal this close is reached
+  double replan_period = 0.5;      // s of message time between checks of the path
+  double frontier_min_size = 5;    // cells: smaller frontiers are noise
+  int max_failures = 3;            // a goal unreachable this many plans in a row is reported failed
+  template <class V>
+  void visit(V& v) {
+    v("check_distance", check_distance, config::in_range(0.1, 100.0));
+    v("goal_tolerance", goal_tolerance, config::in_range(0.01, 10.0));
+    v("replan_period", replan_period, config::in_range(0.01, 60.0));
+    v("frontier_min_size", frontier_min_size, config::in_range(1.0, 1e6));
+    v("max_failures", max_failures, config::in_range(1, 1000));
+  }
+};
+
+}  // namespace slamnav::planner

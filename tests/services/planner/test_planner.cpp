@@ -1,0 +1,241 @@
+// The cost matrix (thesis Figure 3.6), A* optimality, unreachable goals, doorways, the
+// 2 m replanning rule and exploration of a closed room.
+#include <gtest/gtest.h>
+
+#include <queue>
+#include <random>
+
+#include "frontiers.hpp"
+#include "grid_planner.hpp"
+#include "navigator.hpp"
+
+namespace slamnav::planner {
+namespace {
+
+OccupancyMap empty_map(int w, int h, uint8_t fill = kCellFree) {
+  return OccupancyMap(GridGeometry(0.05, {0.0, 0.0}, w, h), fill);
+}
+Eigen::Vector2d center(const OccupancyMap& m, int c, int r) { return m.geometry().cell_center({c, r}); }
+
+TEST(CostMap, MatchesFigureThreeSixForSevenBySeven) {
+  // One blocked cell: ceil(7/2)^2 - d^2 = 16 - d^2 in its 7 x 7 window, 0 below zero and outside.
+  OccupancyMap map = empty_map(11, 11);
+  map.at({5, 5}) = kCellOccupied;
+  CostMap cost(7);
+  cost.compute(map);
+  const int expected[7][7] = {{0, 3, 6, 7, 6, 3, 0},    {3, 8, 11, 12, 11, 8, 3}, {6, 11, 14, 15, 14, 11, 6},
+                              {7, 12, 15, 16, 15, 12, 7}, {6, 11, 14, 15, 14, 11, 6}, {3, 8, 11, 12, 11, 8, 3},
+                              {0, 3, 6, 7, 6, 3, 0}};
+  for (int r = 0; r < 7; ++r) {
+    for (int c = 0; c < 7; ++c) EXPECT_EQ(cost.at(2 + c, 2 + r), expected[r][c]) << c << "," << r;
+  }
+  EXPECT_EQ(cost.at(1, 5), 0);  // outside the window
+  // Two cells combine by maximum, not sum.
+  map.at({6, 5}) = kCellOccupied;
+  cost.compute(map);
+  EXPECT_EQ(cost.at(5, 5), 16);
+  EXPECT_EQ(cost.at(5, 7), 12);  // max(16 - 4, 16 - 5), not 12 + 11
+}
+
+TEST(CostMap, IncrementalUpdateEqualsAFullRecompute) {
+  std::mt19937 rng(4);
+  OccupancyMap map = empty_map(80, 60);
+  std::uniform_int_distribution<int> cx(0, 79), cy(0, 59);
+  for (int i = 0; i < 150; ++i) map.at({cx(rng), cy(rng)}) = kCellOccupied;
+  CostMap inc(9), full(9);
+  inc.compute(map);
+  for (int i = 0; i < 20; ++i) {
+    const Cell c{cx(rng), cy(rng)};
+    map.at(c) = map.at(c) == kCellOccupied ? kCellFree : kCellOccupied;
+    inc.update(map, c.col, c.row, c.col, c.row);
+  }
+  full.compute(map);
+  for (int r = 0; r < 60; ++r) {
+    for (int c = 0; c < 80; ++c) ASSERT_EQ(inc.at(c, r), full.at(c, r)) << c << "," << r;
+  }
+}
+
+// Dijkstra with the same moves and costs, for comparison.
+double dijkstra(const PlanningGrid& grid, const Cell& s, const Cell& t) {
+  const auto& g = grid.map().geometry();
+  std::vector<double> d(g.cell_count(), INFINITY);
+  using E = std::pair<double, size_t>;
+  std::priority_queue<E, std::vector<E>, std::greater<>> q;
+  d[g.index(s)] = 0;
+  q.push({0, g.index(s)});
+  while (!q.empty()) {
+    const auto [dist, i] = q.top();
+    q.pop();
+    if (dist > d[i]) continue;
+    const Cell c = g.cell_of_index(i);
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const Cell n{c.col + dc, c.row + dr};
+        if ((dr == 0 && dc == 0) || !g.contains(n) || !grid.passable(n)) continue;
+        if (dr != 0 && dc != 0 && (!grid.passable({c.col + dc, c.row}) || !grid.passable({c.col, c.row + dr}))) continue;
+        const double nd = dist + ((dr != 0 && dc != 0) ? 1.41421356 : 1.0);
+        if (nd < d[g.index(n)]) {
+          d[g.index(n)] = nd;
+          q.push({nd, g.index(n)});
+        }
+      }
+    }
+  }
+  return d[g.index(t)];
+}
+
+TEST(AStar, CostEqualsDijkstrasOnRandomMaps) {
+  std::mt19937 rng(9);
+  PlannerConfig c;
+  for (int trial = 0; trial < 20; ++trial) {
+    OccupancyMap map = empty_map(40, 40);
+    std::bernoulli_distribution wall(0.25);
+    for (auto& v : map.cells()) v = wall(rng) ? kCellOccupied : kCellFree;
+    map.at({0, 0}) = map.at({39, 39}) = kCellFree;
+    PlanningGrid grid(c);
+    grid.set_map(map);
+    const double truth = dijkstra(grid, {0, 0}, {39, 39});
+    const auto r = make_planner("astar", c)->plan(grid, center(map, 0, 0), center(map, 39, 39));
+    if (!std::isfinite(truth)) {
+      EXPECT_FALSE(r.found);
+      continue;
+    }
+    ASSERT_TRUE(r.found);
+    EXPECT_NEAR(r.cost, truth, 1e-3) << "trial " << trial;
+  }
+}
+
+TEST(AStar, AnUnreachableGoalIsReportedWithoutASearch) {
+  OccupancyMap map = empty_map(200, 200);
+  for (int r = 0; r < 200; ++r) map.at({100, r}) = kCellOccupied;  // a wall from edge to edge
+  PlannerConfig c;
+  PlanningGrid grid(c);
+  grid.set_map(map);
+  for (const std::string name : {"astar", "astar_plus", "rrt_star"}) {
+    const auto r = make_planner(name, c)->plan(grid, center(map, 10, 10), center(map, 190, 190));
+    EXPECT_FALSE(r.found) << name;
+    EXPECT_FALSE(r.reason.empty());
+    EXPECT_EQ(r.expanded, 0u) << name;
+  }
+}
+
+// A wall across a 4 m room with one doorway `door` wide, padded by the robot's 0.3 m radius.
+OccupancyMap room_with_door(double door) {
+  OccupancyMap map = empty_map(80, 80);
+  const double half = door / 2.0;
+  for (int r = 0; r < 80; ++r) {
+    for (int c = 0; c < 80; ++c) {
+      const Eigen::Vector2d p = center(map, c, r);
+      const double to_wall = std::abs(p.x() - 2.0);
+      const bool in_door = std::abs(p.y() - 2.0) < half;
+      // Distance to the wall (a line x = 2 with a gap): padded within 0.3 m.
+      double d = to_wall;
+      if (in_door) d = std::hypot(to_wall, half - std::abs(p.y() - 2.0));
+      if (d <= 0.3) map.at({c, r}) = kCellOccupied;
+    }
+  }
+  return map;
+}
+
+TEST(AStarPlus, PassesASeventyCentimetreDoorwayAndKeepsClearOfWalls) {
+  PlannerConfig c;
+  for (const std::string name : {"astar", "astar_plus"}) {
+    PlanningGrid grid(c);
+    grid.set_map(room_with_door(0.7));
+    const auto r = make_planner(name, c)->plan(grid, {0.5, 0.5}, {3.5, 3.5});
+    EXPECT_TRUE(r.found) << name;
+  }
+  PlanningGrid narrow(c);
+  narrow.set_map(room_with_door(0.55));  // narrower than the robot
+  EXPECT_FALSE(make_planner("astar_plus", c)->plan(narrow, {0.5, 0.5}, {3.5, 3.5}).found);
+  // In open space A*+ stays farther from the padding than A*.
+  OccupancyMap open = empty_map(100, 40);
+  for (int col = 0; col < 100; ++col) open.at({col, 10}) = kCellOccupied;
+  PlanningGrid grid(c);
+  grid.set_map(open);
+  const auto plain = make_planner("astar", c)->plan(grid, center(open, 5, 12), center(open, 95, 12));
+  const auto plus = make_planner("astar_plus", c)->plan(grid, center(open, 5, 12), center(open, 95, 12));
+  ASSERT_TRUE(plain.found && plus.found);
+  auto min_row_midway = [](const PlanResult& r) {
+    int m = 1000;
+    for (const auto& cell : r.cells) {
+      if (cell.col >= 30 && cell.col <= 70) m = std::min(m, cell.row);
+    }
+    return m;
+  };
+  EXPECT_EQ(min_row_midway(plain), 12);  // A* goes straight, two cells off the padding
+  EXPECT_GE(min_row_midway(plus), 14);   // A*+ keeps out of the cost (4 cells = 20 cm more)
+}
+
+TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
+  PlannerConfig pc;
+  NavigatorConfig nc;
+  Navigator nav(pc, nc);
+  OccupancyMap map = empty_map(200, 40);
+  nav.on_map(map);
+  const Pose2 robot(0.5, 1.0, 0.0);
+  nav.go_to(0, {9.5, 1.0});
+  auto first = nav.on_pose(0, robot);
+  ASSERT_TRUE(first && first->found);
+  // A blockage 5 m ahead: no replan.
+  for (int r = 0; r < 40; ++r) map.at({110, r}) = r < 30 ? kCellOccupied : kCellFree;
+  nav.on_map(map);
+  EXPECT_FALSE(nav.on_pose(1'000'000, robot).has_value());
+  EXPECT_EQ(nav.status().replans, 0);
+  // One 1 m ahead: replanned around it.
+  for (int r = 0; r < 30; ++r) map.at({30, r}) = kCellOccupied;
+  nav.on_map(map);
+  const auto again = nav.on_pose(2'000'000, robot);
+  ASSERT_TRUE(again && again->found);
+  EXPECT_EQ(nav.status().replans, 1);
+}
+
+TEST(Navigator, ExploresASmallClosedRoomAndReturnsToTheStart) {
+  // The truth: a 3 x 2 m room; the robot sees 1.5 m around itself.
+  OccupancyMap truth = empty_map(80, 60, kCellUnknown);
+  for (int r = 0; r < 60; ++r) {
+    for (int c = 0; c < 80; ++c) {
+      const Eigen::Vector2d p = center(truth, c, r);
+      const bool inside = p.x() > 0.5 && p.x() < 3.5 && p.y() > 0.5 && p.y() < 2.5;
+      const bool wall = !inside && p.x() > 0.45 && p.x() < 3.55 && p.y() > 0.45 && p.y() < 2.55;
+      const double margin = std::min({p.x() - 0.5, 3.5 - p.x(), p.y() - 0.5, 2.5 - p.y()});
+      if (inside) truth.at({c, r}) = margin <= 0.3 ? kCellOccupied : kCellFree;  // padded
+      if (wall) truth.at({c, r}) = kCellOccupied;
+    }
+  }
+  OccupancyMap seen = empty_map(80, 60, kCellUnknown);
+  Navigator nav(PlannerConfig{}, NavigatorConfig{});
+  Pose2 robot(1.0, 1.0, 0.0);
+  const Eigen::Vector2d start = robot.translation();
+  nav.explore(0);
+  std::vector<Eigen::Vector2d> path;
+  for (int step = 0; step < 2000 && nav.status().stage != Stage::kDone; ++step) {
+    for (size_t i = 0; i < seen.cells().size(); ++i) {
+      if ((seen.geometry().cell_center(seen.geometry().cell_of_index(i)) - robot.translation()).norm() < 1.5) seen[i] = truth[i];
+    }
+    nav.on_map(seen);
+    if (auto p = nav.on_pose(step * 100000, robot)) path = p->points;
+    // Drive 5 cm along the path per step.
+    if (path.size() >= 2) {
+      const Eigen::Vector2d to = path[1] - robot.translation();
+      if (to.norm() < 0.05) {
+        path.erase(path.begin());
+      } else {
+        const Eigen::Vector2d next = robot.translation() + to.normalized() * 0.05;
+        robot = Pose2(next.x(), next.y(), 0.0);
+      }
+    }
+  }
+  EXPECT_EQ(nav.status().stage, Stage::kDone) << nav.status().detail;
+  EXPECT_LT((robot.translation() - start).norm(), 0.2);
+  EXPECT_GE(nav.status().paths_planned, 2);
+  // Every cell of the room's free interior was seen.
+  for (size_t i = 0; i < truth.cells().size(); ++i) {
+    if (truth[i] == kCellFree) {
+      EXPECT_EQ(seen[i], kCellFree);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace slamnav::planner
