@@ -34,3 +34,5 @@ target_link_libraries(bench_mapper PRIVATE slamnav_mapper slamnav_sim slamnav_ev
 target_compile_definitions(bench_mapper PRIVATE SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets")
 slamnav_add_bench(bench_landmarks bench_landmarks.cpp)
 target_link_libraries(bench_landmarks PRIVATE slamnav_landmarks slamnav_sim)
+slamnav_add_bench(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE slamnav_planner slamnav_mapper slamnav_sim)

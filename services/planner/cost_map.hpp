@@ -1,10 +1,10 @@
 #pragma once
 // The obstacle cost matrix (thesis 3.7.2, Figure 3.6): around every blocked cell of the
 // pathing map, value ceil(N/2)^2 - d^2 within the N x N window (d in cells), combined by
-// maximum. Since the maximum belongs to the nearest blocked cell, and any blocked cell outside
-// the window is at least ceil(N/2) away, the value is max(0, c^2 - d_min^2) with d_min from an
-// exact Euclidean distance transform: linear in the cells. After a map change only the changed
-// region (plus the window) is recomputed.
+// maximum (values below zero are 0). Only blocked cells on a region's boundary need to stamp
+// their window (an interior cell is never the nearest to a free cell), so the cost is linear in
+// the cells plus N^2 per metre of boundary. After a map change only the changed region (plus
+// the window) is recomputed.
 #include <cstdint>
 #include <vector>
 
@@ -30,11 +30,8 @@ class CostMap {
  private:
   int size_, half_;
   size_t width_ = 0, height_ = 0;
+  void stamp(const OccupancyMap& map, int c0, int r0, int c1, int r1);
   std::vector<uint16_t> cost_;
 };
-
-// Squared Euclidean distance (cells^2) from every cell to the nearest cell where `blocked` is
-// true (Felzenszwalb & Huttenlocher 2012); `cap` where there is none.
-std::vector<int32_t> squared_distance_transform(const std::vector<uint8_t>& blocked, int width, int height, int32_t cap);
 
 }  // namespace slamnav::planner

@@ -1,0 +1,97 @@
+// Planning costs on the simulated office's pathing map (as the mapper makes it from the whole
+// office): the cost map in full and after one scan's change, and A*, A*+ and RRT* between four
+// pairs of points spread like the thesis's Table 4.1 (far, mid, near, unreachable).
+#include <algorithm>
+#include <cstdio>
+
+#include "bench_support.hpp"
+#include "grid_planner.hpp"
+#include "scan_map.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "world.hpp"
+
+namespace {
+
+using namespace slamnav;
+
+OccupancyMap office_pathing_map() {
+  const auto world = sim::office_world();
+  mapper::ScanMap map{mapper::MapConfig{}};
+  const auto [lo, hi] = world.bounds();
+  for (double x = lo.x() + 0.5; x < hi.x(); x += 1.0) {
+    for (double y = lo.y() + 0.5; y < hi.y(); y += 1.0) {
+      if (world.clearance({x, y}) < 0.4) continue;
+      std::vector<Eigen::Vector2d> points;
+      for (int i = 0; i < 650; ++i) {
+        const double a = 2.0 * M_PI * i / 650;
+        if (const auto r = world.cast({x, y}, a, 25.0)) points.emplace_back(x + *r * std::cos(a), y + *r * std::sin(a));
+      }
+      for (int k = 0; k < 5; ++k) map.integrate({x, y}, points, true);  // five looks: obstacles
+    }
+  }
+  return map.pathing_map();
+}
+
+double time_ms(const std::function<void()>& f, int repeat) {
+  double best = 1e9;
+  for (int i = 0; i < repeat; ++i) {
+    const int64_t t0 = monotonic_us();
+    f();
+    best = std::min(best, static_cast<double>(monotonic_us() - t0) / 1e3);
+  }
+  return best;
+}
+
+}  // namespace
+
+int main() {
+  const OccupancyMap pathing = office_pathing_map();
+  size_t blocked = 0;
+  for (const auto v : pathing.cells()) blocked += v == kCellOccupied;
+  std::printf("office pathing map: %d x %d cells, %zu blocked\n", pathing.geometry().width(), pathing.geometry().height(), blocked);
+
+  planner::CostMap cost(7);
+  const double full = time_ms([&] { cost.compute(pathing); }, 5);
+  // One scan's change: a person (0.4 m) appears in the corridor; its padded blob is ~1 x 1 m.
+  OccupancyMap changed = pathing;
+  const Cell at = pathing.geometry().world_to_cell({12.0, 15.0});
+  for (int dr = -10; dr <= 10; ++dr) {
+    for (int dc = -10; dc <= 10; ++dc) {
+      if (dr * dr + dc * dc <= 100) changed.at({at.col + dc, at.row + dr}) = kCellOccupied;
+    }
+  }
+  const double update = time_ms([&] { cost.update(changed, at.col - 10, at.row - 10, at.col + 10, at.row + 10); }, 20);
+  std::printf("cost map: full %.3f ms, update after one scan %.3f ms\n", full, update);
+  slamnav::bench::report_figure("planner.costmap_full_ms", full, "ms");
+  slamnav::bench::report_figure("planner.costmap_update_ms", update, "ms");
+  slamnav::bench::report_figure("planner.pathing_blocked_cells", static_cast<double>(blocked), "cells");
+
+  planner::PlannerConfig config;
+  config.unknown_passable = false;  // the driving stage: known free space only
+  planner::PlanningGrid grid(config);
+  grid.set_map(pathing);
+  struct Pair {
+    const char* name;
+    Eigen::Vector2d from, to;
+  };
+  const std::vector<Pair> pairs = {{"far", {2.0, 2.0}, {28.0, 28.0}},
+                                   {"mid", {2.0, 15.0}, {20.0, 5.0}},
+                                   {"near", {5.0, 15.0}, {7.0, 14.0}},
+                                   {"unreachable", {2.0, 15.0}, {2.3, 3.4}}};  // inside a desk: never seen
+  std::printf("\n%-12s %-11s %9s %9s %8s %s\n", "pair", "planner", "ms", "length_m", "expanded", "result");
+  for (const std::string name : {"astar", "astar_plus", "rrt_star"}) {
+    auto p = planner::make_planner(name, config);
+    double worst = 0.0;
+    for (const auto& pair : pairs) {
+      planner::PlanResult r;
+      const double ms = time_ms([&] { r = p->plan(grid, pair.from, pair.to); }, name == "rrt_star" ? 1 : 5);
+      worst = std::max(worst, ms);
+      std::printf("%-12s %-11s %9.3f %9.2f %8zu %s\n", pair.name, name.c_str(), ms, r.length, r.expanded,
+                  r.found ? "path" : r.reason.c_str());
+    }
+    if (name == "astar_plus") slamnav::bench::report_figure("planner.astar_plus_ms_max", worst, "ms");
+    if (name == "astar") slamnav::bench::report_figure("planner.astar_ms_max", worst, "ms");
+    if (name == "rrt_star") slamnav::bench::report_figure("planner.rrt_star_ms_max", worst, "ms");
+  }
+  return 0;
+}
