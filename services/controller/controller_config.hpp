@@ -1,0 +1,49 @@
+#pragma once
+// Settings of the MPC path follower (thesis 3.8); docs/controller.md explains each.
+#include "slamnav/common/config.hpp"
+
+namespace slamnav::controller {
+
+struct ControllerConfig {
+  int horizon = 10;              // prediction steps
+  double step = 0.1;             // s per prediction step
+  double v_max = 0.2;            // m/s (the thesis's limit)
+  double omega_max = 1.0;        // rad/s
+  double accel_v = 0.5;          // m/s^2
+  double accel_omega = 2.0;      // rad/s^2
+  int v_samples = 9;             // candidate speeds within the acceleration window
+  int omega_samples = 21;        // candidate turn rates
+  double weight_xy = 1.0;        // on squared position error to the reference (m^-2)
+  double weight_theta = 0.1;     // on squared heading error (rad^-2)
+  double weight_v = 0.05;        // input cost: squared speed change
+  double weight_omega = 0.01;    // input cost: squared turn rate
+  double switch_distance = 0.15; // m, the next waypoint becomes the target this close
+  double goal_tolerance = 0.05;  // m, the last waypoint is reached
+  double stale_after = 3.0;      // s of pose time without a new path: stop
+  bool crash_check = true;       // thesis 3.8.2
+  double robot_radius = 0.30;    // m, the 60 cm footprint
+  double crash_margin = 0.05;    // m
+  template <class V>
+  void visit(V& v) {
+    v("horizon", horizon, config::in_range(1, 200));
+    v("step", step, config::in_range(0.01, 2.0));
+    v("v_max", v_max, config::in_range(0.0, 5.0));
+    v("omega_max", omega_max, config::in_range(0.0, 20.0));
+    v("accel_v", accel_v, config::in_range(0.01, 50.0));
+    v("accel_omega", accel_omega, config::in_range(0.01, 100.0));
+    v("v_samples", v_samples, config::in_range(2, 1000));
+    v("omega_samples", omega_samples, config::in_range(3, 1000));
+    v("weight_xy", weight_xy, config::in_range(0.0, 1e6));
+    v("weight_theta", weight_theta, config::in_range(0.0, 1e6));
+    v("weight_v", weight_v, config::in_range(0.0, 1e6));
+    v("weight_omega", weight_omega, config::in_range(0.0, 1e6));
+    v("switch_distance", switch_distance, config::in_range(0.01, 10.0));
+    v("goal_tolerance", goal_tolerance, config::in_range(0.001, 10.0));
+    v("stale_after", stale_after, config::in_range(0.1, 3600.0));
+    v("crash_check", crash_check);
+    v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
+    v("crash_margin", crash_margin, config::in_range(0.0, 5.0));
+  }
+};
+
+}  // namespace slamnav::controller

@@ -1,0 +1,132 @@
+#include "mpc_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace slamnav::controller {
+
+void MpcController::set_path(const std::vector<Eigen::Vector2d>& path, int64_t utime) {
+  const bool same = path == path_;
+  path_ = path;
+  path_utime_ = utime;
+  if (!same) {
+    target_ = path_.size() > 1 ? 1 : 0;
+    progress_ = 1;
+    reached_ = false;
+  }
+}
+
+void MpcController::set_map(const OccupancyMap& visual) {
+  const GridGeometry& g = visual.geometry();
+  cv::Mat free(g.height(), g.width(), CV_8U);
+  for (size_t i = 0; i < g.cell_count(); ++i) free.data[i] = visual[i] == kCellOccupied ? 0 : 1;
+  cv::Mat distance;
+  cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  clearance_.assign(distance.ptr<float>(), distance.ptr<float>() + g.cell_count());
+  for (auto& d : clearance_) d *= static_cast<float>(g.resolution());
+  clearance_geometry_ = g;
+}
+
+double MpcController::clearance(const Eigen::Vector2d& p) const {
+  if (!clearance_geometry_) return INFINITY;
+  const Cell c = clearance_geometry_->world_to_cell(p);
+  if (!clearance_geometry_->contains(c)) return INFINITY;
+  return clearance_[clearance_geometry_->index(c)];
+}
+
+Command MpcController::brake(const std::string& why) {
+  v_ = omega_ = 0.0;  // the base limits the deceleration itself
+  return {0.0, 0.0, why, 0.0};
+}
+
+// Poses along the path ahead of the robot, one per horizon step, spaced by v_max * step.
+std::vector<Pose2> MpcController::reference(const Pose2& pose) {
+  std::vector<Pose2> ref;
+  // Start at the robot's projection on the path (the nearest point of the next few segments
+  // from the last one it was on), so the reference neither lags nor runs ahead.
+  size_t seg = std::max<size_t>(1, progress_);
+  double best = INFINITY;
+  Eigen::Vector2d at = path_[seg];
+  for (size_t s = std::max<size_t>(1, progress_); s < path_.size() && s <= progress_ + 40; ++s) {
+    const Eigen::Vector2d a = path_[s - 1], ab = path_[s] - path_[s - 1];
+    const double t = ab.squaredNorm() > 1e-12 ? std::clamp((pose.translation() - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 1.0;
+    const double d = (a + t * ab - pose.translation()).squaredNorm();
+    if (d < best) {
+      best = d;
+      seg = s;
+      at = a + t * ab;
+    }
+  }
+  progress_ = seg;
+  size_t i = seg;
+  const double spacing = config_.v_max * config_.step;
+  for (int k = 0; k < config_.horizon; ++k) {
+    double left = spacing;
+    while (i < path_.size() && (path_[i] - at).norm() <= left) {
+      left -= (path_[i] - at).norm();
+      at = path_[i];
+      ++i;
+    }
+    if (i < path_.size()) at += (path_[i] - at).normalized() * left;
+    // A waypoint's heading: towards the next one (sets the robot up for sharp turns). Past the
+    // last waypoint there is no next one: NaN, no heading cost.
+    const size_t from = std::min(i, path_.size() - 1);
+    const Eigen::Vector2d dir = path_[from] - path_[from - 1];
+    ref.emplace_back(at.x(), at.y(), i >= path_.size() ? std::nan("") : std::atan2(dir.y(), dir.x()));
+  }
+  return ref;
+}
+
+Command MpcController::step(int64_t utime, const Pose2& pose) {
+  const double dt = last_utime_ ? std::clamp(static_cast<double>(utime - *last_utime_) * 1e-6, 0.01, 0.5) : config_.step;
+  last_utime_ = utime;
+  if (lost_) return brake("localisation lost");
+  if (path_.size() < 2) return brake("no path");
+  if (static_cast<double>(utime - path_utime_) * 1e-6 > config_.stale_after) return brake("the path is stale");
+  // The next waypoint becomes the target within switch_distance.
+  while (target_ + 1 < path_.size() && (pose.translation() - path_[target_]).norm() < config_.switch_distance) ++target_;
+  if (target_ + 1 == path_.size() && (pose.translation() - path_.back()).norm() < config_.goal_tolerance) {
+    reached_ = true;
+    return brake("goal reached");
+  }
+  const std::vector<Pose2> ref = reference(pose);
+  const double v_lo = std::max(0.0, v_ - config_.accel_v * dt), v_hi = std::min(config_.v_max, v_ + config_.accel_v * dt);
+  const double w_lo = std::max(-config_.omega_max, omega_ - config_.accel_omega * dt);
+  const double w_hi = std::min(config_.omega_max, omega_ + config_.accel_omega * dt);
+  const double limit = config_.robot_radius + config_.crash_margin;
+  Command best{0.0, 0.0, "", INFINITY};
+  for (int iv = 0; iv < config_.v_samples; ++iv) {
+    const double v = v_lo + (v_hi - v_lo) * iv / (config_.v_samples - 1);
+    for (int iw = 0; iw < config_.omega_samples; ++iw) {
+      const double w = w_lo + (w_hi - w_lo) * iw / (config_.omega_samples - 1);
+      double cost = config_.weight_v * (v - v_) * (v - v_) + config_.weight_omega * w * w;
+      double x = pose.x, y = pose.y, th = pose.theta;
+      for (int k = 0; k < config_.horizon; ++k) {
+        // Exact unicycle arc over one step.
+        if (std::abs(w) > 1e-9) {
+          x += v / w * (std::sin(th + w * config_.step) - std::sin(th));
+          y -= v / w * (std::cos(th + w * config_.step) - std::cos(th));
+        } else {
+          x += v * config_.step * std::cos(th);
+          y += v * config_.step * std::sin(th);
+        }
+        th += w * config_.step;
+        const Pose2& r = ref[static_cast<size_t>(k)];
+        const double e_th = std::isnan(r.theta) ? 0.0 : wrap_angle(th - r.theta);
+        cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) + config_.weight_theta * e_th * e_th;
+        if (config_.crash_check && v > 0.0) {
+          const double c = clearance({x, y});
+          if (c < limit) cost += 1e9 * (1.0 + limit - c);  // deeper is worse: backing out wins
+        }
+      }
+      if (cost < best.cost) best = {v, w, "", cost};
+    }
+  }
+  v_ = best.v;
+  omega_ = best.omega;
+  if (best.cost >= 1e9) return brake("every move comes within the crash margin");
+  return best;
+}
+
+}  // namespace slamnav::controller

@@ -1,0 +1,59 @@
+#pragma once
+// Model-predictive path following (thesis 3.8): every pose update, each (v, omega) reachable
+// within the acceleration limits is held over the horizon on the unicycle model, and the one
+// with the least cost wins: squared pose difference to a reference that moves along the path
+// at v_max (the current waypoint first; a waypoint's heading is the direction to the next),
+// plus an input cost. A candidate that brings the footprint within crash_margin of a mapped
+// obstacle costs 1e9 (crash check). Time comes from the pose stamps.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller_config.hpp"
+#include "slamnav/common/occupancy_map.hpp"
+#include "slamnav/common/pose2.hpp"
+
+namespace slamnav::controller {
+
+struct Command {
+  double v = 0.0;
+  double omega = 0.0;
+  std::string stop_reason;  // "" while driving
+  double cost = 0.0;
+};
+
+class MpcController {
+ public:
+  explicit MpcController(const ControllerConfig& config) : config_(config) {}
+
+  // A new path (map frame, first point at the robot); empty = stop.
+  void set_path(const std::vector<Eigen::Vector2d>& path, int64_t utime);
+  // Obstacles for the crash check (occupied = kCellOccupied).
+  void set_map(const OccupancyMap& visual);
+  void set_lost(bool lost) { lost_ = lost; }
+  void stop() { path_.clear(); }
+
+  Command step(int64_t utime, const Pose2& pose);
+  size_t target_index() const { return target_; }
+  bool goal_reached() const { return reached_; }
+
+ private:
+  std::vector<Pose2> reference(const Pose2& pose);
+  double clearance(const Eigen::Vector2d& p) const;
+  Command brake(const std::string& why);
+
+  ControllerConfig config_;
+  std::vector<Eigen::Vector2d> path_;
+  int64_t path_utime_ = 0;
+  size_t target_ = 0;
+  size_t progress_ = 1;  // segment of the path the robot is on
+  bool lost_ = false;
+  bool reached_ = false;
+  double v_ = 0.0, omega_ = 0.0;
+  std::optional<int64_t> last_utime_;
+  // Distance (m) from each map cell to the nearest obstacle cell.
+  std::optional<GridGeometry> clearance_geometry_;
+  std::vector<float> clearance_;
+};
+
+}  // namespace slamnav::controller

@@ -1,0 +1,2 @@
+slamnav_add_gtest(test_controller test_controller.cpp)
+target_link_libraries(test_controller PRIVATE slamnav_controller)

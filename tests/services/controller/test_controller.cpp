@@ -1,0 +1,145 @@
+// The MPC follower on a perfect unicycle: converges, tracks a line and the 2 m circle, keeps
+// its limits, stops when it should, and the crash check refuses a drive into a wall.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mpc_controller.hpp"
+
+namespace slamnav::controller {
+namespace {
+
+struct Drive {
+  Pose2 pose;
+  std::vector<Command> commands;
+};
+
+// The planner re-sends its path every second; these runs hold one path instead.
+ControllerConfig held() {
+  ControllerConfig c;
+  c.stale_after = 1e3;
+  return c;
+}
+
+// 10 Hz pose updates; the robot does exactly what it is told for 0.1 s.
+Drive drive(MpcController& mpc, Pose2 pose, int steps, int64_t t0 = 0) {
+  Drive run;
+  for (int i = 0; i < steps; ++i) {
+    const Command c = mpc.step(t0 + i * 100000, pose);
+    run.commands.push_back(c);
+    const double dt = 0.1;
+    if (std::abs(c.omega) > 1e-9) {
+      pose = Pose2(pose.x + c.v / c.omega * (std::sin(pose.theta + c.omega * dt) - std::sin(pose.theta)),
+                   pose.y - c.v / c.omega * (std::cos(pose.theta + c.omega * dt) - std::cos(pose.theta)),
+                   wrap_angle(pose.theta + c.omega * dt));
+    } else {
+      pose = Pose2(pose.x + c.v * dt * std::cos(pose.theta), pose.y + c.v * dt * std::sin(pose.theta), pose.theta);
+    }
+  }
+  run.pose = pose;
+  return run;
+}
+
+std::vector<Eigen::Vector2d> circle(double radius, int points) {
+  std::vector<Eigen::Vector2d> c;
+  for (int i = 0; i <= points; ++i) {
+    const double a = -M_PI / 2 + 2.0 * M_PI * i / points;
+    c.emplace_back(radius * std::cos(a), radius + radius * std::sin(a));  // starts at the origin heading +x
+  }
+  return c;
+}
+
+TEST(Mpc, ConvergesToAPointFromAnyHeading) {
+  for (const double heading : {0.0, M_PI / 2, M_PI, -2.5}) {
+    MpcController mpc{held()};
+    mpc.set_path({{0.0, 0.0}, {1.0, 0.5}}, 0);
+    const Drive r = drive(mpc, Pose2(0.0, 0.0, heading), 200);
+    EXPECT_LT((r.pose.translation() - Eigen::Vector2d(1.0, 0.5)).norm(), 0.06) << heading;
+    EXPECT_TRUE(mpc.goal_reached()) << heading;
+  }
+}
+
+TEST(Mpc, KeepsItsSpeedAndAccelerationLimits) {
+  const ControllerConfig c = held();
+  MpcController mpc(c);
+  mpc.set_path({{0.0, 0.0}, {5.0, 0.0}, {5.0, 3.0}}, 0);
+  const Drive r = drive(mpc, Pose2(), 300);
+  for (size_t i = 0; i < r.commands.size(); ++i) {
+    EXPECT_LE(r.commands[i].v, c.v_max + 1e-12);
+    EXPECT_GE(r.commands[i].v, 0.0);
+    EXPECT_LE(std::abs(r.commands[i].omega), c.omega_max + 1e-12);
+    if (i > 0 && r.commands[i].stop_reason.empty() && r.commands[i - 1].stop_reason.empty()) {
+      EXPECT_LE(std::abs(r.commands[i].v - r.commands[i - 1].v), c.accel_v * 0.1 + 1e-9);
+      EXPECT_LE(std::abs(r.commands[i].omega - r.commands[i - 1].omega), c.accel_omega * 0.1 + 1e-9);
+    }
+  }
+}
+
+// Distance from p to the polyline.
+double distance_to(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
+  double best = INFINITY;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d ab = path[i] - path[i - 1];
+    const double t = std::clamp((p - path[i - 1]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (path[i - 1] + t * ab - p).norm());
+  }
+  return best;
+}
+
+TEST(Mpc, TracksALineAndTheTwoMetreCircleWithinTwoCentimetresRms) {
+  for (const bool round : {false, true}) {
+    const auto path = round ? circle(1.0, 120) : std::vector<Eigen::Vector2d>{{0, 0}, {2, 0}, {6, 0}};
+    MpcController mpc{held()};
+    mpc.set_path(path, 0);
+    Pose2 pose;
+    double sum2 = 0.0;
+    int n = 0;
+    for (int i = 0; i < 400 && !mpc.goal_reached(); ++i) {
+      pose = drive(mpc, pose, 1, i * 100000).pose;
+      if (i > 10) {  // after the start-up
+        sum2 += std::pow(distance_to(path, pose.translation()), 2);
+        ++n;
+      }
+    }
+    const double rms = std::sqrt(sum2 / n);
+    std::printf("%s: RMS cross-track error %.2f mm over %d steps\n", round ? "circle" : "line", rms * 1e3, n);
+    EXPECT_LT(rms, 0.02);
+    EXPECT_TRUE(mpc.goal_reached());
+  }
+}
+
+TEST(Mpc, StopsWhenLostWhenThePathIsStaleOrEmpty) {
+  MpcController mpc{ControllerConfig{}};
+  mpc.set_path({{0.0, 0.0}, {5.0, 0.0}}, 0);
+  EXPECT_GT(mpc.step(0, Pose2()).v, -1.0);
+  EXPECT_GT(drive(mpc, Pose2(), 5, 100000).commands.back().v, 0.0);
+  mpc.set_lost(true);
+  EXPECT_EQ(mpc.step(700000, Pose2()).v, 0.0);
+  EXPECT_EQ(mpc.step(700000, Pose2()).stop_reason, "localisation lost");
+  mpc.set_lost(false);
+  EXPECT_EQ(mpc.step(5'000'000, Pose2()).stop_reason, "the path is stale");  // 5 s after the path came
+  mpc.set_path({}, 5'000'000);
+  EXPECT_EQ(mpc.step(5'100'000, Pose2()).stop_reason, "no path");
+}
+
+TEST(Mpc, TheCrashCheckRefusesADriveIntoAWall) {
+  // A wall 0.6 m ahead; the path runs through it.
+  OccupancyMap map(GridGeometry(0.05, {-2.0, -2.0}, 80, 80), kCellFree);
+  for (int r = 0; r < 80; ++r) map.at(map.geometry().world_to_cell({0.6, -2.0 + 0.05 * r})) = kCellOccupied;
+  for (const bool check : {true, false}) {
+    ControllerConfig c = held();
+    c.crash_check = check;
+    MpcController mpc(c);
+    mpc.set_map(map);
+    mpc.set_path({{0.0, 0.0}, {1.5, 0.0}}, 0);
+    const Drive r = drive(mpc, Pose2(), 40);
+    if (check) {
+      EXPECT_LT(r.pose.x, 0.6 - c.robot_radius - c.crash_margin + 0.02) << "stopped short of the wall";
+    } else {
+      EXPECT_GT(r.pose.x, 0.6) << "drove through";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace slamnav::controller
