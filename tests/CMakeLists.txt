@@ -15,7 +15,7 @@ add_subdirectory(services)
 add_subdirectory(deploy)
 
 # Every shipped config loads with its service (catches a renamed or removed key).
-foreach(service lidar base status sim mapper landmarks planner)
+foreach(service lidar base status sim mapper landmarks planner controller)
   add_test(NAME config_${service}_yaml_loads
            COMMAND slamnav-${service} --check-config --config ${PROJECT_SOURCE_DIR}/deploy/config/${service}.yaml)
 endforeach()

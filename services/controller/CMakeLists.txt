@@ -5,3 +5,6 @@ add_library(slamnav_controller mpc_controller.cpp)
 slamnav_set_warnings(slamnav_controller)
 target_include_directories(slamnav_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slamnav_controller PUBLIC slamnav::common slamnav::map_io PRIVATE opencv_core opencv_imgproc)
+
+slamnav_add_executable(slamnav-controller main.cpp)
+target_link_libraries(slamnav-controller PRIVATE slamnav_controller)

@@ -95,6 +95,7 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
   const double w_lo = std::max(-config_.omega_max, omega_ - config_.accel_omega * dt);
   const double w_hi = std::min(config_.omega_max, omega_ + config_.accel_omega * dt);
   const double limit = config_.robot_radius + config_.crash_margin;
+  const double now_clearance = clearance(pose.translation());
   Command best{0.0, 0.0, "", INFINITY};
   for (int iv = 0; iv < config_.v_samples; ++iv) {
     const double v = v_lo + (v_hi - v_lo) * iv / (config_.v_samples - 1);
@@ -115,9 +116,11 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
         const Pose2& r = ref[static_cast<size_t>(k)];
         const double e_th = std::isnan(r.theta) ? 0.0 : wrap_angle(th - r.theta);
         cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) + config_.weight_theta * e_th * e_th;
-        if (config_.crash_check && v > 0.0) {
+        if (config_.crash_check) {
+          // Within the margin only getting closer is refused: the planner pads by the radius
+          // alone, so paths may run inside the margin, and moving along or away must stay allowed.
           const double c = clearance({x, y});
-          if (c < limit) cost += 1e9 * (1.0 + limit - c);  // deeper is worse: backing out wins
+          if (c < limit && c < now_clearance - 1e-3) cost += 1e9 * (1.0 + limit - c);
         }
       }
       if (cost < best.cost) best = {v, w, "", cost};
@@ -125,7 +128,7 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
   }
   v_ = best.v;
   omega_ = best.omega;
-  if (best.cost >= 1e9) return brake("every move comes within the crash margin");
+  if (best.cost >= 1e9) return brake("every move comes closer to an obstacle than the crash margin");
   return best;
 }
 

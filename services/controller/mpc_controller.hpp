@@ -4,7 +4,7 @@
 // with the least cost wins: squared pose difference to a reference that moves along the path
 // at v_max (the current waypoint first; a waypoint's heading is the direction to the next),
 // plus an input cost. A candidate that brings the footprint within crash_margin of a mapped
-// obstacle costs 1e9 (crash check). Time comes from the pose stamps.
+// obstacle, closer than it is now, costs 1e9 (crash check). Time comes from the pose stamps.
 #include <optional>
 #include <string>
 #include <vector>

@@ -6,3 +6,5 @@ target_link_libraries(slamnav_planner PUBLIC slamnav::common slamnav::map_io)
 
 slamnav_add_executable(slamnav-planner main.cpp)
 target_link_libraries(slamnav-planner PRIVATE slamnav_planner)
+
+slamnav_add_executable(slamnav-nav nav_main.cpp)

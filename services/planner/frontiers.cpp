@@ -39,7 +39,14 @@ int frontier_size(const OccupancyMap& map, const Cell& seed, int enough, std::ve
 }
 }  // namespace
 
-std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size) {
+std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size,
+                                     const std::vector<Cell>& excluded, int excluded_radius) {
+  const auto given_up = [&](const Cell& c) {
+    for (const Cell& e : excluded) {
+      if (std::abs(e.col - c.col) <= excluded_radius && std::abs(e.row - c.row) <= excluded_radius) return true;
+    }
+    return false;
+  };
   const OccupancyMap& map = grid.map();
   const GridGeometry& g = map.geometry();
   if (!g.contains(robot)) return std::nullopt;
@@ -49,7 +56,9 @@ std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot
   while (!queue.empty()) {
     const Cell c = queue.front();
     queue.pop_front();
-    if (is_frontier(map, c) && !marked[g.index(c)] && frontier_size(map, c, min_size, marked) >= min_size) return c;
+    if (is_frontier(map, c) && !marked[g.index(c)] && !given_up(c) && frontier_size(map, c, min_size, marked) >= min_size) {
+      return c;
+    }
     for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}}) {
       const Cell n{c.col + d.col, c.row + d.row};
       if (!g.contains(n) || visited[g.index(n)]) continue;

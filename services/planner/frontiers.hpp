@@ -10,7 +10,9 @@ namespace slamnav::planner {
 
 // The nearest reachable frontier cell (path distance) of a frontier with at least
 // `min_size` cells; nullopt when the known area is closed (exploration complete).
-std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size);
+// Frontier cells within `excluded_radius` cells of an `excluded` cell (goals given up) are skipped.
+std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size,
+                                     const std::vector<Cell>& excluded = {}, int excluded_radius = 10);
 bool is_frontier(const OccupancyMap& map, const Cell& c);
 
 }  // namespace slamnav::planner

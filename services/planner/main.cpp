@@ -3,6 +3,8 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include <optional>
+
 #include "navigator.hpp"
 #include "planner_service_config.hpp"
 #include "slamnav/common/channels.hpp"
@@ -43,7 +45,15 @@ class PlannerService {
     });
     node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, this, &PlannerService::on_pose);
     node_.subscribe<slamnav::navigation_command_t>(slamnav::channels::kNavigationCommand, this, &PlannerService::on_command);
-    node_.every(1.0, [this] { publish_status(); });
+    // Status, and the current path again: the controller stops on a path older than its
+    // stale_after, so a dead planner stops the robot.
+    node_.every(1.0, [this] {
+      publish_status();
+      if (last_path_) {
+        last_path_->utime = last_utime_;
+        node_.publish(slamnav::channels::kPath, *last_path_);
+      }
+    });
   }
 
  private:
@@ -93,6 +103,7 @@ class PlannerService {
     }
     m.npoints = static_cast<int32_t>(m.x.size());
     node_.publish(slamnav::channels::kPath, m);
+    last_path_ = m;
   }
 
   void publish_status() {
@@ -117,6 +128,7 @@ class PlannerService {
   slamnav::LcmNode& node_;
   int64_t last_utime_ = 0;
   bool started_ = false;
+  std::optional<slamnav::path_t> last_path_;
 };
 
 }  // namespace

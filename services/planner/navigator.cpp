@@ -46,6 +46,7 @@ void Navigator::set(Stage stage, const std::string& why) {
 void Navigator::explore(int64_t utime) {
   begin(Stage::kExploring, utime, "exploring: nearest frontier first");
   start_.reset();
+  given_up_.clear();
 }
 void Navigator::go_to(int64_t utime, const Eigen::Vector2d& goal) {
   begin(Stage::kDriving, utime, "driving to the goal");
@@ -84,8 +85,14 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
   if (!grid_.has_map() || !pose_) return std::nullopt;
   const Eigen::Vector2d here = pose_->translation();
   const bool at_goal = goal_ && (here - *goal_).norm() <= config_.goal_tolerance;
+  const bool no_progress = stuck(utime);
   switch (status_.stage) {
     case Stage::kExploring: {
+      if (goal_ && no_progress) {  // give this frontier up, take the next
+        given_up_.push_back(grid_.map().geometry().world_to_cell(*goal_));
+        status_.detail = "gave up a frontier the robot could not reach";
+        return next_exploration_goal(utime);
+      }
       // The target frontier got seen, or reached, or the way there is blocked: the next one.
       const bool target_gone = goal_ && !is_frontier(grid_.map(), grid_.map().geometry().world_to_cell(*goal_));
       if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
@@ -95,6 +102,10 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
       return std::nullopt;
     }
     case Stage::kReturning:
+      if (no_progress && !at_goal) {
+        ++status_.replans;
+        return plan_to(*goal_, utime);
+      }
       if (at_goal) {
         set(Stage::kDone, "exploration complete and back at the start");
         path_.clear();
@@ -108,6 +119,17 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
       return std::nullopt;
     case Stage::kDriving:
     case Stage::kFollowing: {
+      if (no_progress && !at_goal) {  // reported, not retried forever
+        ++status_.goals_failed;
+        ++next_waypoint_;
+        goal_.reset();
+        if (next_waypoint_ >= waypoints_.size()) {
+          set(Stage::kFailed, "stuck short of the goal");
+          path_.clear();
+          return PlannedPath{};
+        }
+        return plan_to(waypoints_[next_waypoint_], utime);
+      }
       if (at_goal || !goal_) {
         if (goal_) {
           ++status_.goals_reached;
@@ -136,7 +158,7 @@ std::optional<PlannedPath> Navigator::next_exploration_goal(int64_t utime) {
   const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
   // Frontiers too near the robot would be reached without moving: look past them.
   for (int attempt = 0; attempt < 3; ++attempt) {
-    const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size));
+    const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size), given_up_);
     if (!frontier) break;
     auto planned = plan_to(grid_.map().geometry().cell_center(*frontier), utime);
     if (planned && planned->found) return planned;
@@ -145,6 +167,18 @@ std::optional<PlannedPath> Navigator::next_exploration_goal(int64_t utime) {
   // No reachable frontier: the area is closed. Go back to the start.
   set(Stage::kReturning, "no frontier left: returning to the start");
   return plan_to(start_.value_or(pose_->translation()), utime);
+}
+
+// True once per stall: the robot has not moved stuck_distance in stuck_after while it had a goal.
+bool Navigator::stuck(int64_t utime) {
+  if (!goal_ || (pose_->translation() - progress_point_).norm() >= config_.stuck_distance) {
+    progress_point_ = pose_->translation();
+    progress_utime_ = utime;
+    return false;
+  }
+  if (static_cast<double>(utime - progress_utime_) * 1e-6 < config_.stuck_after) return false;
+  progress_utime_ = utime;
+  return true;
 }
 
 std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal, int64_t utime) {

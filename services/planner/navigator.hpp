@@ -58,6 +58,7 @@ class Navigator {
   std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal, int64_t utime);
   std::optional<PlannedPath> next_exploration_goal(int64_t utime);
   bool path_ahead_blocked() const;
+  bool stuck(int64_t utime);
   void begin(Stage stage, int64_t utime, const std::string& why);
   void set(Stage stage, const std::string& why);
 
@@ -75,6 +76,10 @@ class Navigator {
   size_t next_waypoint_ = 0;
   int failures_ = 0;
   bool new_command_ = false;
+  // No progress: where the robot last moved stuck_distance from, and when.
+  Eigen::Vector2d progress_point_ = Eigen::Vector2d::Zero();
+  int64_t progress_utime_ = 0;
+  std::vector<Cell> given_up_;  // exploration goals the robot could not reach
 };
 
 }  // namespace slamnav::planner

@@ -1,0 +1,120 @@
+// slamnav-run-summary --log RUN.lcm [--sim-dir DIR] [--map MAP.yaml] --out DIR
+// The summary of a recorded navigation run (the demo's): completion, collisions, time,
+// distance, paths, planning delay, position error, map distance errors, CPU per service.
+// Writes DIR/summary.md and DIR/summary.json (keys in docs/deploy.md).
+#include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "map_accuracy.hpp"
+#include "metrics.hpp"
+#include "plot.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_codec.hpp"
+#include "slamnav/common/service.hpp"
+#include "slamnav/ground_truth_t.hpp"
+#include "slamnav/navigation_status_t.hpp"
+#include "slamnav/pose_estimate_t.hpp"
+#include "slamnav/service_status_t.hpp"
+#include "trajectory_io.hpp"
+
+namespace {
+
+using namespace slamnav;
+
+struct Recorded {
+  eval::Trajectory estimate, truth;
+  std::optional<navigation_status_t> navigation;
+  std::map<std::string, double> cpu_pct;
+  int collisions = 0;
+};
+
+Recorded read_log(const std::string& path) {
+  lcm::LogFile log(path, "r");
+  if (!log.good()) throw std::runtime_error(path + ": cannot open the LCM log");
+  Recorded r;
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    const std::string ch = e->channel;
+    if (ch == channels::kPoseEstimate) {
+      pose_estimate_t m;
+      if (decode_exact(e->data, e->datalen, m)) r.estimate.push_back({m.utime, Pose2(m.x, m.y, m.theta)});
+    } else if (ch == channels::kGroundTruth) {
+      ground_truth_t m;
+      if (decode_exact(e->data, e->datalen, m)) {
+        r.truth.push_back({m.utime, Pose2(m.x, m.y, m.theta)});
+        r.collisions = m.collisions;
+      }
+    } else if (ch == channels::kNavigationStatus) {
+      navigation_status_t m;
+      if (decode_exact(e->data, e->datalen, m)) r.navigation = m;
+    } else if (ch == channels::kServiceStatus) {
+      service_status_t m;
+      if (decode_exact(e->data, e->datalen, m)) r.cpu_pct[m.name] = m.cpu_pct;
+    }
+  }
+  return r;
+}
+
+double distance(const eval::Trajectory& t) {
+  double d = 0.0;
+  for (size_t i = 1; i < t.size(); ++i) d += (t[i].pose.translation() - t[i - 1].pose.translation()).norm();
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_guarded("slamnav-run-summary", [&] {
+    CLI::App app{"Summary of a recorded navigation run"};
+    std::string log_path, sim_dir, map_path, out;
+    app.add_option("--log", log_path, "the run's LCM log")->required();
+    app.add_option("--sim-dir", sim_dir, "the simulator's --out folder (spans.txt)");
+    app.add_option("--map", map_path, "the final visual map (map_server YAML), in world coordinates");
+    app.add_option("--out", out, "output folder")->required();
+    app.parse(argc, argv);
+    const Recorded r = read_log(log_path);
+    std::filesystem::create_directories(out);
+    nlohmann::json j;
+    const auto& nav = r.navigation;
+    j["completed"] = nav && nav->stage == navigation_status_t::STAGE_DONE;
+    j["stage_detail"] = nav ? nav->detail : "no NAVIGATION_STATUS recorded";
+    j["collisions"] = r.collisions;
+    j["duration_s"] = r.truth.size() > 1 ? static_cast<double>(r.truth.back().utime - r.truth.front().utime) * 1e-6 : 0.0;
+    j["distance_m"] = distance(r.truth);
+    j["paths"] = nav ? nav->paths_planned : 0;
+    j["replans"] = nav ? nav->replans : 0;
+    j["planning_delay_s"] = nav ? nav->planning_delay : 0.0;
+    j["ate_m"] = nullptr;
+    if (!r.estimate.empty() && !r.truth.empty()) {
+      j["ate_m"] = eval::absolute_trajectory_error(r.estimate, r.truth).rmse_m;
+      eval::write_trajectory_plot(out + "/trajectory.png", r.estimate, r.truth, "estimate (red) against the truth (black)");
+    }
+    j["map_distance_error_max_m"] = nullptr;
+    nlohmann::json spans = nlohmann::json::array();
+    if (!map_path.empty() && !sim_dir.empty()) {
+      double worst = 0.0;
+      for (const auto& e : eval::map_accuracy(load_map(map_path), eval::read_spans(sim_dir + "/spans.txt"))) {
+        spans.push_back({{"name", e.name}, {"truth_m", e.truth}, {"map_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()}});
+        if (e.measured) worst = std::max(worst, std::abs(e.error()));
+      }
+      j["map_distance_error_max_m"] = worst;
+    }
+    j["map_distances"] = spans;
+    j["cpu_pct"] = r.cpu_pct;
+    std::ofstream(out + "/summary.json") << j.dump(2) << "\n";
+    std::ofstream md(out + "/summary.md");
+    md << "# slamnav demo run\n\n| what | value |\n|---|---|\n";
+    for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "distance_m", "paths", "replans",
+                          "planning_delay_s", "ate_m", "map_distance_error_max_m"}) {
+      md << "| " << k << " | " << j[k].dump() << " |\n";
+    }
+    md << "\nCPU per service (% of one core): " << j["cpu_pct"].dump() << "\n\nMap distances: " << spans.dump() << "\n";
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  });
+}

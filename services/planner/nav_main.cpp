@@ -1,0 +1,64 @@
+// slamnav-nav: a user's command to the navigation stages (owned by slamnav-planner).
+//   slamnav-nav explore [--strategy frontier]
+//   slamnav-nav go X Y [THETA]
+//   slamnav-nav follow FILE      (one "x y" waypoint per line, '#' comments)
+//   slamnav-nav stop
+#include <fstream>
+#include <sstream>
+
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/service.hpp"
+#include "slamnav/navigation_command_t.hpp"
+
+int main(int argc, char** argv) {
+  return slamnav::run_guarded("slamnav-nav", [&] {
+    CLI::App app{"Send a navigation command: explore, go X Y [THETA], follow FILE, stop"};
+    std::string url, strategy, file;
+    std::vector<double> goal;
+    app.add_option("--lcm-url", url, "LCM URL (default: $LCM_DEFAULT_URL, else local ttl=0)");
+    auto* explore = app.add_subcommand("explore", "explore the area until the map is complete, then return");
+    explore->add_option("--strategy", strategy, "frontier (default)");
+    auto* go = app.add_subcommand("go", "drive to a goal in the map frame");
+    go->add_option("goal", goal, "x y [theta]")->required()->expected(2, 3);
+    auto* follow = app.add_subcommand("follow", "follow a fixed waypoint list");
+    follow->add_option("file", file, "one 'x y' per line")->required()->check(CLI::ExistingFile);
+    auto* stop = app.add_subcommand("stop", "stop the robot and clear the path");
+    app.require_subcommand(1);
+    app.parse(argc, argv);
+
+    slamnav::navigation_command_t c{};
+    c.utime = slamnav::wall_utime();
+    c.strategy = strategy;
+    if (explore->parsed()) c.command = slamnav::navigation_command_t::COMMAND_EXPLORE;
+    if (stop->parsed()) c.command = slamnav::navigation_command_t::COMMAND_STOP;
+    if (go->parsed()) {
+      c.command = slamnav::navigation_command_t::COMMAND_GO_TO;
+      c.x = goal[0];
+      c.y = goal[1];
+      c.use_theta = goal.size() == 3;
+      c.theta = c.use_theta ? goal[2] : 0.0;
+    }
+    if (follow->parsed()) {
+      c.command = slamnav::navigation_command_t::COMMAND_FOLLOW;
+      std::ifstream in(file);
+      std::string line;
+      int n = 0;
+      while (std::getline(in, line)) {
+        ++n;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        double x = 0, y = 0;
+        if (!(fields >> x >> y)) throw std::runtime_error(file + ":" + std::to_string(n) + ": expected 'x y'");
+        c.waypoints_x.push_back(x);
+        c.waypoints_y.push_back(y);
+      }
+      c.nwaypoints = static_cast<int32_t>(c.waypoints_x.size());
+      if (c.nwaypoints == 0) throw std::runtime_error(file + ": no waypoints");
+    }
+    slamnav::LcmNode node("nav", slamnav::resolve_lcm_url(url));
+    node.publish(slamnav::channels::kNavigationCommand, c);
+    return 0;
+  });
+}
