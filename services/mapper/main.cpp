@@ -128,11 +128,15 @@ int main(int argc, char** argv) {
     std::string map_dir, load_map;
     app.add_option("--map-dir", map_dir, "save (and resume) the map here (overrides the config's map_dir)");
     app.add_option("--load-map", load_map, "localise in this saved map (overrides load_map)");
+    std::vector<double> initial_pose;
+    app.add_option("--initial-pose", initial_pose, "x y theta of the robot in a new map (overrides mapper.initial_pose)")
+        ->expected(3);
     app.parse(argc, argv);
 
     auto config = slamnav::start_service<MapperServiceConfig>("mapper", options);
     if (!map_dir.empty()) config.map_dir = map_dir;
     if (!load_map.empty()) config.load_map = load_map;
+    if (!initial_pose.empty()) config.mapper.initial_pose = initial_pose;
     slamnav::LcmNode node("mapper", slamnav::resolve_lcm_url(options.lcm_url));
     slamnav::LcmNode::install_signal_handlers();
     MapperService service(config, node);
