@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs slamnav on the robot's Pi as systemd services (run from a built checkout, as root):
-#   deploy/install-pi.sh [SERVICE ...]    default: lidar base
+#   deploy/install-pi.sh [SERVICE ...]    default: lidar base mapper planner controller
 # Binaries -> /usr/local/bin, configs -> /etc/slamnav (kept if present), units -> systemd.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/${SLAMNAV_BUILD_DIR:-build}/bin
 services=("$@")
-[ ${#services[@]} -gt 0 ] || services=(lidar base)
+[ ${#services[@]} -gt 0 ] || services=(lidar base mapper planner controller)
 install -d /etc/slamnav
 [ -f /etc/slamnav/environment ] || echo "LCM_DEFAULT_URL=udpm://239.255.76.67:7667?ttl=0" > /etc/slamnav/environment
 for s in "${services[@]}"; do

@@ -1,5 +1,7 @@
-# Robot + laptop, the laptop's half: the heavy services (mapper, planner, controller, as they
-# arrive) and a status monitor, with LCM on the LAN (ttl=1).
+# Robot + laptop, the laptop's half: the heavy services (mapper, planner, controller)
+# and a status monitor, with LCM on the LAN (ttl=1).
 lcm_url udpm://239.255.76.67:7667?ttl=1
 status slamnav-status --config {root}/deploy/config/status.yaml
 mapper slamnav-mapper --config {root}/deploy/config/mapper.yaml --map-dir {run}/map
+planner slamnav-planner --config {root}/deploy/config/planner.yaml
+controller slamnav-controller --config {root}/deploy/config/controller.yaml
