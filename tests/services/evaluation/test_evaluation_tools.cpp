@@ -72,7 +72,9 @@ TEST(OfflineTool, UnknownMethodListsTheKnownOnesAndBadInputsAreOneLine) {
   const auto dir = temp_dir();
   auto r = run({kBin + "/slamnav-offline", "--method", "magic", "--input", "x", "--out", dir});
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.output.find("known methods: odometry"), std::string::npos) << r.output;
+  for (const char* m : {"known methods:", "odometry", "icp-pcl", "fastslam1", "fastslam2", "simpleslam"}) {
+    EXPECT_NE(r.output.find(m), std::string::npos) << m << " in " << r.output;
+  }
   std::ofstream(dir + "/bad.yaml") << "odometry_noise:\n  sead: 3\n";
   r = run({kBin + "/slamnav-offline", "--method", "odometry", "--input", "x", "--config", dir + "/bad.yaml", "--out", dir});
   EXPECT_NE(r.code, 0);
