@@ -3,6 +3,8 @@
 // slamnav-eval rpe --trajectory T --reference R [--distances 1,5,10] [--json]
 // slamnav-eval make-relations --reference R --out F [--window N] [--random N] [--seed S]
 // slamnav-eval map-distances --map MAP.yaml --spans SPANS.txt [--json]
+// slamnav-eval compare --trajectory T --reference R [--tolerance 1e-6]
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -77,6 +79,11 @@ int main(int argc, char** argv) {
     make->add_option("--window", options.window, "every pair up to N poses apart (default 5)");
     make->add_option("--random", options.random_pairs, "random long pairs (default 1000)");
     make->add_option("--seed", options.seed);
+    double tolerance = 1e-6;
+    auto* compare = app.add_subcommand("compare", "same poses at the same times? (exit 1 when not)");
+    compare->add_option("--trajectory", trajectory)->required();
+    compare->add_option("--reference", reference)->required();
+    compare->add_option("--tolerance", tolerance, "largest difference allowed (m, rad; default 1e-6)");
     std::string map_path, spans_path;
     auto* distances_cmd = app.add_subcommand("map-distances", "wall-to-wall distances in a map against the truth");
     distances_cmd->add_option("--map", map_path, "map_server YAML")->required();
@@ -84,6 +91,24 @@ int main(int argc, char** argv) {
     distances_cmd->add_flag("--json", json);
     app.parse(argc, argv);
 
+    if (compare->parsed()) {
+      const auto a = read_trajectory(trajectory), b = read_trajectory(reference);
+      size_t missing = 0;
+      double worst = 0.0;
+      for (size_t i = 0, j = 0; i < a.size() || j < b.size();) {
+        if (j >= b.size() || (i < a.size() && a[i].utime < b[j].utime)) {
+          ++missing, ++i;
+        } else if (i >= a.size() || b[j].utime < a[i].utime) {
+          ++missing, ++j;
+        } else {
+          worst = std::max({worst, std::abs(a[i].pose.x - b[j].pose.x), std::abs(a[i].pose.y - b[j].pose.y),
+                            std::abs(slamnav::wrap_angle(a[i].pose.theta - b[j].pose.theta))});
+          ++i, ++j;
+        }
+      }
+      std::printf("compare: %zu and %zu poses, %zu without a partner, largest difference %.3g\n", a.size(), b.size(), missing, worst);
+      return missing == 0 && worst <= tolerance ? 0 : 1;
+    }
     if (distances_cmd->parsed()) {
       const auto errors = map_accuracy(slamnav::load_map(map_path), read_spans(spans_path));
       nlohmann::json j = nlohmann::json::array();

@@ -1,7 +1,9 @@
 // slamnav-log convert --input FILE [--format FMT] --out run.lcm
-// Writes a real dataset as an LCM log (laser_scan_t on LIDAR_SCAN, wheel_odometry_t on
-// WHEEL_ODOMETRY, with the log's own timestamps), so lcm-logplayer replays it into the
-// live services.
+//   Writes a real dataset as an LCM log (laser_scan_t on LIDAR_SCAN, wheel_odometry_t on
+//   WHEEL_ODOMETRY, with the log's own timestamps), so lcm-logplayer replays it into the
+//   live services.
+// slamnav-log poses --input run.lcm [--channel POSE_ESTIMATE] --out trajectory.txt
+//   The pose_estimate_t messages of a recorded run as a trajectory file (t x y theta).
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
@@ -10,7 +12,9 @@
 #include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/service.hpp"
+#include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
+#include "trajectory_io.hpp"
 
 
 int main(int argc, char** argv) {
@@ -22,7 +26,30 @@ int main(int argc, char** argv) {
     convert->add_option("--input", input)->required();
     convert->add_option("--format", format, std::string("one of: ") + slamnav::eval::dataset_formats());
     convert->add_option("--out", out)->required();
+    std::string channel = slamnav::channels::kPoseEstimate;
+    auto* poses = app.add_subcommand("poses", "pose_estimate_t messages of an LCM log -> trajectory file");
+    poses->add_option("--input", input)->required();
+    poses->add_option("--channel", channel, "default POSE_ESTIMATE");
+    poses->add_option("--out", out)->required();
     app.parse(argc, argv);
+    if (poses->parsed()) {
+      lcm::LogFile log(input, "r");
+      if (!log.good()) throw std::runtime_error(input + ": cannot open the LCM log");
+      slamnav::eval::Trajectory t;
+      size_t bad = 0;
+      while (const lcm::LogEvent* e = log.readNextEvent()) {
+        if (channel != e->channel) continue;
+        slamnav::pose_estimate_t m;
+        if (!slamnav::decode_exact(e->data, e->datalen, m)) {
+          ++bad;
+          continue;
+        }
+        t.push_back({m.utime, slamnav::Pose2(m.x, m.y, m.theta)});
+      }
+      if (bad > 0) spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);
+      slamnav::eval::write_trajectory(out, t);
+      return 0;
+    }
 
     const auto dataset = slamnav::eval::read_dataset(input, format);
     for (const auto& p : dataset.report.problems) spdlog::warn("skipped {}", p);

@@ -1,3 +1,6 @@
 add_test(NAME deploy_sim_profile_starts_records_and_stops
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_deploy_sim.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
 set_tests_properties(deploy_sim_profile_starts_records_and_stops PROPERTIES TIMEOUT 120)
+add_test(NAME replay_into_services_matches_offline
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_matches_offline.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
+set_tests_properties(replay_into_services_matches_offline PROPERTIES TIMEOUT 240)
