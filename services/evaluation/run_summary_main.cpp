@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     j["cpu_pct"] = r.cpu_pct;
     std::ofstream(out + "/summary.json") << j.dump(2) << "\n";
     std::ofstream md(out + "/summary.md");
-    md << "# slamnav demo run\n\n| what | value |\n|---|---|\n";
+    md << "# slamnav run\n\n| what | value |\n|---|---|\n";
     for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "distance_m", "paths", "replans",
                           "planning_delay_s", "ate_m", "map_distance_error_max_m"}) {
       md << "| " << k << " | " << j[k].dump() << " |\n";
