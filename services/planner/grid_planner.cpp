@@ -11,6 +11,7 @@ void PlanningGrid::set_map(const OccupancyMap& map) {
   map_ = map;
   cost_.compute(map_);
   label_components();
+  build_padded();
 }
 
 void PlanningGrid::update_map(const OccupancyMap& map, int col0, int row0, int col1, int row1) {
@@ -20,6 +21,24 @@ void PlanningGrid::update_map(const OccupancyMap& map, int col0, int row0, int c
   map_ = map;
   cost_.update(map_, col0, row0, col1, row1);
   label_components();
+  build_padded();
+}
+
+void PlanningGrid::build_padded() {
+  const int w = map_.geometry().width(), h = map_.geometry().height(), pw = w + 2;
+  const size_t n = static_cast<size_t>(pw) * static_cast<size_t>(h + 2);
+  padded_passable_.assign(n, 0);
+  padded_obstacle_cost_.assign(n, 0.0f);
+  padded_unknown_cost_.assign(n, 0.0f);
+  const float scale = static_cast<float>(config_.cost_weight) * 16.0f / static_cast<float>(cost_.peak());
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      const size_t i = static_cast<size_t>(r + 1) * static_cast<size_t>(pw) + static_cast<size_t>(c + 1);
+      padded_passable_[i] = passable({c, r});
+      padded_obstacle_cost_[i] = scale * cost_.at(c, r);
+      padded_unknown_cost_[i] = map_.at({c, r}) == kCellUnknown ? static_cast<float>(config_.unknown_cost) : 0.0f;
+    }
+  }
 }
 
 // Connected passable cells (8-connected, as the planners move): a goal in another component is
@@ -97,7 +116,12 @@ class AStar : public Planner {
     if (!g.contains(start) || !g.contains(goal)) return fail(r, "start or goal outside the map");
     if (!grid.passable(goal)) return fail(r, "the goal is blocked");
     if (!grid.connected(start, goal)) return fail(r, "no path: the goal is not connected to the start");
-    const size_t n = g.cell_count();
+    // The search runs on the padded grid: no bounds checks, neighbours by index offsets.
+    const int pw = grid.padded_width();
+    const auto& pass = grid.padded_passable();
+    const auto& obstacle = grid.padded_obstacle_cost();
+    const auto& unknown = grid.padded_unknown_cost();
+    const size_t n = pass.size();
     if (g_.size() != n) {
       g_.assign(n, 0.0f);
       parent_.assign(n, -1);
@@ -105,52 +129,57 @@ class AStar : public Planner {
       closed_.assign(n, 0);
     }
     ++generation_;
-    using Entry = std::pair<float, int32_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    const auto idx = [&](const Cell& c) { return static_cast<int32_t>(g.index(c)); };
-    const auto h = [&](const Cell& c) {
-      const int dx = std::abs(c.col - goal.col), dy = std::abs(c.row - goal.row);
-      return static_cast<float>(std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
+    const auto pad = [&](const Cell& c) { return (c.row + 1) * pw + c.col + 1; };
+    const int goal_col = goal.col + 1, goal_row = goal.row + 1;
+    const auto h = [&](int i) {
+      const int dx = std::abs(i % pw - goal_col), dy = std::abs(i / pw - goal_row);
+      return static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
     };
+    // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still optimal.
+    struct Entry {
+      float f, g;
+      int32_t i;
+      bool operator>(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }
+    };
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    const int32_t s = pad(start), t = pad(goal);
     const auto seen = [&](int32_t i) { return stamp_[static_cast<size_t>(i)] == generation_; };
-    const int32_t s = idx(start), t = idx(goal);
     stamp_[static_cast<size_t>(s)] = generation_;
     g_[static_cast<size_t>(s)] = 0.0f;
     parent_[static_cast<size_t>(s)] = -1;
     closed_[static_cast<size_t>(s)] = 0;
-    open.push({h(start), s});
-    const float peak = static_cast<float>(grid.cost().peak());
+    open.push({h(s), 0.0f, s});
+    const int offsets[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
+    const float lengths[8] = {1.0f, 1.0f, 1.0f, 1.0f, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
     while (!open.empty()) {
-      const auto [f, i] = open.top();
+      const Entry e = open.top();
       open.pop();
-      if (closed_[static_cast<size_t>(i)] && seen(i)) continue;
-      closed_[static_cast<size_t>(i)] = 1;
+      const auto i = static_cast<size_t>(e.i);
+      if (closed_[i] || e.g > g_[i]) continue;
+      closed_[i] = 1;
       ++r.expanded;
-      if (i == t) break;
-      const Cell c = g.cell_of_index(static_cast<size_t>(i));
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          if (dr == 0 && dc == 0) continue;
-          const Cell nb{c.col + dc, c.row + dr};
-          if (!g.contains(nb) || !grid.passable(nb)) continue;
-          // No corner cutting: a diagonal step needs both of its side cells.
-          if (dr != 0 && dc != 0 && (!grid.passable({c.col + dc, c.row}) || !grid.passable({c.col, c.row + dr}))) continue;
-          float step = (dr != 0 && dc != 0) ? 1.41421356f : 1.0f;
-          if (use_cost_) step += static_cast<float>(config_.cost_weight) * grid.cost().at(nb.col, nb.row) * (16.0f / peak);
-          if (map.at(nb) == kCellUnknown) step += static_cast<float>(config_.unknown_cost);
-          const int32_t j = idx(nb);
-          const float gj = g_[static_cast<size_t>(i)] + step;
-          if (seen(j) && (closed_[static_cast<size_t>(j)] || g_[static_cast<size_t>(j)] <= gj)) continue;
-          stamp_[static_cast<size_t>(j)] = generation_;
-          closed_[static_cast<size_t>(j)] = 0;
-          g_[static_cast<size_t>(j)] = gj;
-          parent_[static_cast<size_t>(j)] = i;
-          open.push({gj + h(nb), j});
+      if (e.i == t) break;
+      for (int k = 0; k < 8; ++k) {
+        const auto j = static_cast<size_t>(e.i + offsets[k]);
+        if (!pass[j]) continue;
+        // No corner cutting: a diagonal step needs both of its side cells.
+        if (k >= 4) {
+          const int dc = (offsets[k] - (offsets[k] > 0 ? pw : -pw)), dr = offsets[k] - dc;
+          if (!pass[i + static_cast<size_t>(dc)] || !pass[i + static_cast<size_t>(dr)]) continue;
         }
+        float step = lengths[k] + unknown[j];
+        if (use_cost_) step += obstacle[j];
+        const float gj = e.g + step;
+        if (stamp_[j] == generation_ && (closed_[j] || g_[j] <= gj)) continue;
+        stamp_[j] = generation_;
+        closed_[j] = 0;
+        g_[j] = gj;
+        parent_[j] = e.i;
+        open.push({gj + h(static_cast<int>(j)), gj, static_cast<int32_t>(j)});
       }
     }
     if (!seen(t) || !closed_[static_cast<size_t>(t)]) return fail(r, "no path found");
-    for (int32_t i = t; i != -1; i = parent_[static_cast<size_t>(i)]) r.cells.push_back(g.cell_of_index(static_cast<size_t>(i)));
+    for (int32_t i = t; i != -1; i = parent_[static_cast<size_t>(i)]) r.cells.push_back({i % pw - 1, i / pw - 1});
     std::reverse(r.cells.begin(), r.cells.end());
     r.found = true;
     r.cost = g_[static_cast<size_t>(t)];

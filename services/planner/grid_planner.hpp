@@ -35,12 +35,23 @@ class PlanningGrid {
   bool connected(const Cell& start, const Cell& goal) const;
   const PlannerConfig& config() const { return config_; }
 
+  // The grid with a one-cell blocked border, for search loops without bounds checks: index
+  // (row + 1) * padded_width() + col + 1.
+  int padded_width() const { return map_.geometry().width() + 2; }
+  const std::vector<uint8_t>& padded_passable() const { return padded_passable_; }
+  // Extra step cost of entering each padded cell: the obstacle cost (A*+) and unknown space.
+  const std::vector<float>& padded_obstacle_cost() const { return padded_obstacle_cost_; }
+  const std::vector<float>& padded_unknown_cost() const { return padded_unknown_cost_; }
+
  private:
   void label_components();
+  void build_padded();
   PlannerConfig config_;
   OccupancyMap map_;
   CostMap cost_;
   std::vector<int32_t> components_;
+  std::vector<uint8_t> padded_passable_;
+  std::vector<float> padded_obstacle_cost_, padded_unknown_cost_;
 };
 
 struct PlanResult {
