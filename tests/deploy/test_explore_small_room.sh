@@ -2,10 +2,12 @@
 # End to end: the simulated small room (6 x 4 m, a V obstacle, a chair) explored by
 # slamnav-mapper, slamnav-planner --explore and slamnav-controller, each its own process over
 # LCM, at 10x. The run must finish exploring and return to the start with no collision, and the
-# map's wall-to-wall distances must be within 10 cm.
+# map's wall-to-wall distances must be within 10 cm. With a third argument "kill-mapper" the mapper is killed
+# (SIGKILL) mid-run and started again: it resumes from its saved map and the run still completes.
 set -uo pipefail
 root=$1
 bin=$2
+kill_mapper=${3:-}
 work=$(mktemp -d)
 port=$((22000 + $$ % 9000))
 url="udpm://239.255.76.67:$port?ttl=0"
@@ -15,13 +17,28 @@ printf 'world: small_room\nseed: 1\nduration: 300\n' > "$work/room.yaml"
 lcm-logger -q -f --lcm-url="$url" "$work/run.lcm" &
 logger=$!
 pids=()
-"$bin/slamnav-mapper" --config "$root/deploy/config/mapper.yaml" --map-dir "$work/map" --initial-pose 1.0 1.0 0.0 \
-  --lcm-url "$url" --log-level warn & pids+=($!)
+mapper() {
+  "$bin/slamnav-mapper" --config "$root/deploy/config/mapper.yaml" --map-dir "$work/map" --initial-pose 1.0 1.0 0.0 \
+    --lcm-url "$url" --log-level info 2>>"$work/mapper.log" &
+  mapper_pid=$!
+}
+mapper
 "$bin/slamnav-planner" --config "$root/deploy/config/planner.yaml" --explore --lcm-url "$url" --log-level warn & pids+=($!)
 "$bin/slamnav-controller" --config "$root/deploy/config/controller.yaml" --lcm-url "$url" --log-level warn & pids+=($!)
 "$bin/slamnav-status" --lcm-url "$url" --once 1.5 >/dev/null  # every service is up
-"$bin/slamnav-sim" --direct --config "$work/room.yaml" --speed 10 --out "$work/sim" --lcm-url "$url" --log-level warn \
-  || fail "the simulator failed"
+"$bin/slamnav-sim" --direct --config "$work/room.yaml" --speed 10 --out "$work/sim" --lcm-url "$url" --log-level warn &
+sim=$!
+if [ -n "$kill_mapper" ]; then
+  # Mid-run, once a map has been saved: kill it hard, start it again.
+  for _ in $(seq 300); do [ -f "$work/map/map.cells" ] && break; sleep 0.1; done
+  sleep 3
+  kill -KILL $mapper_pid; wait $mapper_pid 2>/dev/null
+  echo "killed the mapper at $(date +%T); restarting"
+  mapper
+  grep -q . "$work/map/map.cells" || fail "no saved map to resume from"
+fi
+wait $sim || fail "the simulator failed"
+pids+=($mapper_pid)
 "$bin/slamnav-status" --lcm-url "$url" --once 1 | tee "$work/status.txt"
 kill -TERM "${pids[@]}"; wait "${pids[@]}"
 kill -INT $logger; wait $logger
@@ -29,6 +46,7 @@ kill -INT $logger; wait $logger
   > /dev/null || fail "no summary"
 cat "$work/summary.md"
 grep -q '"completed": true' "$work/summary.json" || fail "exploration did not complete"
+if [ -n "$kill_mapper" ]; then grep -q "resuming from the map" "$work/mapper.log" || fail "the restarted mapper did not resume"; fi
 grep -q '"collisions": 0,' "$work/summary.json" || fail "collisions"
 worst=$(grep -o '"map_distance_error_max_m": [0-9.e-]*' "$work/summary.json" | awk '{print $2}')
 awk -v w="$worst" 'BEGIN { exit !(w != "" && w <= 0.10) }' || fail "map distance error $worst m > 0.10 m"
