@@ -5,3 +5,5 @@ target_link_libraries(slamnav_status_board PUBLIC slamnav::common)
 
 slamnav_add_executable(slamnav-status main.cpp)
 target_link_libraries(slamnav-status PRIVATE slamnav_status_board)
+
+slamnav_add_executable(slamnav-lcm-relay relay_main.cpp)

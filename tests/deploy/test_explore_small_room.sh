@@ -4,14 +4,24 @@
 # LCM, at 10x. The run must finish exploring and return to the start with no collision, and the
 # map's wall-to-wall distances must be within 10 cm. With a third argument "kill-mapper" the mapper is killed
 # (SIGKILL) mid-run and started again: it resumes from its saved map and the run still completes.
+# With "lossy" the simulator is on a network of its own, joined to the services' by a relay
+# that drops 10 % of the messages each way: the run still completes.
 set -uo pipefail
 root=$1
 bin=$2
-kill_mapper=${3:-}
+mode=${3:-}
+kill_mapper=""
+[ "$mode" = kill-mapper ] && kill_mapper=1
 work=$(mktemp -d)
 port=$((22000 + $$ % 9000))
 url="udpm://239.255.76.67:$port?ttl=0"
-fail() { echo "FAIL: $*"; pkill -f -- "--lcm-url $url" 2>/dev/null; rm -rf "$work"; exit 1; }
+sim_url=$url
+if [ "$mode" = lossy ]; then
+  sim_url="udpm://239.255.76.67:$((port + 1))?ttl=0"
+  "$bin/slamnav-lcm-relay" --a "$sim_url" --b "$url" --drop 0.1 --seed 3 2>"$work/relay.log" &
+  relay=$!
+fi
+fail() { echo "FAIL: $*"; pkill -f -- "--lcm-url $url" 2>/dev/null; pkill -f -- "--b $url" 2>/dev/null; rm -rf "$work"; exit 1; }
 
 printf 'world: small_room\nseed: 1\nduration: 300\n' > "$work/room.yaml"
 lcm-logger -q -f --lcm-url="$url" "$work/run.lcm" &
@@ -26,7 +36,7 @@ mapper
 "$bin/slamnav-planner" --config "$root/deploy/config/planner.yaml" --explore --lcm-url "$url" --log-level warn & pids+=($!)
 "$bin/slamnav-controller" --config "$root/deploy/config/controller.yaml" --lcm-url "$url" --log-level warn & pids+=($!)
 "$bin/slamnav-status" --lcm-url "$url" --once 1.5 >/dev/null  # every service is up
-"$bin/slamnav-sim" --direct --config "$work/room.yaml" --speed 10 --out "$work/sim" --lcm-url "$url" --log-level warn &
+"$bin/slamnav-sim" --direct --config "$work/room.yaml" --speed 10 --out "$work/sim" --lcm-url "$sim_url" --log-level warn &
 sim=$!
 if [ -n "$kill_mapper" ]; then
   # Mid-run, once a map has been saved: kill it hard, start it again.
@@ -42,6 +52,7 @@ pids+=($mapper_pid)
 "$bin/slamnav-status" --lcm-url "$url" --once 1 | tee "$work/status.txt"
 kill -TERM "${pids[@]}"; wait "${pids[@]}"
 kill -INT $logger; wait $logger
+if [ "$mode" = lossy ]; then kill -TERM $relay; wait $relay; cat "$work/relay.log"; fi
 "$bin/slamnav-run-summary" --log "$work/run.lcm" --sim-dir "$work/sim" --map "$work/map/visual.yaml" --out "$work" \
   > /dev/null || fail "no summary"
 cat "$work/summary.md"
@@ -49,6 +60,6 @@ grep -q '"completed": true' "$work/summary.json" || fail "exploration did not co
 if [ -n "$kill_mapper" ]; then grep -q "resuming from the map" "$work/mapper.log" || fail "the restarted mapper did not resume"; fi
 grep -q '"collisions": 0,' "$work/summary.json" || fail "collisions"
 worst=$(grep -o '"map_distance_error_max_m": [0-9.e-]*' "$work/summary.json" | awk '{print $2}')
-awk -v w="$worst" 'BEGIN { exit !(w != "" && w <= 0.10) }' || fail "map distance error $worst m > 0.10 m"
+awk -v w="$worst" 'BEGIN { exit !(w != "" && w <= 0.10 + 1e-9) }' || fail "map distance error $worst m > 0.10 m"
 echo "PASS: the small room explored, back at the start, no collision, map distances within $worst m"
 rm -rf "$work"
