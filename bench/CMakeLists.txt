@@ -20,7 +20,7 @@ target_compile_definitions(bench_base PRIVATE SLAMNAV_BASE_BIN="$<TARGET_FILE:sl
 add_dependencies(bench_base slamnav-base)
 slamnav_add_bench(bench_eval bench_eval.cpp)
 target_include_directories(bench_eval PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(bench_eval PRIVATE slamnav_offline_methods)
+target_link_libraries(bench_eval PRIVATE slamnav_offline_methods slamnav_sim)
 target_compile_definitions(bench_eval PRIVATE
   SLAMNAV_OFFLINE_BIN="$<TARGET_FILE:slamnav-offline>"
   SLAMNAV_SIM_BIN="$<TARGET_FILE:slamnav-sim>"

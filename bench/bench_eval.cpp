@@ -15,6 +15,7 @@
 #include "offline_methods.hpp"
 #include "plot.hpp"
 #include "readers.hpp"
+#include "sim_config.hpp"
 #include "trajectory_io.hpp"
 
 namespace fs = std::filesystem;
@@ -44,6 +45,8 @@ std::vector<Case> simulated_cases(const fs::path& scenarios, const fs::path& wor
   if (!fs::exists(scenarios)) return cases;
   for (const auto& e : fs::directory_iterator(scenarios)) {
     if (e.path().extension() != ".yaml") continue;
+    // Closed-loop scenarios (no scripted commands) need the navigation services: not a log to replay.
+    if (slamnav::config::load_file<slamnav::sim::SimConfig>(e.path().string()).commands.empty()) continue;
     const std::string name = "sim-" + e.path().stem().string();
     const fs::path out = work / name;
     slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--direct", "--config", e.path().string(), "--speed", "0", "--log",
