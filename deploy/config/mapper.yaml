@@ -41,6 +41,10 @@ mapper:
     step_xy: 0.05
     step_theta: 0.02
     points: 120
+  prefilter:
+    voxel: 0
+    outlier_radius: 0
+    outlier_min_neighbours: 2
   lost_after: 5
   update_map: true
   deskew: true

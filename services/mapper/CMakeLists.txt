@@ -1,4 +1,4 @@
-find_package(PCL REQUIRED COMPONENTS common registration kdtree search)
+find_package(PCL REQUIRED COMPONENTS common registration kdtree search filters)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 # The ICP mapper's algorithms (no LCM): the service, the offline runner and the benches link it.
@@ -9,6 +9,7 @@ add_library(slamnav_mapper
   point_to_line_icp.cpp
   correlative_search.cpp
   pcl_icp.cpp
+  prefilter.cpp
   mapper.cpp)
 slamnav_set_warnings(slamnav_mapper)
 target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -16,7 +17,7 @@ target_include_directories(slamnav_mapper SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(slamnav_mapper PUBLIC slamnav::common slamnav::map_io
   PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc)
 # GCC 12 reports -Warray-bounds inside Eigen's SSE code as PCL instantiates it (not our code).
-set_source_files_properties(pcl_icp.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds;-Wno-stringop-overread")
+set_source_files_properties(pcl_icp.cpp prefilter.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds;-Wno-stringop-overread")
 
 slamnav_add_executable(slamnav-mapper main.cpp)
 target_link_libraries(slamnav-mapper PRIVATE slamnav_mapper)

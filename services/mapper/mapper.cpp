@@ -1,5 +1,7 @@
 #include "mapper.hpp"
 
+#include "prefilter.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -50,7 +52,7 @@ std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
     if (moving) p = interpolate(Pose2(), motion, static_cast<double>(i) / static_cast<double>(n)).transform(p);
     points.push_back(p);
   }
-  return points;
+  return prefilter(points, config_.prefilter);
 }
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {

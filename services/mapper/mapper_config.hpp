@@ -92,10 +92,23 @@ struct RecoveryConfig {
   }
 };
 
+struct PrefilterConfig {
+  double voxel = 0.0;             // m, voxel grid leaf; 0 = off
+  double outlier_radius = 0.0;    // m, radius outlier removal; 0 = off
+  int outlier_min_neighbours = 2;
+  template <class V>
+  void visit(V& v) {
+    v("voxel", voxel, config::in_range(0.0, 10.0));
+    v("outlier_radius", outlier_radius, config::in_range(0.0, 10.0));
+    v("outlier_min_neighbours", outlier_min_neighbours, config::in_range(1, 1000));
+  }
+};
+
 struct MapperConfig {
   MapConfig map;
   MatchConfig match;
   RecoveryConfig recovery;
+  PrefilterConfig prefilter;
   int lost_after = 5;            // poor matches in a row before the status is lost
   bool update_map = true;        // false: localise in a loaded map without changing it
   bool deskew = true;            // move each sample to the scan's start time with odometry
@@ -111,6 +124,7 @@ struct MapperConfig {
     v.section("map", map);
     v.section("match", match);
     v.section("recovery", recovery);
+    v.section("prefilter", prefilter);
     v("lost_after", lost_after, config::in_range(1, 10000));
     v("update_map", update_map);
     v("deskew", deskew);

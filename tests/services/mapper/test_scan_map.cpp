@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "mapper.hpp"
+#include "prefilter.hpp"
 #include "scan_fixtures.hpp"
 
 namespace slamnav::mapper {
@@ -183,6 +184,29 @@ TEST(ScanMap, ATruncatedMapFileIsAClearError) {
   }
   std::ofstream(path) << "P5 not a map\n";
   EXPECT_THROW(ScanMap::load_raw(path, MapConfig{}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace slamnav::mapper
+
+namespace slamnav::mapper {
+namespace {
+
+TEST(Prefilter, VoxelGridThinsAndOutlierRemovalDropsIsolatedPoints) {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 100; ++i) points.emplace_back(1.0 + 0.005 * i, 0.0);  // 0.5 m of wall, 5 mm apart
+  points.emplace_back(3.0, 3.0);                                            // a lone return
+  EXPECT_EQ(prefilter(points, PrefilterConfig{}).size(), points.size()) << "off by default";
+  PrefilterConfig voxel;
+  voxel.voxel = 0.05;
+  const auto thinned = prefilter(points, voxel);
+  EXPECT_LE(thinned.size(), 13u);
+  EXPECT_GE(thinned.size(), 10u);
+  PrefilterConfig outliers;
+  outliers.outlier_radius = 0.1;
+  const auto kept = prefilter(points, outliers);
+  EXPECT_EQ(kept.size(), 100u);
+  for (const auto& p : kept) EXPECT_LT(p.y(), 1.0);
 }
 
 }  // namespace

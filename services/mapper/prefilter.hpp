@@ -1,0 +1,15 @@
+#pragma once
+// Optional point-cloud pre-filtering with PCL before matching and mapping (as the
+// Cartographer seed did): a voxel grid thins dense near-range points, radius outlier removal
+// drops isolated returns (dust, reflections). Off by default: see docs/mapper.md for what it
+// measured.
+#include <Eigen/Core>
+#include <vector>
+
+#include "mapper_config.hpp"
+
+namespace slamnav::mapper {
+
+std::vector<Eigen::Vector2d> prefilter(const std::vector<Eigen::Vector2d>& points, const PrefilterConfig& config);
+
+}  // namespace slamnav::mapper
