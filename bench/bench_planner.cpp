@@ -3,6 +3,7 @@
 // pairs of points spread like the thesis's Table 4.1 (far, mid, near, unreachable).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "bench_support.hpp"
 #include "grid_planner.hpp"
@@ -68,6 +69,7 @@ int main() {
 
   planner::PlannerConfig config;
   config.unknown_passable = false;  // the driving stage: known free space only
+  if (const char* w = std::getenv("SLAMNAV_HEURISTIC_WEIGHT")) config.heuristic_weight = std::atof(w);
   planner::PlanningGrid grid(config);
   grid.set_map(pathing);
   struct Pair {

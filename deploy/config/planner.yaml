@@ -5,6 +5,7 @@ planner:
   planner: astar_plus
   cost_size: 11
   cost_weight: 1
+  heuristic_weight: 1
   unknown_passable: true
   unknown_cost: 2
   rrt_iterations: 4000

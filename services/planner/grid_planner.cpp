@@ -131,9 +131,10 @@ class AStar : public Planner {
     ++generation_;
     const auto pad = [&](const Cell& c) { return (c.row + 1) * pw + c.col + 1; };
     const int goal_col = goal.col + 1, goal_row = goal.row + 1;
+    const float weight = use_cost_ ? static_cast<float>(config_.heuristic_weight) : 1.0f;  // plain A* stays optimal
     const auto h = [&](int i) {
       const int dx = std::abs(i % pw - goal_col), dy = std::abs(i / pw - goal_row);
-      return static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
+      return weight * (static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy)));
     };
     // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still optimal.
     struct Entry {

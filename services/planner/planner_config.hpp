@@ -10,6 +10,9 @@ struct PlannerConfig {
   std::string planner = "astar_plus";  // astar, astar_plus, rrt_star
   int cost_size = 7;                   // N of the obstacle cost matrix (odd: 7, 9, 11)
   double cost_weight = 1.0;            // how much a unit of obstacle cost weighs against a cell of length
+  // A*+ only: weight on its heuristic (>= 1). The obstacle cost makes the octile heuristic weak
+  // (far goals expand most of the map); a weight w keeps the cost within w of the optimum.
+  double heuristic_weight = 1.0;
   bool unknown_passable = true;        // exploring: paths may cross unknown cells
   double unknown_cost = 2.0;           // extra cost per unknown cell entered (prefers known free space)
   // RRT*
@@ -23,6 +26,7 @@ struct PlannerConfig {
     v("planner", planner, config::one_of({"astar", "astar_plus", "rrt_star"}));
     v("cost_size", cost_size, [](const int& n) { return n >= 3 && n % 2 == 1 ? std::string{} : std::string("must be odd and >= 3"); });
     v("cost_weight", cost_weight, config::in_range(0.0, 1000.0));
+    v("heuristic_weight", heuristic_weight, config::in_range(1.0, 100.0));
     v("unknown_passable", unknown_passable);
     v("unknown_cost", unknown_cost, config::in_range(0.0, 1000.0));
     v("rrt_iterations", rrt_iterations, config::in_range(10, 10000000));
