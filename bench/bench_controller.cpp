@@ -31,22 +31,16 @@ int main() {
     const auto cmd = mpc.step(i * 100000, pose);
     ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
     const double dt = 0.1;
-    if (std::abs(cmd.omega) > 1e-9) {
-      pose = Pose2(pose.x + cmd.v / cmd.omega * (std::sin(pose.theta + cmd.omega * dt) - std::sin(pose.theta)),
-                   pose.y - cmd.v / cmd.omega * (std::cos(pose.theta + cmd.omega * dt) - std::cos(pose.theta)),
-                   wrap_angle(pose.theta + cmd.omega * dt));
-    } else {
-      pose = Pose2(pose.x + cmd.v * dt * std::cos(pose.theta), pose.y + cmd.v * dt * std::sin(pose.theta), pose.theta);
-    }
+    pose = controller::unicycle_step(pose, cmd.v, cmd.omega, dt);
     if (i > 10) {
       sum2 += std::pow(std::hypot(pose.x, pose.y - 1.0) - 1.0, 2);
       ++n;
     }
   }
-  std::sort(ms.begin(), ms.end());
-  const double median = ms[ms.size() / 2];
+  const double median = bench::median(ms);
+  const double worst = *std::max_element(ms.begin(), ms.end());
   std::printf("MPC: %zu steps (%d x %d candidates, horizon %d): median %.4f ms, max %.4f ms; circle RMS %.2f mm\n", ms.size(),
-              c.v_samples, c.omega_samples, c.horizon, median, ms.back(), std::sqrt(sum2 / n) * 1e3);
+              c.v_samples, c.omega_samples, c.horizon, median, worst, std::sqrt(sum2 / n) * 1e3);
   bench::report_figure("controller.mpc_step_ms", median, "ms");
   bench::report_figure("controller.circle_rms_mm", std::sqrt(sum2 / n) * 1e3, "mm");
   return 0;

@@ -9,22 +9,18 @@
 #include "corner_extractor.hpp"
 #include "landmark_slam.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "ideal_scan.hpp"
 #include "world.hpp"
 
 namespace {
 
 using namespace slamnav;
 using namespace slamnav::landmarks;
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
+using slamnav::bench::median;
 
 void corner_extraction() {
   const auto world = sim::office_world();
   std::mt19937 rng(3);
-  std::normal_distribution<double> noise(0.0, 0.008);
   std::uniform_real_distribution<double> x(1.0, 29.0), y(1.0, 29.0), th(-M_PI, M_PI);
   const CornerExtractor extractor{ExtractionConfig{}};
   std::vector<double> ms;
@@ -32,13 +28,7 @@ void corner_extraction() {
   while (ms.size() < 300) {
     const Pose2 pose(x(rng), y(rng), th(rng));
     if (world.clearance(pose.translation()) < 0.3) continue;
-    LaserScan scan;
-    scan.range_max = 25.0f;
-    for (int i = 0; i < 650; ++i) {
-      const double a = wrap_angle(-2.0 * M_PI * i / 650);
-      const auto r = world.cast(pose.translation(), pose.theta + a, 25.0);
-      scan.push_back(r ? static_cast<float>(*r + noise(rng)) : 0.0f, static_cast<float>(a), 200);
-    }
+    const LaserScan scan = sim::ideal_scan(world, pose, 650, 0.008, rng);
     const int64_t t0 = monotonic_us();
     const auto e = extractor.extract(scan);
     ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);

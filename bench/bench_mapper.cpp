@@ -13,35 +13,19 @@
 #include "mapper.hpp"
 #include "readers.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "ideal_scan.hpp"
 #include "world.hpp"
 
 namespace {
 
 using namespace slamnav;
+using bench::median;
+using bench::percentile;
 using mapper::MapperConfig;
 using mapper::ScanMap;
 
 LaserScan scan_of(const sim::World& world, const Pose2& pose, std::mt19937& rng) {
-  std::normal_distribution<double> noise(0.0, 0.008);
-  LaserScan scan;
-  scan.range_max = 25.0f;
-  for (int i = 0; i < 650; ++i) {
-    const double a = wrap_angle(-2.0 * M_PI * i / 650);
-    const auto r = world.cast(pose.translation(), pose.theta + a, scan.range_max);
-    scan.push_back(r ? static_cast<float>(*r + noise(rng)) : 0.0f, static_cast<float>(a), 200);
-  }
-  return scan;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
+  return sim::ideal_scan(world, pose, 650, 0.008, rng);
 }
 
 struct Query {

@@ -6,6 +6,12 @@
 
 namespace slamnav::controller {
 
+Pose2 unicycle_step(const Pose2& pose, double v, double omega, double dt) {
+  if (std::abs(omega) < 1e-9) return Pose2(pose.x + v * dt * std::cos(pose.theta), pose.y + v * dt * std::sin(pose.theta), pose.theta);
+  return Pose2(pose.x + v / omega * (std::sin(pose.theta + omega * dt) - std::sin(pose.theta)),
+               pose.y - v / omega * (std::cos(pose.theta + omega * dt) - std::cos(pose.theta)), wrap_angle(pose.theta + omega * dt));
+}
+
 void MpcController::set_path(const std::vector<Eigen::Vector2d>& path, int64_t utime) {
   const bool same = path == path_;
   path_ = path;
@@ -102,17 +108,10 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
     for (int iw = 0; iw < config_.omega_samples; ++iw) {
       const double w = w_lo + (w_hi - w_lo) * iw / (config_.omega_samples - 1);
       double cost = config_.weight_v * (v - v_) * (v - v_) + config_.weight_omega * w * w;
-      double x = pose.x, y = pose.y, th = pose.theta;
+      Pose2 predicted = pose;
       for (int k = 0; k < config_.horizon; ++k) {
-        // Exact unicycle arc over one step.
-        if (std::abs(w) > 1e-9) {
-          x += v / w * (std::sin(th + w * config_.step) - std::sin(th));
-          y -= v / w * (std::cos(th + w * config_.step) - std::cos(th));
-        } else {
-          x += v * config_.step * std::cos(th);
-          y += v * config_.step * std::sin(th);
-        }
-        th += w * config_.step;
+        predicted = unicycle_step(predicted, v, w, config_.step);
+        const double x = predicted.x, y = predicted.y, th = predicted.theta;
         const Pose2& r = ref[static_cast<size_t>(k)];
         const double e_th = std::isnan(r.theta) ? 0.0 : wrap_angle(th - r.theta);
         cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) + config_.weight_theta * e_th * e_th;

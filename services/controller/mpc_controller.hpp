@@ -22,6 +22,9 @@ struct Command {
   double cost = 0.0;
 };
 
+// The unicycle model the MPC predicts with: (v, omega) held for dt, integrated exactly (an arc).
+Pose2 unicycle_step(const Pose2& pose, double v, double omega, double dt);
+
 class MpcController {
  public:
   explicit MpcController(const ControllerConfig& config) : config_(config) {}

@@ -28,13 +28,7 @@ Drive drive(MpcController& mpc, Pose2 pose, int steps, int64_t t0 = 0) {
     const Command c = mpc.step(t0 + i * 100000, pose);
     run.commands.push_back(c);
     const double dt = 0.1;
-    if (std::abs(c.omega) > 1e-9) {
-      pose = Pose2(pose.x + c.v / c.omega * (std::sin(pose.theta + c.omega * dt) - std::sin(pose.theta)),
-                   pose.y - c.v / c.omega * (std::cos(pose.theta + c.omega * dt) - std::cos(pose.theta)),
-                   wrap_angle(pose.theta + c.omega * dt));
-    } else {
-      pose = Pose2(pose.x + c.v * dt * std::cos(pose.theta), pose.y + c.v * dt * std::sin(pose.theta), pose.theta);
-    }
+    pose = unicycle_step(pose, c.v, c.omega, dt);
   }
   run.pose = pose;
   return run;

@@ -9,6 +9,7 @@
 #include "fastslam.hpp"
 #include "resampling.hpp"
 #include "simple_slam.hpp"
+#include "ideal_scan.hpp"
 #include "world.hpp"
 
 namespace slamnav::landmarks {
@@ -16,15 +17,7 @@ namespace {
 
 LaserScan scan_of(const sim::World& world, const Pose2& pose, double noise, unsigned seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0.0, noise);
-  LaserScan scan;
-  scan.range_max = 25.0f;
-  for (int i = 0; i < 650; ++i) {
-    const double a = wrap_angle(-2.0 * M_PI * i / 650);
-    const auto r = world.cast(pose.translation(), pose.theta + a, 25.0);
-    scan.push_back(r ? static_cast<float>(*r + g(rng)) : 0.0f, static_cast<float>(a), 200);
-  }
-  return scan;
+  return sim::ideal_scan(world, pose, 650, noise, rng);
 }
 
 sim::World room() {
