@@ -33,6 +33,13 @@ OccupancyMap office_pathing_map() {
   return map.pathing_map();
 }
 
+// A grid of the map, for a first plan that allocates the planner's search arrays.
+const planner::PlanningGrid& grid_for_warmup(const OccupancyMap& map, const planner::PlannerConfig& config) {
+  static planner::PlanningGrid grid(config);
+  grid.set_map(map);
+  return grid;
+}
+
 double time_ms(const std::function<void()>& f, int repeat) {
   double best = 1e9;
   for (int i = 0; i < repeat; ++i) {
@@ -70,8 +77,7 @@ int main() {
   planner::PlannerConfig config;
   config.unknown_passable = false;  // the driving stage: known free space only
   if (const char* w = std::getenv("SLAMNAV_HEURISTIC_WEIGHT")) config.heuristic_weight = std::atof(w);
-  planner::PlanningGrid grid(config);
-  grid.set_map(pathing);
+  if (const char* b = std::getenv("SLAMNAV_COARSE_BLOCK")) config.coarse_block = std::atoi(b);
   struct Pair {
     const char* name;
     Eigen::Vector2d from, to;
@@ -80,20 +86,44 @@ int main() {
                                    {"mid", {2.0, 15.0}, {20.0, 5.0}},
                                    {"near", {5.0, 15.0}, {7.0, 14.0}},
                                    {"unreachable", {2.0, 15.0}, {2.3, 3.4}}};  // inside a desk: never seen
-  std::printf("\n%-12s %-11s %9s %9s %8s %s\n", "pair", "planner", "ms", "length_m", "expanded", "result");
-  for (const std::string name : {"astar", "astar_plus", "rrt_star"}) {
-    auto p = planner::make_planner(name, config);
+  std::printf("\n%-12s %-16s %9s %9s %8s %s\n", "pair", "planner", "ms", "length_m", "expanded", "result");
+  planner::PlannerConfig exact = config;
+  exact.coarse_block = 0;  // A*+ with the octile heuristic alone: optimal, the reference
+  struct Variant {
+    const char* label;
+    std::string planner;
+    const planner::PlannerConfig& config;
+    const char* figure;
+  };
+  const std::vector<Variant> variants = {{"astar", "astar", config, "planner.astar_ms_max"},
+                                         {"astar_plus", "astar_plus", config, "planner.astar_plus_ms_max"},
+                                         {"astar_plus_exact", "astar_plus", exact, "planner.astar_plus_exact_ms_max"},
+                                         {"rrt_star", "rrt_star", config, "planner.rrt_star_ms_max"}};
+  for (const auto& v : variants) {
+    auto p = planner::make_planner(v.planner, v.config);
+    planner::PlanningGrid grid(v.config);
+    grid.set_map(pathing);
     double worst = 0.0;
     for (const auto& pair : pairs) {
       planner::PlanResult r;
-      const double ms = time_ms([&] { r = p->plan(grid, pair.from, pair.to); }, name == "rrt_star" ? 1 : 5);
+      const double ms = time_ms([&] { r = p->plan(grid, pair.from, pair.to); }, v.planner == "rrt_star" ? 1 : 5);
       worst = std::max(worst, ms);
-      std::printf("%-12s %-11s %9.3f %9.2f %8zu %s\n", pair.name, name.c_str(), ms, r.length, r.expanded,
+      std::printf("%-12s %-16s %9.3f %9.2f %8zu %s\n", pair.name, v.label, ms, r.length, r.expanded,
                   r.found ? "path" : r.reason.c_str());
     }
-    if (name == "astar_plus") slamnav::bench::report_figure("planner.astar_plus_ms_max", worst, "ms");
-    if (name == "astar") slamnav::bench::report_figure("planner.astar_ms_max", worst, "ms");
-    if (name == "rrt_star") slamnav::bench::report_figure("planner.rrt_star_ms_max", worst, "ms");
+    slamnav::bench::report_figure(v.figure, worst, "ms");
+  }
+  // The guide's block table is built once per map, by the first A*+ plan on it: that plan's time.
+  {
+    auto p = planner::make_planner("astar_plus", config);
+    p->plan(grid_for_warmup(pathing, config), pairs[2].from, pairs[2].to);  // the search arrays, allocated once
+    planner::PlanningGrid fresh(config);
+    fresh.set_map(pathing);
+    const int64_t t0 = monotonic_us();
+    p->plan(fresh, pairs[0].from, pairs[0].to);
+    const double first = static_cast<double>(monotonic_us() - t0) / 1e3;
+    std::printf("first far A*+ plan on a new map (builds the block table): %.3f ms\n", first);
+    slamnav::bench::report_figure("planner.astar_plus_first_plan_ms", first, "ms");
   }
   return 0;
 }

@@ -1,9 +1,12 @@
 #include "grid_planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <queue>
 #include <stdexcept>
+
+#include "coarse_heuristic.hpp"
 
 namespace slamnav::planner {
 
@@ -25,6 +28,8 @@ void PlanningGrid::update_map(const OccupancyMap& map, int col0, int row0, int c
 }
 
 void PlanningGrid::build_padded() {
+  static std::atomic<uint64_t> versions{0};  // unique across grids: a planner may serve several
+  version_ = ++versions;
   const int w = map_.geometry().width(), h = map_.geometry().height(), pw = w + 2;
   const size_t n = static_cast<size_t>(pw) * static_cast<size_t>(h + 2);
   padded_passable_.assign(n, 0);
@@ -132,9 +137,15 @@ class AStar : public Planner {
     const auto pad = [&](const Cell& c) { return (c.row + 1) * pw + c.col + 1; };
     const int goal_col = goal.col + 1, goal_row = goal.row + 1;
     const float weight = use_cost_ ? static_cast<float>(config_.heuristic_weight) : 1.0f;  // plain A* stays optimal
+    const int32_t s = pad(start), t = pad(goal);
+    const bool guided = use_cost_ && config_.coarse_block > 1;
+    if (guided) coarse_.compute(grid, t, s, config_.coarse_block, true);
+    // Within a block of the goal the coarse estimate is 0..2 blocks off: the octile takes over.
+    const float slack = static_cast<float>(config_.coarse_block);
     const auto h = [&](int i) {
       const int dx = std::abs(i % pw - goal_col), dy = std::abs(i / pw - goal_row);
-      return weight * (static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy)));
+      const float octile = static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
+      return weight * (guided ? std::max(octile, coarse_.at(i) - slack) : octile);
     };
     // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still optimal.
     struct Entry {
@@ -143,7 +154,6 @@ class AStar : public Planner {
       bool operator>(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }
     };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    const int32_t s = pad(start), t = pad(goal);
     const auto seen = [&](int32_t i) { return stamp_[static_cast<size_t>(i)] == generation_; };
     stamp_[static_cast<size_t>(s)] = generation_;
     g_[static_cast<size_t>(s)] = 0.0f;
@@ -202,6 +212,7 @@ class AStar : public Planner {
   std::vector<uint32_t> stamp_;
   std::vector<uint8_t> closed_;
   uint32_t generation_ = 0;
+  CoarseCostToGo coarse_;
 };
 
 }  // namespace

@@ -42,6 +42,8 @@ class PlanningGrid {
   // Extra step cost of entering each padded cell: the obstacle cost (A*+) and unknown space.
   const std::vector<float>& padded_obstacle_cost() const { return padded_obstacle_cost_; }
   const std::vector<float>& padded_unknown_cost() const { return padded_unknown_cost_; }
+  // Changes with every new map: planners cache what they derive from it by this.
+  uint64_t version() const { return version_; }
 
  private:
   void label_components();
@@ -52,6 +54,7 @@ class PlanningGrid {
   std::vector<int32_t> components_;
   std::vector<uint8_t> padded_passable_;
   std::vector<float> padded_obstacle_cost_, padded_unknown_cost_;
+  uint64_t version_ = 0;
 };
 
 struct PlanResult {

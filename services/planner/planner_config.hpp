@@ -13,6 +13,9 @@ struct PlannerConfig {
   // A*+ only: weight on its heuristic (>= 1). The obstacle cost makes the octile heuristic weak
   // (far goals expand most of the map); a weight w keeps the cost within w of the optimum.
   double heuristic_weight = 1.0;
+  // A*+ only: guide the search by the goal's cost-to-go over blocks of this many cells (0 = the
+  // plain octile heuristic, optimal but slow on far goals; see coarse_heuristic.hpp).
+  int coarse_block = 4;
   bool unknown_passable = true;        // exploring: paths may cross unknown cells
   double unknown_cost = 2.0;           // extra cost per unknown cell entered (prefers known free space)
   // RRT*
@@ -27,6 +30,7 @@ struct PlannerConfig {
     v("cost_size", cost_size, [](const int& n) { return n >= 3 && n % 2 == 1 ? std::string{} : std::string("must be odd and >= 3"); });
     v("cost_weight", cost_weight, config::in_range(0.0, 1000.0));
     v("heuristic_weight", heuristic_weight, config::in_range(1.0, 100.0));
+    v("coarse_block", coarse_block, config::in_range(0, 64));
     v("unknown_passable", unknown_passable);
     v("unknown_cost", unknown_cost, config::in_range(0.0, 1000.0));
     v("rrt_iterations", rrt_iterations, config::in_range(10, 10000000));

@@ -8,6 +8,7 @@
 #include "frontiers.hpp"
 #include "grid_planner.hpp"
 #include "navigator.hpp"
+#include "world.hpp"
 
 namespace slamnav::planner {
 namespace {
@@ -165,6 +166,46 @@ TEST(AStarPlus, PassesASeventyCentimetreDoorwayAndKeepsClearOfWalls) {
   };
   EXPECT_EQ(min_row_midway(plain), 12);  // A* goes straight, two cells off the padding
   EXPECT_GE(min_row_midway(plus), 14);   // A*+ keeps out of the cost (4 cells = 20 cm more)
+}
+
+// The simulated office as the pathing map: blocked within the robot's 0.3 m of any wall.
+OccupancyMap office_pathing_map() {
+  const auto world = sim::office_world();
+  const auto [lo, hi] = world.bounds();
+  OccupancyMap map(GridGeometry(0.05, lo, static_cast<int>((hi.x() - lo.x()) / 0.05), static_cast<int>((hi.y() - lo.y()) / 0.05)), kCellFree);
+  for (size_t i = 0; i < map.cells().size(); ++i) {
+    if (world.clearance(map.geometry().cell_center(map.geometry().cell_of_index(i))) <= 0.3) map[i] = kCellOccupied;
+  }
+  return map;
+}
+
+TEST(AStarPlus, TheCoarseGuideKeepsPathsNearTheOptimumWithFarFewerExpansions) {
+  const OccupancyMap map = office_pathing_map();
+  PlannerConfig exact_config, guided_config;
+  exact_config.coarse_block = 0;
+  guided_config.coarse_block = 4;
+  PlanningGrid exact_grid(exact_config), guided_grid(guided_config);
+  exact_grid.set_map(map);
+  guided_grid.set_map(map);
+  auto exact = make_planner("astar_plus", exact_config), guided = make_planner("astar_plus", guided_config);
+  std::mt19937 rng(21);
+  std::uniform_int_distribution<size_t> any(0, map.cells().size() - 1);
+  size_t exact_expanded = 0, guided_expanded = 0;
+  int compared = 0;
+  while (compared < 10) {
+    const Cell a = map.geometry().cell_of_index(any(rng)), b = map.geometry().cell_of_index(any(rng));
+    if (map.at(a) != kCellFree || map.at(b) != kCellFree || std::hypot(a.col - b.col, a.row - b.row) < 200) continue;
+    const auto from = map.geometry().cell_center(a), to = map.geometry().cell_center(b);
+    const auto e = exact->plan(exact_grid, from, to), g = guided->plan(guided_grid, from, to);
+    ASSERT_EQ(e.found, g.found);
+    if (!e.found) continue;
+    ++compared;
+    EXPECT_GE(g.cost, e.cost - 1e-3);  // exact A*+ is optimal
+    EXPECT_LE(g.cost, 1.05 * e.cost) << "from " << from.transpose() << " to " << to.transpose();
+    exact_expanded += e.expanded;
+    guided_expanded += g.expanded;
+  }
+  EXPECT_LT(guided_expanded, exact_expanded / 3);
 }
 
 TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
