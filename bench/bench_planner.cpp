@@ -98,7 +98,8 @@ int main() {
   const std::vector<Variant> variants = {{"astar", "astar", config, "planner.astar_ms_max"},
                                          {"astar_plus", "astar_plus", config, "planner.astar_plus_ms_max"},
                                          {"astar_plus_exact", "astar_plus", exact, "planner.astar_plus_exact_ms_max"},
-                                         {"rrt_star", "rrt_star", config, "planner.rrt_star_ms_max"}};
+                                         {"rrt_star", "rrt_star", config, "planner.rrt_star_ms_max"},
+                                         {"phi_star", "phi_star", config, "planner.phi_star_ms_max"}};
   for (const auto& v : variants) {
     auto p = planner::make_planner(v.planner, v.config);
     planner::PlanningGrid grid(v.config);
@@ -106,7 +107,7 @@ int main() {
     double worst = 0.0;
     for (const auto& pair : pairs) {
       planner::PlanResult r;
-      const double ms = time_ms([&] { r = p->plan(grid, pair.from, pair.to); }, v.planner == "rrt_star" ? 1 : 5);
+      const double ms = time_ms([&] { r = p->plan(grid, pair.from, pair.to); }, v.planner == "rrt_star" || v.planner == "phi_star" ? 1 : 5);
       worst = std::max(worst, ms);
       std::printf("%-12s %-16s %9.3f %9.2f %8zu %s\n", pair.name, v.label, ms, r.length, r.expanded,
                   r.found ? "path" : r.reason.c_str());
@@ -124,6 +125,36 @@ int main() {
     const double first = static_cast<double>(monotonic_us() - t0) / 1e3;
     std::printf("first far A*+ plan on a new map (builds the block table): %.3f ms\n", first);
     slamnav::bench::report_figure("planner.astar_plus_first_plan_ms", first, "ms");
+  }
+  // Phi*'s point: a replan after one scan's change reuses its tree. The robot has driven 1 m of
+  // the far path and a 0.8 m blob appears on it 3 m ahead.
+  {
+    auto phi = planner::make_planner("phi_star", config);
+    planner::PlanningGrid grid(config);
+    grid.set_map(pathing);
+    const auto first = phi->plan(grid, pairs[0].from, pairs[0].to);
+    const auto along = [&](double d) {
+      for (size_t k = 1; k < first.path.size(); ++k) {
+        const double seg = (first.path[k] - first.path[k - 1]).norm();
+        if (d <= seg) return Eigen::Vector2d(first.path[k - 1] + (first.path[k] - first.path[k - 1]) * (d / seg));
+        d -= seg;
+      }
+      return first.path.back();
+    };
+    OccupancyMap with_blob = pathing;
+    const Cell blob = pathing.geometry().world_to_cell(along(4.0));
+    for (int dr = -8; dr <= 8; ++dr) {
+      for (int dc = -8; dc <= 8; ++dc) {
+        if (dr * dr + dc * dc <= 64) with_blob.at({blob.col + dc, blob.row + dr}) = kCellOccupied;
+      }
+    }
+    grid.set_map(with_blob);
+    planner::PlanResult again, fresh;
+    const double replan = time_ms([&] { again = phi->plan(grid, along(1.0), pairs[0].to); }, 1);
+    const double scratch = time_ms([&] { fresh = planner::make_planner("phi_star", config)->plan(grid, along(1.0), pairs[0].to); }, 1);
+    std::printf("phi_star replan after a blockage: %.3f ms, %zu expanded, %.2f m (a new search: %.3f ms, %zu expanded, %.2f m)\n", replan,
+                again.expanded, again.length, scratch, fresh.expanded, fresh.length);
+    slamnav::bench::report_figure("planner.phi_star_replan_ms", replan, "ms");
   }
   return 0;
 }

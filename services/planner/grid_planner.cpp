@@ -218,12 +218,14 @@ class AStar : public Planner {
 }  // namespace
 
 std::unique_ptr<Planner> make_rrt_star(const PlannerConfig& config);
+std::unique_ptr<Planner> make_phi_star(const PlannerConfig& config);
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerConfig& config) {
   if (name == "astar") return std::make_unique<AStar>(config, false);
   if (name == "astar_plus") return std::make_unique<AStar>(config, true);
   if (name == "rrt_star") return make_rrt_star(config);
-  throw std::invalid_argument("planner '" + name + "' is not known (astar, astar_plus, rrt_star)");
+  if (name == "phi_star") return make_phi_star(config);
+  throw std::invalid_argument("planner '" + name + "' is not known (astar, astar_plus, rrt_star, phi_star)");
 }
 
 }  // namespace slamnav::planner

@@ -7,7 +7,7 @@
 namespace slamnav::planner {
 
 struct PlannerConfig {
-  std::string planner = "astar_plus";  // astar, astar_plus, rrt_star
+  std::string planner = "astar_plus";  // astar, astar_plus, rrt_star, phi_star
   int cost_size = 7;                   // N of the obstacle cost matrix (odd: 7, 9, 11)
   double cost_weight = 1.0;            // how much a unit of obstacle cost weighs against a cell of length
   // A*+ only: weight on its heuristic (>= 1). The obstacle cost makes the octile heuristic weak
@@ -26,7 +26,7 @@ struct PlannerConfig {
   int seed = 1;
   template <class V>
   void visit(V& v) {
-    v("planner", planner, config::one_of({"astar", "astar_plus", "rrt_star"}));
+    v("planner", planner, config::one_of({"astar", "astar_plus", "rrt_star", "phi_star"}));
     v("cost_size", cost_size, [](const int& n) { return n >= 3 && n % 2 == 1 ? std::string{} : std::string("must be odd and >= 3"); });
     v("cost_weight", cost_weight, config::in_range(0.0, 1000.0));
     v("heuristic_weight", heuristic_weight, config::in_range(1.0, 100.0));

@@ -208,6 +208,86 @@ TEST(AStarPlus, TheCoarseGuideKeepsPathsNearTheOptimumWithFarFewerExpansions) {
   EXPECT_LT(guided_expanded, exact_expanded / 3);
 }
 
+// Whether a world path stays on passable cells (sampled every quarter cell).
+bool path_is_clear(const PlanningGrid& grid, const std::vector<Eigen::Vector2d>& path) {
+  const auto& g = grid.map().geometry();
+  for (size_t k = 1; k < path.size(); ++k) {
+    const double len = (path[k] - path[k - 1]).norm();
+    const int steps = std::max(1, static_cast<int>(len / (0.25 * g.resolution())));
+    for (int i = 0; i <= steps; ++i) {
+      const Cell c = g.world_to_cell(path[k - 1] + (path[k] - path[k - 1]) * (static_cast<double>(i) / steps));
+      if (k == 1 && i == 0) continue;  // the start may stand in the padding
+      if (!grid.passable(c)) return false;
+    }
+  }
+  return true;
+}
+
+TEST(PhiStar, FindsAnyAnglePathsShorterThanGridPaths) {
+  PlannerConfig c;
+  c.cost_weight = 0.0;  // lengths only
+  OccupancyMap map = empty_map(120, 120);
+  for (int r = 30; r < 90; ++r) {
+    for (int col = 50; col < 70; ++col) map.at({col, r}) = kCellOccupied;
+  }
+  PlanningGrid grid(c);
+  grid.set_map(map);
+  // In the open: the straight line.
+  const auto open = make_planner("phi_star", c)->plan(grid, center(map, 5, 5), center(map, 40, 25));
+  ASSERT_TRUE(open.found);
+  EXPECT_EQ(open.path.size(), 2u);
+  EXPECT_NEAR(open.length, (center(map, 5, 5) - center(map, 40, 25)).norm(), 1e-6);
+  // Around the block: shorter than A*'s 8-connected path, and clear.
+  const auto phi = make_planner("phi_star", c)->plan(grid, center(map, 20, 60), center(map, 100, 70));
+  const auto astar = make_planner("astar", c)->plan(grid, center(map, 20, 60), center(map, 100, 70));
+  ASSERT_TRUE(phi.found && astar.found);
+  EXPECT_LT(phi.length, astar.length - 0.05);
+  EXPECT_TRUE(path_is_clear(grid, phi.path));
+}
+
+TEST(PhiStar, RepairsItsTreeAfterAMapChangeWithFewerExpansionsThanANewSearch) {
+  OccupancyMap map = office_pathing_map();
+  PlannerConfig c;
+  PlanningGrid grid(c);
+  grid.set_map(map);
+  auto incremental = make_planner("phi_star", c);
+  Eigen::Vector2d robot(2.0, 2.0);
+  const Eigen::Vector2d goal(28.0, 28.0);
+  auto first = incremental->plan(grid, robot, goal);
+  ASSERT_TRUE(first.found);
+  size_t repaired = 0, fresh_expanded = 0;
+  for (int change = 0; change < 4; ++change) {
+    // The robot moves 1 m along its path; a 0.8 m blob appears on the path 3 m further on.
+    const auto along = [&](double d) {
+      for (size_t k = 1; k < first.path.size(); ++k) {
+        const double seg = (first.path[k] - first.path[k - 1]).norm();
+        if (d <= seg) return Eigen::Vector2d(first.path[k - 1] + (first.path[k] - first.path[k - 1]) * (d / seg));
+        d -= seg;
+      }
+      return first.path.back();
+    };
+    robot = along(1.0);
+    const Cell blob = map.geometry().world_to_cell(along(4.0));
+    for (int dr = -8; dr <= 8; ++dr) {
+      for (int dc = -8; dc <= 8; ++dc) {
+        const Cell cell{blob.col + dc, blob.row + dr};
+        if (dr * dr + dc * dc <= 64 && map.geometry().contains(cell)) map.at(cell) = kCellOccupied;
+      }
+    }
+    grid.set_map(map);
+    const auto again = incremental->plan(grid, robot, goal);
+    const auto fresh = make_planner("phi_star", c)->plan(grid, robot, goal);
+    ASSERT_TRUE(again.found && fresh.found) << "change " << change;
+    EXPECT_TRUE(path_is_clear(grid, again.path)) << "change " << change;
+    EXPECT_LE(again.cost, 1.05 * fresh.cost) << "change " << change;
+    EXPECT_GE(again.cost, 0.95 * fresh.cost) << "change " << change;
+    repaired += again.expanded;
+    fresh_expanded += fresh.expanded;
+    first = again;
+  }
+  EXPECT_LT(repaired, fresh_expanded / 2);
+}
+
 TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
   PlannerConfig pc;
   NavigatorConfig nc;

@@ -1,0 +1,332 @@
+// Phi* (Nash, Koenig, Likhachev 2009): Basic Theta*'s any-angle updates kept incrementally.
+// The search runs backwards, rooted at the goal, so the robot moving only re-keys the open
+// list; after a map change only the vertices whose path crosses a changed cell are reset and
+// re-reached from their surviving neighbours, and vertices next to cells that got cheaper are
+// re-expanded. Differences to the paper, because of the obstacle cost: a line's cost is the
+// integral of (1 + obstacle + unknown cost) along it (walked cell by cell, which also gives
+// its visibility), so the paper's angle ranges, which only answer visibility, are not used;
+// of the two Theta* candidates (through the expanded vertex, or straight from its parent) the
+// cheaper wins.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "coarse_heuristic.hpp"
+#include "grid_planner.hpp"
+
+namespace slamnav::planner {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+enum : uint8_t { kNew = 0, kOpen = 1, kClosed = 2 };
+
+class PhiStar : public Planner {
+ public:
+  explicit PhiStar(const PlannerConfig& config) : config_(config) {}
+  std::string name() const override { return "phi_star"; }
+
+  PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start_w, const Eigen::Vector2d& goal_w) override {
+    PlanResult r;
+    const GridGeometry& g = grid.map().geometry();
+    const Cell start = g.world_to_cell(start_w), goal = g.world_to_cell(goal_w);
+    if (!g.contains(start) || !g.contains(goal)) return fail(r, "start or goal outside the map");
+    if (!grid.passable(goal)) return fail(r, "the goal is blocked");
+    if (!grid.connected(start, goal)) return fail(r, "no path: the goal is not connected to the start");
+    pw_ = grid.padded_width();
+    const int32_t s = (start.row + 1) * pw_ + start.col + 1, t = (goal.row + 1) * pw_ + goal.col + 1;
+    if (t != goal_ || pass_.size() != grid.padded_passable().size()) {
+      reset(grid, t);
+    } else if (grid.version() != version_) {
+      repair(grid);
+    }
+    start_ = s;
+    guided_ = config_.coarse_block > 1;
+    if (guided_) coarse_.compute(grid, s, t, config_.coarse_block, true);  // cost-to-go of the start
+    rekey();
+    r.expanded = search();
+    if (!std::isfinite(g_[static_cast<size_t>(s)])) return fail(r, "no path found");
+    for (int32_t i = s; i != -1; i = parent_[static_cast<size_t>(i)]) {
+      r.cells.push_back({i % pw_ - 1, i / pw_ - 1});
+      r.path.push_back(g.cell_center(r.cells.back()));
+    }
+    r.found = true;
+    r.cost = g_[static_cast<size_t>(s)];
+    r.length = path_length(r.path);
+    return r;
+  }
+
+ private:
+  struct Entry {
+    float key, g;
+    int32_t i;
+    bool operator>(const Entry& o) const { return key > o.key || (key == o.key && g < o.g); }
+  };
+
+  static PlanResult& fail(PlanResult& r, const std::string& why) {
+    r.found = false;
+    r.reason = why;
+    return r;
+  }
+
+  void snapshot(const PlanningGrid& grid) {
+    version_ = grid.version();
+    pass_ = grid.padded_passable();
+    const auto& obstacle = grid.padded_obstacle_cost();
+    const auto& unknown = grid.padded_unknown_cost();
+    cell_cost_.resize(pass_.size());
+    for (size_t i = 0; i < pass_.size(); ++i) cell_cost_[i] = 1.0f + obstacle[i] + unknown[i];
+  }
+
+  void reset(const PlanningGrid& grid, int32_t goal) {
+    snapshot(grid);
+    const size_t n = pass_.size();
+    g_.assign(n, kInf);
+    parent_.assign(n, -1);
+    state_.assign(n, kNew);
+    open_.clear();
+    goal_ = goal;
+    g_[static_cast<size_t>(goal)] = 0.0f;
+    state_[static_cast<size_t>(goal)] = kOpen;
+    open_.push_back({0.0f, 0.0f, goal});
+  }
+
+  bool walkable(int32_t i) const { return pass_[static_cast<size_t>(i)] != 0 || i == start_; }
+
+  // Cost of the straight line between the centres of padded cells a and b (infinity when it
+  // touches a blocked cell); the line is walked through every cell it crosses.
+  float line_cost(int32_t a, int32_t b) const {
+    const int ac = a % pw_, ar = a / pw_, dx = b % pw_ - ac, dy = b / pw_ - ar;
+    const int nx = std::abs(dx), ny = std::abs(dy), sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    const float length = std::sqrt(static_cast<float>(dx * dx + dy * dy));
+    float cost = 0.0f, t_prev = 0.0f;
+    int32_t i = a;
+    for (int ix = 0, iy = 0; ix < nx || iy < ny;) {
+      // The next crossing: of a vertical cell side at t = (ix + 0.5) / nx, horizontal at (iy + 0.5) / ny.
+      const int64_t cross = static_cast<int64_t>(1 + 2 * ix) * ny - static_cast<int64_t>(1 + 2 * iy) * nx;
+      float t;
+      if (ny == 0 || (nx != 0 && cross < 0)) {
+        t = (0.5f + static_cast<float>(ix)) / static_cast<float>(nx);
+        cost += (t - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
+        i += sx;
+        ++ix;
+      } else if (nx == 0 || cross > 0) {
+        t = (0.5f + static_cast<float>(iy)) / static_cast<float>(ny);
+        cost += (t - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
+        i += sy * pw_;
+        ++iy;
+      } else {  // through a corner: both side cells must be free (no corner cutting)
+        t = (0.5f + static_cast<float>(ix)) / static_cast<float>(nx);
+        cost += (t - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
+        if (!walkable(i + sx) || !walkable(i + sy * pw_)) return kInf;
+        i += sx + sy * pw_;
+        ++ix;
+        ++iy;
+      }
+      if (!walkable(i)) return kInf;
+      t_prev = t;
+    }
+    return cost + (1.0f - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
+  }
+
+  float h(int32_t i) const {
+    const int dx = std::abs(i % pw_ - start_ % pw_), dy = std::abs(i / pw_ - start_ / pw_);
+    const float octile = static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
+    return guided_ ? std::max(octile, coarse_.at(i) - static_cast<float>(config_.coarse_block)) : octile;
+  }
+
+  void push(int32_t i) {
+    state_[static_cast<size_t>(i)] = kOpen;
+    open_.push_back({g_[static_cast<size_t>(i)] + h(i), g_[static_cast<size_t>(i)], i});
+    std::push_heap(open_.begin(), open_.end(), std::greater<>{});
+  }
+
+  // Theta*'s update of v from the expanded vertex u: through u, or straight from u's parent.
+  void update_vertex(int32_t u, int32_t v) {
+    const auto su = static_cast<size_t>(u), sv = static_cast<size_t>(v);
+    float best = g_[sv];
+    int32_t best_parent = -1;
+    const float through = g_[su] + line_cost(u, v);
+    if (through < best) {
+      best = through;
+      best_parent = u;
+    }
+    const int32_t p = parent_[su];
+    if (p >= 0) {
+      const float straight = g_[static_cast<size_t>(p)] + line_cost(p, v);
+      if (straight < best) {
+        best = straight;
+        best_parent = p;
+      }
+    }
+    if (best_parent < 0) return;
+    g_[sv] = best;
+    parent_[sv] = best_parent;
+    push(v);
+  }
+
+  size_t search() {
+    size_t expanded = 0;
+    const int offsets[8] = {1, -1, pw_, -pw_, pw_ + 1, pw_ - 1, -pw_ + 1, -pw_ - 1};
+    while (!open_.empty()) {
+      const Entry e = open_.front();
+      const auto i = static_cast<size_t>(e.i);
+      if (state_[i] != kOpen || e.g != g_[i]) {  // stale: the vertex was re-queued or reset since
+        std::pop_heap(open_.begin(), open_.end(), std::greater<>{});
+        open_.pop_back();
+        continue;
+      }
+      if (e.key >= g_[static_cast<size_t>(start_)]) break;
+      std::pop_heap(open_.begin(), open_.end(), std::greater<>{});
+      open_.pop_back();
+      state_[i] = kClosed;
+      ++expanded;
+      for (int k = 0; k < 8; ++k) {
+        const int32_t v = e.i + offsets[k];
+        if (!walkable(v)) continue;
+        if (k >= 4) {
+          const int dc = offsets[k] - (offsets[k] > 0 ? pw_ : -pw_), dr = offsets[k] - dc;
+          if (!walkable(e.i + dc) || !walkable(e.i + dr)) continue;
+        }
+        update_vertex(e.i, v);
+      }
+    }
+    return expanded;
+  }
+
+  // The open list keyed for the current start.
+  void rekey() {
+    std::vector<Entry> keep;
+    keep.reserve(open_.size());
+    for (const auto& e : open_) {
+      const auto i = static_cast<size_t>(e.i);
+      if (state_[i] == kOpen && e.g == g_[i]) keep.push_back({g_[i] + h(e.i), g_[i], e.i});
+    }
+    std::make_heap(keep.begin(), keep.end(), std::greater<>{});
+    open_.swap(keep);
+  }
+
+  void repair(const PlanningGrid& grid);
+
+  PlannerConfig config_;
+  bool guided_ = false;
+  CoarseCostToGo coarse_;  // as A*+'s guide, towards the start
+  int pw_ = 0;
+  int32_t goal_ = -1, start_ = -1;
+  uint64_t version_ = 0;
+  std::vector<uint8_t> pass_;      // the map the tree was built on
+  std::vector<float> cell_cost_;   // per metre: 1 + obstacle + unknown cost
+  std::vector<float> g_;           // cost to the goal
+  std::vector<int32_t> parent_;    // towards the goal (any cell in sight, not only a neighbour)
+  std::vector<uint8_t> state_;
+  std::vector<Entry> open_;        // a heap, with stale entries skipped
+};
+
+void PhiStar::repair(const PlanningGrid& grid) {
+  const auto& pass = grid.padded_passable();
+  const auto& obstacle = grid.padded_obstacle_cost();
+  const auto& unknown = grid.padded_unknown_cost();
+  const size_t n = pass.size();
+  // Cells that got worse (blocked or costlier) and better, with the worse ones' bounding box.
+  std::vector<uint8_t> worse(n, 0);
+  std::vector<int32_t> better;
+  int c0 = pw_, c1 = -1, r0 = static_cast<int>(n) / pw_, r1 = -1;
+  for (size_t i = 0; i < n; ++i) {
+    const float cost = 1.0f + obstacle[i] + unknown[i];
+    if (pass[i] == pass_[i] && cost == cell_cost_[i]) continue;
+    if (pass[i] < pass_[i] || (pass[i] == pass_[i] && cost > cell_cost_[i])) {
+      worse[i] = 1;
+      const int c = static_cast<int>(i) % pw_, r = static_cast<int>(i) / pw_;
+      c0 = std::min(c0, c);
+      c1 = std::max(c1, c);
+      r0 = std::min(r0, r);
+      r1 = std::max(r1, r);
+    } else {
+      better.push_back(static_cast<int32_t>(i));
+    }
+  }
+  // A vertex is affected when it, its parent or the line between them is on a worse cell, or
+  // its parent is affected. Lines are walked only when their box meets the changed box.
+  std::vector<uint8_t> mark(n, 0);  // 0 unknown, 1 kept, 2 affected
+  const auto crosses = [&](int32_t a, int32_t b) {
+    if (std::max(a % pw_, b % pw_) < c0 || std::min(a % pw_, b % pw_) > c1 || std::max(a / pw_, b / pw_) < r0 ||
+        std::min(a / pw_, b / pw_) > r1) {
+      return false;
+    }
+    const int ac = a % pw_, ar = a / pw_, dx = b % pw_ - ac, dy = b / pw_ - ar;
+    const int steps = std::max(std::abs(dx), std::abs(dy)) * 2;
+    for (int k = 0; k <= steps; ++k) {  // half-cell samples and both neighbours at a corner
+      const float f = steps == 0 ? 0.0f : static_cast<float>(k) / static_cast<float>(steps);
+      const float x = static_cast<float>(ac) + 0.5f + f * static_cast<float>(dx), y = static_cast<float>(ar) + 0.5f + f * static_cast<float>(dy);
+      for (const float ox : {-0.01f, 0.01f}) {
+        for (const float oy : {-0.01f, 0.01f}) {
+          if (worse[static_cast<size_t>(static_cast<int>(y + oy)) * static_cast<size_t>(pw_) + static_cast<size_t>(static_cast<int>(x + ox))]) return true;
+        }
+      }
+    }
+    return false;
+  };
+  std::vector<int32_t> chain;
+  for (size_t v = 0; v < n; ++v) {
+    if (state_[v] == kNew || mark[v] != 0) continue;
+    chain.clear();
+    int32_t i = static_cast<int32_t>(v);
+    uint8_t verdict = 1;
+    while (true) {
+      const auto si = static_cast<size_t>(i);
+      if (mark[si] != 0) {
+        verdict = mark[si];
+        break;
+      }
+      chain.push_back(i);
+      const int32_t p = parent_[si];
+      if (p < 0) {
+        verdict = worse[si] ? 2 : 1;
+        break;
+      }
+      if (worse[si] || crosses(p, i)) {
+        verdict = 2;
+        break;
+      }
+      i = p;
+    }
+    // Everything below an affected vertex is affected; above it the chain is kept.
+    bool below = verdict == 2;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const auto si = static_cast<size_t>(*it);
+      if (!below && (worse[si] || (parent_[si] >= 0 && crosses(parent_[si], *it)))) below = true;
+      mark[si] = below ? 2 : 1;
+    }
+  }
+  snapshot(grid);
+  std::vector<int32_t> reset;
+  for (size_t v = 0; v < n; ++v) {
+    if (mark[v] != 2 || static_cast<int32_t>(v) == goal_) continue;
+    g_[v] = kInf;
+    parent_[v] = -1;
+    state_[v] = kNew;
+    reset.push_back(static_cast<int32_t>(v));
+  }
+  const int offsets[8] = {1, -1, pw_, -pw_, pw_ + 1, pw_ - 1, -pw_ + 1, -pw_ - 1};
+  // Reset vertices take what their surviving neighbours offer; vertices next to cheaper cells
+  // are expanded again so the saving spreads.
+  for (const int32_t v : reset) {
+    if (!walkable(v)) continue;
+    for (const int off : offsets) {
+      const int32_t u = v + off;
+      if (state_[static_cast<size_t>(u)] == kClosed) update_vertex(u, v);
+    }
+  }
+  for (const int32_t c : better) {
+    for (const int off : offsets) {
+      const auto u = static_cast<size_t>(c + off);
+      if (state_[u] == kClosed) push(c + off);
+    }
+  }
+  if (state_[static_cast<size_t>(goal_)] != kOpen) push(goal_);
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> make_phi_star(const PlannerConfig& config) { return std::make_unique<PhiStar>(config); }
+
+}  // namespace slamnav::planner
