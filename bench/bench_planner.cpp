@@ -78,6 +78,9 @@ int main() {
   config.unknown_passable = false;  // the driving stage: known free space only
   if (const char* w = std::getenv("SLAMNAV_HEURISTIC_WEIGHT")) config.heuristic_weight = std::atof(w);
   if (const char* b = std::getenv("SLAMNAV_COARSE_BLOCK")) config.coarse_block = std::atoi(b);
+  if (const char* n = std::getenv("SLAMNAV_RRT_ITERATIONS")) config.rrt_iterations = std::atoi(n);
+  if (const char* st = std::getenv("SLAMNAV_RRT_STEP")) config.rrt_step = std::atof(st);
+  if (const char* rr = std::getenv("SLAMNAV_RRT_RADIUS")) config.rrt_radius = std::atof(rr);
   struct Pair {
     const char* name;
     Eigen::Vector2d from, to;

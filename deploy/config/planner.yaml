@@ -6,14 +6,16 @@ planner:
   cost_size: 11
   cost_weight: 1
   heuristic_weight: 1
+  coarse_block: 4
   unknown_passable: true
   unknown_cost: 2
-  rrt_iterations: 4000
-  rrt_step: 0.5
+  rrt_iterations: 20000
+  rrt_step: 1
   rrt_radius: 1.5
   rrt_goal_bias: 0.1
   seed: 1
 navigator:
+  exploration: frontier
   check_distance: 2
   goal_tolerance: 0.15
   replan_period: 0.5

@@ -1,5 +1,6 @@
 #include "frontiers.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <deque>
 
@@ -63,12 +64,38 @@ std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot
       const Cell n{c.col + d.col, c.row + d.row};
       if (!g.contains(n) || visited[g.index(n)]) continue;
       visited[g.index(n)] = 1;
-          // Through free cells only; near the robot also the padding it may stand in.
-      const bool near_robot = std::abs(n.col - robot.col) <= 7 && std::abs(n.row - robot.row) <= 7;
-      if (map.at(n) == kCellFree || (map.at(n) == kCellOccupied && near_robot)) queue.push_back(n);
+      // Through free cells only; near the robot also the padding it may stand in.
+      if (map.at(n) == kCellFree || (map.at(n) == kCellOccupied && near_robot(n, robot))) queue.push_back(n);
     }
   }
   return std::nullopt;
+}
+
+std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot, const std::vector<Cell>& excluded) {
+  const GridGeometry& g = grid.map().geometry();
+  if (!g.contains(robot)) return std::nullopt;
+  std::optional<Cell> best;
+  double best_d = INFINITY;
+  const auto consider = [&](const Cell& c) {
+    if (!grid.passable(c) || !grid.connected(robot, c)) return;
+    for (const Cell& e : excluded) {
+      if (std::abs(e.col - c.col) <= 10 && std::abs(e.row - c.row) <= 10) return;
+    }
+    const double d = std::hypot(c.col - robot.col, c.row - robot.row);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  };
+  for (int c = 0; c < g.width(); ++c) {
+    consider({c, 0});
+    consider({c, g.height() - 1});
+  }
+  for (int r = 1; r + 1 < g.height(); ++r) {
+    consider({0, r});
+    consider({g.width() - 1, r});
+  }
+  return best;
 }
 
 }  // namespace slamnav::planner

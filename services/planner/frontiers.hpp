@@ -1,6 +1,6 @@
 #pragma once
-// Frontier-based exploration (Yamauchi 1997): a frontier cell is a seen-free cell next to an
-// unknown one. The target is the first frontier cell of a large enough frontier reached by a
+// Exploration goals. Frontier-based exploration (Yamauchi 1997): a frontier cell is a seen-free
+// cell next to an unknown one. The target is the first frontier cell of a large enough frontier reached by a
 // breadth-first search from the robot over free, unpadded cells.
 #include <optional>
 
@@ -14,5 +14,10 @@ namespace slamnav::planner {
 std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size,
                                      const std::vector<Cell>& excluded = {}, int excluded_radius = 10);
 bool is_frontier(const OccupancyMap& map, const Cell& c);
+
+// The thesis's strategy: a goal outside the known map. The nearest cell on the map's edge that
+// the robot can reach (through free or unknown cells); nullopt when none is: the area is closed.
+// Edge cells within 10 cells of an `excluded` cell (goals given up) are skipped.
+std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot, const std::vector<Cell>& excluded = {});
 
 }  // namespace slamnav::planner

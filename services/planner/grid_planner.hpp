@@ -1,6 +1,7 @@
 #pragma once
 // Path planning on the pathing map: one interface, A* (8-connected, 1 / sqrt 2 steps), A*+
 // (A* plus the obstacle cost, a soft push away from walls) and RRT* (seeded).
+#include <cstdlib>
 #include <memory>
 #include <random>
 #include <string>
@@ -56,6 +57,13 @@ class PlanningGrid {
   std::vector<float> padded_obstacle_cost_, padded_unknown_cost_;
   uint64_t version_ = 0;
 };
+
+// A pose near a wall stands in the pathing map's padding (0.3 m, 6 cells, plus one): cells this
+// close to the robot's cell do not block the way out.
+constexpr int kPaddingReachCells = 7;
+inline bool near_robot(const Cell& c, const Cell& robot) {
+  return std::abs(c.col - robot.col) <= kPaddingReachCells && std::abs(c.row - robot.row) <= kPaddingReachCells;
+}
 
 struct PlanResult {
   bool found = false;

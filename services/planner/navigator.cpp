@@ -44,7 +44,7 @@ void Navigator::set(Stage stage, const std::string& why) {
 }
 
 void Navigator::explore(int64_t utime) {
-  begin(Stage::kExploring, utime, "exploring: nearest frontier first");
+  begin(Stage::kExploring, utime, config_.exploration == "frontier" ? "exploring: nearest frontier first" : "exploring: a goal outside the known map");
   start_.reset();
   given_up_.clear();
 }
@@ -93,8 +93,9 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
         status_.detail = "gave up a frontier the robot could not reach";
         return next_exploration_goal(utime);
       }
-      // The target frontier got seen, or reached, or the way there is blocked: the next one.
-      const bool target_gone = goal_ && !is_frontier(grid_.map(), grid_.map().geometry().world_to_cell(*goal_));
+      // The target got seen (no longer a frontier, or no longer outside the grown map), or
+      // reached, or the way there is blocked: the next one.
+      const bool target_gone = goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
       if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
         if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
         return next_exploration_goal(utime);
@@ -154,8 +155,23 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
   }
 }
 
+bool Navigator::still_a_target(const Cell& goal) const {
+  if (config_.exploration == "frontier") return is_frontier(grid_.map(), goal);
+  const GridGeometry& g = grid_.map().geometry();
+  const bool on_edge = goal.col <= 0 || goal.row <= 0 || goal.col >= g.width() - 1 || goal.row >= g.height() - 1;
+  return on_edge && grid_.passable(goal);
+}
+
 std::optional<PlannedPath> Navigator::next_exploration_goal(int64_t utime) {
   const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
+  if (config_.exploration == "outside") {
+    if (const auto out = nearest_way_out(grid_, robot, given_up_)) {
+      auto planned = plan_to(grid_.map().geometry().cell_center(*out), utime);
+      if (planned && planned->found) return planned;
+    }
+    set(Stage::kReturning, "no way out of the known map: returning to the start");
+    return plan_to(start_.value_or(pose_->translation()), utime);
+  }
   // Frontiers too near the robot would be reached without moving: look past them.
   for (int attempt = 0; attempt < 3; ++attempt) {
     const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size), given_up_);
@@ -226,8 +242,7 @@ bool Navigator::path_ahead_blocked() const {
     const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution()))));
     for (int k = 0; k <= steps && travelled + len * k / steps < config_.check_distance; ++k) {
       const Cell c = g.world_to_cell(a + (b - a) * (static_cast<double>(k) / steps));
-      const bool near_robot = std::abs(c.col - robot.col) <= 7 && std::abs(c.row - robot.row) <= 7;
-      if (g.contains(c) && !grid_.passable(c) && !near_robot) return true;
+      if (g.contains(c) && !grid_.passable(c) && !near_robot(c, robot)) return true;
     }
     travelled += len;
   }

@@ -1,6 +1,6 @@
 #pragma once
 // The navigation stage machine (thesis 2.1.2, 3.7.3, 4.3), owned by the planner service:
-// exploring (frontiers) -> returning to the start -> done; driving to goals; following a
+// exploring (frontiers, or a goal outside the known map) -> returning to the start -> done; driving to goals; following a
 // fixed waypoint list. Each check (every replan_period of pose time) looks only at the first
 // check_distance metres of the current path and replans when that part is blocked; a new path
 // replaces the old one without a stop.
@@ -57,6 +57,7 @@ class Navigator {
   std::optional<PlannedPath> check(int64_t utime);
   std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal, int64_t utime);
   std::optional<PlannedPath> next_exploration_goal(int64_t utime);
+  bool still_a_target(const Cell& goal) const;
   bool path_ahead_blocked() const;
   bool stuck(int64_t utime);
   void begin(Stage stage, int64_t utime, const std::string& why);

@@ -19,8 +19,8 @@ struct PlannerConfig {
   bool unknown_passable = true;        // exploring: paths may cross unknown cells
   double unknown_cost = 2.0;           // extra cost per unknown cell entered (prefers known free space)
   // RRT*
-  int rrt_iterations = 4000;
-  double rrt_step = 0.5;               // m
+  int rrt_iterations = 20000;
+  double rrt_step = 1.0;               // m
   double rrt_radius = 1.5;             // m, rewiring
   double rrt_goal_bias = 0.1;
   int seed = 1;
@@ -42,6 +42,9 @@ struct PlannerConfig {
 };
 
 struct NavigatorConfig {
+  // How exploring picks its goals: "frontier" (nearest frontier; also maps semi-closed inner
+  // spaces) or "outside" (the thesis's: a goal outside the known map, until none is reachable).
+  std::string exploration = "frontier";
   double check_distance = 2.0;     // m of the path ahead checked against each new map
   double goal_tolerance = 0.15;    // m, a goal this close is reached
   double replan_period = 0.5;      // s of message time between checks of the path
@@ -51,6 +54,7 @@ struct NavigatorConfig {
   double stuck_distance = 0.2;     // m
   template <class V>
   void visit(V& v) {
+    v("exploration", exploration, config::one_of({"frontier", "outside"}));
     v("check_distance", check_distance, config::in_range(0.1, 100.0));
     v("goal_tolerance", goal_tolerance, config::in_range(0.01, 10.0));
     v("replan_period", replan_period, config::in_range(0.01, 60.0));

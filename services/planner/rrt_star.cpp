@@ -1,5 +1,6 @@
 // RRT* (Karaman & Frazzoli 2011) on the pathing map: seeded, so the same map and seed give the
 // same path; goal-biased sampling, steering by rrt_step, rewiring within rrt_radius.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -7,6 +8,57 @@
 
 namespace slamnav::planner {
 namespace {
+
+// Tree nodes by square buckets of the rewiring radius: the near set is in the 3 x 3 buckets
+// around a point, and the nearest node in the first rings that hold one.
+class Buckets {
+ public:
+  Buckets(const GridGeometry& g, double size)
+      : origin_(g.origin()), size_(size), wide_(static_cast<int>(g.width() * g.resolution() / size) + 1),
+        high_(static_cast<int>(g.height() * g.resolution() / size) + 1), cells_(static_cast<size_t>(wide_ * high_)) {}
+  void add(const Eigen::Vector2d& p, int node) { cells_[index(col(p), row(p))].push_back(node); }
+  template <class F>
+  void within(const Eigen::Vector2d& p, double radius, F&& visit) const {
+    const int reach = static_cast<int>(std::ceil(radius / size_));
+    for (int r = row(p) - reach; r <= row(p) + reach; ++r) {
+      for (int c = col(p) - reach; c <= col(p) + reach; ++c) {
+        if (c < 0 || r < 0 || c >= wide_ || r >= high_) continue;
+        for (const int n : cells_[index(c, r)]) visit(n);
+      }
+    }
+  }
+  // The nearest node; `at(i)` is node i's position. Ring k holds no node closer than (k - 1) sizes.
+  template <class At>
+  int nearest(const Eigen::Vector2d& p, At&& at) const {
+    int best = -1;
+    double best_d = INFINITY;
+    for (int k = 0; k <= std::max(wide_, high_); ++k) {
+      if (best >= 0 && (k - 1) * size_ > best_d) break;
+      for (int r = row(p) - k; r <= row(p) + k; ++r) {
+        for (int c = col(p) - k; c <= col(p) + k; ++c) {
+          if (std::max(std::abs(r - row(p)), std::abs(c - col(p))) != k || c < 0 || r < 0 || c >= wide_ || r >= high_) continue;
+          for (const int n : cells_[index(c, r)]) {
+            const double d = (at(n) - p).norm();
+            if (d < best_d) {
+              best_d = d;
+              best = n;
+            }
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+ private:
+  int col(const Eigen::Vector2d& p) const { return std::clamp(static_cast<int>((p.x() - origin_.x()) / size_), 0, wide_ - 1); }
+  int row(const Eigen::Vector2d& p) const { return std::clamp(static_cast<int>((p.y() - origin_.y()) / size_), 0, high_ - 1); }
+  size_t index(int c, int r) const { return static_cast<size_t>(r * wide_ + c); }
+  Eigen::Vector2d origin_;
+  double size_;
+  int wide_, high_;
+  std::vector<std::vector<int>> cells_;
+};
 
 class RrtStar : public Planner {
  public:
@@ -35,6 +87,8 @@ class RrtStar : public Planner {
       double cost;
     };
     std::vector<Node> nodes = {{start, -1, 0.0}};
+    Buckets buckets(g, config_.rrt_radius);
+    buckets.add(start, 0);
     int best_goal = -1;
     const auto free_line = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
       const double len = (b - a).norm();
@@ -47,24 +101,16 @@ class RrtStar : public Planner {
     };
     for (int it = 0; it < config_.rrt_iterations; ++it) {
       const Eigen::Vector2d sample = coin(rng) < config_.rrt_goal_bias ? goal : Eigen::Vector2d(ux(rng), uy(rng));
-      int nearest = 0;
-      double best = INFINITY;
-      for (size_t i = 0; i < nodes.size(); ++i) {
-        const double d = (nodes[i].p - sample).squaredNorm();
-        if (d < best) {
-          best = d;
-          nearest = static_cast<int>(i);
-        }
-      }
+      const int nearest = buckets.nearest(sample, [&](int i) { return nodes[static_cast<size_t>(i)].p; });
       Eigen::Vector2d p = sample;
       const Eigen::Vector2d from = nodes[static_cast<size_t>(nearest)].p;
       if ((p - from).norm() > config_.rrt_step) p = from + (p - from).normalized() * config_.rrt_step;
       if (!free_line(from, p)) continue;
       // Choose the cheapest parent nearby, then rewire the neighbours through the new node.
       std::vector<int> near;
-      for (size_t i = 0; i < nodes.size(); ++i) {
-        if ((nodes[i].p - p).norm() <= config_.rrt_radius) near.push_back(static_cast<int>(i));
-      }
+      buckets.within(p, config_.rrt_radius, [&](int i) {
+        if ((nodes[static_cast<size_t>(i)].p - p).norm() <= config_.rrt_radius) near.push_back(i);
+      });
       int parent = nearest;
       double cost = nodes[static_cast<size_t>(nearest)].cost + (p - from).norm();
       for (const int i : near) {
@@ -76,6 +122,7 @@ class RrtStar : public Planner {
       }
       nodes.push_back({p, parent, cost});
       const int self = static_cast<int>(nodes.size()) - 1;
+      buckets.add(p, self);
       for (const int i : near) {
         Node& n = nodes[static_cast<size_t>(i)];
         const double c = cost + (n.p - p).norm();
@@ -85,7 +132,13 @@ class RrtStar : public Planner {
         }
       }
       ++r.expanded;
-      if ((p - goal).norm() < g.resolution() && (best_goal < 0 || cost < nodes[static_cast<size_t>(best_goal)].cost)) best_goal = self;
+      // A node in reach of the goal with a free line to it connects the goal (as its own node).
+      const double to_goal = (p - goal).norm();
+      if (to_goal <= config_.rrt_step && free_line(p, goal) &&
+          (best_goal < 0 || cost + to_goal < nodes[static_cast<size_t>(best_goal)].cost)) {
+        nodes.push_back({goal, self, cost + to_goal});
+        best_goal = static_cast<int>(nodes.size()) - 1;
+      }
     }
     if (best_goal < 0) {
       r.reason = "no path found within " + std::to_string(config_.rrt_iterations) + " samples";

@@ -112,7 +112,7 @@ TEST(AStar, AnUnreachableGoalIsReportedWithoutASearch) {
   PlannerConfig c;
   PlanningGrid grid(c);
   grid.set_map(map);
-  for (const std::string name : {"astar", "astar_plus", "rrt_star"}) {
+  for (const std::string name : {"astar", "astar_plus", "rrt_star", "phi_star"}) {
     const auto r = make_planner(name, c)->plan(grid, center(map, 10, 10), center(map, 190, 190));
     EXPECT_FALSE(r.found) << name;
     EXPECT_FALSE(r.reason.empty());
@@ -311,8 +311,9 @@ TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
   EXPECT_EQ(nav.status().replans, 1);
 }
 
-TEST(Navigator, ExploresASmallClosedRoomAndReturnsToTheStart) {
-  // The truth: a 3 x 2 m room; the robot sees 1.5 m around itself.
+// The truth: a 3 x 2 m room; the robot sees 1.5 m around itself and drives 5 cm a step.
+void explore_small_closed_room(const std::string& strategy, const std::string& planner = "astar_plus") {
+  SCOPED_TRACE(strategy + " " + planner);
   OccupancyMap truth = empty_map(80, 60, kCellUnknown);
   for (int r = 0; r < 60; ++r) {
     for (int c = 0; c < 80; ++c) {
@@ -325,7 +326,11 @@ TEST(Navigator, ExploresASmallClosedRoomAndReturnsToTheStart) {
     }
   }
   OccupancyMap seen = empty_map(80, 60, kCellUnknown);
-  Navigator nav(PlannerConfig{}, NavigatorConfig{});
+  NavigatorConfig config;
+  config.exploration = strategy;
+  PlannerConfig planner_config;
+  planner_config.planner = planner;
+  Navigator nav(planner_config, config);
   Pose2 robot(1.0, 1.0, 0.0);
   const Eigen::Vector2d start = robot.translation();
   nav.explore(0);
@@ -357,6 +362,12 @@ TEST(Navigator, ExploresASmallClosedRoomAndReturnsToTheStart) {
     }
   }
 }
+
+TEST(Navigator, ExploresASmallClosedRoomByFrontiersAndReturnsToTheStart) { explore_small_closed_room("frontier"); }
+
+TEST(Navigator, ExploresASmallClosedRoomByGoalsOutsideTheMapAndReturnsToTheStart) { explore_small_closed_room("outside"); }
+
+TEST(Navigator, ExploresASmallClosedRoomWithPhiStarReplanningIncrementally) { explore_small_closed_room("frontier", "phi_star"); }
 
 }  // namespace
 }  // namespace slamnav::planner
