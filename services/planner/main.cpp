@@ -73,7 +73,13 @@ class PlannerService {
     const int64_t t = last_utime_ != 0 ? last_utime_ : c.utime;
     switch (c.command) {
       case C::COMMAND_STOP: navigator_.stop(t); break;
-      case C::COMMAND_EXPLORE: navigator_.explore(t); break;
+      case C::COMMAND_EXPLORE:
+        if (!c.strategy.empty() && c.strategy != "frontier" && c.strategy != "outside") {
+          node_.report_error(fmt::format("NAVIGATION_COMMAND: unknown exploration strategy '{}' (frontier, outside)", c.strategy));
+          return;
+        }
+        navigator_.explore(t, c.strategy);
+        break;
       case C::COMMAND_GO_TO: navigator_.go_to(t, {c.x, c.y}); break;
       case C::COMMAND_FOLLOW: {
         std::vector<Eigen::Vector2d> w;

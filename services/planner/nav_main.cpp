@@ -3,6 +3,9 @@
 //   slamnav-nav go X Y [THETA]
 //   slamnav-nav follow FILE      (one "x y" waypoint per line, '#' comments)
 //   slamnav-nav stop
+//   slamnav-nav wait [--timeout S]  (until the stages end: exit 0 done/idle, 1 failed, 3 timeout)
+#include <spdlog/spdlog.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -11,6 +14,27 @@
 #include "slamnav/common/process_stats.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/navigation_command_t.hpp"
+#include "slamnav/navigation_status_t.hpp"
+
+namespace {
+
+// Waits for NAVIGATION_STATUS to say the stages ended. Wall-clock timeout: a user is waiting.
+int wait_for_the_end(const std::string& url, double timeout_s) {
+  using S = slamnav::navigation_status_t;
+  slamnav::LcmNode node("nav", slamnav::resolve_lcm_url(url));
+  int result = -1;
+  node.subscribe<S>(slamnav::channels::kNavigationStatus, [&](const S& s) {
+    if (s.stage == S::STAGE_DONE || (s.stage == S::STAGE_IDLE && s.goals_reached > 0)) result = 0;
+    if (s.stage == S::STAGE_FAILED) result = 1;
+    if (result >= 0) spdlog::info("navigation ended: {}", s.detail);
+  });
+  const int64_t deadline = slamnav::wall_utime() + static_cast<int64_t>(timeout_s * 1e6);
+  while (result < 0 && slamnav::wall_utime() < deadline) node.spin_once(200);
+  if (result < 0) spdlog::error("no end of navigation within {} s", timeout_s);
+  return result < 0 ? 3 : result;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   return slamnav::run_guarded("slamnav-nav", [&] {
@@ -19,14 +43,19 @@ int main(int argc, char** argv) {
     std::vector<double> goal;
     app.add_option("--lcm-url", url, "LCM URL (default: $LCM_DEFAULT_URL, else local ttl=0)");
     auto* explore = app.add_subcommand("explore", "explore the area until the map is complete, then return");
-    explore->add_option("--strategy", strategy, "frontier (default)");
+    explore->add_option("--strategy", strategy, "frontier or outside (default: the planner's navigator.exploration)")
+        ->check(CLI::IsMember({"frontier", "outside"}));
     auto* go = app.add_subcommand("go", "drive to a goal in the map frame");
     go->add_option("goal", goal, "x y [theta]")->required()->expected(2, 3);
     auto* follow = app.add_subcommand("follow", "follow a fixed waypoint list");
     follow->add_option("file", file, "one 'x y' per line")->required()->check(CLI::ExistingFile);
     auto* stop = app.add_subcommand("stop", "stop the robot and clear the path");
+    auto* wait = app.add_subcommand("wait", "wait until the planner reports done, idle after a goal, or failed");
+    double timeout = 3600.0;
+    wait->add_option("--timeout", timeout, "wall-clock seconds to wait at most");
     app.require_subcommand(1);
     app.parse(argc, argv);
+    if (wait->parsed()) return wait_for_the_end(url, timeout);
 
     slamnav::navigation_command_t c{};
     c.utime = slamnav::wall_utime();

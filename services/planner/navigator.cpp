@@ -43,7 +43,8 @@ void Navigator::set(Stage stage, const std::string& why) {
   status_.detail = why;
 }
 
-void Navigator::explore(int64_t utime) {
+void Navigator::explore(int64_t utime, const std::string& strategy) {
+  if (strategy == "frontier" || strategy == "outside") config_.exploration = strategy;
   begin(Stage::kExploring, utime, config_.exploration == "frontier" ? "exploring: nearest frontier first" : "exploring: a goal outside the known map");
   start_.reset();
   given_up_.clear();

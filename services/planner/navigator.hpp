@@ -45,7 +45,8 @@ class Navigator {
   // Returns a path to publish when the plan changed.
   std::optional<PlannedPath> on_pose(int64_t utime, const Pose2& pose);
 
-  void explore(int64_t utime);
+  // `strategy`: "frontier" or "outside"; empty keeps NavigatorConfig::exploration.
+  void explore(int64_t utime, const std::string& strategy = "");
   void go_to(int64_t utime, const Eigen::Vector2d& goal);
   void follow(int64_t utime, const std::vector<Eigen::Vector2d>& waypoints);
   void stop(int64_t utime);
