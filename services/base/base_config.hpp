@@ -23,6 +23,9 @@ struct BaseConfig {
   double right_circumference = 0.496;
   double wheelbase = 0.52;           // m (calibrated by in-place spins)
   double odrive_watchdog = 0.5;      // s, the ODrive's own axis watchdog; 0 = off
+  // s between checks that both axes are still in closed-loop control (a tripped watchdog or a
+  // motor error idles an axis; the driver clears the error and re-enters, and reports it)
+  double axis_check_period = 0.5;
   bool stop_when_lost = true;        // zero velocity while POSE_ESTIMATE says lost
   MotionLimits limits;
 
@@ -43,6 +46,7 @@ struct BaseConfig {
     v("right_circumference", right_circumference, config::in_range(0.05, 5.0));
     v("wheelbase", wheelbase, config::in_range(0.05, 5.0));
     v("odrive_watchdog", odrive_watchdog, config::in_range(0.0, 10.0));
+    v("axis_check_period", axis_check_period, config::in_range(0.05, 60.0));
     v("stop_when_lost", stop_when_lost);
     v.section("limits", limits);
   }

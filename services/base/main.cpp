@@ -35,6 +35,7 @@ class BaseService {
                                               });
     node_.every(1.0 / config_.rate, [this] { tick(); });
     node_.every(config_.reconnect_period, [this] { check_device(); });
+    node_.every(config_.axis_check_period, [this] { check_axes(); });
     node_.on_shutdown([this] { device_.disconnect(); });
     check_device();
   }
@@ -47,6 +48,16 @@ class BaseService {
       retry_.succeeded(node_);
     } catch (const std::exception& e) {
       retry_.failed(node_, e.what());
+    }
+  }
+
+  void check_axes() {
+    try {
+      for (const auto& what : device_.recover_axes()) node_.report_error(what);
+    } catch (const slamnav::SerialError& e) {
+      lose(e.what());
+    } catch (const std::exception& e) {  // an axis that will not re-enter: try a reconnect
+      lose(e.what());
     }
   }
 

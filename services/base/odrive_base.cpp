@@ -88,6 +88,26 @@ std::optional<OdometryState> OdriveBase::read_odometry(int64_t utime) {
   return odometry_.state();
 }
 
+std::vector<std::string> OdriveBase::recover_axes() {
+  std::vector<std::string> recovered;
+  if (!connected()) return recovered;
+  for (int axis : {config_.left_axis, config_.right_axis}) {
+    const std::string a = fmt::format("axis{}", axis);
+    const auto state = client_->read_number(a + ".current_state");
+    if (!state || static_cast<int>(*state) == kClosedLoopControl) continue;  // a lost reply is no fault
+    const auto error = client_->read_number(a + ".error");
+    // Firmware 0.5.1 clears by writing 0 (0.5.2 and later also have the `sc` command).
+    client_->write(a + ".error", "0");
+    client_->write(a + ".requested_state", std::to_string(kClosedLoopControl));
+    const auto again = client_->read_number(a + ".current_state");
+    const std::string what = fmt::format("{} on {} was out of closed-loop control (state {}, error 0x{:x})", a, config_.device,
+                                         static_cast<int>(*state), error ? static_cast<unsigned long>(*error) : 0ul);
+    if (!again || static_cast<int>(*again) != kClosedLoopControl) throw DeviceError(what + " and did not re-enter it");
+    recovered.push_back(what + "; re-entered");
+  }
+  return recovered;
+}
+
 void OdriveBase::drive(double v, double omega) {
   if (!connected()) return;
   const WheelSpeeds wheels = to_wheel_speeds(v, omega, config_.wheelbase);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "base_config.hpp"
 #include "odometry.hpp"
@@ -28,6 +29,10 @@ class OdriveBase {
   std::optional<OdometryState> read_odometry(int64_t utime);
   // Sends wheel velocities for body velocity (v, omega) (already limited by the caller).
   void drive(double v, double omega);
+  // Puts an axis that left closed-loop control (watchdog expired, motor error) back into it
+  // after clearing its error; one line per axis recovered, saying what it was. Throws
+  // SerialError when the device went away, DeviceError when an axis will not re-enter.
+  std::vector<std::string> recover_axes();
 
   int missed_reads() const { return missed_reads_; }
   odrive::ClientStats stats() const { return client_ ? client_->stats() : odrive::ClientStats{}; }

@@ -100,10 +100,14 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   Pose2 after(pose_.x + (dl + dr) / 2.0 * std::cos(mid), pose_.y + (dl + dr) / 2.0 * std::sin(mid),
               wrap_angle(pose_.theta + dtheta));
   const auto person = person_at(config_.person, t1);
-  const bool touching = world_.clearance(after.translation(), person ? &*person : nullptr) < config_.robot.radius;
-  if (touching) {
-    if (!in_collision_) ++collisions_;
-    after = before;  // the footprint stops at the obstacle; the wheels spin on the spot
+  const Circle* moving = person ? &*person : nullptr;
+  const double clearance_after = world_.clearance(after.translation(), moving);
+  const bool touching = clearance_after < config_.robot.radius;
+  if (touching && !in_collision_) ++collisions_;
+  if (touching && clearance_after < world_.clearance(before.translation(), moving)) {
+    // Pressing on: the footprint stops at the obstacle, the wheels spin; turning on the spot
+    // and backing off still work (the round footprint can always turn).
+    after = Pose2(before.x, before.y, after.theta);
   } else {
     cross_cable(before, after);
   }

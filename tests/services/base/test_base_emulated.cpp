@@ -182,3 +182,21 @@ TEST_F(BaseEmulated, TheOdrivesOwnWatchdogIdlesTheAxesWhenTheHostGoesQuiet) {
   // The host is silent now; the emulator's clock runs on until its watchdog trips.
   EXPECT_TRUE(slamnav::testing::wait_for([&] { return odrive.axis_state(0) == 1; }, 2.0));
 }
+
+TEST_F(BaseEmulated, AnAxisIdledByTheWatchdogIsClearedAndPutBackIntoClosedLoop) {
+  OdriveEmulator odrive(link);
+  config.odrive_watchdog = 0.1;
+  OdriveBase base(config);
+  base.connect();
+  EXPECT_TRUE(base.recover_axes().empty()) << "nothing to recover while both axes run";
+  base.drive(0.1, 0.0);
+  ASSERT_TRUE(slamnav::testing::wait_for([&] { return odrive.axis_state(0) == 1 && odrive.axis_state(1) == 1; }, 2.0));
+  const auto recovered = base.recover_axes();
+  ASSERT_EQ(recovered.size(), 2u);
+  EXPECT_NE(recovered[0].find("error 0x"), std::string::npos) << recovered[0];
+  EXPECT_EQ(odrive.axis_state(0), 8);
+  EXPECT_EQ(odrive.axis_state(1), 8);
+  // And it drives again: the wheels turn forward.
+  base.drive(0.2, 0.0);
+  EXPECT_TRUE(slamnav::testing::wait_for([&] { return std::abs(odrive.velocity_turns_s(0)) > 0.1; }, 2.0));
+}
