@@ -111,7 +111,8 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   } else {
     cross_cable(before, after);
   }
-  in_collision_ = touching;
+  // One contact is one collision: it ends only 1 cm clear, so sliding along a wall counts once.
+  in_collision_ = touching || (in_collision_ && clearance_after < config_.robot.radius + 0.01);
   left_travel_ += dl;
   right_travel_ += dr;
   sample_lidar(before, after, t0, t1, out);

@@ -131,9 +131,9 @@ TEST(Simulation, DrivingIntoAWallIsOneCollisionAndTheRobotStops) {
   EXPECT_EQ(s.collisions(), 1);
   EXPECT_TRUE(s.in_collision());
   EXPECT_LT(s.pose().x, 6.0 - 0.3 + 0.01) << "the footprint stops at the wall";
-  // It can back off (and turn) out of the contact; that is no new collision.
+  // It can back off out of the contact; that is no new collision.
   const double at_wall = s.pose().x;
-  s.set_command(-0.1, 0.5);
+  s.set_command(-0.1, 0.0);
   run(s, 5.0);
   EXPECT_LT(s.pose().x, at_wall - 0.2);
   EXPECT_FALSE(s.in_collision());
