@@ -18,3 +18,5 @@ stale_after: 3
 crash_check: true
 robot_radius: 0.3
 crash_margin: 0.05
+crash_weight: 100
+contact_margin: 0.03

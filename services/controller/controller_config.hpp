@@ -22,7 +22,12 @@ struct ControllerConfig {
   double stale_after = 3.0;      // s of pose time without a new path: stop
   bool crash_check = true;       // thesis 3.8.2
   double robot_radius = 0.30;    // m, the 60 cm footprint
-  double crash_margin = 0.05;    // m
+  // m: within this of an obstacle, getting closer costs crash_weight * intrusion² per step
+  double crash_margin = 0.05;
+  double crash_weight = 100.0;
+  // m: within this, getting closer is refused (the footprint is about to touch). Clearance is
+  // measured between cell centres, so half a 5 cm cell of it is quantisation.
+  double contact_margin = 0.03;
   template <class V>
   void visit(V& v) {
     v("horizon", horizon, config::in_range(1, 200));
@@ -43,6 +48,8 @@ struct ControllerConfig {
     v("crash_check", crash_check);
     v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
     v("crash_margin", crash_margin, config::in_range(0.0, 5.0));
+    v("crash_weight", crash_weight, config::in_range(0.0, 1e8));
+    v("contact_margin", contact_margin, config::in_range(0.0, 5.0));
   }
 };
 

@@ -101,6 +101,7 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
   const double w_lo = std::max(-config_.omega_max, omega_ - config_.accel_omega * dt);
   const double w_hi = std::min(config_.omega_max, omega_ + config_.accel_omega * dt);
   const double limit = config_.robot_radius + config_.crash_margin;
+  const double touch = config_.robot_radius + config_.contact_margin;
   const double now_clearance = clearance(pose.translation());
   Command best{0.0, 0.0, "", INFINITY};
   for (int iv = 0; iv < config_.v_samples; ++iv) {
@@ -116,10 +117,15 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
         const double e_th = std::isnan(r.theta) ? 0.0 : wrap_angle(th - r.theta);
         cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) + config_.weight_theta * e_th * e_th;
         if (config_.crash_check) {
-          // Within the margin only getting closer is refused: the planner pads by the radius
-          // alone, so paths may run inside the margin, and moving along or away must stay allowed.
+          // Only getting closer counts: the planner pads by the radius alone, so paths may run
+          // inside the margin, and moving along or away must stay possible. Inside the margin
+          // closing in costs (a 0.9 m door leaves 15 cm a side: off-centre the margin is
+          // entered, and refusing it there stalled the robot in doorways); at contact it is refused.
           const double c = clearance({x, y});
-          if (c < limit && c < now_clearance - 1e-3) cost += 1e9 * (1.0 + limit - c);
+          if (c < now_clearance - 1e-3) {
+            if (c < touch) cost += 1e9 * (1.0 + touch - c);
+            else if (c < limit) cost += config_.crash_weight * (limit - c) * (limit - c);
+          }
         }
       }
       if (cost < best.cost) best = {v, w, "", cost};
@@ -127,7 +133,7 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
   }
   v_ = best.v;
   omega_ = best.omega;
-  if (best.cost >= 1e9) return brake("every move comes closer to an obstacle than the crash margin");
+  if (best.cost >= 1e9) return brake("every move would touch an obstacle");
   return best;
 }
 

@@ -9,9 +9,11 @@
 namespace slamnav::planner {
 
 // The nearest reachable frontier cell (path distance) of a frontier with at least
-// `min_size` cells; nullopt when the known area is closed (exploration complete).
-// Frontier cells within `excluded_radius` cells of an `excluded` cell (goals given up) are skipped.
-std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size,
+// `min_size` cells, facing at least `min_unknown_area` unknown cells (a shadow behind a desk is
+// not worth the trip; an unseen room is); nullopt when the known area is closed (exploration
+// complete). Frontier cells within `excluded_radius` cells of an `excluded` cell (goals given
+// up) are skipped.
+std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size, int min_unknown_area = 1,
                                      const std::vector<Cell>& excluded = {}, int excluded_radius = 10);
 bool is_frontier(const OccupancyMap& map, const Cell& c);
 

@@ -175,7 +175,9 @@ std::optional<PlannedPath> Navigator::next_exploration_goal(int64_t utime) {
   }
   // Frontiers too near the robot would be reached without moving: look past them.
   for (int attempt = 0; attempt < 3; ++attempt) {
-    const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size), given_up_);
+    const double cell_area = grid_.map().geometry().resolution() * grid_.map().geometry().resolution();
+    const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size),
+                                           static_cast<int>(std::ceil(config_.frontier_min_unknown_area / cell_area)), given_up_);
     if (!frontier) break;
     auto planned = plan_to(grid_.map().geometry().cell_center(*frontier), utime);
     if (planned && planned->found) return planned;

@@ -49,6 +49,7 @@ struct NavigatorConfig {
   double goal_tolerance = 0.15;    // m, a goal this close is reached
   double replan_period = 0.5;      // s of message time between checks of the path
   double frontier_min_size = 5;    // cells: smaller frontiers are noise
+  double frontier_min_unknown_area = 0.0;  // m² of unknown a frontier must face (0: any)
   int max_failures = 3;            // a goal unreachable this many plans in a row is reported failed
   double stuck_after = 15.0;       // s of pose time without stuck_distance of progress: give the goal up
   double stuck_distance = 0.2;     // m
@@ -59,6 +60,7 @@ struct NavigatorConfig {
     v("goal_tolerance", goal_tolerance, config::in_range(0.01, 10.0));
     v("replan_period", replan_period, config::in_range(0.01, 60.0));
     v("frontier_min_size", frontier_min_size, config::in_range(1.0, 1e6));
+    v("frontier_min_unknown_area", frontier_min_unknown_area, config::in_range(0.0, 1e6));
     v("max_failures", max_failures, config::in_range(1, 1000));
     v("stuck_after", stuck_after, config::in_range(1.0, 3600.0));
     v("stuck_distance", stuck_distance, config::in_range(0.01, 10.0));

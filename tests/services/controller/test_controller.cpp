@@ -128,9 +128,36 @@ TEST(Mpc, TheCrashCheckRefusesADriveIntoAWall) {
     mpc.set_path({{0.0, 0.0}, {1.5, 0.0}}, 0);
     const Drive r = drive(mpc, Pose2(), 40);
     if (check) {
-      EXPECT_LT(r.pose.x, 0.6 - c.robot_radius - c.crash_margin + 0.02) << "stopped short of the wall";
+      EXPECT_LT(r.pose.x, 0.6 - c.robot_radius) << "stopped before the footprint reaches the wall";
     } else {
       EXPECT_GT(r.pose.x, 0.6) << "drove through";
+    }
+  }
+}
+
+TEST(Mpc, EntersAPassageInsideTheCrashMarginWithoutTouching) {
+  // A passage 1 m long whose walls' cell centres are 0.34 m from its axis (2 cm cells): inside
+  // the 5 cm crash margin, 3 cm clear of the footprint. A refusal to close in within the
+  // margin (contact_margin = crash_margin) stops the robot at the entrance; the soft margin
+  // lets it through.
+  OccupancyMap map(GridGeometry(0.02, {-1.01, -1.01}, 250, 101), kCellFree);
+  for (int col = 0; col < 250; ++col) {
+    const double x = map.geometry().cell_center({col, 0}).x();
+    if (x < 1.0 || x > 2.0) continue;
+    for (const double y : {-0.34, 0.34}) map.at(map.geometry().world_to_cell({x, y})) = kCellOccupied;
+  }
+  for (const bool soft : {true, false}) {
+    ControllerConfig c = held();
+    if (!soft) c.contact_margin = c.crash_margin;
+    MpcController mpc(c);
+    mpc.set_map(map);
+    mpc.set_path({{0.0, 0.0}, {3.0, 0.0}}, 0);
+    const Drive r = drive(mpc, Pose2(), 200);
+    if (soft) {
+      EXPECT_GT(r.pose.x, 2.5) << "through the passage";
+      EXPECT_LT(std::abs(r.pose.y), 0.02);
+    } else {
+      EXPECT_LT(r.pose.x, 1.0) << "a hard margin stops at the entrance";
     }
   }
 }

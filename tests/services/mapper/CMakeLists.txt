@@ -14,5 +14,6 @@ slamnav_add_gtest(test_mapper_scenarios test_mapper_scenarios.cpp)
 target_link_libraries(test_mapper_scenarios PRIVATE slamnav_evaluation)
 target_compile_definitions(test_mapper_scenarios PRIVATE
   SLAMNAV_BIN_DIR="$<TARGET_FILE_DIR:slamnav-mapper>"
-  SLAMNAV_SCENARIOS="${PROJECT_SOURCE_DIR}/deploy/scenarios")
-add_dependencies(test_mapper_scenarios slamnav-sim slamnav-offline)
+  SLAMNAV_SCENARIOS="${PROJECT_SOURCE_DIR}/deploy/scenarios"
+  SLAMNAV_DEPLOY="${PROJECT_SOURCE_DIR}/deploy")
+add_dependencies(test_mapper_scenarios slamnav-sim slamnav-offline slamnav-mapper slamnav-landmarks)

@@ -7,8 +7,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "child_process.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "slamnav/pose_estimate_t.hpp"
+#include "slamnav/service_status_t.hpp"
 #include "map_accuracy.hpp"
 #include "metrics.hpp"
 #include "slamnav/common/occupancy_map.hpp"
@@ -105,6 +111,45 @@ TEST_F(MapperScenario, CircleTestErrorAtTheStartLine) {
   const auto fs1 = circle_stop_errors(run_method("fastslam1", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "fastslam1");
   EXPECT_LT(fs2.mean, fs1.mean) << "FastSLAM 2 beats FastSLAM 1 at equal particle count";
   circle_stop_errors(run_method("simpleslam", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "simpleslam");
+}
+
+// The same circle through the live services: slamnav-mapper (ICP) and slamnav-landmarks
+// (FastSLAM 2) as processes over LCM while slamnav-sim drives the scenario at 10x; their
+// POSE_ESTIMATE streams, as received, must meet the same targets.
+TEST_F(MapperScenario, CircleTestThroughTheLiveServices) {
+  const std::string url = slamnav::testing::loopback_lcm_url();
+  const std::string landmarks_channel = "POSE_ESTIMATE_LANDMARKS";
+  std::ofstream(dir_ / "landmarks.yaml") << "pose_channel: " << landmarks_channel << "\n";
+  slamnav::LcmNode node("test", url);
+  std::set<std::string> up;
+  slamnav::eval::Trajectory icp, fs2;
+  node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus,
+                                            [&](const slamnav::service_status_t& s) { up.insert(s.name); });
+  const auto collect = [](slamnav::eval::Trajectory& into) {
+    return [&into](const slamnav::pose_estimate_t& p) { into.push_back({p.utime, slamnav::Pose2(p.x, p.y, p.theta)}); };
+  };
+  node.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, collect(icp));
+  node.subscribe<slamnav::pose_estimate_t>(landmarks_channel, collect(fs2));
+  ChildProcess mapper({SLAMNAV_BIN_DIR "/slamnav-mapper", "--config", SLAMNAV_DEPLOY "/config/mapper.yaml", "--map-dir",
+                       (dir_ / "map").string(), "--initial-pose", "2.0", "5.0", "0.0", "--lcm-url", url, "--log-level", "warn"});
+  ChildProcess landmarks({SLAMNAV_BIN_DIR "/slamnav-landmarks", "--config", (dir_ / "landmarks.yaml").string(), "--lcm-url", url,
+                          "--log-level", "warn"});
+  const int64_t wait_until = slamnav::monotonic_us() + 10'000'000;
+  while ((!up.count("mapper") || !up.count("landmarks")) && slamnav::monotonic_us() < wait_until) node.spin_once(20);
+  ASSERT_TRUE(up.count("mapper") && up.count("landmarks")) << "the services never reported";
+  ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--config", SLAMNAV_SCENARIOS "/circle_10_laps.yaml", "--speed",
+                    "10", "--out", (dir_ / "sim").string(), "--lcm-url", url, "--log-level", "warn"});
+  const int64_t deadline = slamnav::monotonic_us() + 120'000'000;
+  while (slamnav::monotonic_us() < deadline && sim.running()) node.spin_once(10);
+  for (int i = 0; i < 20; ++i) node.spin_once(10);  // what is still in flight
+  ASSERT_EQ(sim.wait(), 0);
+  EXPECT_EQ(mapper.stop(SIGTERM), 0);
+  EXPECT_EQ(landmarks.stop(SIGTERM), 0);
+  slamnav::eval::write_trajectory((dir_ / "icp.txt").string(), icp);
+  slamnav::eval::write_trajectory((dir_ / "fastslam2.txt").string(), fs2);
+  const fs::path truth = dir_ / "sim" / "ground_truth.txt";
+  EXPECT_LE(circle_stop_errors(dir_ / "icp.txt", truth, "live icp").mean, 0.02);
+  EXPECT_LE(circle_stop_errors(dir_ / "fastslam2.txt", truth, "live fastslam2").mean, 0.03);
 }
 
 // The scripted corridor drive: walls 30 m apart in the map within 5 cm of the truth.

@@ -288,6 +288,27 @@ TEST(PhiStar, RepairsItsTreeAfterAMapChangeWithFewerExpansionsThanANewSearch) {
   EXPECT_LT(repaired, fresh_expanded / 2);
 }
 
+TEST(Frontiers, ASmallUnknownPocketIsPassedOverForALargeUnknownArea) {
+  // Free 10 x 4 m; a 0.5 x 0.5 m unknown pocket 1 m from the robot; unknown beyond x = 8 m.
+  OccupancyMap map = empty_map(200, 80);
+  for (int r = 0; r < 80; ++r) {
+    for (int c = 160; c < 200; ++c) map.at({c, r}) = kCellUnknown;
+  }
+  for (int r = 40; r < 50; ++r) {
+    for (int c = 30; c < 40; ++c) map.at({c, r}) = kCellUnknown;
+  }
+  PlannerConfig pc;
+  PlanningGrid grid(pc);
+  grid.set_map(map);
+  const Cell robot{10, 40};
+  const auto any = nearest_frontier(grid, robot, 5, 1);
+  ASSERT_TRUE(any);
+  EXPECT_LT(any->col, 41) << "without an area limit the pocket is nearest";
+  const auto worth = nearest_frontier(grid, robot, 5, 400);  // 1 m² at 5 cm cells
+  ASSERT_TRUE(worth);
+  EXPECT_GE(worth->col, 159) << "the pocket (100 cells) is passed over";
+}
+
 TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
   PlannerConfig pc;
   NavigatorConfig nc;
