@@ -73,7 +73,11 @@ LcmNode::~LcmNode() = default;
 void LcmNode::add_raw_subscription(const std::string& channel,
                                    std::function<void(const lcm::ReceiveBuffer*)> handler) {
   subscriptions_.push_back(std::make_unique<RawSubscription>(RawSubscription{this, std::move(handler)}));
-  lcm_.subscribeFunction(channel, &RawSubscription::dispatch, subscriptions_.back().get());
+  lcm::Subscription* sub = lcm_.subscribeFunction(channel, &RawSubscription::dispatch, subscriptions_.back().get());
+  // LCM keeps 30 unhandled messages per subscription and drops the rest. Odometry at 50 Hz in a
+  // simulation at 10x is 500 a second: a 60 ms stall (a map publish) lost odometry and the
+  // mapper's priors with it. Keep a few seconds' worth.
+  if (sub != nullptr) sub->setQueueCapacity(kQueueCapacity);
 }
 
 void LcmNode::every(double period_s, std::function<void()> fn) {

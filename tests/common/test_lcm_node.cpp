@@ -1,10 +1,11 @@
-// LcmNode in one process over memq:// (no network).
+// LcmNode in one process over memq:// (no network), and once over loopback multicast.
 #include <gtest/gtest.h>
 
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/sim_clock_t.hpp"
 #include "slamnav/velocity_command_t.hpp"
+#include "test_lcm_url.hpp"
 
 namespace {
 
@@ -32,6 +33,23 @@ TEST(LcmNode, TypedMemberSubscriptionReceivesMessages) {
   node.publish("CMD", cmd);
   ASSERT_TRUE(spin_until(node, [&] { return !receiver.speeds.empty(); }));
   EXPECT_DOUBLE_EQ(receiver.speeds[0], 0.15);
+}
+
+TEST(LcmNode, ABurstBeyondLcmsThirtyMessageQueueIsDeliveredWhole) {
+  // A stalled handler (a map publish) while odometry keeps coming: 100 messages queue up.
+  // Over UDP multicast (memq keeps everything anyway), the node hearing its own messages.
+  slamnav::LcmNode node("test", slamnav::testing::loopback_lcm_url());
+  Receiver receiver;
+  node.subscribe("CMD", &receiver, &Receiver::on_command);
+  slamnav::velocity_command_t cmd{};
+  cmd.source = "test";
+  for (int i = 0; i < 100; ++i) {
+    cmd.v = i;
+    node.publish("CMD", cmd);
+  }
+  ASSERT_TRUE(spin_until(node, [&] { return receiver.speeds.size() >= 100; }, 400)) << receiver.speeds.size();
+  EXPECT_DOUBLE_EQ(receiver.speeds.front(), 0.0);
+  EXPECT_DOUBLE_EQ(receiver.speeds.back(), 99.0);
 }
 
 TEST(LcmNode, UndecodableBytesAreCountedNotDelivered) {

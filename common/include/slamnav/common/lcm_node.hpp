@@ -25,6 +25,8 @@ std::string resolve_lcm_url(const std::string& option);
 
 class LcmNode {
  public:
+  // Messages each subscription may hold unhandled before LCM drops them.
+  static constexpr int kQueueCapacity = 2000;
   // Throws std::runtime_error naming the URL when LCM cannot be opened.
   LcmNode(std::string service_name, const std::string& url);
   ~LcmNode();
