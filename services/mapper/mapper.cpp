@@ -57,6 +57,9 @@ std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
+  // Scans came before any odometry (a base that started late): the odometry frame starts
+  // where the robot was then, not at the map's origin.
+  if (odometry && last_pose_ && !last_odometry_) map_from_odom_ = *last_pose_ * odometry->inverse();
   Pose2 prior;
   if (last_pose_ && last_odometry_ && odometry) {
     prior = *last_pose_ * between(*last_odometry_, *odometry);

@@ -71,6 +71,26 @@ TEST(Mapper, TheWiderSearchRecoversFromJumpsTheIcpCannotBridge) {
   EXPECT_GE(beyond_icp, 1) << "no jump was beyond ICP: the test shows nothing";
 }
 
+TEST(Mapper, OdometryThatStartsAfterTheFirstScansStartsWhereTheRobotIs) {
+  MapperConfig c;
+  c.initial_pose = {2.0, 15.0, 0.0};
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  const Pose2 at = c.initial();
+  const auto first = mapper.on_scan(stamped(testing::scan_of(office, at, 650, 0.005, 1), 0));
+  EXPECT_NEAR(first.pose.x, 2.0, 1e-9);
+  // The base's first reading comes now, from its own origin.
+  mapper.on_odometry(100000, Pose2(0.0, 0.0, 0.0));
+  const auto second = mapper.on_scan(stamped(testing::scan_of(office, at, 650, 0.005, 2), 100000));
+  EXPECT_EQ(second.status, TrackingStatus::kOk);
+  EXPECT_NEAR(second.pose.x, 2.0, 0.02);
+  EXPECT_NEAR(second.pose.y, 15.0, 0.02);
+  mapper.on_odometry(200000, Pose2(0.1, 0.0, 0.0));
+  const auto third = mapper.on_scan(stamped(testing::scan_of(office, at * Pose2(0.1, 0.0, 0.0), 650, 0.005, 3), 200000));
+  EXPECT_EQ(third.status, TrackingStatus::kOk);
+  EXPECT_NEAR(third.pose.x, 2.1, 0.02);
+}
+
 TEST(Mapper, OdometryIsThePriorAndTheMatchCorrectsIt) {
   MapperConfig c;
   Mapper mapper(c);
