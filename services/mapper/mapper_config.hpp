@@ -16,6 +16,11 @@ struct MapConfig {
   int obstacle_hits = 5;         // observations before a cell is an obstacle (suppresses glass)
   double robot_radius = 0.30;    // m, pathing map: every cell this close to an obstacle is blocked
   bool ray_clearing = true;      // free space along each beam lowers a cell's evidence (log-odds)
+  // A beam meeting a wall at a grazing angle runs through the wall's own cells before its end:
+  // leave those (within 1.5 cells of the surface) uncleared. Off by default: on the 180° carmen
+  // logs it made 3 of 7 ATEs worse and 3 better (docs/mapper.md); on for the 360° office runs,
+  // whose corridor walls it keeps (deploy/config/mapper.yaml).
+  bool keep_grazed_walls = false;
   double log_odds_hit = 0.85;    // added at a beam's end
   double log_odds_miss = -0.4;   // added to each cell a beam passes through
   double log_odds_min = -2.0;
@@ -30,6 +35,7 @@ struct MapConfig {
     v("obstacle_hits", obstacle_hits, config::in_range(1, 60000));
     v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
     v("ray_clearing", ray_clearing);
+    v("keep_grazed_walls", keep_grazed_walls);
     v("log_odds_hit", log_odds_hit, config::in_range(0.01, 10.0));
     v("log_odds_miss", log_odds_miss, config::in_range(-10.0, -0.01));
     v("log_odds_min", log_odds_min, config::in_range(-100.0, -0.01));

@@ -33,9 +33,10 @@ void ScanMap::integrate(const Eigen::Vector2d& sensor_origin, const std::vector<
   const Cell origin = cell_of(sensor_origin);
   const auto hit = static_cast<float>(config_.log_odds_hit);
   const auto most = static_cast<float>(config_.log_odds_max);
-  for (const auto& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& p = points[i];
     const Cell end = cell_of(p);
-    if (config_.ray_clearing) clear_along(origin, end);
+    if (config_.ray_clearing) clear_along(origin, end, config_.keep_grazed_walls ? grazing_reach(sensor_origin, points, i) : 0.0);
     MapCell* cell = store_->get(end);
     if (cell == nullptr) continue;  // outside a dense window
     if (cell->hits < UINT16_MAX) ++cell->hits;
@@ -46,13 +47,38 @@ void ScanMap::integrate(const Eigen::Vector2d& sensor_origin, const std::vector<
   }
 }
 
-// Bresenham from `from` to `to`, leaving out `to` (the beam's end).
-void ScanMap::clear_along(const Cell& from, const Cell& to) {
+// How far before its end a beam runs within 1.5 cells of the surface it hits: the surface's
+// direction from the neighbouring points of the scan. A beam meeting a wall at a grazing
+// angle passes through that wall's own cells on its way; clearing them eroded corridor walls.
+double ScanMap::grazing_reach(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& points, size_t i) const {
+  if (i == 0 || i + 1 >= points.size()) return 0.0;
+  const Eigen::Vector2d& p = points[i];
+  const Eigen::Vector2d along = points[i + 1] - points[i - 1];
+  const Eigen::Vector2d beam = p - origin;
+  const double length = beam.norm();
+  if (length < 1e-9) return 0.0;
+  // Neighbours on the same surface: at a grazing angle they lie far apart along it (up to
+  // half the range), but p lies on the line between them.
+  const double gap = std::max(4.0 * config_.resolution, 0.5 * length);
+  if ((points[i + 1] - p).norm() > gap || (points[i - 1] - p).norm() > gap || along.norm() < 1e-9) return 0.0;
+  const Eigen::Vector2d to_p = p - points[i - 1];
+  if (std::abs(along.x() * to_p.y() - along.y() * to_p.x()) / along.norm() > 1.5 * config_.resolution) return 0.0;
+  // The sine of the angle between the beam and the surface.
+  const double sine = std::abs(beam.x() * along.y() - beam.y() * along.x()) / (length * along.norm());
+  return std::min(length, 1.5 * config_.resolution / std::max(sine, 1e-3));
+}
+
+// Bresenham from `from` to `to`, leaving out `to` (the beam's end) and the cells within
+// `keep` metres of it.
+void ScanMap::clear_along(const Cell& from, const Cell& to, double keep) {
   int x = from.col, y = from.row;
   const int dx = std::abs(to.col - x), dy = -std::abs(to.row - y);
   const int sx = x < to.col ? 1 : -1, sy = y < to.row ? 1 : -1;
   int err = dx + dy;
+  const double keep_cells2 = keep * keep / (config_.resolution * config_.resolution);
   while (x != to.col || y != to.row) {
+    const double ex = to.col - x, ey = to.row - y;
+    if (ex * ex + ey * ey <= keep_cells2) break;  // the rest of the beam runs along its surface
     if (MapCell* c = store_->get({x, y})) lower_evidence(*c);
     const int e2 = 2 * err;
     if (e2 >= dy) {

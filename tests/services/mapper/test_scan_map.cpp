@@ -78,6 +78,34 @@ TEST(ScanMap, BeamsClearAnObstacleThatMovedAway) {
   }
 }
 
+TEST(ScanMap, BeamsMeetingAWallAtAGrazingAngleEraseItUnlessGrazedWallsAreKept) {
+  // A wall along y = 1.525 (the cells of row 30), mapped head-on from below; then a sensor at
+  // the origin sees its far part (x 10..20 m) at 4-9 degrees, beams a cell apart on the wall.
+  for (const bool keep : {true, false}) {
+    MapConfig config;
+    config.keep_grazed_walls = keep;
+    ScanMap map{config};
+    std::vector<Eigen::Vector2d> wall;
+    for (int col = 0; col < 420; ++col) wall.push_back(center(col, 30));
+    for (int k = 0; k < 5; ++k) {
+      for (const auto& p : wall) map.integrate({p.x(), 0.0}, {p}, true);  // straight up to each cell
+    }
+    const auto wall_cells = [&] {
+      int n = 0;
+      for (int col = 200; col < 400; ++col) n += value_at(map.visual_map(), center(col, 30).x(), center(col, 30).y()) == kCellOccupied;
+      return n;
+    };
+    ASSERT_EQ(wall_cells(), 200);
+    std::vector<Eigen::Vector2d> far(wall.begin() + 200, wall.begin() + 400);
+    for (int k = 0; k < 20; ++k) map.integrate({0.0, 0.0}, far, true);
+    if (keep) {
+      EXPECT_EQ(wall_cells(), 200) << "the wall's own cells stay walls";
+    } else {
+      EXPECT_LT(wall_cells(), 100) << "beams through the wall's cells erase it";
+    }
+  }
+}
+
 OccupancyMap visual_after_a_walk(const std::string& storage) {
   MapperConfig c;
   c.map.storage = storage;
