@@ -17,6 +17,6 @@ goal_tolerance: 0.05
 stale_after: 3
 crash_check: true
 robot_radius: 0.3
-crash_margin: 0.05
-crash_weight: 100
-contact_margin: 0.03
+crash_margin: 0.1
+crash_weight: 10
+contact_margin: 0.06

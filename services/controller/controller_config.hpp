@@ -23,11 +23,12 @@ struct ControllerConfig {
   bool crash_check = true;       // thesis 3.8.2
   double robot_radius = 0.30;    // m, the 60 cm footprint
   // m: within this of an obstacle, getting closer costs crash_weight * intrusion² per step
-  double crash_margin = 0.05;
-  double crash_weight = 100.0;
+  double crash_margin = 0.10;
+  double crash_weight = 10.0;
   // m: within this, getting closer is refused (the footprint is about to touch). Clearance is
-  // measured between cell centres, so half a 5 cm cell of it is quantisation.
-  double contact_margin = 0.03;
+  // measured between cell centres: the robot anywhere in its 5 cm cell and the obstacle's face
+  // half a cell from its centre make up to 6 cm of it (the demo touched door jambs with 3 cm).
+  double contact_margin = 0.06;
   template <class V>
   void visit(V& v) {
     v("horizon", horizon, config::in_range(1, 200));

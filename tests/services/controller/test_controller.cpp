@@ -136,15 +136,15 @@ TEST(Mpc, TheCrashCheckRefusesADriveIntoAWall) {
 }
 
 TEST(Mpc, EntersAPassageInsideTheCrashMarginWithoutTouching) {
-  // A passage 1 m long whose walls' cell centres are 0.34 m from its axis (2 cm cells): inside
-  // the 5 cm crash margin, 3 cm clear of the footprint. A refusal to close in within the
-  // margin (contact_margin = crash_margin) stops the robot at the entrance; the soft margin
-  // lets it through.
+  // A passage 1 m long whose walls' cell centres are 0.38 m from its axis (2 cm cells): inside
+  // the 10 cm crash margin, outside the 6 cm contact margin. A refusal to close in within the
+  // crash margin (contact_margin = crash_margin) stops the robot at the entrance; the soft
+  // margin lets it through.
   OccupancyMap map(GridGeometry(0.02, {-1.01, -1.01}, 250, 101), kCellFree);
   for (int col = 0; col < 250; ++col) {
     const double x = map.geometry().cell_center({col, 0}).x();
     if (x < 1.0 || x > 2.0) continue;
-    for (const double y : {-0.34, 0.34}) map.at(map.geometry().world_to_cell({x, y})) = kCellOccupied;
+    for (const double y : {-0.38, 0.38}) map.at(map.geometry().world_to_cell({x, y})) = kCellOccupied;
   }
   for (const bool soft : {true, false}) {
     ControllerConfig c = held();
