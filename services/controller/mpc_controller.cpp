@@ -34,11 +34,20 @@ void MpcController::set_map(const OccupancyMap& visual) {
   clearance_geometry_ = g;
 }
 
+// Interpolated between the four cell centres around `p`: the robot lies anywhere in its cell,
+// and the cell's own value would be up to 3.5 cm off (the demo touched door jambs so).
 double MpcController::clearance(const Eigen::Vector2d& p) const {
   if (!clearance_geometry_) return INFINITY;
-  const Cell c = clearance_geometry_->world_to_cell(p);
-  if (!clearance_geometry_->contains(c)) return INFINITY;
-  return clearance_[clearance_geometry_->index(c)];
+  const GridGeometry& g = *clearance_geometry_;
+  const Eigen::Vector2d f = (p - g.origin()) / g.resolution() - Eigen::Vector2d(0.5, 0.5);
+  const int c0 = static_cast<int>(std::floor(f.x())), r0 = static_cast<int>(std::floor(f.y()));
+  if (!g.contains({c0, r0}) || !g.contains({c0 + 1, r0 + 1})) {
+    const Cell c = g.world_to_cell(p);
+    return g.contains(c) ? clearance_[g.index(c)] : INFINITY;
+  }
+  const double ax = f.x() - c0, ay = f.y() - r0;
+  const auto at = [&](int dc, int dr) { return static_cast<double>(clearance_[g.index({c0 + dc, r0 + dr})]); };
+  return (1 - ay) * ((1 - ax) * at(0, 0) + ax * at(1, 0)) + ay * ((1 - ax) * at(0, 1) + ax * at(1, 1));
 }
 
 Command MpcController::brake(const std::string& why) {

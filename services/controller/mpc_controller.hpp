@@ -37,12 +37,14 @@ class MpcController {
   void stop() { path_.clear(); }
 
   Command step(int64_t utime, const Pose2& pose);
+  // Distance from `p` to the nearest obstacle cell's centre (m), interpolated between cell
+  // centres; infinity without a map or outside it.
+  double clearance(const Eigen::Vector2d& p) const;
   size_t target_index() const { return target_; }
   bool goal_reached() const { return reached_; }
 
  private:
   std::vector<Pose2> reference(const Pose2& pose);
-  double clearance(const Eigen::Vector2d& p) const;
   Command brake(const std::string& why);
 
   ControllerConfig config_;

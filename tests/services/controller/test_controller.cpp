@@ -162,5 +162,21 @@ TEST(Mpc, EntersAPassageInsideTheCrashMarginWithoutTouching) {
   }
 }
 
+TEST(Mpc, TheClearanceFollowsTheRobotWithinItsCell) {
+  // One obstacle cell centred on (0.025, 0.025); the robot 0.40-0.45 m east of it, inside one
+  // cell: the cell's own value would be the same for all, off by up to 2.5 cm.
+  OccupancyMap map(GridGeometry(0.05, {-2.0, -2.0}, 80, 80), kCellFree);
+  map.at(map.geometry().world_to_cell({0.025, 0.025})) = kCellOccupied;
+  MpcController mpc(held());
+  mpc.set_map(map);
+  double before = 0.0;
+  for (double d = 0.40; d <= 0.4501; d += 0.01) {
+    const double c = mpc.clearance({0.025 + d, 0.025});
+    EXPECT_NEAR(c, d, 0.006) << d;
+    EXPECT_GT(c, before) << d;
+    before = c;
+  }
+}
+
 }  // namespace
 }  // namespace slamnav::controller
