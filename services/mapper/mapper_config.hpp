@@ -21,6 +21,10 @@ struct MapConfig {
   // logs it made 3 of 7 ATEs worse and 3 better (docs/mapper.md); on for the 360° office runs,
   // whose corridor walls it keeps (deploy/config/mapper.yaml).
   bool keep_grazed_walls = false;
+  // Cells: a beam lowers only the cells whose centre lies within this of it (0.5 = every cell
+  // it crosses). Less keeps thin wall ends (door jambs) that beams through a door clip; off
+  // (0.5) in the code, 0.3 in deploy/config/mapper.yaml (docs/mapper.md).
+  double clear_cell_core = 0.5;
   double log_odds_hit = 0.85;    // added at a beam's end
   double log_odds_miss = -0.4;   // added to each cell a beam passes through
   double log_odds_min = -2.0;
@@ -36,6 +40,7 @@ struct MapConfig {
     v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
     v("ray_clearing", ray_clearing);
     v("keep_grazed_walls", keep_grazed_walls);
+    v("clear_cell_core", clear_cell_core, config::in_range(0.0, 0.5));
     v("log_odds_hit", log_odds_hit, config::in_range(0.01, 10.0));
     v("log_odds_miss", log_odds_miss, config::in_range(-10.0, -0.01));
     v("log_odds_min", log_odds_min, config::in_range(-100.0, -0.01));

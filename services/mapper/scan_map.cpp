@@ -36,7 +36,9 @@ void ScanMap::integrate(const Eigen::Vector2d& sensor_origin, const std::vector<
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d& p = points[i];
     const Cell end = cell_of(p);
-    if (config_.ray_clearing) clear_along(origin, end, config_.keep_grazed_walls ? grazing_reach(sensor_origin, points, i) : 0.0);
+    if (config_.ray_clearing) {
+      clear_along(sensor_origin, p, origin, end, config_.keep_grazed_walls ? grazing_reach(sensor_origin, points, i) : 0.0);
+    }
     MapCell* cell = store_->get(end);
     if (cell == nullptr) continue;  // outside a dense window
     if (cell->hits < UINT16_MAX) ++cell->hits;
@@ -68,18 +70,26 @@ double ScanMap::grazing_reach(const Eigen::Vector2d& origin, const std::vector<E
   return std::min(length, 1.5 * config_.resolution / std::max(sine, 1e-3));
 }
 
-// Bresenham from `from` to `to`, leaving out `to` (the beam's end) and the cells within
-// `keep` metres of it.
-void ScanMap::clear_along(const Cell& from, const Cell& to, double keep) {
+// Bresenham from `from` to `to` (the cells of the beam a -> b), leaving out `to` (the beam's
+// end), the cells within `keep` metres of it, and cells whose centre lies farther than
+// `clear_cell_core` cells from the beam (a beam clipping a cell's corner, e.g. a door jamb's
+// end, says little about what fills the cell).
+void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from, const Cell& to, double keep) {
   int x = from.col, y = from.row;
   const int dx = std::abs(to.col - x), dy = -std::abs(to.row - y);
   const int sx = x < to.col ? 1 : -1, sy = y < to.row ? 1 : -1;
   int err = dx + dy;
   const double keep_cells2 = keep * keep / (config_.resolution * config_.resolution);
+  const Eigen::Vector2d ab = b - a;
+  const double ab_norm = ab.norm();
+  const double core = config_.clear_cell_core * config_.resolution;
+  const bool all_cells = config_.clear_cell_core >= 0.5 || ab_norm < 1e-9;
   while (x != to.col || y != to.row) {
     const double ex = to.col - x, ey = to.row - y;
     if (ex * ex + ey * ey <= keep_cells2) break;  // the rest of the beam runs along its surface
-    if (MapCell* c = store_->get({x, y})) lower_evidence(*c);
+    const Eigen::Vector2d centre = center_of({x, y}) - a;
+    const bool crossed = all_cells || std::abs(ab.x() * centre.y() - ab.y() * centre.x()) / ab_norm <= core;
+    if (MapCell* c = crossed ? store_->get({x, y}) : nullptr) lower_evidence(*c);
     const int e2 = 2 * err;
     if (e2 >= dy) {
       err += dy;

@@ -65,7 +65,7 @@ class ScanMap {
 
  private:
   void add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p);
-  void clear_along(const Cell& from, const Cell& to, double keep);
+  void clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from, const Cell& to, double keep);
   double grazing_reach(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& points, size_t i) const;
   void lower_evidence(MapCell& cell);
   void compute_normal(ReferencePoint& point) const;

@@ -106,6 +106,37 @@ TEST(ScanMap, BeamsMeetingAWallAtAGrazingAngleEraseItUnlessGrazedWallsAreKept) {
   }
 }
 
+TEST(ScanMap, BeamsClippingAWallEndsCornerEraseItUnlessOnlyCellCoresAreCleared) {
+  // A wall of cells along row 30 ending at x = 1.05 m (a door jamb), mapped head-on; then beams
+  // pass diagonally just beyond its end, through the door, clipping the end cell's corner.
+  for (const double core : {0.3, 0.5}) {
+    MapConfig config;
+    config.clear_cell_core = core;
+    ScanMap map{config};
+    for (int k = 0; k < 5; ++k) {
+      for (int col = 0; col <= 20; ++col) map.integrate({center(col, 30).x(), 0.0}, {center(col, 30)}, true);
+    }
+    const Eigen::Vector2d end_cell = center(20, 30);
+    ASSERT_EQ(value_at(map.visual_map(), end_cell.x(), end_cell.y()), kCellOccupied);
+    std::vector<Eigen::Vector2d> beyond;
+    for (int i = 0; i < 20; ++i) beyond.push_back({-0.5 + 0.01 * i, 3.0});
+    // From below-right, up-left at about 45 degrees, cutting 0.3-1.8 cm into the end cell's corner.
+    for (int k = 0; k < 20; ++k) {
+      for (const auto& p : beyond) {
+        const Eigen::Vector2d corner(1.05, 1.55);
+        const Eigen::Vector2d dir = (p - corner).normalized();
+        map.integrate(corner - dir * 1.5 - Eigen::Vector2d(0.003 + 0.005 * (k % 4), 0.0), {p}, false);
+      }
+    }
+    const int value = value_at(map.visual_map(), end_cell.x(), end_cell.y());
+    if (core < 0.5) {
+      EXPECT_EQ(value, kCellOccupied) << "the jamb's end cell stays";
+    } else {
+      EXPECT_NE(value, kCellOccupied) << "every crossed cell is cleared, the clipped corner too";
+    }
+  }
+}
+
 OccupancyMap visual_after_a_walk(const std::string& storage) {
   MapperConfig c;
   c.map.storage = storage;
