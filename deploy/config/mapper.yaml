@@ -16,6 +16,7 @@ mapper:
     robot_radius: 0.3
     ray_clearing: true
     keep_grazed_walls: true
+    clear_cell_core: 0.5
     log_odds_hit: 0.85
     log_odds_miss: -0.4
     log_odds_min: -2
