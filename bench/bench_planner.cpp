@@ -136,14 +136,7 @@ int main() {
     planner::PlanningGrid grid(config);
     grid.set_map(pathing);
     const auto first = phi->plan(grid, pairs[0].from, pairs[0].to);
-    const auto along = [&](double d) {
-      for (size_t k = 1; k < first.path.size(); ++k) {
-        const double seg = (first.path[k] - first.path[k - 1]).norm();
-        if (d <= seg) return Eigen::Vector2d(first.path[k - 1] + (first.path[k] - first.path[k - 1]) * (d / seg));
-        d -= seg;
-      }
-      return first.path.back();
-    };
+    const auto along = [&](double d) { return planner::point_along(first.path, d); };
     OccupancyMap with_blob = pathing;
     const Cell blob = pathing.geometry().world_to_cell(along(4.0));
     for (int dr = -8; dr <= 8; ++dr) {

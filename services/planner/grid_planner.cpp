@@ -105,6 +105,15 @@ double path_length(const std::vector<Eigen::Vector2d>& path) {
   return l;
 }
 
+Eigen::Vector2d point_along(const std::vector<Eigen::Vector2d>& path, double distance) {
+  for (size_t k = 1; k < path.size(); ++k) {
+    const double seg = (path[k] - path[k - 1]).norm();
+    if (distance <= seg) return path[k - 1] + (path[k] - path[k - 1]) * (seg > 0.0 ? distance / seg : 0.0);
+    distance -= seg;
+  }
+  return path.back();
+}
+
 namespace {
 
 // A* over cells; with `use_cost` the obstacle cost of each entered cell is added (A*+).

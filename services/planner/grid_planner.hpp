@@ -88,5 +88,7 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerConf
 // The world path of a cell path, with straight runs merged.
 std::vector<Eigen::Vector2d> to_world_path(const OccupancyMap& map, const std::vector<Cell>& cells);
 double path_length(const std::vector<Eigen::Vector2d>& path);
+// The point `distance` metres along `path` from its start (its last point beyond its length).
+Eigen::Vector2d point_along(const std::vector<Eigen::Vector2d>& path, double distance);
 
 }  // namespace slamnav::planner

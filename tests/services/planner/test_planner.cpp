@@ -258,14 +258,7 @@ TEST(PhiStar, RepairsItsTreeAfterAMapChangeWithFewerExpansionsThanANewSearch) {
   size_t repaired = 0, fresh_expanded = 0;
   for (int change = 0; change < 4; ++change) {
     // The robot moves 1 m along its path; a 0.8 m blob appears on the path 3 m further on.
-    const auto along = [&](double d) {
-      for (size_t k = 1; k < first.path.size(); ++k) {
-        const double seg = (first.path[k] - first.path[k - 1]).norm();
-        if (d <= seg) return Eigen::Vector2d(first.path[k - 1] + (first.path[k] - first.path[k - 1]) * (d / seg));
-        d -= seg;
-      }
-      return first.path.back();
-    };
+    const auto along = [&](double d) { return point_along(first.path, d); };
     robot = along(1.0);
     const Cell blob = map.geometry().world_to_cell(along(4.0));
     for (int dr = -8; dr <= 8; ++dr) {
