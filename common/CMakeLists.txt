@@ -6,6 +6,7 @@ add_library(slamnav_common
   src/logging.cpp
   src/node_clock.cpp
   src/odometry_buffer.cpp
+  src/pose_extrapolator.cpp
   src/pose2.cpp
   src/process_stats.cpp
   src/serial_baud.cpp

@@ -15,6 +15,7 @@ weight_omega: 0.01
 switch_distance: 0.15
 goal_tolerance: 0.05
 stale_after: 3
+estimate_max_age: 3
 crash_check: true
 robot_radius: 0.3
 crash_margin: 0.1

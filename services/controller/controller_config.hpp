@@ -20,6 +20,8 @@ struct ControllerConfig {
   double switch_distance = 0.15; // m, the next waypoint becomes the target this close
   double goal_tolerance = 0.05;  // m, the last waypoint is reached
   double stale_after = 3.0;      // s of pose time without a new path: stop
+  // s: driving on odometry alone from an estimate this old is stopped (the mapper died or lags)
+  double estimate_max_age = 3.0;
   bool crash_check = true;       // thesis 3.8.2
   double robot_radius = 0.30;    // m, the 60 cm footprint
   // m: within this of an obstacle, getting closer costs crash_weight * intrusion² per step
@@ -46,6 +48,7 @@ struct ControllerConfig {
     v("switch_distance", switch_distance, config::in_range(0.01, 10.0));
     v("goal_tolerance", goal_tolerance, config::in_range(0.001, 10.0));
     v("stale_after", stale_after, config::in_range(0.1, 3600.0));
+    v("estimate_max_age", estimate_max_age, config::in_range(0.01, 3600.0));
     v("crash_check", crash_check);
     v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
     v("crash_margin", crash_margin, config::in_range(0.0, 5.0));

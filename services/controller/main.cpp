@@ -1,6 +1,7 @@
-// slamnav-controller: PATH + POSE_ESTIMATE (+ MAP_VISUAL for the crash check) ->
-// VELOCITY_COMMAND on every pose update. Stops on lost localisation, a stale or empty path,
-// and a STOP command.
+// slamnav-controller: PATH + POSE_ESTIMATE + WHEEL_ODOMETRY (+ MAP_VISUAL for the crash check)
+// -> VELOCITY_COMMAND on every odometry reading, from the last estimate moved on by the odometry
+// since its time (estimates arrive late). Stops on lost localisation, an estimate older than
+// estimate_max_age, a stale or empty path, and a STOP command.
 #include <spdlog/fmt/fmt.h>
 
 #include "controller_config.hpp"
@@ -8,6 +9,7 @@
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/grid_message.hpp"
 #include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/pose_extrapolator.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/navigation_command_t.hpp"
@@ -15,6 +17,7 @@
 #include "slamnav/path_t.hpp"
 #include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/velocity_command_t.hpp"
+#include "slamnav/wheel_odometry_t.hpp"
 
 namespace {
 
@@ -37,16 +40,27 @@ class ControllerService {
       if (c.command == slamnav::navigation_command_t::COMMAND_STOP) mpc_.stop();
     });
     node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, this, &ControllerService::on_pose);
+    node_.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry, this, &ControllerService::on_odometry);
   }
 
  private:
   void on_pose(const slamnav::pose_estimate_t& p) {
-    mpc_.set_lost(p.status == slamnav::pose_estimate_t::STATUS_LOST);
+    const bool lost = p.status == slamnav::pose_estimate_t::STATUS_LOST;
+    mpc_.set_lost(lost);
+    if (lost) return;
+    pose_.add_estimate(p.utime, slamnav::Pose2(p.x, p.y, p.theta));
+    mpc_.set_estimate_utime(p.utime);
+  }
+
+  void on_odometry(const slamnav::wheel_odometry_t& o) {
+    pose_.add_odometry(o.utime, slamnav::Pose2(o.x, o.y, o.theta));
+    const auto pose = pose_.now();
+    if (!pose) return;
     const int64_t t0 = slamnav::monotonic_us();
-    const auto c = mpc_.step(p.utime, slamnav::Pose2(p.x, p.y, p.theta));
+    const auto c = mpc_.step(o.utime, *pose);
     const double ms = static_cast<double>(slamnav::monotonic_us() - t0) / 1e3;
     slamnav::velocity_command_t out{};
-    out.utime = p.utime;
+    out.utime = o.utime;
     out.v = c.v;
     out.omega = c.omega;
     out.source = "controller";
@@ -56,6 +70,7 @@ class ControllerService {
   }
 
   MpcController mpc_;
+  slamnav::PoseExtrapolator pose_;
   slamnav::LcmNode& node_;
 };
 

@@ -97,6 +97,8 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
   const double dt = last_utime_ ? std::clamp(static_cast<double>(utime - *last_utime_) * 1e-6, 0.01, 0.5) : config_.step;
   last_utime_ = utime;
   if (lost_) return brake("localisation lost");
+  if (estimate_utime_ && static_cast<double>(utime - *estimate_utime_) * 1e-6 > config_.estimate_max_age)
+    return brake("the pose estimate is stale");
   if (path_.size() < 2) return brake("no path");
   if (static_cast<double>(utime - path_utime_) * 1e-6 > config_.stale_after) return brake("the path is stale");
   // The next waypoint becomes the target within switch_distance.

@@ -34,6 +34,9 @@ class MpcController {
   // Obstacles for the crash check (occupied = kCellOccupied).
   void set_map(const OccupancyMap& visual);
   void set_lost(bool lost) { lost_ = lost; }
+  // When the pose given to step() was last corrected by the estimator (odometry moved it on
+  // since): older than estimate_max_age at a step, the robot stops.
+  void set_estimate_utime(int64_t utime) { estimate_utime_ = utime; }
   void stop() { path_.clear(); }
 
   Command step(int64_t utime, const Pose2& pose);
@@ -56,6 +59,7 @@ class MpcController {
   bool reached_ = false;
   double v_ = 0.0, omega_ = 0.0;
   std::optional<int64_t> last_utime_;
+  std::optional<int64_t> estimate_utime_;
   // Distance (m) from each map cell to the nearest obstacle cell.
   std::optional<GridGeometry> clearance_geometry_;
   std::vector<float> clearance_;

@@ -116,6 +116,17 @@ TEST(Mpc, StopsWhenLostWhenThePathIsStaleOrEmpty) {
   EXPECT_EQ(mpc.step(5'100'000, Pose2()).stop_reason, "no path");
 }
 
+TEST(Mpc, StopsDrivingOnOdometryFromAnEstimateTooOld) {
+  MpcController mpc{held()};
+  mpc.set_path({{0.0, 0.0}, {5.0, 0.0}}, 0);
+  mpc.set_estimate_utime(0);
+  EXPECT_GT(drive(mpc, Pose2(), 10).commands.back().v, 0.0);
+  EXPECT_EQ(mpc.step(2'900'000, Pose2(0.5, 0.0, 0.0)).stop_reason, "");  // within estimate_max_age
+  EXPECT_EQ(mpc.step(3'100'000, Pose2(0.5, 0.0, 0.0)).stop_reason, "the pose estimate is stale");
+  mpc.set_estimate_utime(3'000'000);
+  EXPECT_EQ(mpc.step(3'200'000, Pose2(0.5, 0.0, 0.0)).stop_reason, "");
+}
+
 TEST(Mpc, TheCrashCheckRefusesADriveIntoAWall) {
   // A wall 0.6 m ahead; the path runs through it.
   OccupancyMap map(GridGeometry(0.05, {-2.0, -2.0}, 80, 80), kCellFree);
