@@ -54,15 +54,28 @@ void World::wall_with_doors(double x1, double y1, double x2, double y2, const st
   std::vector<double> sorted = gaps;
   std::sort(sorted.begin(), sorted.end());
   double cursor = from;
-  auto piece = [&](double a, double b) {
+  // A door's frame: the wall's last kFrame metres beside the door are a kFrame-thick box. A
+  // wall here is a line with no thickness, and without the frame a LIDAR standing in the
+  // doorway on the wall's own line saw past its end: beams ran along inside the wall for
+  // metres and the mapper cleared the whole wall (the robot then met the jamb it had erased).
+  const double half = kFrame / 2.0;
+  auto frame = [&](double at, double inwards) {
+    const double a = std::min(at, at + inwards), b = std::max(at, at + inwards);
+    if (along_x) box(a, y1 - half, b, y1 + half); else box(x1 - half, a, x1 + half, b);
+  };
+  auto piece = [&](double a, double b, bool door_before, bool door_after) {
     if (b - a < 1e-6) return;
     if (along_x) wall(a, y1, b, y1); else wall(x1, a, x1, b);
+    if (door_before) frame(a, std::min(kFrame, b - a));
+    if (door_after) frame(b, -std::min(kFrame, b - a));
   };
+  bool door_before = false;
   for (double g : sorted) {
-    piece(cursor, g - door / 2.0);
+    piece(cursor, g - door / 2.0, door_before, true);
     cursor = g + door / 2.0;
+    door_before = true;
   }
-  piece(cursor, to);
+  piece(cursor, to, door_before, false);
 }
 
 namespace {

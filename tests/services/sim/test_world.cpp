@@ -66,6 +66,18 @@ TEST(World, OfficeDoorsLetTheRobotThrough) {
   EXPECT_GE(w.clearance({4.0, 16.5}), 0.30);
 }
 
+TEST(World, ALidarOnAWallsLineInADoorwaySeesTheJambNotAlongTheWall) {
+  const World w = office_world();
+  // 1 cm off the north wall's line in the door at x = 4 (jambs at 3.55 and 4.45): east and west
+  // the beams end on the frames' faces, as they would on a real jamb, not metres along the wall.
+  for (const double dy : {-0.01, 0.0, 0.01}) {
+    EXPECT_NEAR(w.cast({4.0, 16.5 + dy}, 0.0, 25.0).value_or(99.0), 0.45, 1e-9) << dy;
+    EXPECT_NEAR(w.cast({4.0, 16.5 + dy}, M_PI, 25.0).value_or(99.0), 0.45, 1e-9) << dy;
+  }
+  // The frames sit inside the wall's ends: the door stays 0.9 m wide.
+  EXPECT_NEAR(w.clearance({4.0, 16.5}), 0.45, 1e-9);
+}
+
 TEST(World, AMapServerMapIsAWorldToo) {
   // A 6 x 4 m room drawn on a 5 cm grid, saved and loaded back as a world.
   slamnav::OccupancyMap map(slamnav::GridGeometry(0.05, {-0.5, -0.5}, 140, 100), slamnav::kCellFree);
