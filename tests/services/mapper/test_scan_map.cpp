@@ -223,8 +223,15 @@ TEST(ScanMap, SaveThenLoadGivesTheSameMap) {
   loaded.on_odometry(next.utime, Pose2(0.29, 0.01, 0));
   const auto a = mapper.on_scan(next).pose;
   const auto b = loaded.on_scan(next).pose;
-  EXPECT_NEAR(a.x, b.x, 2e-3);  // normals are recomputed in another order: sub-millimetre
-  EXPECT_NEAR(a.y, b.y, 2e-3);
+  // Not to the micrometre: the file leaves removed points out, so a cell whose nearest point
+  // was removed finds another one, and normals are recomputed all at once. With the door
+  // frames beside the start the two differ by 2.1 mm; both lie within a centimetre of the truth.
+  EXPECT_NEAR(a.x, b.x, 5e-3);
+  EXPECT_NEAR(a.y, b.y, 5e-3);
+  for (const Pose2& p : {a, b}) {
+    EXPECT_NEAR(p.x, 0.3, 0.01);
+    EXPECT_NEAR(p.y, 0.0, 0.01);
+  }
 }
 
 TEST(ScanMap, ATruncatedMapFileIsAClearError) {
