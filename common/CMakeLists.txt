@@ -1,4 +1,5 @@
 add_library(slamnav_common
+  src/atomic_file.cpp
   src/config.cpp
   src/grid2.cpp
   src/lcm_node.cpp
@@ -7,6 +8,7 @@ add_library(slamnav_common
   src/node_clock.cpp
   src/odometry_buffer.cpp
   src/pose_extrapolator.cpp
+  src/percentile.cpp
   src/pose2.cpp
   src/process_stats.cpp
   src/serial_baud.cpp

@@ -1,5 +1,7 @@
 #include "slamnav/common/occupancy_map.hpp"
 
+#include "slamnav/common/atomic_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -7,16 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <stdexcept>
 
 namespace slamnav {
 namespace {
-
-void rename_into_place(const std::string& tmp, const std::string& final_path) {
-  if (std::rename(tmp.c_str(), final_path.c_str()) != 0) {
-    throw std::runtime_error(final_path + ": cannot replace the map file");
-  }
-}
 
 template <class T>
 T required(const YAML::Node& yaml, const char* key, const std::string& path) {
@@ -74,20 +71,15 @@ void save_map(const OccupancyMap& map, const std::string& stem, const MapFileOpt
     }
   }
   const std::string png = stem + ".png";
-  const std::string tmp_png = stem + ".tmp.png";
-  if (!cv::imwrite(tmp_png, image)) throw std::runtime_error(png + ": cannot write the map image");
-  rename_into_place(tmp_png, png);
-  const std::string yaml = stem + ".yaml";
-  const std::string tmp_yaml = yaml + ".tmp";
-  {
-    std::ofstream out(tmp_yaml);
-    out << "image: " << std::filesystem::path(png).filename().string() << "\n"
-        << "resolution: " << g.resolution() << "\n"
-        << "origin: [" << g.origin().x() << ", " << g.origin().y() << ", 0.0]\n"
-        << "negate: 0\noccupied_thresh: " << options.occupied_thresh << "\nfree_thresh: " << options.free_thresh << "\n";
-    if (!out) throw std::runtime_error(yaml + ": cannot write the map YAML");
-  }
-  rename_into_place(tmp_yaml, yaml);
+  write_atomically(png, [&](const std::string& tmp) {
+    if (!cv::imwrite(tmp, image)) throw std::runtime_error(png + ": cannot write the map image");
+  });
+  std::ostringstream yaml;
+  yaml << "image: " << std::filesystem::path(png).filename().string() << "\n"
+       << "resolution: " << g.resolution() << "\n"
+       << "origin: [" << g.origin().x() << ", " << g.origin().y() << ", 0.0]\n"
+       << "negate: 0\noccupied_thresh: " << options.occupied_thresh << "\nfree_thresh: " << options.free_thresh << "\n";
+  write_text_atomically(stem + ".yaml", yaml.str());
 }
 
 }  // namespace slamnav

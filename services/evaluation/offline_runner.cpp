@@ -4,19 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "slamnav/common/percentile.hpp"
 #include "slamnav/common/process_stats.hpp"
 
 namespace slamnav::eval {
-namespace {
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
-}  // namespace
 
 RunResult run_offline(const Dataset& dataset, OfflineMethod& method, const std::function<void(size_t, size_t)>& progress) {
   RunResult result;

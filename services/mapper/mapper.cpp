@@ -8,6 +8,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "slamnav/common/atomic_file.hpp"
+
 namespace slamnav::mapper {
 
 const char* to_string(TrackingStatus status) {
@@ -136,22 +138,10 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
   return u;
 }
 
-namespace {
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw std::runtime_error(tmp + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
-}  // namespace
-
 void Mapper::save(const std::string& dir) const {
   std::filesystem::create_directories(dir);
   map_.save_raw(dir + "/map.cells");
-  write_atomically(dir + "/map_from_odom.txt", std::to_string(map_from_odom_.x) + " " + std::to_string(map_from_odom_.y) +
+  write_text_atomically(dir + "/map_from_odom.txt", std::to_string(map_from_odom_.x) + " " + std::to_string(map_from_odom_.y) +
                                                    " " + std::to_string(map_from_odom_.theta) + "\n");
   save_map(map_.visual_map(), dir + "/visual");
   save_map(map_.pathing_map(), dir + "/pathing");

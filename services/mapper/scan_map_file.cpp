@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "scan_map.hpp"
+#include "slamnav/common/atomic_file.hpp"
 
 namespace slamnav::mapper {
 namespace {
@@ -43,8 +44,7 @@ struct Reader {
 }  // namespace
 
 void ScanMap::save_raw(const std::string& path) const {
-  const std::string tmp = path + ".tmp";
-  {
+  write_atomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
     std::vector<std::pair<Cell, MapCell>> cells;
@@ -68,8 +68,7 @@ void ScanMap::save_raw(const std::string& path) const {
     }
     out.write(kEnd, static_cast<std::streamsize>(std::strlen(kEnd)));
     if (!out.flush()) throw std::runtime_error(tmp + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename " + tmp + " into place");
+  });
 }
 
 ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
