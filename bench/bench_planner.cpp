@@ -63,11 +63,7 @@ int main() {
   // One scan's change: a person (0.4 m) appears in the corridor; its padded blob is ~1 x 1 m.
   OccupancyMap changed = pathing;
   const Cell at = pathing.geometry().world_to_cell({12.0, 15.0});
-  for (int dr = -10; dr <= 10; ++dr) {
-    for (int dc = -10; dc <= 10; ++dc) {
-      if (dr * dr + dc * dc <= 100) changed.at({at.col + dc, at.row + dr}) = kCellOccupied;
-    }
-  }
+  fill_disc(changed, at, 10, kCellOccupied);
   const double update = time_ms([&] { cost.update(changed, at.col - 10, at.row - 10, at.col + 10, at.row + 10); }, 20);
   std::printf("cost map: full %.3f ms, update after one scan %.3f ms\n", full, update);
   slamnav::bench::report_figure("planner.costmap_full_ms", full, "ms");
@@ -138,12 +134,7 @@ int main() {
     const auto first = phi->plan(grid, pairs[0].from, pairs[0].to);
     const auto along = [&](double d) { return planner::point_along(first.path, d); };
     OccupancyMap with_blob = pathing;
-    const Cell blob = pathing.geometry().world_to_cell(along(4.0));
-    for (int dr = -8; dr <= 8; ++dr) {
-      for (int dc = -8; dc <= 8; ++dc) {
-        if (dr * dr + dc * dc <= 64) with_blob.at({blob.col + dc, blob.row + dr}) = kCellOccupied;
-      }
-    }
+    fill_disc(with_blob, pathing.geometry().world_to_cell(along(4.0)), 8, kCellOccupied);
     grid.set_map(with_blob);
     planner::PlanResult again, fresh;
     const double replan = time_ms([&] { again = phi->plan(grid, along(1.0), pairs[0].to); }, 1);

@@ -46,3 +46,19 @@ TEST(Grid2, StoresPerCell) {
   grid.fill(0);
   EXPECT_EQ(grid.at({2, 1}), 0);
 }
+
+TEST(Grid2, FillDiscSetsTheCellsWithinTheRadiusAndStaysInTheGrid) {
+  Grid2<int> grid(GridGeometry(0.1, {0.0, 0.0}, 20, 20), 0);
+  slamnav::fill_disc(grid, Cell{10, 10}, 3, 7);
+  int set = 0;
+  for (int v : grid.cells()) set += v == 7;
+  EXPECT_EQ(set, 29);  // the lattice points with dc² + dr² <= 9
+  EXPECT_EQ(grid.at({13, 10}), 7);
+  EXPECT_EQ(grid.at({12, 12}), 7);  // 2² + 2² = 8
+  EXPECT_EQ(grid.at({12, 13}), 0);  // 2² + 3² = 13
+  Grid2<int> corner(GridGeometry(0.1, {0.0, 0.0}, 20, 20), 0);
+  slamnav::fill_disc(corner, Cell{0, 0}, 3, 1);  // the quarter inside the grid, nothing written outside
+  int in_corner = 0;
+  for (int v : corner.cells()) in_corner += v;
+  EXPECT_EQ(in_corner, 11);
+}

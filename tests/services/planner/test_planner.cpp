@@ -260,13 +260,7 @@ TEST(PhiStar, RepairsItsTreeAfterAMapChangeWithFewerExpansionsThanANewSearch) {
     // The robot moves 1 m along its path; a 0.8 m blob appears on the path 3 m further on.
     const auto along = [&](double d) { return point_along(first.path, d); };
     robot = along(1.0);
-    const Cell blob = map.geometry().world_to_cell(along(4.0));
-    for (int dr = -8; dr <= 8; ++dr) {
-      for (int dc = -8; dc <= 8; ++dc) {
-        const Cell cell{blob.col + dc, blob.row + dr};
-        if (dr * dr + dc * dc <= 64 && map.geometry().contains(cell)) map.at(cell) = kCellOccupied;
-      }
-    }
+    fill_disc(map, map.geometry().world_to_cell(along(4.0)), 8, kCellOccupied);
     grid.set_map(map);
     const auto again = incremental->plan(grid, robot, goal);
     const auto fresh = make_planner("phi_star", c)->plan(grid, robot, goal);

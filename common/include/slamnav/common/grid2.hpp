@@ -69,4 +69,16 @@ class Grid2 {
   std::vector<T> cells_;
 };
 
+// Sets every cell of `grid` within `radius` cells of `centre` (centre to centre) to `value`:
+// an obstacle appearing in a test or a benchmark. Cells outside the grid are left out.
+template <class T>
+void fill_disc(Grid2<T>& grid, const Cell& centre, int radius, const T& value) {
+  for (int dr = -radius; dr <= radius; ++dr) {
+    for (int dc = -radius; dc <= radius; ++dc) {
+      const Cell c{centre.col + dc, centre.row + dr};
+      if (dr * dr + dc * dc <= radius * radius && grid.geometry().contains(c)) grid.at(c) = value;
+    }
+  }
+}
+
 }  // namespace slamnav
