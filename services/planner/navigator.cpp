@@ -73,6 +73,10 @@ std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) 
   pose_utime_ = utime;
   if (status_.stage == Stage::kExploring && !start_) start_ = pose.translation();
   status_.elapsed = static_cast<double>(utime - command_utime_) * 1e-6;
+  // Without a map there is nothing to check: the command stays new, so the first pose after
+  // the first map plans at once (the mapper sends a map after its first pose; waiting a
+  // replan_period then was the whole 0.5 s planning delay of every run).
+  if (!grid_.has_map()) return std::nullopt;
   if (!new_command_ && utime - last_check_ < static_cast<int64_t>(config_.replan_period * 1e6)) return std::nullopt;
   last_check_ = utime;
   const bool was_new = new_command_;

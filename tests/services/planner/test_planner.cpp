@@ -319,6 +319,19 @@ TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
   EXPECT_EQ(nav.status().replans, 1);
 }
 
+TEST(Navigator, ACommandBeforeTheFirstMapPlansOnThePoseAfterIt) {
+  PlannerConfig pc;
+  NavigatorConfig nc;
+  Navigator nav(pc, nc);
+  const Pose2 robot(0.5, 1.0, 0.0);
+  nav.go_to(0, {9.5, 1.0});
+  EXPECT_FALSE(nav.on_pose(0, robot).has_value());  // no map yet
+  nav.on_map(empty_map(200, 40));
+  const auto path = nav.on_pose(100'000, robot);  // the next pose, well within replan_period
+  ASSERT_TRUE(path && path->found);
+  EXPECT_NEAR(nav.status().planning_delay, 0.1, 1e-9);
+}
+
 // The truth: a 3 x 2 m room; the robot sees 1.5 m around itself and drives 5 cm a step.
 void explore_small_closed_room(const std::string& strategy, const std::string& planner = "astar_plus") {
   SCOPED_TRACE(strategy + " " + planner);
