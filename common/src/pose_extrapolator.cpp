@@ -3,13 +3,11 @@
 namespace slamnav {
 
 void PoseExtrapolator::add_odometry(int64_t utime, const Pose2& odometry_pose) {
-  if (newest_odometry_utime_ && utime < *newest_odometry_utime_) {
+  if (const auto newest = odometry_.newest(); newest && utime < newest->first) {
     map_from_odom_.reset();
     estimate_utime_.reset();  // it was placed in the old odometry frame
   }
   odometry_.push(utime, odometry_pose);
-  newest_odometry_utime_ = utime;
-  newest_odometry_ = odometry_pose;
   // An estimate that came before any odometry is anchored at the first reading.
   if (!map_from_odom_ && estimate_utime_) anchor();
 }
@@ -23,8 +21,14 @@ void PoseExtrapolator::add_estimate(int64_t utime, const Pose2& map_pose) {
 void PoseExtrapolator::anchor() { map_from_odom_ = estimate_ * odometry_.at(*estimate_utime_)->inverse(); }
 
 std::optional<Pose2> PoseExtrapolator::now() const {
-  if (!map_from_odom_ || !newest_odometry_) return std::nullopt;
-  return *map_from_odom_ * *newest_odometry_;
+  const auto newest = odometry_.newest();
+  if (!map_from_odom_ || !newest) return std::nullopt;
+  return *map_from_odom_ * newest->second;
+}
+
+std::optional<int64_t> PoseExtrapolator::newest_odometry_utime() const {
+  const auto newest = odometry_.newest();
+  return newest ? std::optional<int64_t>(newest->first) : std::nullopt;
 }
 
 }  // namespace slamnav

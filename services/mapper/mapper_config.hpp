@@ -23,7 +23,8 @@ struct MapConfig {
   bool keep_grazed_walls = false;
   // Cells: a beam lowers only the cells whose centre lies within this of it (0.5 = every cell
   // it crosses). Less keeps thin wall ends (door jambs) that beams through a door clip; off
-  // (0.5) in the code, 0.3 in deploy/config/mapper.yaml (docs/mapper.md).
+  // (0.5) in the code and in deploy/config/mapper.yaml: 0.3 did not change the office runs'
+  // jamb collisions beyond run-to-run variation (docs/mapper.md).
   double clear_cell_core = 0.5;
   double log_odds_hit = 0.85;    // added at a beam's end
   double log_odds_miss = -0.4;   // added to each cell a beam passes through

@@ -18,6 +18,11 @@ class OdometryBuffer {
   // Interpolated at `utime`; the nearest end outside the buffer; nullopt when empty.
   std::optional<Pose2> at(int64_t utime) const;
   bool empty() const { return readings_.empty(); }
+  // The newest reading (time, pose); nullopt when empty.
+  std::optional<std::pair<int64_t, Pose2>> newest() const {
+    if (readings_.empty()) return std::nullopt;
+    return readings_.back();
+  }
 
  private:
   int64_t keep_us_;

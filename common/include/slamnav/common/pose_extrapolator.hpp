@@ -2,7 +2,7 @@
 // The robot's map pose now, from a pose estimate that arrives late and odometry that arrives
 // fast. The estimate fixes where the odometry frame lies in the map (map_from_odom, taken at the
 // estimate's own time) and every newer odometry reading moves the robot on from there: ROS's
-// map -> odom -> base chain (REP 105). At 10x the mapper's estimates are 0.1-1.8 s old in
+// map -> odom -> base chain (REP 105). At 10x the mapper's estimates are 0.1-2.8 s old in
 // simulated time when they arrive (it stops to publish its maps); odometry is 20 ms old.
 #include <cstdint>
 #include <optional>
@@ -20,15 +20,13 @@ class PoseExtrapolator {
   void add_estimate(int64_t utime, const Pose2& map_pose);
   // The map pose at the newest odometry reading; nullopt until an estimate has been anchored.
   std::optional<Pose2> now() const;
-  std::optional<int64_t> newest_odometry_utime() const { return newest_odometry_utime_; }
+  std::optional<int64_t> newest_odometry_utime() const;
   std::optional<int64_t> estimate_utime() const { return estimate_utime_; }
 
  private:
   void anchor();
 
   OdometryBuffer odometry_;
-  std::optional<int64_t> newest_odometry_utime_;
-  std::optional<Pose2> newest_odometry_;
   std::optional<int64_t> estimate_utime_;
   Pose2 estimate_;
   std::optional<Pose2> map_from_odom_;
