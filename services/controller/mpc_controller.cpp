@@ -65,20 +65,29 @@ Command MpcController::brake(const std::string& why) {
 std::vector<Pose2> MpcController::reference(const Pose2& pose) {
   std::vector<Pose2> ref;
   // Start at the robot's projection on the path (the nearest point of the next few segments
-  // from the last one it was on), so the reference neither lags nor runs ahead.
-  size_t seg = std::max<size_t>(1, progress_);
-  double best = INFINITY;
-  Eigen::Vector2d at = path_[seg];
-  for (size_t s = std::max<size_t>(1, progress_); s < path_.size() && s <= progress_ + 40; ++s) {
+  // from the last one it was on), so the reference neither lags nor runs ahead. A segment the
+  // robot is alongside wins over a nearer end point of another when at most switch_distance
+  // farther: a robot that turned round past a path's first waypoints (a new path from a pose it
+  // had driven on from) is nearer the path's start, behind it, and a reference from there made
+  // standing still its best move.
+  struct Foot {
+    double d2 = INFINITY;
+    size_t seg = 0;
+    Eigen::Vector2d at;
+  };
+  Foot nearest, alongside;
+  const size_t first = std::max<size_t>(1, progress_);
+  for (size_t s = first; s < path_.size() && s <= first + 40; ++s) {
     const Eigen::Vector2d a = path_[s - 1], ab = path_[s] - path_[s - 1];
-    const double t = ab.squaredNorm() > 1e-12 ? std::clamp((pose.translation() - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 1.0;
-    const double d = (a + t * ab - pose.translation()).squaredNorm();
-    if (d < best) {
-      best = d;
-      seg = s;
-      at = a + t * ab;
-    }
+    const double raw = ab.squaredNorm() > 1e-12 ? (pose.translation() - a).dot(ab) / ab.squaredNorm() : 1.0;
+    const Eigen::Vector2d foot = a + std::clamp(raw, 0.0, 1.0) * ab;
+    const double d2 = (foot - pose.translation()).squaredNorm();
+    if (d2 < nearest.d2) nearest = {d2, s, foot};
+    if (raw >= 0.0 && raw <= 1.0 && d2 < alongside.d2) alongside = {d2, s, foot};
   }
+  const bool take_alongside = std::sqrt(alongside.d2) <= std::sqrt(nearest.d2) + config_.switch_distance;
+  const size_t seg = take_alongside ? alongside.seg : nearest.seg;
+  Eigen::Vector2d at = take_alongside ? alongside.at : nearest.at;
   progress_ = seg;
   size_t i = seg;
   const double spacing = config_.v_max * config_.step;
@@ -107,7 +116,9 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
     return brake("the pose estimate is stale");
   if (path_.size() < 2) return brake("no path");
   if (static_cast<double>(utime - path_utime_) * 1e-6 > config_.stale_after) return brake("the path is stale");
-  // The next waypoint becomes the target within switch_distance.
+  // The next waypoint becomes the target within switch_distance, and at the latest when the
+  // robot is on the segment to it (one it cut a corner to).
+  target_ = std::max(target_, std::min(progress_, path_.size() - 1));
   while (target_ + 1 < path_.size() && (pose.translation() - path_[target_]).norm() < config_.switch_distance) ++target_;
   if (target_ + 1 == path_.size() && (pose.translation() - path_.back()).norm() < config_.goal_tolerance) {
     reached_ = true;

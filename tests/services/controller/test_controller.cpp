@@ -222,5 +222,25 @@ TEST(Mpc, AHeldRobotBacksOffAndPassesADoorItEnteredOffCentre) {
   }
 }
 
+TEST(Mpc, ARobotThatTurnedPastAHookInThePathFollowsItOn) {
+  // Recorded in a semi_closed run: the path starts with a 7 cm hook back (the plan began from
+  // a pose the robot had left), the robot passed the hook's waypoint turning round and stood
+  // 14 cm from the path's start, facing along the path's third segment. A reference from the
+  // path's start (the nearest point) lay behind it, and standing still cost least: 15 s, until
+  // the planner gave the goal up. Without the back-off, so only the reference is tested.
+  ControllerConfig c = held();
+  c.backoff_after = 0.0;
+  MpcController mpc(c);
+  mpc.set_path({{0.0, 0.0}, {-0.05, 0.05}, {-0.2, -0.1}, {-0.2, -3.5}}, 0);
+  mpc.step(0, Pose2(0.0, 0.0, -2.53));  // at the start: the hook's waypoint is passed
+  Pose2 pose(-0.003, -0.136, -2.529);
+  for (int i = 1; i < 1500; ++i) {  // 30 s
+    const Command command = mpc.step(i * 20000, pose);
+    pose = unicycle_step(pose, command.v, command.omega, 0.02);
+  }
+  EXPECT_LT((pose.translation() - Eigen::Vector2d(-0.2, -3.5)).norm(), 0.06) << pose.x << " " << pose.y;
+  EXPECT_TRUE(mpc.goal_reached()) << pose.x << " " << pose.y << " target " << mpc.target_index();
+}
+
 }  // namespace
 }  // namespace slamnav::controller
