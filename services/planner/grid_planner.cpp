@@ -114,6 +114,22 @@ Eigen::Vector2d point_along(const std::vector<Eigen::Vector2d>& path, double dis
   return path.back();
 }
 
+double distance_along(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
+  double best = INFINITY, at = 0.0, start = 0.0;
+  for (size_t k = 1; k < path.size(); ++k) {
+    const Eigen::Vector2d ab = path[k] - path[k - 1];
+    const double len = ab.norm();
+    const double t = len > 0.0 ? std::clamp((p - path[k - 1]).dot(ab) / (len * len), 0.0, 1.0) : 0.0;
+    const double d = (path[k - 1] + t * ab - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      at = start + t * len;
+    }
+    start += len;
+  }
+  return at;
+}
+
 namespace {
 
 // A* over cells; with `use_cost` the obstacle cost of each entered cell is added (A*+).

@@ -90,5 +90,7 @@ std::vector<Eigen::Vector2d> to_world_path(const OccupancyMap& map, const std::v
 double path_length(const std::vector<Eigen::Vector2d>& path);
 // The point `distance` metres along `path` from its start (its last point beyond its length).
 Eigen::Vector2d point_along(const std::vector<Eigen::Vector2d>& path, double distance);
+// How far along `path` from its start its point nearest `p` lies (m).
+double distance_along(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p);
 
 }  // namespace slamnav::planner

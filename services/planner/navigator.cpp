@@ -236,22 +236,19 @@ std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal, int64
   return out;
 }
 
-// Only the first check_distance metres count: farther blockages may clear before the robot
-// gets there (the thesis replanned every 0.5 s and stood still 15 s per run doing so).
+// Only the check_distance metres ahead of the robot count: farther blockages may clear before
+// the robot gets there (the thesis replanned every 0.5 s and stood still 15 s per run doing
+// so). Ahead of the robot, not of the path's start: a path is kept while it stays clear, and
+// walls seen on its later part (one planned through unknown space) must still replan it.
 bool Navigator::path_ahead_blocked() const {
   if (path_.size() < 2 || !pose_) return false;
   const GridGeometry& g = grid_.map().geometry();
-  double travelled = 0.0;
   const Cell robot = g.world_to_cell(pose_->translation());
-  for (size_t i = 1; i < path_.size() && travelled < config_.check_distance; ++i) {
-    const Eigen::Vector2d a = path_[i - 1], b = path_[i];
-    const double len = (b - a).norm();
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution()))));
-    for (int k = 0; k <= steps && travelled + len * k / steps < config_.check_distance; ++k) {
-      const Cell c = g.world_to_cell(a + (b - a) * (static_cast<double>(k) / steps));
-      if (g.contains(c) && !grid_.passable(c) && !near_robot(c, robot)) return true;
-    }
-    travelled += len;
+  const double from = distance_along(path_, pose_->translation());
+  const double to = std::min(from + config_.check_distance, path_length(path_));
+  for (double d = from; d <= to + 1e-9; d += 0.5 * g.resolution()) {
+    const Cell c = g.world_to_cell(point_along(path_, d));
+    if (g.contains(c) && !grid_.passable(c) && !near_robot(c, robot)) return true;
   }
   return false;
 }

@@ -319,6 +319,26 @@ TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
   EXPECT_EQ(nav.status().replans, 1);
 }
 
+TEST(Navigator, ChecksTheTwoMetresAheadOfTheRobotNotOfThePathsStart) {
+  PlannerConfig pc;
+  NavigatorConfig nc;
+  Navigator nav(pc, nc);
+  OccupancyMap map = empty_map(200, 40);
+  nav.on_map(map);
+  nav.go_to(0, {9.5, 1.0});
+  auto first = nav.on_pose(0, Pose2(0.5, 1.0, 0.0));
+  ASSERT_TRUE(first && first->found);
+  // The robot drove 4 m along its path; a wall across it 1 m ahead (5 m past the path's start).
+  const Pose2 robot(4.5, 1.0, 0.0);
+  EXPECT_FALSE(nav.on_pose(1'000'000, robot).has_value());
+  for (int r = 0; r < 30; ++r) map.at({110, r}) = kCellOccupied;
+  nav.on_map(map);
+  const auto again = nav.on_pose(2'000'000, robot);
+  ASSERT_TRUE(again && again->found);
+  EXPECT_EQ(nav.status().replans, 1);
+  EXPECT_GT(again->points[1].y(), 1.0) << "round the wall's open end";
+}
+
 TEST(Navigator, ACommandBeforeTheFirstMapPlansOnThePoseAfterIt) {
   PlannerConfig pc;
   NavigatorConfig nc;
