@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "slamnav/common/segment.hpp"
+
 namespace slamnav::controller {
 
 Pose2 unicycle_step(const Pose2& pose, double v, double omega, double dt) {
@@ -79,7 +81,7 @@ std::vector<Pose2> MpcController::reference(const Pose2& pose) {
   const size_t first = std::max<size_t>(1, progress_);
   for (size_t s = first; s < path_.size() && s <= first + 40; ++s) {
     const Eigen::Vector2d a = path_[s - 1], ab = path_[s] - path_[s - 1];
-    const double raw = ab.squaredNorm() > 1e-12 ? (pose.translation() - a).dot(ab) / ab.squaredNorm() : 1.0;
+    const double raw = segment_fraction(a, path_[s], pose.translation());
     const Eigen::Vector2d foot = a + std::clamp(raw, 0.0, 1.0) * ab;
     const double d2 = (foot - pose.translation()).squaredNorm();
     if (d2 < nearest.d2) nearest = {d2, s, foot};

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "coarse_heuristic.hpp"
+#include "slamnav/common/segment.hpp"
 
 namespace slamnav::planner {
 
@@ -119,7 +120,7 @@ double distance_along(const std::vector<Eigen::Vector2d>& path, const Eigen::Vec
   for (size_t k = 1; k < path.size(); ++k) {
     const Eigen::Vector2d ab = path[k] - path[k - 1];
     const double len = ab.norm();
-    const double t = len > 0.0 ? std::clamp((p - path[k - 1]).dot(ab) / (len * len), 0.0, 1.0) : 0.0;
+    const double t = std::clamp(segment_fraction(path[k - 1], path[k], p), 0.0, 1.0);
     const double d = (path[k - 1] + t * ab - p).squaredNorm();
     if (d < best) {
       best = d;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "slamnav/common/segment.hpp"
+
 namespace slamnav::sim {
 namespace {
 
@@ -33,9 +35,8 @@ std::optional<double> ray_circle(const Eigen::Vector2d& o, const Eigen::Vector2d
 }
 
 double point_segment(const Eigen::Vector2d& p, const Segment& s) {
-  const Eigen::Vector2d e = s.b - s.a;
-  const double t = std::clamp((p - s.a).dot(e) / std::max(e.squaredNorm(), 1e-18), 0.0, 1.0);
-  return (p - (s.a + t * e)).norm();
+  const double t = std::clamp(segment_fraction(s.a, s.b, p), 0.0, 1.0);
+  return (p - (s.a + t * (s.b - s.a))).norm();
 }
 
 }  // namespace
