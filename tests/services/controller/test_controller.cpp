@@ -225,7 +225,7 @@ TEST(Mpc, AHeldRobotBacksOffAndPassesADoorItEnteredOffCentre) {
 TEST(Mpc, ARobotThatTurnedPastAHookInThePathFollowsItOn) {
   // Recorded in a semi_closed run: the path starts with a 7 cm hook back (the plan began from
   // a pose the robot had left), the robot passed the hook's waypoint turning round and stood
-  // 14 cm from the path's start, facing along the path's third segment. A reference from the
+  // 14 cm from the path's start, facing about along its second segment. A reference from the
   // path's start (the nearest point) lay behind it, and standing still cost least: 15 s, until
   // the planner gave the goal up. Without the back-off, so only the reference is tested.
   ControllerConfig c = held();
