@@ -296,16 +296,23 @@ TEST(Frontiers, ASmallUnknownPocketIsPassedOverForALargeUnknownArea) {
   EXPECT_GE(worth->col, 159) << "the pocket (100 cells) is passed over";
 }
 
-TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
+// A free 10 x 2 m corridor; the robot at (0.5, 1) is sent to (9.5, 1) and has its first plan.
+class NavigatorDownACorridor : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    nav.on_map(map);
+    nav.go_to(0, {9.5, 1.0});
+    const auto first = nav.on_pose(0, Pose2(0.5, 1.0, 0.0));
+    ASSERT_TRUE(first && first->found);
+  }
   PlannerConfig pc;
   NavigatorConfig nc;
-  Navigator nav(pc, nc);
+  Navigator nav{pc, nc};
   OccupancyMap map = empty_map(200, 40);
-  nav.on_map(map);
+};
+
+TEST_F(NavigatorDownACorridor, ReplansOnlyForABlockageWithinTwoMetres) {
   const Pose2 robot(0.5, 1.0, 0.0);
-  nav.go_to(0, {9.5, 1.0});
-  auto first = nav.on_pose(0, robot);
-  ASSERT_TRUE(first && first->found);
   // A blockage 5 m ahead: no replan.
   for (int r = 0; r < 40; ++r) map.at({110, r}) = r < 30 ? kCellOccupied : kCellFree;
   nav.on_map(map);
@@ -319,15 +326,7 @@ TEST(Navigator, ReplansOnlyForABlockageWithinTwoMetres) {
   EXPECT_EQ(nav.status().replans, 1);
 }
 
-TEST(Navigator, ChecksTheTwoMetresAheadOfTheRobotNotOfThePathsStart) {
-  PlannerConfig pc;
-  NavigatorConfig nc;
-  Navigator nav(pc, nc);
-  OccupancyMap map = empty_map(200, 40);
-  nav.on_map(map);
-  nav.go_to(0, {9.5, 1.0});
-  auto first = nav.on_pose(0, Pose2(0.5, 1.0, 0.0));
-  ASSERT_TRUE(first && first->found);
+TEST_F(NavigatorDownACorridor, ChecksTheTwoMetresAheadOfTheRobotNotOfThePathsStart) {
   // The robot drove 4 m along its path; a wall across it 1 m ahead (5 m past the path's start).
   const Pose2 robot(4.5, 1.0, 0.0);
   EXPECT_FALSE(nav.on_pose(1'000'000, robot).has_value());
