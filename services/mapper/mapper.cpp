@@ -39,10 +39,7 @@ std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan.size());
   const auto n = scan.size();
-  const double duration = scan.scan_duration > 0.0f ? scan.scan_duration : 0.0;
-  const auto start = odometry_.at(scan.utime);
-  const auto end = odometry_.at(scan.utime + static_cast<int64_t>(duration * 1e6));
-  const Pose2 motion = config_.deskew && start && end ? between(*start, *end) : Pose2();
+  const Pose2 motion = config_.deskew ? motion_during(scan) : Pose2();
   const bool moving = std::abs(motion.x) + std::abs(motion.y) + std::abs(motion.theta) > 1e-9;
   for (size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
@@ -55,6 +52,19 @@ std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
     points.push_back(p);
   }
   return prefilter(points, config_.prefilter);
+}
+
+Pose2 Mapper::motion_during(const LaserScan& scan) const {
+  const auto newest = odometry_.newest();
+  if (!newest || scan.scan_duration <= 0.0f) return Pose2();
+  const auto duration_us = static_cast<int64_t>(static_cast<double>(scan.scan_duration) * 1e6);
+  const int64_t end = scan.utime + duration_us;
+  // A log read in order (one odometry reading per scan) has no odometry after the scan's start:
+  // take the motion over the same span before it (constant velocity).
+  const int64_t from = end <= newest->first ? scan.utime : scan.utime - duration_us;
+  const auto a = odometry_.at(from);
+  const auto b = odometry_.at(from + duration_us);
+  return a && b ? between(*a, *b) : Pose2();
 }
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {

@@ -53,6 +53,8 @@ class Mapper {
   std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan) const;
 
  private:
+  // The robot's motion from the scan's first sample to its last, from odometry.
+  Pose2 motion_during(const LaserScan& scan) const;
   ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
 
   MapperConfig config_;

@@ -142,19 +142,80 @@ TEST(SlambotReader, TicksBecomeOdometryAndACutLastLineIsSkipped) {
   EXPECT_EQ(d.events[2].utime, 200'000);
 }
 
-TEST(BreezyslamReader, RangesOverTwoHundredFortyDegrees) {
+std::string slambot_line(long left, long right, long t_ms) {
+  std::string s = std::to_string(left) + " " + std::to_string(right) + " " + std::to_string(t_ms);
+  for (int deg = 0; deg < 360; ++deg) s += deg == 90 ? " 1500" : " 0";
+  return s + "\n";
+}
+
+TEST(SlambotReader, SixteenBitTicksAndClockAreUnwrapped) {
+  const std::string dir = temp_dir();
+  // Both wheels 100 ticks forward across the signed wrap; the clock 200 ms across its unsigned wrap.
+  const std::string log = slambot_line(32700, -32758, 65400) + slambot_line(-32736, -32658, 64);
+  const auto d = read_slambot(write(dir + "/s.log", log));
+  ASSERT_EQ(d.scan_count(), 2u);
+  EXPECT_NEAR(d.events[2].odometry.pose.x - d.events[0].odometry.pose.x, 100 / (1000.0 / 3.0) * M_PI * 0.0582, 1e-9);
+  EXPECT_NEAR(d.events[2].odometry.pose.y, 0.0, 1e-9);
+  EXPECT_EQ(d.events[2].utime - d.events[0].utime, 200'000);
+}
+
+TEST(SlambotReader, ACorruptLineThatJumpsAwayAndBackIsSkipped) {
+  const std::string dir = temp_dir();
+  const std::string log = slambot_line(100, 100, 1000) + slambot_line(-24, 22683, 65444) + slambot_line(110, 110, 1180);
+  const auto d = read_slambot(write(dir + "/s.log", log));
+  ASSERT_EQ(d.scan_count(), 2u);
+  EXPECT_TRUE(has_problem(d, "s.log:2:", "corrupt record"));
+  EXPECT_EQ(d.events[2].utime - d.events[0].utime, 180'000);
+}
+
+TEST(BreezyslamReader, RangesOverTwoHundredFortyDegreesWithoutTheRigsMargins) {
   const std::string dir = temp_dir();
   std::string line = "1000000 0 2000 2000";
   for (int i = 0; i < 20; ++i) line += " 0";
-  for (int i = 0; i < 682; ++i) line += i == 0 || i == 681 ? " 1000" : " 0";
+  // The authors' rig leaves 70 beams at each end unused, and the one next to the first margin.
+  for (int i = 0; i < 682; ++i) line += i == 70 || i == 71 || i == 611 || i == 612 ? " 1000" : " 0";
   line += " 0\n";
   const auto d = read_breezyslam(write(dir + "/exp.dat", line + "12 0 1\n"));
   ASSERT_EQ(d.scan_count(), 1u);
   EXPECT_EQ(d.report.skipped, 1u);
   const auto& scan = d.events[1].scan;
   ASSERT_EQ(scan.size(), 2u);
-  EXPECT_NEAR(scan.angles[0], -120.0 * M_PI / 180, 1e-6);
-  EXPECT_NEAR(scan.angles[1], 120.0 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(scan.angles[0], (-120.0 + 240.0 * 71 / 681) * M_PI / 180, 1e-6);
+  EXPECT_NEAR(scan.angles[1], (-120.0 + 240.0 * 611 / 681) * M_PI / 180, 1e-6);
+  EXPECT_DOUBLE_EQ(scan.sensor_pose.x, 0.145) << "the laser sits 145 mm ahead of the axle";
+  EXPECT_GT(scan.scan_duration, 0.0f);
+}
+
+// The fastest the odometry of a log moves between two of its scans (m/s); a step with no time
+// between the scans counts as infinitely fast unless it does not move.
+double fastest_odometry_step(const Dataset& d) {
+  double fastest = 0.0;
+  const Event* last = nullptr;
+  for (const auto& e : d.events) {
+    if (e.kind != Event::Kind::kOdometry) continue;
+    if (last) {
+      const double dt = static_cast<double>(e.utime - last->utime) * 1e-6;
+      const double step = (e.odometry.pose.translation() - last->odometry.pose.translation()).norm();
+      fastest = std::max(fastest, dt > 0.0 ? step / dt : (step > 1e-6 ? INFINITY : 0.0));
+    }
+    last = &e;
+  }
+  return fastest;
+}
+
+TEST(RealDatasets, WheelLogsNeverDriveFasterThanTheirRobots) {
+  const std::string root = SLAMNAV_DATASETS;
+  if (!std::filesystem::exists(root)) GTEST_SKIP() << "no datasets at " << root;
+  // A Dagu Rover 5 drives at most about 0.3 m/s. BreezySLAM's rover drives up to 1.6 m/s and its
+  // clock jitters (56-150 ms between 100 ms scans): a step may look twice as fast, not 100 times.
+  for (const char* log : {"data_24JUL14_14m", "data_6AUG14_16m", "data_1AUG14_30m"}) {
+    const auto d = read_dataset(root + "/rplidar-a1-slambot/" + log + ".log.gz");
+    EXPECT_LT(fastest_odometry_step(d), 0.5) << log;
+    for (size_t i = 1; i < d.events.size(); ++i) ASSERT_GE(d.events[i].utime, d.events[i - 1].utime) << log << " event " << i;
+  }
+  for (const char* log : {"exp1", "exp2"}) {
+    EXPECT_LT(fastest_odometry_step(read_dataset(root + "/hokuyo-breezyslam/" + log + ".dat.gz")), 5.0) << log;
+  }
 }
 
 TEST(RealDatasets, EveryShippedLogReads) {
@@ -168,8 +229,8 @@ TEST(RealDatasets, EveryShippedLogReads) {
   EXPECT_FALSE(intel.clock_broken());
   EXPECT_TRUE(read_dataset(root + "/carmen-corrected/orebro-corrected.log.gz").clock_broken()) << "all-zero times";
   const auto cut = read_dataset(root + "/rplidar-a1-slambot/data_1AUG14_30m.log.gz");
-  EXPECT_EQ(cut.scan_count(), 6308u);
-  EXPECT_EQ(cut.report.skipped, 1u) << "the README's cut-off last line";
+  EXPECT_EQ(cut.scan_count(), 6304u);
+  EXPECT_EQ(cut.report.skipped, 5u) << "the README's cut-off last line and four corrupt records";
   EXPECT_EQ(read_dataset(root + "/hokuyo-breezyslam/exp2.dat.gz").scan_count(), 641u);
   const auto mrclam = read_dataset(root + "/utias-mrclam6/Robot1_Odometry.dat.gz");
   EXPECT_EQ(mrclam.landmark_truth.size(), 15u);
