@@ -11,10 +11,12 @@
 
 #include "bench_support.hpp"
 #include "child_process.hpp"
+#include "map_accuracy.hpp"
 #include "metrics.hpp"
 #include "offline_methods.hpp"
 #include "plot.hpp"
 #include "readers.hpp"
+#include "slamnav/common/occupancy_map.hpp"
 #include "sim_config.hpp"
 #include "trajectory_io.hpp"
 
@@ -37,7 +39,35 @@ struct Row {
   std::optional<RelationsResult> relations;
   std::optional<AteResult> ate;
   nlohmann::json stats;
+  std::optional<double> poor_share;   // mapper methods: poor matches over all scans
+  std::optional<double> crisp_share;  // methods that write a map: crisp occupied cells
 };
+
+// Rows whose mapper lost more scans than this are flagged: their other figures say little.
+constexpr double kPoorShareFlag = 0.05;
+
+// The share of poor matches from stats.json's counts (mapper methods only).
+std::optional<double> poor_share_of(const nlohmann::json& stats) {
+  const auto& c = stats.value("counts", nlohmann::json::object());
+  if (!c.contains("scans_poor")) return std::nullopt;
+  const double all = c.value("scans_matched", 0.0) + c.value("scans_recovered", 0.0) + c.value("scans_poor", 0.0);
+  return all > 0.0 ? std::optional<double>(c.value("scans_poor", 0.0) / all) : std::nullopt;
+}
+
+// The crisp share of the run's visual map, when it wrote one with an occupied cell.
+std::optional<double> crisp_share_of(const fs::path& out) {
+  if (!fs::exists(out / "visual.yaml")) return std::nullopt;
+  try {
+    return crisp_share(slamnav::load_map((out / "visual.yaml").string()));
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+std::string percent_cell(const std::optional<double>& share, bool flag_above = false) {
+  if (!share) return "-";
+  return fmt::format("{:.1f}", 100.0 * *share) + (flag_above && *share > kPoorShareFlag ? " ⚠" : "");
+}
 
 // Runs every scenario headless (direct mode, unpaced), logging scans and odometry.
 std::vector<Case> simulated_cases(const fs::path& scenarios, const fs::path& work) {
@@ -148,18 +178,23 @@ std::string table(const std::vector<Row>& rows, const std::string& commit, const
         "reference (`slamnav-eval make-relations`: every pair up to 5 scans apart plus 1000 random pairs, seed 1);\n"
         "the published tables use the hand-checked Freiburg relations, which weigh local motion more, so compare\n"
         "our rows with each other first. ATE is after the best SE(2) alignment.\n\n";
-  md += "| dataset | kind | method | scans | trans. error (m) | rot. error (deg) | ATE RMSE (m) | wall (s) | x real time | per-scan median (ms) | peak RSS (MB) |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md += "*Poor (%)*: the mapper's scans without a good match (the odometry prior stood), over all its scans;\n"
+        "⚠ marks a run over 5 %, whose map and trajectory are not to be trusted. *Crisp (%)*: a reference-free\n"
+        "map figure, the share of occupied cells of the final visual map that have free space on one side only\n"
+        "(a wall seen from a room); speckles in free space, walls drawn twice and smeared bands lower it.\n\n";
+  md += "| dataset | kind | method | scans | trans. error (m) | rot. error (deg) | ATE RMSE (m) | poor (%) | crisp (%) | wall (s) | x real time | per-scan median (ms) | peak RSS (MB) |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const auto& s = r.stats;
     const double duration = s.value("data_duration_s", 0.0);
     const std::string realtime = r.by_index || duration <= 0.0 ? "-" : fmt::format("{:.0f}", s.value("realtime_factor", 0.0));
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.2f} | {} | {:.3f} | {:.1f} |\n",
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {} | {:.3f} | {:.1f} |\n",
                       r.c.name + (r.by_index ? " †" : ""), r.c.kind,
                       r.method, s.value("scans", 0),
                       r.relations ? fmt::format("{:.3f} ± {:.3f}", r.relations->translational_m.mean, r.relations->translational_m.std) : "-",
                       r.relations ? fmt::format("{:.2f} ± {:.2f}", r.relations->rotational_deg.mean, r.relations->rotational_deg.std) : "-",
-                      r.ate ? cell(r.ate->rmse_m) : "-", s.value("wall_time_s", 0.0), realtime,
+                      r.ate ? cell(r.ate->rmse_m) : "-", percent_cell(r.poor_share, true), percent_cell(r.crisp_share),
+                      s.value("wall_time_s", 0.0), realtime,
                       s["per_scan_ms"].value("median", 0.0), s.value("peak_rss_mb", 0.0));
   }
   md += "\n† The log's clock is broken (over 1 % of its scans are not later than the one before: repeated,\n"
@@ -176,7 +211,8 @@ std::string table(const std::vector<Row>& rows, const std::string& commit, const
         "Per increment between consecutive odometry readings: translation scaled by 1 + N(0, trans_per_m) plus\n"
         "N(0, trans_per_rad·|Δθ|) along the motion; rotation + N(0, rot_per_rad·|Δθ| + rot_per_m·d)\n"
         "(`services/evaluation/odometry_noise.hpp`).\n\n";
-  md += "Plots of each run's trajectory (red, aligned) over its reference (black): `docs/benchmarks/`.\n";
+  md += "Plots of each run's trajectory (red, aligned) over its reference (black): `docs/benchmarks/`; the\n"
+        "maps of the mapper's runs on the logs without a reference: `docs/benchmarks/<log>-<method>-map.png`.\n";
   return md;
 }
 
@@ -216,9 +252,19 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_eval: %s on %s failed\n", method.c_str(), c.name.c_str());
         continue;
       }
-      Row row{c, method, clock_broken, std::nullopt, std::nullopt, {}};
+      Row row{c, method, clock_broken, std::nullopt, std::nullopt, {}, std::nullopt, std::nullopt};
       std::ifstream stats(out / "stats.json");
       row.stats = nlohmann::json::parse(stats);
+      row.poor_share = poor_share_of(row.stats);
+      row.crisp_share = crisp_share_of(out);
+      if (!reference && fs::exists(out / "visual.png")) {
+        fs::copy_file(out / "visual.png", docs / "benchmarks" / (c.name + "-" + method + "-map.png"),
+                      fs::copy_options::overwrite_existing);
+      }
+      const std::string figure = "eval." + c.name + "." + method;
+      if (row.poor_share) slamnav::bench::report_figure(figure + ".poor_pct", 100.0 * *row.poor_share, "%");
+      if (row.crisp_share) slamnav::bench::report_figure(figure + ".crisp_pct", 100.0 * *row.crisp_share, "%");
+      slamnav::bench::report_figure(figure + ".per_scan_ms", row.stats["per_scan_ms"].value("median", 0.0), "ms");
       if (reference) {
         Trajectory estimate = read_trajectory((out / "trajectory.txt").string());
         if (clock_broken) estimate = stamped_by_index(estimate);  // as the reference was

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 
 #include "line_reader.hpp"
 
@@ -43,6 +44,30 @@ double free_area_m2(const OccupancyMap& map) {
   const auto free = std::count(map.cells().begin(), map.cells().end(), kCellFree);
   const double res = map.geometry().resolution();
   return static_cast<double>(free) * res * res;
+}
+
+double crisp_share(const OccupancyMap& map) {
+  const auto& g = map.geometry();
+  const auto is_free = [&](int col, int row) {
+    const Cell c{col, row};
+    return g.contains(c) && map.at(c) == kCellFree;
+  };
+  const int directions[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  size_t occupied = 0, crisp = 0;
+  for (int row = 0; row < g.height(); ++row) {
+    for (int col = 0; col < g.width(); ++col) {
+      if (map.at({col, row}) != kCellOccupied) continue;
+      ++occupied;
+      for (const auto& d : directions) {
+        if (is_free(col + d[0], row + d[1]) != is_free(col - d[0], row - d[1])) {
+          ++crisp;
+          break;
+        }
+      }
+    }
+  }
+  if (occupied == 0) throw std::invalid_argument("crisp share: the map has no occupied cell");
+  return static_cast<double>(crisp) / static_cast<double>(occupied);
 }
 
 std::vector<FeatureSpan> read_spans(const std::string& path) {

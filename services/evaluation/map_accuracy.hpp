@@ -36,6 +36,13 @@ std::vector<SpanError> map_accuracy(const OccupancyMap& map, const std::vector<F
 // worlds of different sizes compare by it (time per explored area).
 double free_area_m2(const OccupancyMap& map);
 
+// A map quality figure that needs no reference: the share of occupied cells that are crisp,
+// i.e. have a free neighbour on one side and none on the opposite side (in one of the four
+// directions through the cell). A wall seen from a room is crisp; a speckle in free space, a
+// wall drawn twice a few cells apart, and the inside of a smeared band are not. Throws
+// std::invalid_argument when the map has no occupied cell.
+double crisp_share(const OccupancyMap& map);
+
 // Spans file: one span per line, "name x y direction_rad length_m" ('#' comments).
 std::vector<FeatureSpan> read_spans(const std::string& path);
 void write_spans(const std::string& path, const std::vector<FeatureSpan>& spans);

@@ -30,6 +30,7 @@ class MapperMethod : public OfflineMethod {
   Pose2 on_scan(const LaserScan& scan) override { return pose_ = mapper_.on_scan(scan).pose; }
   Pose2 on_landmarks(int64_t, const std::vector<LandmarkObservation>&) override { return pose_; }
   void write_outputs(const std::string& dir) const override { mapper_.save(dir); }
+  std::map<std::string, long> counts() const override { return mapper::to_map(mapper_.counts()); }
 
  private:
   mapper::Mapper mapper_;
@@ -63,6 +64,11 @@ class LandmarkMethod : public OfflineMethod {
       out << l.id << ' ' << l.mean.x() << ' ' << l.mean.y() << ' ' << l.covariance(0, 0) << ' ' << l.covariance(0, 1) << ' '
           << l.covariance(1, 1) << '\n';
     }
+  }
+  std::map<std::string, long> counts() const override {
+    const auto& c = tracker_.counts();
+    return {{"observations_associated", c.associated}, {"observations_new", c.new_landmarks},
+            {"observations_rejected", c.rejected}};
   }
 
  private:

@@ -42,6 +42,7 @@ RunResult run_offline(const Dataset& dataset, OfflineMethod& method, const std::
     }
   }
   result.wall_s = static_cast<double>(monotonic_us() - start) / 1e6;
+  result.counts = method.counts();
   return result;
 }
 
@@ -63,6 +64,8 @@ std::string stats_json(const Dataset& dataset, const RunResult& result, const st
                       {"p95", percentile(result.update_ms, 0.95)},
                       {"max", result.update_ms.empty() ? 0.0 : *std::max_element(result.update_ms.begin(), result.update_ms.end())}};
   j["peak_rss_mb"] = peak_resident_mb();
+  j["counts"] = nlohmann::json::object();
+  for (const auto& [name, n] : result.counts) j["counts"][name] = n;
   return j.dump(2) + "\n";
 }
 

@@ -3,6 +3,7 @@
 // offline tool writes: the trajectory, timings and memory. Methods are the same libraries
 // the services run; each is wrapped in an OfflineMethod.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,12 +21,16 @@ class OfflineMethod {
   virtual Pose2 on_landmarks(int64_t utime, const std::vector<LandmarkObservation>& observations) = 0;
   // Writes method-specific outputs (map.png + map.yaml, landmarks.txt) into `dir`.
   virtual void write_outputs(const std::string& dir) const { (void)dir; }
+  // How the run went, by name (the mapper: matched, recovered, poor, lost scans ...); empty
+  // for methods that judge nothing.
+  virtual std::map<std::string, long> counts() const { return {}; }
 };
 
 struct RunResult {
   Trajectory trajectory;            // one pose per scan (landmark event when the log has no scans)
   std::vector<double> update_ms;    // time the method spent per scan
   double wall_s = 0.0;
+  std::map<std::string, long> counts;  // the method's, after the run
 };
 
 // `progress` is called about every 2 s of wall time with (events done, events in all).

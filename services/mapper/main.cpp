@@ -33,6 +33,18 @@ Mapper make_mapper(const MapperServiceConfig& config) {
   return Mapper(config.mapper);
 }
 
+int8_t to_service_state(TrackingStatus s) {
+  switch (s) {
+    case TrackingStatus::kOk:
+      return slamnav::service_status_t::STATE_OK;
+    case TrackingStatus::kDegraded:
+      return slamnav::service_status_t::STATE_DEGRADED;
+    case TrackingStatus::kLost:
+      return slamnav::service_status_t::STATE_LOST;
+  }
+  return slamnav::service_status_t::STATE_LOST;
+}
+
 int8_t to_message_status(TrackingStatus s) {
   switch (s) {
     case TrackingStatus::kOk:
@@ -67,6 +79,7 @@ class MapperService {
       node_.report_error(fmt::format("lost: {} poor matches in a row (quality {:.2f})", update.poor_in_a_row, update.fit.quality));
     }
     last_status_ = update.status;
+    node_.set_state(to_service_state(update.status));
     if (scan.utime - last_publish_ >= static_cast<int64_t>(config_.publish_period * 1e6)) {
       publish_maps(scan.utime);
       last_publish_ = scan.utime;
@@ -75,9 +88,10 @@ class MapperService {
       if (last_save_ != 0) save();
       last_save_ = scan.utime;
     }
-    node_.set_detail(fmt::format("{} q={:.2f} {:.2f} ms ref={} mem={:.1f} MB", slamnav::mapper::to_string(update.status),
+    node_.set_detail(fmt::format("{} q={:.2f} {:.2f} ms ref={} mem={:.1f} MB {}", slamnav::mapper::to_string(update.status),
                                  update.fit.quality, ms, mapper_.map().reference_size(),
-                                 static_cast<double>(mapper_.map().memory_bytes()) / 1e6));
+                                 static_cast<double>(mapper_.map().memory_bytes()) / 1e6,
+                                 slamnav::mapper::to_string(mapper_.counts())));
   }
 
   void publish_pose(const slamnav::mapper::ScanUpdate& u) {

@@ -24,6 +24,17 @@ const char* to_string(TrackingStatus status) {
   return "?";
 }
 
+std::map<std::string, long> to_map(const TrackingCounts& c) {
+  return {{"scans_matched", c.matched}, {"scans_recovered", c.recovered}, {"scans_poor", c.poor},
+          {"scans_lost", c.lost}, {"odometry_refused", c.odometry_refused}};
+}
+
+std::string to_string(const TrackingCounts& c) {
+  std::string out;
+  for (const auto& [name, n] : to_map(c)) out += (out.empty() ? "" : " ") + name + "=" + std::to_string(n);
+  return out;
+}
+
 Mapper::Mapper(const MapperConfig& config) : Mapper(config, ScanMap(config.map), Pose2()) {}
 
 Mapper::Mapper(const MapperConfig& config, ScanMap map, const Pose2& map_from_odom)
@@ -67,14 +78,35 @@ Pose2 Mapper::motion_during(const LaserScan& scan) const {
   return a && b ? between(*a, *b) : Pose2();
 }
 
+std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& odometry) const {
+  const Pose2 step = between(*last_odometry_, odometry);
+  const int64_t dt_us = scan.utime - last_scan_utime_;
+  const double dt = std::max(static_cast<double>(dt_us) * 1e-6, config_.odometry_min_dt);
+  const double distance = step.translation().norm();
+  const bool possible = dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
+                        distance <= config_.max_odometry_speed * dt &&
+                        std::abs(wrap_angle(step.theta)) <= config_.max_odometry_turn_rate * dt;
+  if (!possible) {
+    spdlog::warn("odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible (limits {} m/s, {} rad/s): "
+                 "matching from the last pose",
+                 distance, step.theta, static_cast<double>(dt_us) * 1e-6, config_.max_odometry_speed,
+                 config_.max_odometry_turn_rate);
+    return std::nullopt;
+  }
+  return *last_pose_ * step;
+}
+
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
   // Scans came before any odometry (a base that started late): the odometry frame starts
   // where the robot was then, not at the map's origin.
   if (odometry && last_pose_ && !last_odometry_) map_from_odom_ = *last_pose_ * odometry->inverse();
   Pose2 prior;
+  bool refused = false;
   if (last_pose_ && last_odometry_ && odometry) {
-    prior = *last_pose_ * between(*last_odometry_, *odometry);
+    const auto from_odometry = odometry_prior(scan, *odometry);
+    refused = !from_odometry;
+    prior = from_odometry ? *from_odometry : *last_pose_;
   } else if (odometry) {
     // A new map with an initial pose: put the odometry frame where that pose says.
     if (map_.reference_size() == 0 && !config_.initial_pose.empty()) map_from_odom_ = config_.initial() * odometry->inverse();
@@ -85,8 +117,9 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
     prior = config_.initial();
   }
   const auto points = scan_points(scan);
-  ScanUpdate update = localise(points, prior);
+  ScanUpdate update = localise(points, prior, refused);
   update.utime = scan.utime;
+  update.odometry_refused = refused;
   if (config_.update_map && (update.matched || map_.reference_size() < static_cast<size_t>(config_.match.min_points))) {
     const Eigen::Vector2d origin = update.pose.transform(scan.sensor_pose.translation());
     std::vector<Eigen::Vector2d> world;
@@ -95,14 +128,28 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
     update.map_updated = true;
   }
   last_pose_ = update.pose;
+  last_scan_utime_ = scan.utime;
   if (odometry) {
     last_odometry_ = *odometry;
     map_from_odom_ = update.pose * odometry->inverse();
   }
+  count(update);
   return update;
 }
 
-ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior) {
+void Mapper::count(const ScanUpdate& update) {
+  if (update.odometry_refused) ++counts_.odometry_refused;
+  if (update.recovered) {
+    ++counts_.recovered;
+  } else if (update.matched) {
+    ++counts_.matched;
+  } else {
+    ++counts_.poor;
+    if (update.status == TrackingStatus::kLost) ++counts_.lost;
+  }
+}
+
+ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior, bool widen) {
   ScanUpdate u;
   u.prior = prior;
   u.pose = prior;
@@ -118,16 +165,20 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
            m.fit.overlap >= config_.match.min_overlap &&
            jump <= config_.match.max_correction;
   };
-  MatchResult m = matcher_->match(map_, points, prior);
-  bool ok = good(m, prior);
+  // Without a prior from odometry the robot may be anywhere near its last pose: look wide first.
+  const bool wide_first = widen && config_.recovery.enabled;
+  MatchResult m;
+  bool ok = false;
+  if (!wide_first) {
+    m = matcher_->match(map_, points, prior);
+    ok = good(m, prior);
+  }
   if (!ok && config_.recovery.enabled) {  // a poor match: before counting it, look wider
     const Pose2 start = correlative_search(map_, points, prior, config_.recovery);
     MatchResult again = matcher_->match(map_, points, start);
-    if (good(again, start) && again.fit.overlap >= config_.recovery.min_overlap) {
-      m = again;
-      ok = true;
-      u.recovered = true;
-    }
+    ok = good(again, start) && again.fit.overlap >= config_.recovery.min_overlap;
+    if (ok || wide_first) m = again;
+    u.recovered = ok;
   }
   u.fit = m.fit;
   spdlog::trace("match quality {:.3f} overlap {:.3f} covered {}", m.fit.quality, m.fit.overlap, m.fit.covered);

@@ -1,6 +1,7 @@
 #pragma once
 // The ICP mapper (thesis 3.5) as a plain library: odometry in, scans in, a pose per scan and
 // a growing map out. Time comes from the inputs' timestamps only.
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,9 +25,25 @@ struct ScanUpdate {
   bool matched = false;      // a good match corrected the pose
   bool recovered = false;    // ... found by the wider search after poor matches
   bool map_updated = false;
+  bool odometry_refused = false;  // the odometry step was impossible: matched from the last pose
   int poor_in_a_row = 0;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 1e-2;
 };
+
+// How the scans of a run went, for stats.json and SERVICE_STATUS. Every scan is one of matched,
+// recovered or poor; lost counts the poor scans while the status was lost.
+struct TrackingCounts {
+  long matched = 0;           // a good match (or the first scans, which start the map)
+  long recovered = 0;         // a good match found only by the wider search
+  long poor = 0;              // no good match: the prior stands
+  long lost = 0;              // poor scans with the status lost
+  long odometry_refused = 0;  // scans whose odometry step was impossible
+  long scans() const { return matched + recovered + poor; }
+};
+// By name, as stats.json and SERVICE_STATUS give them.
+std::map<std::string, long> to_map(const TrackingCounts& counts);
+// "matched=... recovered=... poor=... lost=... odometry_refused=..."
+std::string to_string(const TrackingCounts& counts);
 
 class Mapper {
  public:
@@ -39,6 +56,7 @@ class Mapper {
 
   const ScanMap& map() const { return map_; }
   const MapperConfig& config() const { return config_; }
+  const TrackingCounts& counts() const { return counts_; }
   // map_T_odom after the last scan: where the odometry frame lies in the map.
   const Pose2& map_from_odom() const { return map_from_odom_; }
 
@@ -55,7 +73,10 @@ class Mapper {
  private:
   // The robot's motion from the scan's first sample to its last, from odometry.
   Pose2 motion_during(const LaserScan& scan) const;
-  ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior);
+  // The prior from the odometry step since the last scan; nullopt when that step is impossible.
+  std::optional<Pose2> odometry_prior(const LaserScan& scan, const Pose2& odometry) const;
+  ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior, bool widen);
+  void count(const ScanUpdate& update);
 
   MapperConfig config_;
   ScanMap map_;
@@ -63,7 +84,9 @@ class Mapper {
   OdometryBuffer odometry_;
   Pose2 map_from_odom_;
   std::optional<Pose2> last_pose_, last_odometry_;
+  int64_t last_scan_utime_ = 0;
   int poor_in_a_row_ = 0;
+  TrackingCounts counts_;
 };
 
 const char* to_string(TrackingStatus status);

@@ -128,6 +128,13 @@ struct MapperConfig {
   double range_min = 0.15;       // m, closer samples are dropped (the robot's own body)
   double range_max = 25.0;       // m
   double odometry_buffer = 5.0;  // s of odometry kept for interpolation
+  // An odometry step between two scans faster than this (wrapped encoder counters, a driver
+  // restart, a bad message) is not used as a prior: the scan is matched from the last pose.
+  // About 5x what the robots driven here reach.
+  double max_odometry_speed = 5.0;       // m/s
+  double max_odometry_turn_rate = 10.0;  // rad/s
+  // Scans closer in time than this (repeated or jittery timestamps) are judged as this far apart.
+  double odometry_min_dt = 0.2;          // s
   // The robot's pose in the map frame at the first scan of a new map (e.g. a simulator's start,
   // so the map is in world coordinates); empty = the map frame is the odometry frame.
   std::vector<double> initial_pose = {};
@@ -144,6 +151,9 @@ struct MapperConfig {
     v("range_min", range_min, config::in_range(0.0, 100.0));
     v("range_max", range_max, config::in_range(0.1, 1000.0));
     v("odometry_buffer", odometry_buffer, config::in_range(0.1, 600.0));
+    v("max_odometry_speed", max_odometry_speed, config::in_range(0.01, 1000.0));
+    v("max_odometry_turn_rate", max_odometry_turn_rate, config::in_range(0.01, 1000.0));
+    v("odometry_min_dt", odometry_min_dt, config::in_range(0.0, 10.0));
     v("initial_pose", initial_pose, [](const std::vector<double>& p) {
       return p.empty() || p.size() == 3 ? std::string{} : std::string("must be [x, y, theta] or empty");
     });

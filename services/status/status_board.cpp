@@ -21,6 +21,7 @@ const char* state_name(int8_t state) {
     case service_status_t::STATE_DEGRADED: return "degraded";
     case service_status_t::STATE_ERROR: return "error";
     case service_status_t::STATE_STOPPING: return "stopped";
+    case service_status_t::STATE_LOST: return "lost";
     default: return "?";
   }
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -53,6 +54,18 @@ TEST(MapAccuracy, FreeAreaCountsOnlyFreeCells) {
   unknown.at({3, 4}) = kCellFree;
   unknown.at({5, 4}) = kCellOccupied;
   EXPECT_NEAR(eval::free_area_m2(unknown), 0.01, 1e-12);
+}
+
+TEST(MapAccuracy, CrispShareCountsWallsSeenFromOneSide) {
+  auto map = room();
+  EXPECT_DOUBLE_EQ(eval::crisp_share(map), 1.0) << "every wall cell has the room on one side only";
+  const long walls = std::count(map.cells().begin(), map.cells().end(), kCellOccupied);
+  // Speckles in the free space, and a wall drawn a second time 1.2 m inside the room.
+  for (int i = 0; i < 10; ++i) map.at({30 + 5 * i, 40}) = kCellOccupied;
+  for (int r = 30; r < 70; ++r) map.at({24, r}) = kCellOccupied;
+  // Only the second line's two ends have free space on one side.
+  EXPECT_NEAR(eval::crisp_share(map), static_cast<double>(walls + 2) / static_cast<double>(walls + 10 + 40), 1e-12);
+  EXPECT_THROW(eval::crisp_share(OccupancyMap(GridGeometry(0.05, {0, 0}, 10, 10), kCellFree)), std::invalid_argument);
 }
 
 TEST(OccupancyMapFiles, SaveThenLoadIsTheSameMap) {

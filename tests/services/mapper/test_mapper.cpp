@@ -111,6 +111,51 @@ TEST(Mapper, OdometryIsThePriorAndTheMatchCorrectsIt) {
   EXPECT_LT(worst, 0.03);
 }
 
+// The odometry teleports twice while the robot drives on: a 16-bit encoder counter of the left
+// wheel wraps (65 536 ticks of a SLAMbot wheel: 36 m on one side, a 120 rad turn), and a 100 m
+// jump (a driver restarted elsewhere). Neither may become a prior.
+TEST(Mapper, ImpossibleOdometryStepsAreRefusedAndTheRobotStaysLocalised) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  const double wrap_m = 65536 * M_PI * 0.0582 / (1000.0 / 3.0);
+  const double wheelbase = 0.3;
+  Pose2 truth = office.start;
+  Pose2 odometry;
+  double worst = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const int64_t t = i * 100000;
+    if (i == 10) odometry = odometry * Pose2(-wrap_m / 2, 0.0, wrap_m / wheelbase);
+    if (i == 25) odometry = odometry * Pose2(100.0, 0.0, 0.0);
+    mapper.on_odometry(t, odometry);
+    const auto u = mapper.on_scan(stamped(testing::scan_of(office, truth, 650, 0.008, i), t));
+    const Pose2 in_map = office.start.inverse() * truth;
+    worst = std::max(worst, (u.pose.translation() - in_map.translation()).norm());
+    EXPECT_EQ(u.status, TrackingStatus::kOk) << "scan " << i;
+    EXPECT_EQ(u.odometry_refused, i == 10 || i == 25) << "scan " << i;
+    truth = truth * Pose2(0.05, 0.0, 0.03);
+    odometry = odometry * Pose2(0.05, 0.0, 0.03);
+  }
+  EXPECT_LT(worst, 0.03);
+  EXPECT_EQ(mapper.counts().odometry_refused, 2);
+  EXPECT_EQ(mapper.counts().poor, 0);
+  EXPECT_EQ(mapper.counts().scans(), 40);
+}
+
+TEST(Mapper, AScanEarlierThanTheLastIsNotMatchedFromItsOdometry) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  mapper.on_odometry(1'000'000, Pose2());
+  mapper.on_scan(stamped(testing::scan_of(office, office.start), 1'000'000));
+  // A clock that went back a second, with the odometry 0.05 m on: a step of no known length.
+  mapper.on_odometry(0, Pose2(0.05, 0.0, 0.0));
+  const auto u = mapper.on_scan(stamped(testing::scan_of(office, office.start * Pose2(0.05, 0.0, 0.0), 650, 0.005, 2), 0));
+  EXPECT_TRUE(u.odometry_refused);
+  EXPECT_EQ(u.status, TrackingStatus::kOk);
+  EXPECT_NEAR(u.pose.x, 0.05, 0.02);
+}
+
 TEST(Mapper, ALoadedMapIsNotChangedWhenUpdatesAreOff) {
   MapperConfig c;
   Mapper mapper(c);
