@@ -24,6 +24,7 @@ struct Observed {
   std::vector<slamnav::ground_truth_t> truth;
   std::vector<slamnav::pose_estimate_t> poses;
   std::optional<slamnav::occupancy_grid_t> visual, pathing;
+  std::optional<slamnav::service_status_t> status;  // the mapper's last while it ran
 };
 
 size_t count(const slamnav::OccupancyMap& map, uint8_t value) {
@@ -48,6 +49,9 @@ class MapperService : public ::testing::Test {
     node.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, [&](const auto& p) { seen.poses.push_back(p); });
     node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapVisual, [&](const auto& m) { seen.visual = m; });
     node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing, [&](const auto& m) { seen.pathing = m; });
+    node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus, [&](const auto& s) {
+      if (s.name == "mapper" && s.state != slamnav::service_status_t::STATE_STOPPING) seen.status = s;
+    });
     EXPECT_EQ(slamnav::testing::run_service_under_sim(
                   node, "mapper", {SLAMNAV_BIN_DIR "/slamnav-mapper", "--map-dir", (dir_ / "map").string()},
                   SLAMNAV_BIN_DIR "/slamnav-sim", (dir_ / "drive.yaml").string(), url),
@@ -75,6 +79,10 @@ TEST_F(MapperService, FollowsTheTruthPublishesMapsAndResumesAfterARestart) {
   EXPECT_NEAR(last.x, truth.x, 0.05);
   EXPECT_NEAR(last.y, truth.y, 0.05);
   EXPECT_EQ(last.status, int8_t{slamnav::pose_estimate_t::STATUS_OK});
+  ASSERT_TRUE(first.status) << "no SERVICE_STATUS from the mapper";
+  EXPECT_EQ(first.status->state, int8_t{slamnav::service_status_t::STATE_OK});
+  EXPECT_NE(first.status->detail.find("scans_matched="), std::string::npos) << first.status->detail;
+  EXPECT_NE(first.status->detail.find("scans_poor=0"), std::string::npos) << first.status->detail;
   ASSERT_TRUE(first.visual && first.pathing);
   const auto visual = slamnav::from_message(*first.visual);
   const auto pathing = slamnav::from_message(*first.pathing);
