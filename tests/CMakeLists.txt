@@ -19,3 +19,38 @@ foreach(service lidar base status sim mapper landmarks planner controller)
   add_test(NAME config_${service}_yaml_loads
            COMMAND slamnav-${service} --check-config --config ${PROJECT_SOURCE_DIR}/deploy/config/${service}.yaml)
 endforeach()
+
+# Every program explains itself: --help lists its options (and a subcommand's), and a
+# mistyped option is one line naming the program and the option, exit 2.
+# Each case is "program[:subcommand]=option,option,...".
+set(service_options "--config,--lcm-url,--log-level,--check-config")
+set(help_cases
+  "lidar=--device,${service_options}" "base=--device,${service_options}" "status=--once"
+  "sim=--speed,--world,--print-start" "mapper=--map-dir,--load-map,${service_options}"
+  "landmarks=${service_options}" "planner=--explore,${service_options}" "controller=${service_options}"
+  "offline=--method,--input,--format,--out" "run-summary=--log,--map,--out" "lcm-relay=--a,--b,--drop"
+  "base-calibrate=straight,spin" "eval=relations,ate,rpe,make-relations,compare,map-distances"
+  "log=convert,poses" "nav=explore,go,follow,stop,wait"
+  "eval:relations=--trajectory,--relations,--json" "eval:rpe=--distances" "log:convert=--input,--format"
+  "nav:explore=--strategy" "nav:wait=--timeout" "base-calibrate:spin=--turns")
+foreach(case ${help_cases})
+  string(REPLACE "=" ";" parts "${case}")
+  list(GET parts 0 command)
+  list(GET parts 1 options)
+  string(REPLACE "," ";" options "${options}")
+  string(REPLACE ":" ";" command "${command}")
+  list(GET command 0 program)
+  set(args $<TARGET_FILE:slamnav-${program}>)
+  set(name ${program})
+  list(LENGTH command words)
+  if(words GREATER 1)
+    list(GET command 1 sub)
+    list(APPEND args ${sub})
+    set(name ${program}_${sub})
+  else()
+    add_test(NAME bad_option_${program}_names_itself
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/check_bad_option.sh $<TARGET_FILE:slamnav-${program}>)
+  endif()
+  add_test(NAME help_${name}_lists_its_options
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/check_help.sh ${args} -- ${options})
+endforeach()

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     straight->add_option("--distance", distance, "metres driven (default 10)");
     auto* spin = app.add_subcommand("spin", "spin the robot in place a counted number of turns");
     spin->add_option("--turns", turns, "full turns, counter-clockwise positive (default 10)");
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
 
     const auto config = slamnav::config::load_file<BaseConfig>(config_path);
     slamnav::SerialPort port;

@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     slamnav::add_service_options(app, options);
     std::string device;
     app.add_option("--device", device, "serial device (overrides the config's 'device')");
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
 
     auto config = slamnav::start_service<slamnav::base::BaseConfig>("base", options);
     if (!device.empty()) config.device = device;

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     CLI::App app{"MPC path follower: velocity commands from the path and the pose"};
     slamnav::ServiceOptions options;
     slamnav::add_service_options(app, options);
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
     const auto config = slamnav::start_service<ControllerConfig>("controller", options);
     slamnav::LcmNode node("controller", slamnav::resolve_lcm_url(options.lcm_url));
     slamnav::LcmNode::install_signal_handlers();

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+#include <stdexcept>
 
 #include "map_accuracy.hpp"
 #include "metrics.hpp"
@@ -19,7 +21,15 @@ using namespace slamnav::eval;
 
 nlohmann::json to_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
 
+// Under half of what could be scored matched: the figure speaks for part of the run only.
+void warn_if_few(size_t matched, size_t total, const char* what) {
+  if (matched * 2 < total) {
+    spdlog::warn("only {} of {} {} matched: the figures cover part of the run only", matched, total, what);
+  }
+}
+
 void print_relations(const RelationsResult& r, bool json) {
+  warn_if_few(r.matched, r.total, "relations");
   if (json) {
     nlohmann::json j = {{"matched", r.matched},
                         {"total", r.total},
@@ -89,7 +99,8 @@ int main(int argc, char** argv) {
     distances_cmd->add_option("--map", map_path, "map_server YAML")->required();
     distances_cmd->add_option("--spans", spans_path, "'name x y direction length' per line")->required();
     distances_cmd->add_flag("--json", json);
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
+    slamnav::init_logging("eval", "info");
 
     if (compare->parsed()) {
       const auto a = read_trajectory(trajectory), b = read_trajectory(reference);
@@ -129,14 +140,21 @@ int main(int argc, char** argv) {
     } else if (rel->parsed()) {
       print_relations(relations_error(read_trajectory(trajectory), read_relations(relations)), json);
     } else if (ate->parsed()) {
-      print_ate(absolute_trajectory_error(read_trajectory(trajectory), read_trajectory(reference)), json);
+      const auto estimate = read_trajectory(trajectory);
+      const auto a = absolute_trajectory_error(estimate, read_trajectory(reference));
+      warn_if_few(a.matched, estimate.size(), "poses");
+      print_ate(a, json);
     } else if (rpe->parsed()) {
       const auto est = read_trajectory(trajectory);
       const auto ref = read_trajectory(reference);
       nlohmann::json j = nlohmann::json::array();
+      size_t pairs = 0;
       for (double d : distances) {
         const auto r = relative_pose_error(est, ref, d);
-        if (json) {
+        pairs += r.pairs;
+        if (r.pairs == 0 && !json) {
+          std::printf("rpe over %.1f m: no pair of poses that far apart along the reference\n", d);
+        } else if (json) {
           j.push_back({{"distance_m", d}, {"pairs", r.pairs}, {"translational_rmse_m", r.translational_rmse_m},
                        {"rotational_mean_deg", r.rotational_mean_deg}});
         } else {
@@ -145,6 +163,7 @@ int main(int argc, char** argv) {
         }
       }
       if (json) std::printf("%s\n", j.dump(2).c_str());
+      if (pairs == 0) throw std::invalid_argument("rpe: no pair of poses matched at any distance");
     } else {
       const auto rels = make_relations(read_trajectory(reference), options);
       write_relations(out, rels);

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     poses->add_option("--input", input)->required();
     poses->add_option("--channel", channel, "default POSE_ESTIMATE");
     poses->add_option("--out", out)->required();
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
     if (poses->parsed()) {
       lcm::LogFile log(input, "r");
       if (!log.good()) throw std::runtime_error(input + ": cannot open the LCM log");

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace slamnav::eval {
 namespace {
@@ -86,6 +88,10 @@ RelationsResult relations_error(const Trajectory& estimate_in, const std::vector
     rot_sq.push_back(et * et);
   }
   out.matched = trans.size();
+  if (out.matched == 0) {
+    throw std::invalid_argument("relations: none of the " + std::to_string(relations.size()) +
+                                " relations has both its times within the trajectory (are they of the same log and clock?)");
+  }
   out.translational_m = mean_std(trans);
   out.rotational_deg = mean_std(rot);
   out.translational_sq_m2 = mean_std(trans_sq);
@@ -97,7 +103,10 @@ AteResult absolute_trajectory_error(const Trajectory& estimate, const Trajectory
   AteResult out;
   const Matched m = match(estimate, reference);
   out.matched = m.estimate.size();
-  if (m.estimate.empty()) return out;
+  if (m.estimate.empty()) {
+    throw std::invalid_argument("ate: none of the " + std::to_string(estimate.size()) +
+                                " poses has a reference pose at its time (are they of the same log and clock?)");
+  }
   Eigen::Vector2d ce = Eigen::Vector2d::Zero(), cr = Eigen::Vector2d::Zero();
   for (size_t i = 0; i < m.estimate.size(); ++i) {
     ce += m.estimate[i].translation();

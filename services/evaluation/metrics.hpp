@@ -34,6 +34,7 @@ struct RelationsResult {
   MeanStd translational_sq_m2;  // squared
   MeanStd rotational_sq_deg2;
 };
+// Throws std::invalid_argument when no relation matches (a score over nothing is no score).
 RelationsResult relations_error(const Trajectory& estimate, const std::vector<Relation>& relations);
 
 // Absolute trajectory error after the SE(2) alignment that minimises the squared position
@@ -46,6 +47,7 @@ struct AteResult {
   double rotational_mean_deg = 0.0;
   Pose2 alignment;  // applied to the estimate
 };
+// Throws std::invalid_argument when no pose matches.
 AteResult absolute_trajectory_error(const Trajectory& estimate, const Trajectory& reference);
 
 // Relative pose error over reference path lengths of `distance_m`.
@@ -55,6 +57,7 @@ struct RpeResult {
   double translational_rmse_m = 0.0;
   double rotational_mean_deg = 0.0;
 };
+// `pairs` is 0 when the reference is shorter than `distance_m`: the caller says so.
 RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& reference, double distance_m);
 
 // Relations from a reference trajectory: every pair up to `window` poses apart, plus

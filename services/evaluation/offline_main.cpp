@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     app.add_option("--config", config_path, "YAML: odometry_noise and the methods' settings");
     app.add_option("--out", out, "output folder (created)")->required();
     app.add_option("--log-level", log_level, std::string("one of: ") + slamnav::kLogLevels);
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
     slamnav::init_logging("offline", log_level);
 
     const auto config = slamnav::config::load_file<slamnav::eval::OfflineConfig>(config_path);

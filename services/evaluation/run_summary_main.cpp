@@ -4,6 +4,7 @@
 // Writes DIR/summary.md and DIR/summary.json (keys in docs/deploy.md).
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <cstdio>
@@ -82,7 +83,8 @@ int main(int argc, char** argv) {
     app.add_option("--sim-dir", sim_dir, "the simulator's --out folder (spans.txt)");
     app.add_option("--map", map_path, "the final visual map (map_server YAML), in world coordinates");
     app.add_option("--out", out, "output folder")->required();
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
+    slamnav::init_logging("run-summary", "info");
     const Recorded r = read_log(log_path);
     std::filesystem::create_directories(out);
     nlohmann::json j;
@@ -99,7 +101,11 @@ int main(int argc, char** argv) {
     j["planning_delay_s"] = nav ? nav->planning_delay : 0.0;
     j["ate_m"] = nullptr;
     if (!r.estimate.empty() && !r.truth.empty()) {
-      j["ate_m"] = eval::absolute_trajectory_error(r.estimate, r.truth).rmse_m;
+      try {
+        j["ate_m"] = eval::absolute_trajectory_error(r.estimate, r.truth).rmse_m;
+      } catch (const std::invalid_argument& e) {
+        spdlog::warn("{}", e.what());
+      }
       eval::write_trajectory_plot(out + "/trajectory.png", r.estimate, r.truth, "estimate (red) against the truth (black)");
     }
     j["map_distance_error_max_m"] = nullptr;

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Landmark SLAM: corners, FastSLAM 1/2, SimpleSLAM"};
     slamnav::ServiceOptions options;
     slamnav::add_service_options(app, options);
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
     const auto config = slamnav::start_service<LandmarkServiceConfig>("landmarks", options);
     slamnav::LcmNode node("landmarks", slamnav::resolve_lcm_url(options.lcm_url));
     slamnav::LcmNode::install_signal_handlers();

@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     std::string channel = slamnav::channels::kLidarScan;
     app.add_option("--device", device, "serial device (overrides the config's 'device')");
     app.add_option("--channel", channel, "channel to publish on");
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
 
     auto config = slamnav::start_service<slamnav::lidar::LidarConfig>("lidar", options);
     if (!device.empty()) config.device = device;

@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
     std::vector<double> initial_pose;
     app.add_option("--initial-pose", initial_pose, "x y theta of the robot in a new map (overrides mapper.initial_pose)")
         ->expected(3);
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
 
     auto config = slamnav::start_service<MapperServiceConfig>("mapper", options);
     if (!map_dir.empty()) config.map_dir = map_dir;

@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
     slamnav::add_service_options(app, options);
     bool explore = false;
     app.add_flag("--explore", explore, "start exploring with the first pose (sets explore_on_start)");
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
     auto config = slamnav::start_service<PlannerServiceConfig>("planner", options);
     if (explore) config.explore_on_start = true;
     slamnav::LcmNode node("planner", slamnav::resolve_lcm_url(options.lcm_url));

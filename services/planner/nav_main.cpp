@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     double timeout = 3600.0;
     wait->add_option("--timeout", timeout, "wall-clock seconds to wait at most");
     app.require_subcommand(1);
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
     if (wait->parsed()) return wait_for_the_end(url, timeout);
 
     slamnav::navigation_command_t c{};

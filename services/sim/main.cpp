@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
     bool print_start = false;
     app.add_flag("--print-start", print_start,
                  "print the robot's start pose \"x y theta\" (world frame) and exit: the mapper's --initial-pose");
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
 
     if (direct) options.device_dir.clear();
     auto config = start_service<sim::SimConfig>("sim", service);

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     app.add_option("--once", once_after,
                    "collect statuses for this many seconds, print one table and exit "
                    "(exit code 1 when no service answered)");
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
 
     auto config = slamnav::start_service<slamnav::status::StatusConfig>("status", options);
     slamnav::status::StatusBoard board(config);

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     app.add_option("--b", b, "second LCM URL")->required();
     app.add_option("--drop", drop, "share of messages dropped, each way")->check(CLI::Range(0.0, 1.0));
     app.add_option("--seed", seed);
-    app.parse(argc, argv);
+    slamnav::parse_options(app, argc, argv);
     slamnav::init_logging("relay", "info");
     lcm::LCM la(a), lb(b);
     if (!la.good() || !lb.good()) throw std::runtime_error("cannot open " + (la.good() ? b : a));

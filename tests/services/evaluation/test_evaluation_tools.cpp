@@ -106,6 +106,32 @@ TEST(EvalTool, RelationsOnTheReferenceAreZeroAndJsonHasTheKeys) {
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(r.output)["rmse_m"].get<double>(), 0.0) << r.output;
 }
 
+TEST(EvalTool, ScoresOverNothingAreErrorsNotZeros) {
+  const auto dir = temp_dir();
+  slamnav::eval::Trajectory ref, later;
+  for (int i = 0; i < 50; ++i) {
+    ref.push_back({i * 200'000LL, {0.1 * i, 0.0, 0.0}});
+    later.push_back({1'000'000'000LL + i * 200'000LL, {0.1 * i, 0.0, 0.0}});  // another clock
+  }
+  slamnav::eval::write_trajectory(dir + "/ref.txt", ref);
+  slamnav::eval::write_trajectory(dir + "/later.txt", later);
+  auto r = run({kBin + "/slamnav-eval", "make-relations", "--reference", dir + "/ref.txt", "--out", dir + "/rel.txt"});
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run({kBin + "/slamnav-eval", "relations", "--trajectory", dir + "/later.txt", "--relations", dir + "/rel.txt"});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("none of the"), std::string::npos) << r.output;
+  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/later.txt", "--reference", dir + "/ref.txt"});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("none of the 50 poses"), std::string::npos) << r.output;
+  // Half the poses on the reference's clock: scored, with a warning.
+  slamnav::eval::Trajectory part(ref.begin(), ref.begin() + 20);
+  part.insert(part.end(), later.begin(), later.begin() + 30);
+  slamnav::eval::write_trajectory(dir + "/part.txt", part);
+  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/part.txt", "--reference", dir + "/ref.txt"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("only 20 of 50 poses matched"), std::string::npos) << r.output;
+}
+
 TEST(LogConvert, ReplayedWithLcmLogplayerGivesTheSameOfflineTrajectory) {
   if (!std::filesystem::exists(kData)) GTEST_SKIP();
   const auto dir = temp_dir();

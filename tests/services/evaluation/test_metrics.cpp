@@ -60,6 +60,15 @@ TEST(Metrics, RelationsErrorOfAKnownPerturbation) {
   EXPECT_NEAR(r.translational_sq_m2.mean, 0.0025, 1e-12);
 }
 
+TEST(Metrics, NothingMatchedIsAnErrorNotAZero) {
+  const auto ref = path();
+  Trajectory elsewhere = ref;
+  for (auto& p : elsewhere) p.utime += 3'600'000'000LL;  // an hour later: no time in common
+  EXPECT_THROW(relations_error(elsewhere, make_relations(ref, {})), std::invalid_argument);
+  EXPECT_THROW(absolute_trajectory_error(elsewhere, ref), std::invalid_argument);
+  EXPECT_THROW(relations_error(ref, {}), std::invalid_argument);
+}
+
 TEST(Metrics, AteAlignsARigidlyMovedCopyToZero) {
   const auto ref = path();
   Trajectory moved = ref;

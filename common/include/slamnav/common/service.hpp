@@ -6,7 +6,7 @@
 //       CLI::App app{"RPLIDAR reader"};
 //       slamnav::ServiceOptions options;
 //       slamnav::add_service_options(app, options);
-//       app.parse(argc, argv);
+//       slamnav::parse_options(app, argc, argv);
 //       auto config = slamnav::start_service<LidarConfig>("lidar", options);
 //       slamnav::LcmNode node("lidar", slamnav::resolve_lcm_url(options.lcm_url));
 //       ...
@@ -39,8 +39,13 @@ struct CleanExit {
 
 void add_service_options(CLI::App& app, ServiceOptions& options);
 
-// Runs `body`; a CLI11 parse result or help request exits as CLI11 does, any other exception
-// is printed as one line "<program>: error: <what>" and gives exit code 2.
+// Parses the command line into `app`. --help (of the program or of a subcommand) prints that
+// app's options with their defaults and ends main with 0 (CleanExit); a bad option throws the
+// CLI::ParseError, which run_guarded reports.
+void parse_options(CLI::App& app, int argc, char** argv);
+
+// Runs `body`; any exception (a bad option included) is printed as one line
+// "<program>: error: <what>" and gives exit code 2.
 int run_guarded(const std::string& program, const std::function<int()>& body);
 
 // Sets up logging, loads and validates the config, and logs the effective config once.
