@@ -32,6 +32,11 @@ add_subdirectory(lcmtypes)
 add_subdirectory(common)
 add_subdirectory(services)
 
+# The algorithms are libraries with a config struct and no LCM (docs: README, Layout).
+foreach(algorithm slamnav_mapper slamnav_landmarks slamnav_planner slamnav_controller slamnav_trajectory_io)
+  slamnav_require_no_lcm(${algorithm})
+endforeach()
+
 if(SLAMNAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

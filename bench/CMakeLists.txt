@@ -2,7 +2,7 @@
 add_library(slamnav_bench_support bench_support.cpp)
 slamnav_set_warnings(slamnav_bench_support)
 target_include_directories(slamnav_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_bench_support PUBLIC slamnav::common benchmark::benchmark)
+target_link_libraries(slamnav_bench_support PUBLIC slamnav::node benchmark::benchmark)
 
 function(slamnav_add_bench target)
   slamnav_add_executable(${target} ${ARGN})

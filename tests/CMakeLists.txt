@@ -5,7 +5,7 @@ function(slamnav_add_gtest target)
   add_executable(${target} ${ARGN})
   slamnav_set_warnings(${target})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  target_link_libraries(${target} PRIVATE slamnav::common GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE slamnav::node GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 endfunction()
 

@@ -7,7 +7,8 @@ add_library(slamnav_base
   odrive_base.cpp)
 slamnav_set_warnings(slamnav_base)
 target_include_directories(slamnav_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_base PUBLIC slamnav::common)
+# A driver library (the ODrive client speaks over slamnav::node's serial port).
+target_link_libraries(slamnav_base PUBLIC slamnav::node)
 
 # The odometry message, for the base service and the simulator's direct mode.
 add_library(slamnav_base_messages odometry_message.cpp)

@@ -4,7 +4,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 add_library(slamnav_controller mpc_controller.cpp)
 slamnav_set_warnings(slamnav_controller)
 target_include_directories(slamnav_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_controller PUBLIC slamnav::common slamnav::map_io PRIVATE opencv_core opencv_imgproc)
+target_link_libraries(slamnav_controller PUBLIC slamnav::core slamnav::map_io PRIVATE opencv_core opencv_imgproc)
 
 slamnav_add_executable(slamnav-controller main.cpp)
 target_link_libraries(slamnav-controller PRIVATE slamnav_controller)

@@ -5,4 +5,4 @@ add_library(slamnav_emulators
   odrive_emulator.cpp)
 slamnav_set_warnings(slamnav_emulators)
 target_include_directories(slamnav_emulators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_emulators PUBLIC slamnav_lidar slamnav_base slamnav::common util Threads::Threads)
+target_link_libraries(slamnav_emulators PUBLIC slamnav_lidar slamnav_base slamnav::core util Threads::Threads)

@@ -3,9 +3,13 @@ find_package(ZLIB REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # Readers of real logs, metrics and the offline runner.
+# Trajectory and map-accuracy files (the simulator writes them, the evaluation reads them).
+add_library(slamnav_trajectory_io dataset.cpp line_reader.cpp trajectory_io.cpp map_accuracy.cpp)
+slamnav_set_warnings(slamnav_trajectory_io)
+target_include_directories(slamnav_trajectory_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slamnav_trajectory_io PUBLIC slamnav::core slamnav::map_io ZLIB::ZLIB)
+
 add_library(slamnav_evaluation
-  dataset.cpp
-  line_reader.cpp
   carmen_reader.cpp
   wheel_logs_reader.cpp
   mrclam_reader.cpp
@@ -13,15 +17,14 @@ add_library(slamnav_evaluation
   lcm_log_reader.cpp
   g2o_reader.cpp
   read_dataset.cpp
-  trajectory_io.cpp
   metrics.cpp
   odometry_noise.cpp
   offline_runner.cpp
-  plot.cpp
-  map_accuracy.cpp)
+  plot.cpp)
 slamnav_set_warnings(slamnav_evaluation)
 target_include_directories(slamnav_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_evaluation PUBLIC slamnav::common slamnav::map_io nlohmann_json::nlohmann_json ZLIB::ZLIB
+# The LCM log reader decodes the messages (slamnav::node): a tool library, not an algorithm.
+target_link_libraries(slamnav_evaluation PUBLIC slamnav_trajectory_io slamnav::node nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 # The methods by name: the evaluation tools plus every service's algorithm library.

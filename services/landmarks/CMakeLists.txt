@@ -7,7 +7,7 @@ add_library(slamnav_landmarks
   simple_slam.cpp)
 slamnav_set_warnings(slamnav_landmarks)
 target_include_directories(slamnav_landmarks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_landmarks PUBLIC slamnav::common)
+target_link_libraries(slamnav_landmarks PUBLIC slamnav::core)
 
 slamnav_add_executable(slamnav-landmarks main.cpp)
 target_link_libraries(slamnav-landmarks PRIVATE slamnav_landmarks)

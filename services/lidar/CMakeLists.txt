@@ -5,7 +5,8 @@ add_library(slamnav_lidar
   rplidar_device.cpp)
 slamnav_set_warnings(slamnav_lidar)
 target_include_directories(slamnav_lidar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_lidar PUBLIC slamnav::common)
+# A driver library (the serial port lives in slamnav::node).
+target_link_libraries(slamnav_lidar PUBLIC slamnav::node)
 
 slamnav_add_executable(slamnav-lidar main.cpp)
 target_link_libraries(slamnav-lidar PRIVATE slamnav_lidar)

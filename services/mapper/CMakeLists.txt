@@ -14,7 +14,7 @@ add_library(slamnav_mapper
 slamnav_set_warnings(slamnav_mapper)
 target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(slamnav_mapper SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(slamnav_mapper PUBLIC slamnav::common slamnav::map_io
+target_link_libraries(slamnav_mapper PUBLIC slamnav::core slamnav::map_io
   PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc)
 # GCC 12 reports -Warray-bounds inside Eigen's SSE code as PCL instantiates it (not our code).
 set_source_files_properties(pcl_icp.cpp prefilter.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds;-Wno-stringop-overread")

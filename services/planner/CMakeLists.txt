@@ -2,7 +2,7 @@
 add_library(slamnav_planner cost_map.cpp grid_planner.cpp coarse_heuristic.cpp rrt_star.cpp phi_star.cpp frontiers.cpp navigator.cpp)
 slamnav_set_warnings(slamnav_planner)
 target_include_directories(slamnav_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_planner PUBLIC slamnav::common slamnav::map_io)
+target_link_libraries(slamnav_planner PUBLIC slamnav::core slamnav::map_io)
 
 slamnav_add_executable(slamnav-planner main.cpp)
 target_link_libraries(slamnav-planner PRIVATE slamnav_planner)

@@ -3,7 +3,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(slamnav_sim world.cpp simulation.cpp render.cpp emulated_devices.cpp ideal_scan.cpp)
 slamnav_set_warnings(slamnav_sim)
 target_include_directories(slamnav_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slamnav_sim PUBLIC slamnav::common slamnav::map_io slamnav_evaluation slamnav_emulators PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(slamnav_sim PUBLIC slamnav::core slamnav::map_io slamnav_trajectory_io slamnav_emulators PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 slamnav_add_executable(slamnav-sim main.cpp)
 target_link_libraries(slamnav-sim PRIVATE slamnav_sim slamnav_base_messages)
