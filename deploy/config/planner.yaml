@@ -10,6 +10,7 @@ planner:
   cost_weight: 0.5
   heuristic_weight: 1
   coarse_block: 4
+  robot_radius: 0.3
   unknown_passable: true
   unknown_cost: 2
   rrt_iterations: 20000

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "slamnav/common/diff_drive.hpp"
+
 namespace slamnav::base {
 
 DiffDriveOdometry::DiffDriveOdometry(double wheelbase_m) : wheelbase_(wheelbase_m) {
@@ -24,14 +26,7 @@ void DiffDriveOdometry::update(double left_m, double right_m, double left_mps, d
   }
   const double left = left_m - left_origin_;
   const double right = right_m - right_origin_;
-  const double d_left = left - state_.left_distance;
-  const double d_right = right - state_.right_distance;
-  const double d_theta = (d_right - d_left) / wheelbase_;
-  const double distance = (d_right + d_left) / 2.0;
-  const double theta_mid = state_.pose.theta + d_theta / 2.0;
-  state_.pose.x += distance * std::cos(theta_mid);
-  state_.pose.y += distance * std::sin(theta_mid);
-  state_.pose.theta = wrap_angle(state_.pose.theta + d_theta);
+  state_.pose = drive_wheels(state_.pose, left - state_.left_distance, right - state_.right_distance, wheelbase_);
   state_.left_distance = left;
   state_.right_distance = right;
   state_.left_velocity = left_mps;

@@ -104,21 +104,10 @@ int main(int argc, char** argv) {
 
     if (compare->parsed()) {
       const auto a = read_trajectory(trajectory), b = read_trajectory(reference);
-      size_t missing = 0;
-      double worst = 0.0;
-      for (size_t i = 0, j = 0; i < a.size() || j < b.size();) {
-        if (j >= b.size() || (i < a.size() && a[i].utime < b[j].utime)) {
-          ++missing, ++i;
-        } else if (i >= a.size() || b[j].utime < a[i].utime) {
-          ++missing, ++j;
-        } else {
-          worst = std::max({worst, std::abs(a[i].pose.x - b[j].pose.x), std::abs(a[i].pose.y - b[j].pose.y),
-                            std::abs(slamnav::wrap_angle(a[i].pose.theta - b[j].pose.theta))});
-          ++i, ++j;
-        }
-      }
-      std::printf("compare: %zu and %zu poses, %zu without a partner, largest difference %.3g\n", a.size(), b.size(), missing, worst);
-      return missing == 0 && worst <= tolerance ? 0 : 1;
+      const TrajectoryDifference d = compare_trajectories(a, b);
+      std::printf("compare: %zu and %zu poses, %zu without a partner, largest difference %.3g\n", a.size(), b.size(),
+                  d.unpaired, d.largest);
+      return d.unpaired == 0 && d.largest <= tolerance ? 0 : 1;
     }
     if (distances_cmd->parsed()) {
       const auto errors = map_accuracy(slamnav::load_map(map_path), read_spans(spans_path));

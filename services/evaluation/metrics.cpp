@@ -99,6 +99,22 @@ RelationsResult relations_error(const Trajectory& estimate_in, const std::vector
   return out;
 }
 
+TrajectoryDifference compare_trajectories(const Trajectory& a, const Trajectory& b) {
+  TrajectoryDifference d;
+  for (size_t i = 0, j = 0; i < a.size() || j < b.size();) {
+    if (j >= b.size() || (i < a.size() && a[i].utime < b[j].utime)) {
+      ++d.unpaired, ++i;
+    } else if (i >= a.size() || b[j].utime < a[i].utime) {
+      ++d.unpaired, ++j;
+    } else {
+      d.largest = std::max({d.largest, std::abs(a[i].pose.x - b[j].pose.x), std::abs(a[i].pose.y - b[j].pose.y),
+                            std::abs(wrap_angle(a[i].pose.theta - b[j].pose.theta))});
+      ++i, ++j;
+    }
+  }
+  return d;
+}
+
 AteResult absolute_trajectory_error(const Trajectory& estimate, const Trajectory& reference) {
   AteResult out;
   const Matched m = match(estimate, reference);

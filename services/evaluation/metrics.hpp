@@ -60,6 +60,15 @@ struct RpeResult {
 // `pairs` is 0 when the reference is shorter than `distance_m`: the caller says so.
 RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& reference, double distance_m);
 
+// Two runs of the same method on the same log (a replay against the offline run): poses are
+// paired by equal time; `unpaired` counts those without a partner, `largest` is the largest
+// difference of x, y (m) or wrapped theta (rad) over the pairs.
+struct TrajectoryDifference {
+  size_t unpaired = 0;
+  double largest = 0.0;
+};
+TrajectoryDifference compare_trajectories(const Trajectory& a, const Trajectory& b);
+
 // Relations from a reference trajectory: every pair up to `window` poses apart, plus
 // `random_pairs` pairs drawn uniformly (seeded), for logs with a reference but no relations.
 struct RelationsOptions {

@@ -14,6 +14,7 @@
 #include <cstdlib>
 
 #include "readers.hpp"
+#include "slamnav/common/diff_drive.hpp"
 
 namespace slamnav::eval {
 namespace {
@@ -36,12 +37,8 @@ class TickOdometry {
     }
     const double left = (left_ticks - left0_) / robot_.ticks_per_turn * robot_.wheel_circumference;
     const double right = (right_ticks - right0_) / robot_.ticks_per_turn * robot_.wheel_circumference;
-    const double dl = left - reading_.left_distance;
-    const double dr = right - reading_.right_distance;
-    const double dtheta = (dr - dl) / robot_.wheelbase;
-    const double mid = reading_.pose.theta + dtheta / 2.0;
-    reading_.pose = {reading_.pose.x + (dl + dr) / 2.0 * std::cos(mid), reading_.pose.y + (dl + dr) / 2.0 * std::sin(mid),
-                     wrap_angle(reading_.pose.theta + dtheta)};
+    reading_.pose = drive_wheels(reading_.pose, left - reading_.left_distance, right - reading_.right_distance,
+                                 robot_.wheelbase);
     reading_.left_distance = left;
     reading_.right_distance = right;
     return reading_;

@@ -5,6 +5,7 @@
 
 #include "fastslam.hpp"
 #include "simple_slam.hpp"
+#include "slamnav/common/diff_drive.hpp"
 
 namespace slamnav::landmarks {
 
@@ -68,7 +69,7 @@ Pose2 MotionModel::sample(const Pose2& pose, const Pose2& increment, std::mt1993
   // Keep the increment's own direction of travel, scaled to the noisy distance.
   const double scale = std::abs(w.distance) > 1e-9 ? d / w.distance : 0.0;
   const Pose2 noisy = std::abs(w.distance) > 1e-9 ? Pose2(increment.x * scale, increment.y * scale, dtheta)
-                                                  : Pose2(d * std::cos(dtheta / 2), d * std::sin(dtheta / 2), dtheta);
+                                                  : drive_wheels(Pose2(), left, right, noise_.wheelbase);
   return pose * noisy;
 }
 

@@ -88,7 +88,7 @@ std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot
       if (!g.contains(n) || visited[g.index(n)]) continue;
       visited[g.index(n)] = 1;
       // Through free cells only; near the robot also the padding it may stand in.
-      if (map.at(n) == kCellFree || (map.at(n) == kCellOccupied && near_robot(n, robot))) queue.push_back(n);
+      if (map.at(n) == kCellFree || (map.at(n) == kCellOccupied && grid.near_robot(n, robot))) queue.push_back(n);
     }
   }
   return std::nullopt;

@@ -1,6 +1,7 @@
 #pragma once
 // Path planning on the pathing map: one interface, A* (8-connected, 1 / sqrt 2 steps), A*+
 // (A* plus the obstacle cost, a soft push away from walls) and RRT* (seeded).
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <random>
@@ -35,6 +36,12 @@ class PlanningGrid {
   // passable neighbour of it counts.
   bool connected(const Cell& start, const Cell& goal) const;
   const PlannerConfig& config() const { return config_; }
+  // A pose near a wall stands in the pathing map's padding: cells within the padding's reach
+  // (robot_radius in cells, plus one) of the robot's cell do not block the way out.
+  bool near_robot(const Cell& c, const Cell& robot) const {
+    const int reach = static_cast<int>(std::ceil(config_.robot_radius / map_.geometry().resolution() - 1e-9)) + 1;
+    return std::abs(c.col - robot.col) <= reach && std::abs(c.row - robot.row) <= reach;
+  }
 
   // The grid with a one-cell blocked border, for search loops without bounds checks: index
   // (row + 1) * padded_width() + col + 1.
@@ -58,12 +65,6 @@ class PlanningGrid {
   uint64_t version_ = 0;
 };
 
-// A pose near a wall stands in the pathing map's padding (0.3 m, 6 cells, plus one): cells this
-// close to the robot's cell do not block the way out.
-constexpr int kPaddingReachCells = 7;
-inline bool near_robot(const Cell& c, const Cell& robot) {
-  return std::abs(c.col - robot.col) <= kPaddingReachCells && std::abs(c.row - robot.row) <= kPaddingReachCells;
-}
 
 struct PlanResult {
   bool found = false;

@@ -26,9 +26,7 @@ Navigator::Navigator(const PlannerConfig& planner, const NavigatorConfig& config
 void Navigator::on_map(const OccupancyMap& pathing) { grid_.set_map(pathing); }
 
 void Navigator::begin(Stage stage, int64_t utime, const std::string& why) {
-  const double travelled = 0.0;
   status_ = NavigationStatus{};
-  status_.distance_travelled = travelled;
   command_utime_ = utime;
   path_.clear();
   goal_.reset();
@@ -96,21 +94,21 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
       if (goal_ && no_progress) {  // give this frontier up, take the next
         given_up_.push_back(grid_.map().geometry().world_to_cell(*goal_));
         status_.detail = "gave up a frontier the robot could not reach";
-        return next_exploration_goal(utime);
+        return next_exploration_goal();
       }
       // The target got seen (no longer a frontier, or no longer outside the grown map), or
       // reached, or the way there is blocked: the next one.
       const bool target_gone = goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
       if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
         if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
-        return next_exploration_goal(utime);
+        return next_exploration_goal();
       }
       return std::nullopt;
     }
     case Stage::kReturning:
       if (no_progress && !at_goal) {
         ++status_.replans;
-        return plan_to(*goal_, utime);
+        return plan_to(*goal_);
       }
       if (at_goal) {
         set(Stage::kDone, "exploration complete and back at the start");
@@ -120,7 +118,7 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
       }
       if (path_ahead_blocked()) {
         ++status_.replans;
-        return plan_to(*goal_, utime);
+        return plan_to(*goal_);
       }
       return std::nullopt;
     case Stage::kDriving:
@@ -134,7 +132,7 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
           path_.clear();
           return PlannedPath{};
         }
-        return plan_to(waypoints_[next_waypoint_], utime);
+        return plan_to(waypoints_[next_waypoint_]);
       }
       if (at_goal || !goal_) {
         if (goal_) {
@@ -147,11 +145,11 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
           path_.clear();
           return PlannedPath{};
         }
-        return plan_to(waypoints_[next_waypoint_], utime);
+        return plan_to(waypoints_[next_waypoint_]);
       }
       if (path_ahead_blocked()) {
         ++status_.replans;
-        return plan_to(*goal_, utime);
+        return plan_to(*goal_);
       }
       return std::nullopt;
     }
@@ -167,29 +165,26 @@ bool Navigator::still_a_target(const Cell& goal) const {
   return on_edge && grid_.passable(goal);
 }
 
-std::optional<PlannedPath> Navigator::next_exploration_goal(int64_t utime) {
+std::optional<PlannedPath> Navigator::next_exploration_goal() {
   const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
   if (config_.exploration == "outside") {
     if (const auto out = nearest_way_out(grid_, robot, given_up_)) {
-      auto planned = plan_to(grid_.map().geometry().cell_center(*out), utime);
+      auto planned = plan_to(grid_.map().geometry().cell_center(*out));
       if (planned && planned->found) return planned;
     }
     set(Stage::kReturning, "no way out of the known map: returning to the start");
-    return plan_to(start_.value_or(pose_->translation()), utime);
+    return plan_to(start_.value_or(pose_->translation()));
   }
-  // Frontiers too near the robot would be reached without moving: look past them.
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    const double cell_area = grid_.map().geometry().resolution() * grid_.map().geometry().resolution();
-    const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size),
-                                           static_cast<int>(std::ceil(config_.frontier_min_unknown_area / cell_area)), given_up_);
-    if (!frontier) break;
-    auto planned = plan_to(grid_.map().geometry().cell_center(*frontier), utime);
+  const double cell_area = grid_.map().geometry().resolution() * grid_.map().geometry().resolution();
+  const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size),
+                                         static_cast<int>(std::ceil(config_.frontier_min_unknown_area / cell_area)), given_up_);
+  if (frontier) {
+    auto planned = plan_to(grid_.map().geometry().cell_center(*frontier));
     if (planned && planned->found) return planned;
-    break;
   }
   // No reachable frontier: the area is closed. Go back to the start.
   set(Stage::kReturning, "no frontier left: returning to the start");
-  return plan_to(start_.value_or(pose_->translation()), utime);
+  return plan_to(start_.value_or(pose_->translation()));
 }
 
 // True once per stall: the robot has not moved stuck_distance in stuck_after while it had a goal.
@@ -204,8 +199,7 @@ bool Navigator::stuck(int64_t utime) {
   return true;
 }
 
-std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal, int64_t utime) {
-  (void)utime;
+std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal) {
   const int64_t t0 = monotonic_us();
   const PlanResult r = planner_->plan(grid_, pose_->translation(), goal);
   PlannedPath out;
@@ -248,7 +242,7 @@ bool Navigator::path_ahead_blocked() const {
   const double to = std::min(from + config_.check_distance, path_length(path_));
   for (double d = from; d <= to + 1e-9; d += 0.5 * g.resolution()) {
     const Cell c = g.world_to_cell(point_along(path_, d));
-    if (g.contains(c) && !grid_.passable(c) && !near_robot(c, robot)) return true;
+    if (g.contains(c) && !grid_.passable(c) && !grid_.near_robot(c, robot)) return true;
   }
   return false;
 }

@@ -56,8 +56,8 @@ class Navigator {
 
  private:
   std::optional<PlannedPath> check(int64_t utime);
-  std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal, int64_t utime);
-  std::optional<PlannedPath> next_exploration_goal(int64_t utime);
+  std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal);
+  std::optional<PlannedPath> next_exploration_goal();
   bool still_a_target(const Cell& goal) const;
   bool path_ahead_blocked() const;
   bool stuck(int64_t utime);

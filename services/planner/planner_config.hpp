@@ -16,6 +16,9 @@ struct PlannerConfig {
   // A*+ only: guide the search by the goal's cost-to-go over blocks of this many cells (0 = the
   // plain octile heuristic, optimal but slow on far goals; see coarse_heuristic.hpp).
   int coarse_block = 4;
+  // m, the pathing map's padding (the mapper's map.robot_radius): a robot standing in it may
+  // still leave through it.
+  double robot_radius = 0.30;
   bool unknown_passable = true;        // exploring: paths may cross unknown cells
   double unknown_cost = 2.0;           // extra cost per unknown cell entered (prefers known free space)
   // RRT*
@@ -31,6 +34,7 @@ struct PlannerConfig {
     v("cost_weight", cost_weight, config::in_range(0.0, 1000.0));
     v("heuristic_weight", heuristic_weight, config::in_range(1.0, 100.0));
     v("coarse_block", coarse_block, config::in_range(0, 64));
+    v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
     v("unknown_passable", unknown_passable);
     v("unknown_cost", unknown_cost, config::in_range(0.0, 1000.0));
     v("rrt_iterations", rrt_iterations, config::in_range(10, 10000000));

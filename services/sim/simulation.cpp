@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "slamnav/common/diff_drive.hpp"
+
 namespace slamnav::sim {
 namespace {
 
@@ -94,11 +96,8 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   };
   const double dl = slip(left_speed_ * dt, left_ground_loss_);
   const double dr = slip(right_speed_ * dt, right_ground_loss_);
-  const double dtheta = (dr - dl) / config_.robot.wheelbase;
-  const double mid = pose_.theta + dtheta / 2.0;
   const Pose2 before = pose_;
-  Pose2 after(pose_.x + (dl + dr) / 2.0 * std::cos(mid), pose_.y + (dl + dr) / 2.0 * std::sin(mid),
-              wrap_angle(pose_.theta + dtheta));
+  Pose2 after = drive_wheels(pose_, dl, dr, config_.robot.wheelbase);
   const auto person = person_at(config_.person, t1);
   const Circle* moving = person ? &*person : nullptr;
   const double clearance_after = world_.clearance(after.translation(), moving);

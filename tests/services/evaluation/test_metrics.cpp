@@ -69,6 +69,15 @@ TEST(Metrics, NothingMatchedIsAnErrorNotAZero) {
   EXPECT_THROW(relations_error(ref, {}), std::invalid_argument);
 }
 
+TEST(Metrics, CompareTrajectoriesPairsByTimeAndReportsTheLargestDifference) {
+  const Trajectory a = {{0, {0, 0, 0}}, {100, {1, 0, 3.1}}, {200, {2, 0, 0}}};
+  Trajectory b = {{0, {0, 0, 0}}, {100, {1, 0.25, -3.1}}, {300, {3, 0, 0}}};
+  const auto d = compare_trajectories(a, b);
+  EXPECT_EQ(d.unpaired, 2u) << "200 and 300 have no partner";
+  EXPECT_NEAR(d.largest, 0.25, 1e-12) << "theta 3.1 against -3.1 is 0.08 rad apart, wrapped";
+  EXPECT_EQ(compare_trajectories(a, a).largest, 0.0);
+}
+
 TEST(Metrics, AteAlignsARigidlyMovedCopyToZero) {
   const auto ref = path();
   Trajectory moved = ref;
