@@ -1,9 +1,9 @@
 // base.watchdog_stop_ms: time from the last velocity command a sender published to the zero
 // velocity reaching the ODrive, through the real slamnav-base process, LCM and the emulator.
 #include <algorithm>
-#include <optional>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <vector>
 
 #include "bench_support.hpp"
@@ -26,7 +26,8 @@ int main() {
   slamnav::emulators::OdriveEmulator odrive(link);
   const std::string url = slamnav::testing::loopback_lcm_url();
   slamnav::LcmNode node("bench", url);
-  slamnav::testing::ChildProcess base({SLAMNAV_BASE_BIN, "--device", link, "--lcm-url", url, "--log-level", "warn"});
+  slamnav::testing::ChildProcess base(
+      {SLAMNAV_BASE_BIN, "--device", link, "--lcm-url", url, "--log-level", "warn"});
 
   auto spin_for = [&](double seconds) {
     const int64_t until = slamnav::monotonic_us() + static_cast<int64_t>(seconds * 1e6);
@@ -51,7 +52,9 @@ int main() {
     // The first zero velocity the ODrive got for the left axis after the last command.
     std::optional<int64_t> zero_at;
     const int64_t deadline = last + 2'000'000;
-    while (slamnav::monotonic_us() < deadline && !(zero_at = odrive.first_command_after(0, last, 0.0))) node.spin_once(2);
+    while (slamnav::monotonic_us() < deadline &&
+           !(zero_at = odrive.first_command_after(0, last, 0.0)))
+      node.spin_once(2);
     if (zero_at) stops_ms.push_back((*zero_at - last) / 1000.0);
   }
   base.stop(SIGTERM);
@@ -64,6 +67,7 @@ int main() {
   std::printf("%-28s %10.1f %10.1f %10.1f\n", "last command -> zero", stops_ms.front(),
               stops_ms[stops_ms.size() / 2], stops_ms.back());
   slamnav::bench::report_figure("base.watchdog_stop_ms", stops_ms.back(), "ms");
-  slamnav::bench::report_figure("base.watchdog_stop_ms_median", stops_ms[stops_ms.size() / 2], "ms");
+  slamnav::bench::report_figure("base.watchdog_stop_ms_median", stops_ms[stops_ms.size() / 2],
+                                "ms");
   return 0;
 }

@@ -47,7 +47,8 @@ BENCHMARK(BM_WorldToCell);
 int main(int argc, char** argv) {
   const auto ns = slamnav::bench::run_benchmarks(argc, argv);
   auto figure = [&](const char* bench, const char* name) {
-    if (auto it = ns.find(bench); it != ns.end()) slamnav::bench::report_figure(name, it->second, "ns");
+    if (auto it = ns.find(bench); it != ns.end())
+      slamnav::bench::report_figure(name, it->second, "ns");
   };
   figure("BM_PoseCompose", "common.pose_compose_ns");
   figure("BM_TransformScan650", "common.transform_scan650_ns");

@@ -39,8 +39,10 @@ int main() {
   }
   const double median = bench::median(ms);
   const double worst = *std::max_element(ms.begin(), ms.end());
-  std::printf("MPC: %zu steps (%d x %d candidates, horizon %d): median %.4f ms, max %.4f ms; circle RMS %.2f mm\n", ms.size(),
-              c.v_samples, c.omega_samples, c.horizon, median, worst, std::sqrt(sum2 / n) * 1e3);
+  std::printf(
+      "MPC: %zu steps (%d x %d candidates, horizon %d): median %.4f ms, max %.4f ms; circle RMS "
+      "%.2f mm\n",
+      ms.size(), c.v_samples, c.omega_samples, c.horizon, median, worst, std::sqrt(sum2 / n) * 1e3);
   bench::report_figure("controller.mpc_step_ms", median, "ms");
   bench::report_figure("controller.circle_rms_mm", std::sqrt(sum2 / n) * 1e3, "mm");
   return 0;

@@ -7,9 +7,9 @@
 
 #include "bench_support.hpp"
 #include "corner_extractor.hpp"
+#include "ideal_scan.hpp"
 #include "landmark_slam.hpp"
 #include "slamnav/common/process_stats.hpp"
-#include "ideal_scan.hpp"
 #include "world.hpp"
 
 namespace {
@@ -45,7 +45,8 @@ void filter(const std::string& method, int particles) {
   c.particles = particles;
   auto slam = make_landmark_slam(c);
   std::vector<Eigen::Vector2d> marks;
-  for (int i = 0; i < 16; ++i) marks.push_back({5.0 * std::cos(i * M_PI / 8), 5.0 * std::sin(i * M_PI / 8)});
+  for (int i = 0; i < 16; ++i)
+    marks.push_back({5.0 * std::cos(i * M_PI / 8), 5.0 * std::sin(i * M_PI / 8)});
   std::mt19937 rng(5);
   std::normal_distribution<double> g(0.0, 1.0);
   Pose2 truth(0.0, -3.5, 0.0), odometry;
@@ -73,8 +74,9 @@ void filter(const std::string& method, int particles) {
     observations += obs.size();
   }
   const double ms_per_obs = seconds * 1e3 / static_cast<double>(observations);
-  std::printf("%-10s %3d particles: %zu observations, %.4f ms per observation, %zu landmarks mapped\n", method.c_str(),
-              particles, observations, ms_per_obs, slam->landmarks().size());
+  std::printf(
+      "%-10s %3d particles: %zu observations, %.4f ms per observation, %zu landmarks mapped\n",
+      method.c_str(), particles, observations, ms_per_obs, slam->landmarks().size());
   bench::report_figure("landmarks." + method + "_ms_per_obs", ms_per_obs, "ms");
 }
 

@@ -21,7 +21,8 @@ std::vector<uint8_t> one_second_of_ultra() {
   std::vector<uint8_t> out;
   const int capsules = kSamplesPerSecond / 96;
   auto distance = [](int i) {
-    return static_cast<uint32_t>(3000 + 2000 * std::sin(i * 2 * M_PI * kRotationHz / kSamplesPerSecond * 4));
+    return static_cast<uint32_t>(
+        3000 + 2000 * std::sin(i * 2 * M_PI * kRotationHz / kSamplesPerSecond * 4));
   };
   for (int c = 0; c < capsules; ++c) {
     uint32_t d[96];
@@ -62,7 +63,8 @@ int main(int argc, char** argv) {
   if (auto it = ns.find("BM_ParseAndAssembleOneSecond"); it != ns.end()) {
     // CPU time to process one second of data, as a share of one core.
     slamnav::bench::report_figure("lidar.parse_cpu_pct", it->second / 1e9 * 100.0, "%");
-    slamnav::bench::report_figure("lidar.parse_ns_per_sample", it->second / kSamplesPerSecond, "ns");
+    slamnav::bench::report_figure("lidar.parse_ns_per_sample", it->second / kSamplesPerSecond,
+                                  "ns");
   }
   return 0;
 }

@@ -10,10 +10,10 @@
 #include <random>
 
 #include "bench_support.hpp"
+#include "ideal_scan.hpp"
 #include "mapper.hpp"
 #include "readers.hpp"
 #include "slamnav/common/process_stats.hpp"
-#include "ideal_scan.hpp"
 #include "world.hpp"
 
 namespace {
@@ -42,7 +42,8 @@ Result run_matcher(const std::string& name, const ScanMap& map, const std::vecto
   c.matcher = name;
   auto matcher = mapper::make_matcher(c);
   Result r;
-  matcher->match(map, queries.front().points, queries.front().guess);  // builds PCL's k-d tree outside the timing
+  matcher->match(map, queries.front().points,
+                 queries.front().guess);  // builds PCL's k-d tree outside the timing
   for (const auto& q : queries) {
     const int64_t t0 = monotonic_us();
     const auto m = matcher->match(map, q.points, q.guess);
@@ -63,7 +64,8 @@ Pose2 perturbed(const Pose2& p, std::mt19937& rng) {
 sim::World four_offices() {
   const sim::World office = sim::office_world();
   sim::World w = office;
-  for (const Eigen::Vector2d& shift : {Eigen::Vector2d(31.0, 0.0), Eigen::Vector2d(0.0, 31.0), Eigen::Vector2d(31.0, 31.0)}) {
+  for (const Eigen::Vector2d& shift :
+       {Eigen::Vector2d(31.0, 0.0), Eigen::Vector2d(0.0, 31.0), Eigen::Vector2d(31.0, 31.0)}) {
     for (auto s : office.segments) {
       s.a += shift;
       s.b += shift;
@@ -78,7 +80,8 @@ sim::World four_offices() {
 }
 
 // The world mapped from true poses every 0.5 m wherever the robot fits.
-ScanMap office_reference(const sim::World& world, std::vector<Pose2>& free_poses, std::mt19937& rng) {
+ScanMap office_reference(const sim::World& world, std::vector<Pose2>& free_poses,
+                         std::mt19937& rng) {
   MapperConfig c;
   mapper::Mapper helper(c);
   ScanMap map(c.map);
@@ -98,10 +101,12 @@ ScanMap office_reference(const sim::World& world, std::vector<Pose2>& free_poses
 }
 
 void report_pair(const std::string& label, const Result& ours, const Result& pcl, bool headline) {
-  std::printf("%-10s %-8s %9.3f %9.3f %9.2f %9.2f %9.1f\n", label.c_str(), "icp", median(ours.ms), percentile(ours.ms, 0.95),
-              median(ours.error_mm), percentile(ours.error_mm, 0.95), median(ours.error_mdeg));
-  std::printf("%-10s %-8s %9.3f %9.3f %9.2f %9.2f %9.1f\n", label.c_str(), "icp-pcl", median(pcl.ms), percentile(pcl.ms, 0.95),
-              median(pcl.error_mm), percentile(pcl.error_mm, 0.95), median(pcl.error_mdeg));
+  std::printf("%-10s %-8s %9.3f %9.3f %9.2f %9.2f %9.1f\n", label.c_str(), "icp", median(ours.ms),
+              percentile(ours.ms, 0.95), median(ours.error_mm), percentile(ours.error_mm, 0.95),
+              median(ours.error_mdeg));
+  std::printf("%-10s %-8s %9.3f %9.3f %9.2f %9.2f %9.1f\n", label.c_str(), "icp-pcl",
+              median(pcl.ms), percentile(pcl.ms, 0.95), median(pcl.error_mm),
+              percentile(pcl.error_mm, 0.95), median(pcl.error_mdeg));
   const std::string prefix = headline ? "mapper." : "mapper." + label + ".";
   bench::report_figure(prefix + "icp_ms_median", median(ours.ms), "ms");
   bench::report_figure(prefix + "icp_pcl_ms_median", median(pcl.ms), "ms");
@@ -114,9 +119,10 @@ void simulated(std::mt19937& rng) {
   const auto world = four_offices();
   std::vector<Pose2> free_poses;
   const ScanMap map = office_reference(world, free_poses, rng);
-  std::printf("simulated offices: reference cloud of %zu points, %.1f MB of map\n", map.reference_size(),
-              static_cast<double>(map.memory_bytes()) / 1e6);
-  bench::report_figure("mapper.reference_points", static_cast<double>(map.reference_size()), "points");
+  std::printf("simulated offices: reference cloud of %zu points, %.1f MB of map\n",
+              map.reference_size(), static_cast<double>(map.memory_bytes()) / 1e6);
+  bench::report_figure("mapper.reference_points", static_cast<double>(map.reference_size()),
+                       "points");
   MapperConfig c;
   mapper::Mapper helper(c);
   std::vector<Query> queries;
@@ -126,9 +132,11 @@ void simulated(std::mt19937& rng) {
     const Pose2& base = free_poses[pick(rng)];
     const Pose2 truth(base.x + shift(rng), base.y + shift(rng), heading(rng));
     if (world.clearance(truth.translation()) < 0.3) continue;
-    queries.push_back({helper.scan_points(scan_of(world, truth, rng)), truth, perturbed(truth, rng)});
+    queries.push_back(
+        {helper.scan_points(scan_of(world, truth, rng)), truth, perturbed(truth, rng)});
   }
-  report_pair("simulated", run_matcher("icp", map, queries), run_matcher("icp-pcl", map, queries), true);
+  report_pair("simulated", run_matcher("icp", map, queries), run_matcher("icp-pcl", map, queries),
+              true);
 }
 
 void real(const std::string& datasets, std::mt19937& rng) {
@@ -148,8 +156,10 @@ void real(const std::string& datasets, std::mt19937& rng) {
     queries.push_back({std::move(points), pose, perturbed(pose, rng)});
   }
   map.refresh_normals();
-  std::printf("intel (real): %zu scans against a reference cloud of %zu points\n", queries.size(), map.reference_size());
-  report_pair("intel", run_matcher("icp", map, queries), run_matcher("icp-pcl", map, queries), false);
+  std::printf("intel (real): %zu scans against a reference cloud of %zu points\n", queries.size(),
+              map.reference_size());
+  report_pair("intel", run_matcher("icp", map, queries), run_matcher("icp-pcl", map, queries),
+              false);
 }
 
 // The full update per scan (prior, deskew, match, map update with ray clearing) along a drive
@@ -170,9 +180,11 @@ void scan_total(std::mt19937& rng) {
     m.on_scan(scan);
     ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
   }
-  std::printf("\nper-scan update along the corridor: median %.3f ms, p95 %.3f ms, max %.3f ms; map %.1f MB, %zu points\n",
-              median(ms), percentile(ms, 0.95), *std::max_element(ms.begin(), ms.end()),
-              static_cast<double>(m.map().memory_bytes()) / 1e6, m.map().reference_size());
+  std::printf(
+      "\nper-scan update along the corridor: median %.3f ms, p95 %.3f ms, max %.3f ms; map %.1f "
+      "MB, %zu points\n",
+      median(ms), percentile(ms, 0.95), *std::max_element(ms.begin(), ms.end()),
+      static_cast<double>(m.map().memory_bytes()) / 1e6, m.map().reference_size());
   bench::report_figure("mapper.scan_total_ms_median", median(ms), "ms");
 }
 
@@ -181,7 +193,8 @@ void scan_total(std::mt19937& rng) {
 int main(int argc, char** argv) {
   const std::string datasets = argc > 1 ? argv[1] : SLAMNAV_DATASETS;
   std::mt19937 rng(7);
-  std::printf("%-10s %-8s %9s %9s %9s %9s %9s\n", "scans", "matcher", "ms_med", "ms_p95", "err_mm", "err_p95", "mdeg_med");
+  std::printf("%-10s %-8s %9s %9s %9s %9s %9s\n", "scans", "matcher", "ms_med", "ms_p95", "err_mm",
+              "err_p95", "mdeg_med");
   simulated(rng);
   real(datasets, rng);
   scan_total(rng);

@@ -25,7 +25,8 @@ OccupancyMap office_pathing_map() {
       std::vector<Eigen::Vector2d> points;
       for (int i = 0; i < 650; ++i) {
         const double a = 2.0 * M_PI * i / 650;
-        if (const auto r = world.cast({x, y}, a, 25.0)) points.emplace_back(x + *r * std::cos(a), y + *r * std::sin(a));
+        if (const auto r = world.cast({x, y}, a, 25.0))
+          points.emplace_back(x + *r * std::cos(a), y + *r * std::sin(a));
       }
       for (int k = 0; k < 5; ++k) map.integrate({x, y}, points, true);  // five looks: obstacles
     }
@@ -34,7 +35,8 @@ OccupancyMap office_pathing_map() {
 }
 
 // A grid of the map, for a first plan that allocates the planner's search arrays.
-const planner::PlanningGrid& grid_for_warmup(const OccupancyMap& map, const planner::PlannerConfig& config) {
+const planner::PlanningGrid& grid_for_warmup(const OccupancyMap& map,
+                                             const planner::PlannerConfig& config) {
   static planner::PlanningGrid grid(config);
   grid.set_map(map);
   return grid;
@@ -56,7 +58,8 @@ int main() {
   const OccupancyMap pathing = office_pathing_map();
   size_t blocked = 0;
   for (const auto v : pathing.cells()) blocked += v == kCellOccupied;
-  std::printf("office pathing map: %d x %d cells, %zu blocked\n", pathing.geometry().width(), pathing.geometry().height(), blocked);
+  std::printf("office pathing map: %d x %d cells, %zu blocked\n", pathing.geometry().width(),
+              pathing.geometry().height(), blocked);
 
   planner::CostMap cost(7);
   const double full = time_ms([&] { cost.compute(pathing); }, 5);
@@ -64,15 +67,18 @@ int main() {
   OccupancyMap changed = pathing;
   const Cell at = pathing.geometry().world_to_cell({12.0, 15.0});
   fill_disc(changed, at, 10, kCellOccupied);
-  const double update = time_ms([&] { cost.update(changed, at.col - 10, at.row - 10, at.col + 10, at.row + 10); }, 20);
+  const double update = time_ms(
+      [&] { cost.update(changed, at.col - 10, at.row - 10, at.col + 10, at.row + 10); }, 20);
   std::printf("cost map: full %.3f ms, update after one scan %.3f ms\n", full, update);
   slamnav::bench::report_figure("planner.costmap_full_ms", full, "ms");
   slamnav::bench::report_figure("planner.costmap_update_ms", update, "ms");
-  slamnav::bench::report_figure("planner.pathing_blocked_cells", static_cast<double>(blocked), "cells");
+  slamnav::bench::report_figure("planner.pathing_blocked_cells", static_cast<double>(blocked),
+                                "cells");
 
   planner::PlannerConfig config;
   config.unknown_passable = false;  // the driving stage: known free space only
-  if (const char* w = std::getenv("SLAMNAV_HEURISTIC_WEIGHT")) config.heuristic_weight = std::atof(w);
+  if (const char* w = std::getenv("SLAMNAV_HEURISTIC_WEIGHT"))
+    config.heuristic_weight = std::atof(w);
   if (const char* b = std::getenv("SLAMNAV_COARSE_BLOCK")) config.coarse_block = std::atoi(b);
   if (const char* n = std::getenv("SLAMNAV_RRT_ITERATIONS")) config.rrt_iterations = std::atoi(n);
   if (const char* st = std::getenv("SLAMNAV_RRT_STEP")) config.rrt_step = std::atof(st);
@@ -81,11 +87,13 @@ int main() {
     const char* name;
     Eigen::Vector2d from, to;
   };
-  const std::vector<Pair> pairs = {{"far", {2.0, 2.0}, {28.0, 28.0}},
-                                   {"mid", {2.0, 15.0}, {20.0, 5.0}},
-                                   {"near", {5.0, 15.0}, {7.0, 14.0}},
-                                   {"unreachable", {2.0, 15.0}, {2.3, 3.4}}};  // inside a desk: never seen
-  std::printf("\n%-12s %-16s %9s %9s %8s %s\n", "pair", "planner", "ms", "length_m", "expanded", "result");
+  const std::vector<Pair> pairs = {
+      {"far", {2.0, 2.0}, {28.0, 28.0}},
+      {"mid", {2.0, 15.0}, {20.0, 5.0}},
+      {"near", {5.0, 15.0}, {7.0, 14.0}},
+      {"unreachable", {2.0, 15.0}, {2.3, 3.4}}};  // inside a desk: never seen
+  std::printf("\n%-12s %-16s %9s %9s %8s %s\n", "pair", "planner", "ms", "length_m", "expanded",
+              "result");
   planner::PlannerConfig exact = config;
   exact.coarse_block = 0;  // A*+ with the octile heuristic alone: optimal, the reference
   struct Variant {
@@ -94,11 +102,12 @@ int main() {
     const planner::PlannerConfig& config;
     const char* figure;
   };
-  const std::vector<Variant> variants = {{"astar", "astar", config, "planner.astar_ms_max"},
-                                         {"astar_plus", "astar_plus", config, "planner.astar_plus_ms_max"},
-                                         {"astar_plus_exact", "astar_plus", exact, "planner.astar_plus_exact_ms_max"},
-                                         {"rrt_star", "rrt_star", config, "planner.rrt_star_ms_max"},
-                                         {"phi_star", "phi_star", config, "planner.phi_star_ms_max"}};
+  const std::vector<Variant> variants = {
+      {"astar", "astar", config, "planner.astar_ms_max"},
+      {"astar_plus", "astar_plus", config, "planner.astar_plus_ms_max"},
+      {"astar_plus_exact", "astar_plus", exact, "planner.astar_plus_exact_ms_max"},
+      {"rrt_star", "rrt_star", config, "planner.rrt_star_ms_max"},
+      {"phi_star", "phi_star", config, "planner.phi_star_ms_max"}};
   for (const auto& v : variants) {
     auto p = planner::make_planner(v.planner, v.config);
     planner::PlanningGrid grid(v.config);
@@ -106,7 +115,8 @@ int main() {
     double worst = 0.0;
     for (const auto& pair : pairs) {
       planner::PlanResult r;
-      const double ms = time_ms([&] { r = p->plan(grid, pair.from, pair.to); }, v.planner == "rrt_star" || v.planner == "phi_star" ? 1 : 5);
+      const double ms = time_ms([&] { r = p->plan(grid, pair.from, pair.to); },
+                                v.planner == "rrt_star" || v.planner == "phi_star" ? 1 : 5);
       worst = std::max(worst, ms);
       std::printf("%-12s %-16s %9.3f %9.2f %8zu %s\n", pair.name, v.label, ms, r.length, r.expanded,
                   r.found ? "path" : r.reason.c_str());
@@ -116,7 +126,8 @@ int main() {
   // The guide's block table is built once per map, by the first A*+ plan on it: that plan's time.
   {
     auto p = planner::make_planner("astar_plus", config);
-    p->plan(grid_for_warmup(pathing, config), pairs[2].from, pairs[2].to);  // the search arrays, allocated once
+    p->plan(grid_for_warmup(pathing, config), pairs[2].from,
+            pairs[2].to);  // the search arrays, allocated once
     planner::PlanningGrid fresh(config);
     fresh.set_map(pathing);
     const int64_t t0 = monotonic_us();
@@ -138,9 +149,15 @@ int main() {
     grid.set_map(with_blob);
     planner::PlanResult again, fresh;
     const double replan = time_ms([&] { again = phi->plan(grid, along(1.0), pairs[0].to); }, 1);
-    const double scratch = time_ms([&] { fresh = planner::make_planner("phi_star", config)->plan(grid, along(1.0), pairs[0].to); }, 1);
-    std::printf("phi_star replan after a blockage: %.3f ms, %zu expanded, %.2f m (a new search: %.3f ms, %zu expanded, %.2f m)\n", replan,
-                again.expanded, again.length, scratch, fresh.expanded, fresh.length);
+    const double scratch = time_ms(
+        [&] {
+          fresh = planner::make_planner("phi_star", config)->plan(grid, along(1.0), pairs[0].to);
+        },
+        1);
+    std::printf(
+        "phi_star replan after a blockage: %.3f ms, %zu expanded, %.2f m (a new search: %.3f ms, "
+        "%zu expanded, %.2f m)\n",
+        replan, again.expanded, again.length, scratch, fresh.expanded, fresh.length);
     slamnav::bench::report_figure("planner.phi_star_replan_ms", replan, "ms");
   }
   return 0;

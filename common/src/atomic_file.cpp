@@ -9,9 +9,12 @@
 
 namespace slamnav {
 
-void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string& tmp)>& write) {
   const std::filesystem::path target(path);
-  const std::string tmp = (target.parent_path() / (target.stem().string() + ".tmp" + target.extension().string())).string();
+  const std::string tmp =
+      (target.parent_path() / (target.stem().string() + ".tmp" + target.extension().string()))
+          .string();
   try {
     write(tmp);
   } catch (...) {
@@ -20,7 +23,8 @@ void write_atomically(const std::string& path, const std::function<void(const st
     throw;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    throw std::runtime_error(path + ": cannot rename " + tmp + " into place: " + std::strerror(errno));
+    throw std::runtime_error(path + ": cannot rename " + tmp +
+                             " into place: " + std::strerror(errno));
   }
 }
 

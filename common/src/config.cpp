@@ -26,7 +26,8 @@ std::string mark_prefix(const std::string& file, const YAML::Node& node) {
 Loader::Loader(YAML::Node node, std::string file, std::string prefix)
     : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
-void Loader::fail(const YAML::Node& where, const std::string& key, const std::string& reason) const {
+void Loader::fail(const YAML::Node& where, const std::string& key,
+                  const std::string& reason) const {
   const YAML::Node& anchor = where ? where : node_;
   throw ConfigError(detail::mark_prefix(file_, anchor) + ": " + full_key(key) + ": " + reason);
 }
@@ -46,7 +47,8 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) +
+                      ": not valid YAML: " + e.msg);
   }
 }
 

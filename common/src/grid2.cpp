@@ -25,7 +25,8 @@ Cell GridGeometry::world_to_cell(const Eigen::Vector2d& point) const {
 }
 
 Eigen::Vector2d GridGeometry::cell_center(const Cell& cell) const {
-  return {origin_.x() + (cell.col + 0.5) * resolution_, origin_.y() + (cell.row + 0.5) * resolution_};
+  return {origin_.x() + (cell.col + 0.5) * resolution_,
+          origin_.y() + (cell.row + 0.5) * resolution_};
 }
 
 }  // namespace slamnav

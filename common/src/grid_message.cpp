@@ -6,7 +6,8 @@
 
 namespace slamnav {
 
-occupancy_grid_t to_message(const OccupancyMap& map, const std::string& kind, int64_t utime, bool compress) {
+occupancy_grid_t to_message(const OccupancyMap& map, const std::string& kind, int64_t utime,
+                            bool compress) {
   const GridGeometry& g = map.geometry();
   occupancy_grid_t msg;
   msg.utime = utime;
@@ -20,7 +21,8 @@ occupancy_grid_t to_message(const OccupancyMap& map, const std::string& kind, in
   if (compress) {
     uLongf size = compressBound(static_cast<uLong>(cells.size()));
     msg.data.resize(size);
-    if (compress2(msg.data.data(), &size, cells.data(), static_cast<uLong>(cells.size()), Z_BEST_SPEED) != Z_OK) {
+    if (compress2(msg.data.data(), &size, cells.data(), static_cast<uLong>(cells.size()),
+                  Z_BEST_SPEED) != Z_OK) {
       throw std::runtime_error("occupancy_grid_t: zlib compression failed");
     }
     msg.data.resize(size);
@@ -35,21 +37,29 @@ occupancy_grid_t to_message(const OccupancyMap& map, const std::string& kind, in
 
 OccupancyMap from_message(const occupancy_grid_t& msg) {
   if (msg.width <= 0 || msg.height <= 0 || !(msg.resolution > 0.0f)) {
-    throw std::invalid_argument("occupancy_grid_t: size " + std::to_string(msg.width) + " x " + std::to_string(msg.height) +
-                                " at resolution " + std::to_string(msg.resolution) + " is not a grid");
+    throw std::invalid_argument("occupancy_grid_t: size " + std::to_string(msg.width) + " x " +
+                                std::to_string(msg.height) + " at resolution " +
+                                std::to_string(msg.resolution) + " is not a grid");
   }
-  if (msg.ndata != static_cast<int32_t>(msg.data.size())) throw std::invalid_argument("occupancy_grid_t: ndata disagrees with data");
-  OccupancyMap map(GridGeometry(msg.resolution, {msg.origin_x, msg.origin_y}, msg.width, msg.height), kCellUnknown);
+  if (msg.ndata != static_cast<int32_t>(msg.data.size()))
+    throw std::invalid_argument("occupancy_grid_t: ndata disagrees with data");
+  OccupancyMap map(
+      GridGeometry(msg.resolution, {msg.origin_x, msg.origin_y}, msg.width, msg.height),
+      kCellUnknown);
   auto& cells = map.cells();
   if (msg.encoding == occupancy_grid_t::ENCODING_RAW) {
-    if (msg.data.size() != cells.size()) throw std::invalid_argument("occupancy_grid_t: raw data is not width * height bytes");
+    if (msg.data.size() != cells.size())
+      throw std::invalid_argument("occupancy_grid_t: raw data is not width * height bytes");
     cells = msg.data;
   } else if (msg.encoding == occupancy_grid_t::ENCODING_ZLIB) {
     uLongf size = static_cast<uLongf>(cells.size());
-    const int rc = uncompress(cells.data(), &size, msg.data.data(), static_cast<uLong>(msg.data.size()));
-    if (rc != Z_OK || size != cells.size()) throw std::invalid_argument("occupancy_grid_t: corrupt zlib data or wrong size");
+    const int rc =
+        uncompress(cells.data(), &size, msg.data.data(), static_cast<uLong>(msg.data.size()));
+    if (rc != Z_OK || size != cells.size())
+      throw std::invalid_argument("occupancy_grid_t: corrupt zlib data or wrong size");
   } else {
-    throw std::invalid_argument("occupancy_grid_t: unknown encoding " + std::to_string(msg.encoding));
+    throw std::invalid_argument("occupancy_grid_t: unknown encoding " +
+                                std::to_string(msg.encoding));
   }
   return map;
 }

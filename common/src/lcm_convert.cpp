@@ -23,7 +23,8 @@ laser_scan_t to_message(const LaserScan& scan) {
 
 LaserScan from_message(const laser_scan_t& msg) {
   const auto n = static_cast<size_t>(msg.nsamples);
-  if (msg.nsamples < 0 || msg.ranges.size() != n || msg.angles.size() != n || msg.quality.size() != n) {
+  if (msg.nsamples < 0 || msg.ranges.size() != n || msg.angles.size() != n ||
+      msg.quality.size() != n) {
     throw std::invalid_argument("laser_scan_t: nsamples " + std::to_string(msg.nsamples) +
                                 " disagrees with the arrays");
   }

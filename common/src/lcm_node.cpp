@@ -4,13 +4,13 @@
 #include <sys/select.h>
 #include <unistd.h>
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
 #include <cstring>
-#include <spdlog/spdlog.h>
 #include <stdexcept>
 
 #include "slamnav/common/channels.hpp"
@@ -21,7 +21,9 @@ namespace {
 
 std::atomic<bool> g_signal_stop{false};
 
-void handle_stop_signal(int) { g_signal_stop = true; }
+void handle_stop_signal(int) {
+  g_signal_stop = true;
+}
 
 constexpr int64_t kStatusPeriodUs = 1000000;
 // Longest wait in one select: bounds how late a stop request or timer is noticed.
@@ -72,8 +74,10 @@ LcmNode::~LcmNode() = default;
 
 void LcmNode::add_raw_subscription(const std::string& channel,
                                    std::function<void(const lcm::ReceiveBuffer*)> handler) {
-  subscriptions_.push_back(std::make_unique<RawSubscription>(RawSubscription{this, std::move(handler)}));
-  lcm::Subscription* sub = lcm_.subscribeFunction(channel, &RawSubscription::dispatch, subscriptions_.back().get());
+  subscriptions_.push_back(
+      std::make_unique<RawSubscription>(RawSubscription{this, std::move(handler)}));
+  lcm::Subscription* sub =
+      lcm_.subscribeFunction(channel, &RawSubscription::dispatch, subscriptions_.back().get());
   // LCM keeps 30 unhandled messages per subscription and drops the rest. Odometry at 50 Hz in a
   // simulation at 10x is 500 a second: a 60 ms stall (a map publish) lost odometry and the
   // mapper's priors with it. Keep a few seconds' worth.
@@ -86,7 +90,9 @@ void LcmNode::every(double period_s, std::function<void()> fn) {
   timers_.push_back({period_us, now_utime() + period_us, std::move(fn)});
 }
 
-void LcmNode::on_shutdown(std::function<void()> fn) { shutdown_hooks_.push_back(std::move(fn)); }
+void LcmNode::on_shutdown(std::function<void()> fn) {
+  shutdown_hooks_.push_back(std::move(fn));
+}
 
 void LcmNode::watch_fd(int fd, std::function<void()> on_readable) {
   unwatch_fd(fd);
@@ -107,8 +113,8 @@ void LcmNode::report_error(const std::string& message) {
 
 void LcmNode::report_decode_error(const std::string& channel, const char* type, uint32_t bytes) {
   ++error_count_;
-  last_error_ = "channel " + channel + ": " + std::to_string(bytes) +
-                " bytes that are not a valid " + type;
+  last_error_ =
+      "channel " + channel + ": " + std::to_string(bytes) + " bytes that are not a valid " + type;
   // A wrong sender floods: log the first and then every 100th.
   if (error_count_ == 1 || error_count_ % 100 == 0) {
     spdlog::warn("{} (errors so far: {})", last_error_, error_count_);
@@ -156,9 +162,10 @@ service_status_t LcmNode::make_status() {
   s.pid = static_cast<int32_t>(getpid());
   s.state = state_;
   s.loops = loops_;
-  s.loop_ms_mean = loops_in_period_ > 0
-                       ? static_cast<float>(loop_us_sum_ / static_cast<double>(loops_in_period_) / 1e3)
-                       : 0.0f;
+  s.loop_ms_mean =
+      loops_in_period_ > 0
+          ? static_cast<float>(loop_us_sum_ / static_cast<double>(loops_in_period_) / 1e3)
+          : 0.0f;
   s.loop_ms_max = static_cast<float>(loop_us_max_ / 1e3);
   s.cpu_pct = static_cast<float>(cpu_.sample());
   s.rss_mb = static_cast<float>(resident_mb());
@@ -223,9 +230,13 @@ int LcmNode::run() {
   return 0;
 }
 
-void LcmNode::request_stop() { stop_ = true; }
+void LcmNode::request_stop() {
+  stop_ = true;
+}
 
-bool LcmNode::stop_requested() const { return stop_ || g_signal_stop; }
+bool LcmNode::stop_requested() const {
+  return stop_ || g_signal_stop;
+}
 
 void LcmNode::install_signal_handlers() {
   struct sigaction action {};

@@ -38,7 +38,8 @@ OccupancyMap load_map(const std::string& yaml_path) {
   const auto resolution = required<double>(yaml, "resolution", yaml_path);
   const auto origin = required<std::vector<double>>(yaml, "origin", yaml_path);
   if (origin.size() != 3) throw std::runtime_error(yaml_path + ": origin must be [x, y, yaw]");
-  if (std::abs(origin[2]) > 1e-9) throw std::runtime_error(yaml_path + ": a rotated origin (yaw != 0) is not supported");
+  if (std::abs(origin[2]) > 1e-9)
+    throw std::runtime_error(yaml_path + ": a rotated origin (yaw != 0) is not supported");
   const bool negate = yaml["negate"] ? yaml["negate"].as<int>() != 0 : false;
   const double occupied = yaml["occupied_thresh"] ? yaml["occupied_thresh"].as<double>() : 0.65;
   const double free = yaml["free_thresh"] ? yaml["free_thresh"].as<double>() : 0.196;
@@ -46,14 +47,17 @@ OccupancyMap load_map(const std::string& yaml_path) {
   const auto image_path = (std::filesystem::path(yaml_path).parent_path() / image_name).string();
   const cv::Mat image = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
   if (image.empty()) throw std::runtime_error(image_path + ": cannot read the map image");
-  OccupancyMap map(GridGeometry(resolution, {origin[0], origin[1]}, image.cols, image.rows), kCellUnknown);
+  OccupancyMap map(GridGeometry(resolution, {origin[0], origin[1]}, image.cols, image.rows),
+                   kCellUnknown);
   for (int r = 0; r < image.rows; ++r) {
     for (int c = 0; c < image.cols; ++c) {
       const double value = image.at<uint8_t>(r, c) / 255.0;
       const double p = negate ? value : 1.0 - value;  // map_server: dark = occupied
       uint8_t cell = kCellUnknown;
-      if (p > occupied) cell = kCellOccupied;
-      else if (p < free) cell = kCellFree;
+      if (p > occupied)
+        cell = kCellOccupied;
+      else if (p < free)
+        cell = kCellFree;
       map.at({c, image.rows - 1 - r}) = cell;  // image row 0 is the top (largest y)
     }
   }
@@ -67,7 +71,9 @@ void save_map(const OccupancyMap& map, const std::string& stem, const MapFileOpt
     for (int c = 0; c < g.width(); ++c) {
       const uint8_t cell = map.at({c, g.height() - 1 - r});
       // map_server's trinary look: occupied black, free white, unknown grey.
-      image.at<uint8_t>(r, c) = cell == kCellUnknown ? 205 : static_cast<uint8_t>(std::lround(255.0 * (1.0 - cell / 100.0)));
+      image.at<uint8_t>(r, c) =
+          cell == kCellUnknown ? 205
+                               : static_cast<uint8_t>(std::lround(255.0 * (1.0 - cell / 100.0)));
     }
   }
   const std::string png = stem + ".png";
@@ -78,7 +84,8 @@ void save_map(const OccupancyMap& map, const std::string& stem, const MapFileOpt
   yaml << "image: " << std::filesystem::path(png).filename().string() << "\n"
        << "resolution: " << g.resolution() << "\n"
        << "origin: [" << g.origin().x() << ", " << g.origin().y() << ", 0.0]\n"
-       << "negate: 0\noccupied_thresh: " << options.occupied_thresh << "\nfree_thresh: " << options.free_thresh << "\n";
+       << "negate: 0\noccupied_thresh: " << options.occupied_thresh
+       << "\nfree_thresh: " << options.free_thresh << "\n";
   write_text_atomically(stem + ".yaml", yaml.str());
 }
 

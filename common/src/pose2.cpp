@@ -24,7 +24,9 @@ Pose2 Pose2::inverse() const {
   return {-c * x - s * y, s * x - c * y, wrap_angle(-theta)};
 }
 
-Eigen::Matrix2d Pose2::rotation() const { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
+Eigen::Matrix2d Pose2::rotation() const {
+  return Eigen::Rotation2Dd(theta).toRotationMatrix();
+}
 
 Eigen::Matrix3d Pose2::matrix() const {
   Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
@@ -43,7 +45,9 @@ Eigen::Vector2d Pose2::transform(const Eigen::Vector2d& point) const {
   return {x + c * point.x() - s * point.y(), y + s * point.x() + c * point.y()};
 }
 
-Pose2 between(const Pose2& from, const Pose2& to) { return from.inverse() * to; }
+Pose2 between(const Pose2& from, const Pose2& to) {
+  return from.inverse() * to;
+}
 
 Pose2 interpolate(const Pose2& a, const Pose2& b, double t) {
   const double dtheta = wrap_angle(b.theta - a.theta);

@@ -18,7 +18,9 @@ void PoseExtrapolator::add_estimate(int64_t utime, const Pose2& map_pose) {
   if (!odometry_.empty()) anchor();
 }
 
-void PoseExtrapolator::anchor() { map_from_odom_ = estimate_ * odometry_.at(*estimate_utime_)->inverse(); }
+void PoseExtrapolator::anchor() {
+  map_from_odom_ = estimate_ * odometry_.at(*estimate_utime_)->inverse();
+}
 
 std::optional<Pose2> PoseExtrapolator::now() const {
   const auto newest = odometry_.newest();

@@ -44,10 +44,9 @@ CpuMeter::CpuMeter() : last_cpu_us_(process_cpu_us()), last_wall_us_(monotonic_u
 double CpuMeter::sample() {
   const int64_t cpu = process_cpu_us();
   const int64_t wall = monotonic_us();
-  const double pct = wall > last_wall_us_
-                         ? 100.0 * static_cast<double>(cpu - last_cpu_us_) /
-                               static_cast<double>(wall - last_wall_us_)
-                         : 0.0;
+  const double pct = wall > last_wall_us_ ? 100.0 * static_cast<double>(cpu - last_cpu_us_) /
+                                                static_cast<double>(wall - last_wall_us_)
+                                          : 0.0;
   last_cpu_us_ = cpu;
   last_wall_us_ = wall;
   return pct;

@@ -15,13 +15,16 @@ bool set_any_baud(int fd, int baud);  // serial_baud.cpp
 }
 namespace {
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 }  // namespace
 
 void SerialPort::open(const std::string& path, int baud) {
   close();
-  if (baud <= 0) throw SerialError(path + ": baud rate must be positive, got " + std::to_string(baud));
+  if (baud <= 0)
+    throw SerialError(path + ": baud rate must be positive, got " + std::to_string(baud));
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     if (errno == ENOENT) throw SerialError(path + ": no such device (is it plugged in?)");

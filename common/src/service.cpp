@@ -36,7 +36,9 @@ void parse_options(CLI::App& app, int argc, char** argv) {
     // CLI11 checks required options before it complains of unknown ones: a mistyped option
     // would read as "--input is required". Name what was not understood first.
     const auto unknown = app.remaining(true);
-    if (!unknown.empty()) throw std::invalid_argument("unknown option or argument '" + unknown.front() + "' (see --help)");
+    if (!unknown.empty())
+      throw std::invalid_argument("unknown option or argument '" + unknown.front() +
+                                  "' (see --help)");
     throw;
   }
 }

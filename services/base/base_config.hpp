@@ -10,23 +10,24 @@ struct BaseConfig {
   std::string device = "/dev/ttyACM0";
   int baud = 115200;
   bool use_checksum = true;
-  double reply_timeout = 0.05;       // s per request (an ODrive answers in ~1 ms; only failures wait this)
-  double rate = 50.0;                // Hz of encoder reads and odometry (>= 50)
-  double reconnect_period = 1.0;     // s between attempts while the ODrive is missing
-  int max_missed_reads = 10;         // consecutive failed reads before reconnecting
+  double reply_timeout =
+      0.05;            // s per request (an ODrive answers in ~1 ms; only failures wait this)
+  double rate = 50.0;  // Hz of encoder reads and odometry (>= 50)
+  double reconnect_period = 1.0;  // s between attempts while the ODrive is missing
+  int max_missed_reads = 10;      // consecutive failed reads before reconnecting
   // Wheels: hoverboard hub motors, 90 hall states per revolution.
   int left_axis = 0;
   int right_axis = 1;
-  int left_direction = 1;            // +1 or -1: motor turns per forward wheel turn
-  int right_direction = -1;          // mirrored mounting
-  double left_circumference = 0.501; // m (calibrated, see slamnav-base-calibrate)
+  int left_direction = 1;             // +1 or -1: motor turns per forward wheel turn
+  int right_direction = -1;           // mirrored mounting
+  double left_circumference = 0.501;  // m (calibrated, see slamnav-base-calibrate)
   double right_circumference = 0.496;
-  double wheelbase = 0.52;           // m (calibrated by in-place spins)
-  double odrive_watchdog = 0.5;      // s, the ODrive's own axis watchdog; 0 = off
+  double wheelbase = 0.52;       // m (calibrated by in-place spins)
+  double odrive_watchdog = 0.5;  // s, the ODrive's own axis watchdog; 0 = off
   // s between checks that both axes are still in closed-loop control (a tripped watchdog or a
   // motor error idles an axis; the driver clears the error and re-enters, and reports it)
   double axis_check_period = 0.5;
-  bool stop_when_lost = true;        // zero velocity while POSE_ESTIMATE says lost
+  bool stop_when_lost = true;  // zero velocity while POSE_ESTIMATE says lost
   MotionLimits limits;
 
   template <class V>
@@ -53,9 +54,10 @@ struct BaseConfig {
 
  private:
   static config::Check<int> direction() {
-    return [](const int& d) { return d == 1 || d == -1 ? std::string{} : std::string("must be 1 or -1"); };
+    return [](const int& d) {
+      return d == 1 || d == -1 ? std::string{} : std::string("must be 1 or -1");
+    };
   }
 };
 
 }  // namespace slamnav::base
-

@@ -7,7 +7,8 @@ namespace slamnav::base {
 Circumferences circumferences_from_straight_run(const WheelTurns& delta, double distance_m) {
   if (!(distance_m > 0.0)) throw std::invalid_argument("the driven distance must be > 0 m");
   if (!(delta.left > 0.0) || !(delta.right > 0.0)) {
-    throw std::invalid_argument("both wheels must have turned forward (check the directions in the config)");
+    throw std::invalid_argument(
+        "both wheels must have turned forward (check the directions in the config)");
   }
   return {distance_m / delta.left, distance_m / delta.right};
 }
@@ -18,7 +19,8 @@ double wheelbase_from_spins(const WheelTurns& delta, const Circumferences& c, do
   const double right_m = delta.right * c.right;
   const double wheelbase = (right_m - left_m) / (2.0 * M_PI * full_turns);
   if (!(wheelbase > 0.0)) {
-    throw std::invalid_argument("the wheels did not turn in opposite senses matching the spin direction");
+    throw std::invalid_argument(
+        "the wheels did not turn in opposite senses matching the spin direction");
   }
   return wheelbase;
 }

@@ -7,12 +7,12 @@
 namespace slamnav::base {
 
 struct WheelTurns {
-  double left = 0.0;   // wheel turns, forward positive (motor direction already applied)
+  double left = 0.0;  // wheel turns, forward positive (motor direction already applied)
   double right = 0.0;
 };
 
 struct Circumferences {
-  double left = 0.0;   // m
+  double left = 0.0;  // m
   double right = 0.0;
 };
 

@@ -26,13 +26,14 @@ class BaseService {
     // The watchdog counts from when a command arrived here (node clock): senders on other
     // machines have other clocks, and a stale command must stop the robot either way.
     node_.subscribe<slamnav::velocity_command_t>(
-        slamnav::channels::kVelocityCommand,
-        [this](const slamnav::velocity_command_t& c) { limiter_.command(c.v, c.omega, node_.now_utime()); });
-    node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate,
-                                              [this](const slamnav::pose_estimate_t& p) {
-                                                limiter_.set_lost(config_.stop_when_lost &&
-                                                                  p.status == slamnav::pose_estimate_t::STATUS_LOST);
-                                              });
+        slamnav::channels::kVelocityCommand, [this](const slamnav::velocity_command_t& c) {
+          limiter_.command(c.v, c.omega, node_.now_utime());
+        });
+    node_.subscribe<slamnav::pose_estimate_t>(
+        slamnav::channels::kPoseEstimate, [this](const slamnav::pose_estimate_t& p) {
+          limiter_.set_lost(config_.stop_when_lost &&
+                            p.status == slamnav::pose_estimate_t::STATUS_LOST);
+        });
     node_.every(1.0 / config_.rate, [this] { tick(); });
     node_.every(config_.reconnect_period, [this] { check_device(); });
     node_.every(config_.axis_check_period, [this] { check_axes(); });
@@ -73,9 +74,10 @@ class BaseService {
       const auto out = limiter_.step(now);
       device_.drive(out.v, out.omega);
       const auto stats = device_.stats();
-      node_.set_detail(fmt::format("v={:.3f} omega={:.3f} {} timeouts={} bad_lines={}", out.v, out.omega,
-                                   out.stop_reason.empty() ? "driving" : "stopped: " + out.stop_reason,
-                                   stats.timeouts, stats.bad_lines));
+      node_.set_detail(
+          fmt::format("v={:.3f} omega={:.3f} {} timeouts={} bad_lines={}", out.v, out.omega,
+                      out.stop_reason.empty() ? "driving" : "stopped: " + out.stop_reason,
+                      stats.timeouts, stats.bad_lines));
     } catch (const slamnav::SerialError& e) {
       lose(e.what());
     }

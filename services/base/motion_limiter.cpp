@@ -13,7 +13,8 @@ double approach(double current, double target, double max_step) {
 void MotionLimiter::command(double v, double omega, int64_t utime) {
   // NaN from a broken sender means "stop", never "keep going".
   target_v_ = std::isfinite(v) ? std::clamp(v, -limits_.max_speed, limits_.max_speed) : 0.0;
-  target_omega_ = std::isfinite(omega) ? std::clamp(omega, -limits_.max_omega, limits_.max_omega) : 0.0;
+  target_omega_ =
+      std::isfinite(omega) ? std::clamp(omega, -limits_.max_omega, limits_.max_omega) : 0.0;
   last_command_utime_ = utime;
   have_command_ = true;
 }

@@ -9,12 +9,12 @@
 namespace slamnav::base {
 
 struct MotionLimits {
-  double max_speed = 0.2;        // m/s
-  double max_omega = 1.0;        // rad/s
-  double max_accel = 0.5;        // m/s^2
-  double max_alpha = 2.0;        // rad/s^2
-  double command_timeout = 0.25; // s without a command before the motors get zero; checked
-                                 // at 50 Hz, so zero follows the last command within 0.27 s
+  double max_speed = 0.2;         // m/s
+  double max_omega = 1.0;         // rad/s
+  double max_accel = 0.5;         // m/s^2
+  double max_alpha = 2.0;         // rad/s^2
+  double command_timeout = 0.25;  // s without a command before the motors get zero; checked
+                                  // at 50 Hz, so zero follows the last command within 0.27 s
   template <class V>
   void visit(V& v) {
     v("max_speed", max_speed, config::in_range(0.0, 5.0));
@@ -55,7 +55,7 @@ class MotionLimiter {
 };
 
 struct WheelSpeeds {
-  double left = 0.0;   // m/s
+  double left = 0.0;  // m/s
   double right = 0.0;
 };
 WheelSpeeds to_wheel_speeds(double v, double omega, double wheelbase);

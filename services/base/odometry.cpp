@@ -26,7 +26,8 @@ void DiffDriveOdometry::update(double left_m, double right_m, double left_mps, d
   }
   const double left = left_m - left_origin_;
   const double right = right_m - right_origin_;
-  state_.pose = drive_wheels(state_.pose, left - state_.left_distance, right - state_.right_distance, wheelbase_);
+  state_.pose = drive_wheels(state_.pose, left - state_.left_distance,
+                             right - state_.right_distance, wheelbase_);
   state_.left_distance = left;
   state_.right_distance = right;
   state_.left_velocity = left_mps;

@@ -10,9 +10,9 @@ namespace slamnav::base {
 
 struct OdometryState {
   int64_t utime = 0;
-  double left_distance = 0.0;   // m since start
+  double left_distance = 0.0;  // m since start
   double right_distance = 0.0;
-  double left_velocity = 0.0;   // m/s
+  double left_velocity = 0.0;  // m/s
   double right_velocity = 0.0;
   Pose2 pose;
   double v = 0.0;

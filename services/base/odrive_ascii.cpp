@@ -53,7 +53,8 @@ std::optional<ParsedLine> parse_line(const std::string& line) {
   if (star != std::string::npos) {
     const std::string digits = trim(text.substr(star + 1));
     const auto value = parse_number(digits);
-    if (!value || *value < 0 || *value > 255 || digits.find('.') != std::string::npos) return std::nullopt;
+    if (!value || *value < 0 || *value > 255 || digits.find('.') != std::string::npos)
+      return std::nullopt;
     if (checksum(text.substr(0, star)) != static_cast<uint8_t>(*value)) return std::nullopt;
     text = text.substr(0, star);
     out.had_checksum = true;

@@ -28,7 +28,7 @@ class LineSplitter {
 };
 
 struct ParsedLine {
-  std::string body;          // without checksum, comment and surrounding spaces
+  std::string body;  // without checksum, comment and surrounding spaces
   bool had_checksum = false;
 };
 // Strips the comment and verifies a checksum if present. nullopt: the checksum is wrong or

@@ -11,7 +11,8 @@ constexpr int kClosedLoopControl = 8;  // ODrive AXIS_STATE_CLOSED_LOOP_CONTROL
 constexpr int kIdle = 1;               // AXIS_STATE_IDLE
 }  // namespace
 
-OdriveBase::OdriveBase(BaseConfig config) : config_(std::move(config)), odometry_(config_.wheelbase) {}
+OdriveBase::OdriveBase(BaseConfig config)
+    : config_(std::move(config)), odometry_(config_.wheelbase) {}
 
 void OdriveBase::connect() {
   disconnect();
@@ -20,14 +21,17 @@ void OdriveBase::connect() {
   try {
     // Identify: any ODrive answers its bus voltage with a number.
     std::optional<double> vbus;
-    for (int attempt = 0; attempt < 3 && !vbus; ++attempt) vbus = client_->read_number("vbus_voltage");
+    for (int attempt = 0; attempt < 3 && !vbus; ++attempt)
+      vbus = client_->read_number("vbus_voltage");
     if (!vbus) {
-      throw DeviceError(fmt::format("no ODrive answered on {} (r vbus_voltage: no valid reply)", config_.device));
+      throw DeviceError(
+          fmt::format("no ODrive answered on {} (r vbus_voltage: no valid reply)", config_.device));
     }
     for (int axis : {config_.left_axis, config_.right_axis}) {
       const std::string a = fmt::format("axis{}", axis);
       if (config_.odrive_watchdog > 0.0) {
-        client_->write(a + ".config.watchdog_timeout", fmt::format("{:.3f}", config_.odrive_watchdog));
+        client_->write(a + ".config.watchdog_timeout",
+                       fmt::format("{:.3f}", config_.odrive_watchdog));
         client_->write(a + ".config.enable_watchdog", "1");
       }
       client_->write(a + ".controller.config.control_mode", "2");  // velocity control
@@ -35,9 +39,10 @@ void OdriveBase::connect() {
       const auto state = client_->read_number(a + ".current_state");
       if (!state || static_cast<int>(*state) != kClosedLoopControl) {
         const auto error = client_->read_number(a + ".error");
-        throw DeviceError(fmt::format("{} on {} did not enter closed-loop control (state {}, error {})", a,
-                                      config_.device, state ? std::to_string(static_cast<int>(*state)) : "?",
-                                      error ? std::to_string(static_cast<long>(*error)) : "?"));
+        throw DeviceError(
+            fmt::format("{} on {} did not enter closed-loop control (state {}, error {})", a,
+                        config_.device, state ? std::to_string(static_cast<int>(*state)) : "?",
+                        error ? std::to_string(static_cast<long>(*error)) : "?"));
       }
     }
     spdlog::info("ODrive on {}: bus {:.1f} V, axes {} and {} in closed loop", config_.device, *vbus,
@@ -75,16 +80,19 @@ std::optional<OdometryState> OdriveBase::read_odometry(int64_t utime) {
     return std::nullopt;
   }
   missed_reads_ = 0;
-  const double left_m = wheel_distance(left->position_turns, config_.left_direction, config_.left_circumference);
-  const double right_m = wheel_distance(right->position_turns, config_.right_direction, config_.right_circumference);
+  const double left_m =
+      wheel_distance(left->position_turns, config_.left_direction, config_.left_circumference);
+  const double right_m =
+      wheel_distance(right->position_turns, config_.right_direction, config_.right_circumference);
   if (rebase_) {
     odometry_.continue_from(left_m, right_m);
     rebase_ = false;
   }
-  odometry_.update(left_m, right_m,
-                   wheel_distance(left->velocity_turns_s, config_.left_direction, config_.left_circumference),
-                   wheel_distance(right->velocity_turns_s, config_.right_direction, config_.right_circumference),
-                   utime);
+  odometry_.update(
+      left_m, right_m,
+      wheel_distance(left->velocity_turns_s, config_.left_direction, config_.left_circumference),
+      wheel_distance(right->velocity_turns_s, config_.right_direction, config_.right_circumference),
+      utime);
   return odometry_.state();
 }
 
@@ -94,15 +102,18 @@ std::vector<std::string> OdriveBase::recover_axes() {
   for (int axis : {config_.left_axis, config_.right_axis}) {
     const std::string a = fmt::format("axis{}", axis);
     const auto state = client_->read_number(a + ".current_state");
-    if (!state || static_cast<int>(*state) == kClosedLoopControl) continue;  // a lost reply is no fault
+    if (!state || static_cast<int>(*state) == kClosedLoopControl)
+      continue;  // a lost reply is no fault
     const auto error = client_->read_number(a + ".error");
     // Firmware 0.5.1 clears by writing 0 (0.5.2 and later also have the `sc` command).
     client_->write(a + ".error", "0");
     client_->write(a + ".requested_state", std::to_string(kClosedLoopControl));
     const auto again = client_->read_number(a + ".current_state");
-    const std::string what = fmt::format("{} on {} was out of closed-loop control (state {}, error 0x{:x})", a, config_.device,
-                                         static_cast<int>(*state), error ? static_cast<unsigned long>(*error) : 0ul);
-    if (!again || static_cast<int>(*again) != kClosedLoopControl) throw DeviceError(what + " and did not re-enter it");
+    const std::string what = fmt::format(
+        "{} on {} was out of closed-loop control (state {}, error 0x{:x})", a, config_.device,
+        static_cast<int>(*state), error ? static_cast<unsigned long>(*error) : 0ul);
+    if (!again || static_cast<int>(*again) != kClosedLoopControl)
+      throw DeviceError(what + " and did not re-enter it");
     recovered.push_back(what + "; re-entered");
   }
   return recovered;
@@ -111,8 +122,10 @@ std::vector<std::string> OdriveBase::recover_axes() {
 void OdriveBase::drive(double v, double omega) {
   if (!connected()) return;
   const WheelSpeeds wheels = to_wheel_speeds(v, omega, config_.wheelbase);
-  client_->set_velocity(config_.left_axis, wheels.left / config_.left_circumference * config_.left_direction);
-  client_->set_velocity(config_.right_axis, wheels.right / config_.right_circumference * config_.right_direction);
+  client_->set_velocity(config_.left_axis,
+                        wheels.left / config_.left_circumference * config_.left_direction);
+  client_->set_velocity(config_.right_axis,
+                        wheels.right / config_.right_circumference * config_.right_direction);
 }
 
 }  // namespace slamnav::base

@@ -13,7 +13,9 @@ OdriveClient::OdriveClient(SerialPort& port, double reply_timeout_s, bool use_ch
       timeout_ms_(std::max(1, static_cast<int>(std::lround(reply_timeout_s * 1000.0)))),
       use_checksum_(use_checksum) {}
 
-void OdriveClient::send(const std::string& command) { port_.write_all(frame(command, use_checksum_)); }
+void OdriveClient::send(const std::string& command) {
+  port_.write_all(frame(command, use_checksum_));
+}
 
 void OdriveClient::drain_stale_input() {
   // After a timeout the late answer may still be on its way: listen one more reply period

@@ -18,8 +18,8 @@ struct AxisFeedback {
 
 struct ClientStats {
   uint64_t requests = 0;
-  uint64_t timeouts = 0;    // no (valid) reply in time
-  uint64_t bad_lines = 0;   // wrong checksum, unparsable reply
+  uint64_t timeouts = 0;   // no (valid) reply in time
+  uint64_t bad_lines = 0;  // wrong checksum, unparsable reply
 };
 
 class OdriveClient {
@@ -32,9 +32,9 @@ class OdriveClient {
   // Throws SerialError when the device went away.
   std::optional<std::string> query(const std::string& command);
 
-  std::optional<AxisFeedback> feedback(int axis);                 // "f <axis>"
-  std::optional<double> read_number(const std::string& property); // "r <property>"
-  void set_velocity(int axis, double turns_s);                    // "v <axis> <vel> 0"
+  std::optional<AxisFeedback> feedback(int axis);                  // "f <axis>"
+  std::optional<double> read_number(const std::string& property);  // "r <property>"
+  void set_velocity(int axis, double turns_s);                     // "v <axis> <vel> 0"
   void write(const std::string& property, const std::string& value);
 
   const ClientStats& stats() const { return stats_; }

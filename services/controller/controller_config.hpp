@@ -5,25 +5,25 @@
 namespace slamnav::controller {
 
 struct ControllerConfig {
-  int horizon = 10;              // prediction steps
-  double step = 0.1;             // s per prediction step
-  double v_max = 0.2;            // m/s (the thesis's limit)
-  double omega_max = 1.0;        // rad/s
-  double accel_v = 0.5;          // m/s^2
-  double accel_omega = 2.0;      // rad/s^2
-  int v_samples = 9;             // candidate speeds within the acceleration window
-  int omega_samples = 21;        // candidate turn rates
-  double weight_xy = 1.0;        // on squared position error to the reference (m^-2)
-  double weight_theta = 0.1;     // on squared heading error (rad^-2)
-  double weight_v = 0.05;        // input cost: squared speed change
-  double weight_omega = 0.01;    // input cost: squared turn rate
-  double switch_distance = 0.15; // m, the next waypoint becomes the target this close
-  double goal_tolerance = 0.05;  // m, the last waypoint is reached
-  double stale_after = 3.0;      // s of pose time without a new path: stop
+  int horizon = 10;               // prediction steps
+  double step = 0.1;              // s per prediction step
+  double v_max = 0.2;             // m/s (the thesis's limit)
+  double omega_max = 1.0;         // rad/s
+  double accel_v = 0.5;           // m/s^2
+  double accel_omega = 2.0;       // rad/s^2
+  int v_samples = 9;              // candidate speeds within the acceleration window
+  int omega_samples = 21;         // candidate turn rates
+  double weight_xy = 1.0;         // on squared position error to the reference (m^-2)
+  double weight_theta = 0.1;      // on squared heading error (rad^-2)
+  double weight_v = 0.05;         // input cost: squared speed change
+  double weight_omega = 0.01;     // input cost: squared turn rate
+  double switch_distance = 0.15;  // m, the next waypoint becomes the target this close
+  double goal_tolerance = 0.05;   // m, the last waypoint is reached
+  double stale_after = 3.0;       // s of pose time without a new path: stop
   // s: driving on odometry alone from an estimate this old is stopped (the mapper died or lags)
   double estimate_max_age = 3.0;
-  bool crash_check = true;       // thesis 3.8.2
-  double robot_radius = 0.30;    // m, the 60 cm footprint
+  bool crash_check = true;     // thesis 3.8.2
+  double robot_radius = 0.30;  // m, the 60 cm footprint
   // m: within this of an obstacle, getting closer costs crash_weight * intrusion² per step
   double crash_margin = 0.10;
   double crash_weight = 10.0;

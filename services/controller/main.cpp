@@ -26,21 +26,27 @@ using slamnav::controller::MpcController;
 
 class ControllerService {
  public:
-  ControllerService(const ControllerConfig& config, slamnav::LcmNode& node) : mpc_(config), node_(node) {
+  ControllerService(const ControllerConfig& config, slamnav::LcmNode& node)
+      : mpc_(config), node_(node) {
     node_.subscribe<slamnav::path_t>(slamnav::channels::kPath, [this](const slamnav::path_t& p) {
       std::vector<Eigen::Vector2d> points;
       if (p.status == slamnav::path_t::STATUS_OK) {
-        for (int i = 0; i < p.npoints; ++i) points.emplace_back(p.x[static_cast<size_t>(i)], p.y[static_cast<size_t>(i)]);
+        for (int i = 0; i < p.npoints; ++i)
+          points.emplace_back(p.x[static_cast<size_t>(i)], p.y[static_cast<size_t>(i)]);
       }
       mpc_.set_path(points, p.utime);
     });
-    node_.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapVisual,
-                                               [this](const slamnav::occupancy_grid_t& m) { mpc_.set_map(slamnav::from_message(m)); });
-    node_.subscribe<slamnav::navigation_command_t>(slamnav::channels::kNavigationCommand, [this](const slamnav::navigation_command_t& c) {
-      if (c.command == slamnav::navigation_command_t::COMMAND_STOP) mpc_.stop();
-    });
-    node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, this, &ControllerService::on_pose);
-    node_.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry, this, &ControllerService::on_odometry);
+    node_.subscribe<slamnav::occupancy_grid_t>(
+        slamnav::channels::kMapVisual,
+        [this](const slamnav::occupancy_grid_t& m) { mpc_.set_map(slamnav::from_message(m)); });
+    node_.subscribe<slamnav::navigation_command_t>(
+        slamnav::channels::kNavigationCommand, [this](const slamnav::navigation_command_t& c) {
+          if (c.command == slamnav::navigation_command_t::COMMAND_STOP) mpc_.stop();
+        });
+    node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, this,
+                                              &ControllerService::on_pose);
+    node_.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry, this,
+                                               &ControllerService::on_odometry);
   }
 
  private:
@@ -66,7 +72,8 @@ class ControllerService {
     out.source = "controller";
     node_.publish(slamnav::channels::kVelocityCommand, out);
     node_.set_detail(fmt::format("v={:.3f} omega={:.3f} {} target={} {:.3f} ms", c.v, c.omega,
-                                 c.stop_reason.empty() ? "driving" : "stopped: " + c.stop_reason, mpc_.target_index(), ms));
+                                 c.stop_reason.empty() ? "driving" : "stopped: " + c.stop_reason,
+                                 mpc_.target_index(), ms));
   }
 
   MpcController mpc_;

@@ -9,9 +9,12 @@
 namespace slamnav::controller {
 
 Pose2 unicycle_step(const Pose2& pose, double v, double omega, double dt) {
-  if (std::abs(omega) < 1e-9) return Pose2(pose.x + v * dt * std::cos(pose.theta), pose.y + v * dt * std::sin(pose.theta), pose.theta);
+  if (std::abs(omega) < 1e-9)
+    return Pose2(pose.x + v * dt * std::cos(pose.theta), pose.y + v * dt * std::sin(pose.theta),
+                 pose.theta);
   return Pose2(pose.x + v / omega * (std::sin(pose.theta + omega * dt) - std::sin(pose.theta)),
-               pose.y - v / omega * (std::cos(pose.theta + omega * dt) - std::cos(pose.theta)), wrap_angle(pose.theta + omega * dt));
+               pose.y - v / omega * (std::cos(pose.theta + omega * dt) - std::cos(pose.theta)),
+               wrap_angle(pose.theta + omega * dt));
 }
 
 void MpcController::set_path(const std::vector<Eigen::Vector2d>& path, int64_t utime) {
@@ -49,13 +52,17 @@ double MpcController::clearance(const Eigen::Vector2d& p) const {
     return g.contains(c) ? clearance_[g.index(c)] : INFINITY;
   }
   const double ax = f.x() - c0, ay = f.y() - r0;
-  const auto at = [&](int dc, int dr) { return static_cast<double>(clearance_[g.index({c0 + dc, r0 + dr})]); };
-  return (1 - ay) * ((1 - ax) * at(0, 0) + ax * at(1, 0)) + ay * ((1 - ax) * at(0, 1) + ax * at(1, 1));
+  const auto at = [&](int dc, int dr) {
+    return static_cast<double>(clearance_[g.index({c0 + dc, r0 + dr})]);
+  };
+  return (1 - ay) * ((1 - ax) * at(0, 0) + ax * at(1, 0)) +
+         ay * ((1 - ax) * at(0, 1) + ax * at(1, 1));
 }
 
 // The crash check's refusal: closer than now (by over a millimetre) and within contact_margin.
 bool MpcController::closes_in_on_contact(double clearance_m, double now_clearance) const {
-  return clearance_m < now_clearance - 1e-3 && clearance_m < config_.robot_radius + config_.contact_margin;
+  return clearance_m < now_clearance - 1e-3 &&
+         clearance_m < config_.robot_radius + config_.contact_margin;
 }
 
 Command MpcController::brake(const std::string& why) {
@@ -87,7 +94,8 @@ std::vector<Pose2> MpcController::reference(const Pose2& pose) {
     if (d2 < nearest.d2) nearest = {d2, s, foot};
     if (raw >= 0.0 && raw <= 1.0 && d2 < alongside.d2) alongside = {d2, s, foot};
   }
-  const bool take_alongside = std::sqrt(alongside.d2) <= std::sqrt(nearest.d2) + config_.switch_distance;
+  const bool take_alongside =
+      std::sqrt(alongside.d2) <= std::sqrt(nearest.d2) + config_.switch_distance;
   const size_t seg = take_alongside ? alongside.seg : nearest.seg;
   Eigen::Vector2d at = take_alongside ? alongside.at : nearest.at;
   progress_ = seg;
@@ -105,30 +113,39 @@ std::vector<Pose2> MpcController::reference(const Pose2& pose) {
     // last waypoint there is no next one: NaN, no heading cost.
     const size_t from = std::min(i, path_.size() - 1);
     const Eigen::Vector2d dir = path_[from] - path_[from - 1];
-    ref.emplace_back(at.x(), at.y(), i >= path_.size() ? std::nan("") : std::atan2(dir.y(), dir.x()));
+    ref.emplace_back(at.x(), at.y(),
+                     i >= path_.size() ? std::nan("") : std::atan2(dir.y(), dir.x()));
   }
   return ref;
 }
 
 Command MpcController::step(int64_t utime, const Pose2& pose) {
-  const double dt = last_utime_ ? std::clamp(static_cast<double>(utime - *last_utime_) * 1e-6, 0.01, 0.5) : config_.step;
+  const double dt = last_utime_
+                        ? std::clamp(static_cast<double>(utime - *last_utime_) * 1e-6, 0.01, 0.5)
+                        : config_.step;
   last_utime_ = utime;
   if (lost_) return brake("localisation lost");
-  if (estimate_utime_ && static_cast<double>(utime - *estimate_utime_) * 1e-6 > config_.estimate_max_age)
+  if (estimate_utime_ &&
+      static_cast<double>(utime - *estimate_utime_) * 1e-6 > config_.estimate_max_age)
     return brake("the pose estimate is stale");
   if (path_.size() < 2) return brake("no path");
-  if (static_cast<double>(utime - path_utime_) * 1e-6 > config_.stale_after) return brake("the path is stale");
+  if (static_cast<double>(utime - path_utime_) * 1e-6 > config_.stale_after)
+    return brake("the path is stale");
   // The next waypoint becomes the target within switch_distance, and at the latest when the
   // robot is on the segment to it (one it cut a corner to).
   target_ = std::max(target_, std::min(progress_, path_.size() - 1));
-  while (target_ + 1 < path_.size() && (pose.translation() - path_[target_]).norm() < config_.switch_distance) ++target_;
-  if (target_ + 1 == path_.size() && (pose.translation() - path_.back()).norm() < config_.goal_tolerance) {
+  while (target_ + 1 < path_.size() &&
+         (pose.translation() - path_[target_]).norm() < config_.switch_distance)
+    ++target_;
+  if (target_ + 1 == path_.size() &&
+      (pose.translation() - path_.back()).norm() < config_.goal_tolerance) {
     reached_ = true;
     return brake("goal reached");
   }
   if (auto backing = continue_backoff(pose)) return *backing;
   const std::vector<Pose2> ref = reference(pose);
-  const double v_lo = std::max(0.0, v_ - config_.accel_v * dt), v_hi = std::min(config_.v_max, v_ + config_.accel_v * dt);
+  const double v_lo = std::max(0.0, v_ - config_.accel_v * dt),
+               v_hi = std::min(config_.v_max, v_ + config_.accel_v * dt);
   const double w_lo = std::max(-config_.omega_max, omega_ - config_.accel_omega * dt);
   const double w_hi = std::min(config_.omega_max, omega_ + config_.accel_omega * dt);
   const double limit = config_.robot_radius + config_.crash_margin;
@@ -146,15 +163,19 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
         const double x = predicted.x, y = predicted.y, th = predicted.theta;
         const Pose2& r = ref[static_cast<size_t>(k)];
         const double e_th = std::isnan(r.theta) ? 0.0 : wrap_angle(th - r.theta);
-        cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) + config_.weight_theta * e_th * e_th;
+        cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) +
+                config_.weight_theta * e_th * e_th;
         if (config_.crash_check) {
           // Only getting closer counts: the planner pads by the radius alone, so paths may run
           // inside the margin, and moving along or away must stay possible. Inside the margin
           // closing in costs (a 0.9 m door leaves 15 cm a side: off-centre the margin is
-          // entered, and refusing it there stalled the robot in doorways); at contact it is refused.
+          // entered, and refusing it there stalled the robot in doorways); at contact it is
+          // refused.
           const double c = clearance({x, y});
-          if (closes_in_on_contact(c, now_clearance)) cost += 1e9 * (1.0 + touch - c);
-          else if (c < now_clearance - 1e-3 && c < limit) cost += config_.crash_weight * (limit - c) * (limit - c);
+          if (closes_in_on_contact(c, now_clearance))
+            cost += 1e9 * (1.0 + touch - c);
+          else if (c < now_clearance - 1e-3 && c < limit)
+            cost += config_.crash_weight * (limit - c) * (limit - c);
         }
       }
       if (cost < best.cost) best = {v, w, "", cost};
@@ -184,10 +205,12 @@ std::optional<Command> MpcController::continue_backoff(const Pose2& pose) {
 // centre: every arc forward first closes in on the jamb within contact_margin, and one constant
 // (v, omega) per horizon cannot turn, re-centre and go. Backing off along the robot's own track
 // gives the arcs the room to re-centre. Only when the way back is not closer to an obstacle.
-std::optional<Command> MpcController::start_backoff_if_held(int64_t utime, const Pose2& pose, const Command& best,
+std::optional<Command> MpcController::start_backoff_if_held(int64_t utime, const Pose2& pose,
+                                                            const Command& best,
                                                             double now_clearance) {
   constexpr double kStillSpeed = 0.005, kStillTurn = 0.05;  // m/s, rad/s: standing still
-  if (config_.backoff_after <= 0.0 || std::abs(best.v) >= kStillSpeed || std::abs(best.omega) >= kStillTurn) {
+  if (config_.backoff_after <= 0.0 || std::abs(best.v) >= kStillSpeed ||
+      std::abs(best.omega) >= kStillTurn) {
     held_since_.reset();
     return std::nullopt;
   }
@@ -195,7 +218,8 @@ std::optional<Command> MpcController::start_backoff_if_held(int64_t utime, const
   if (static_cast<double>(utime - *held_since_) * 1e-6 < config_.backoff_after) return std::nullopt;
   const Eigen::Vector2d back(-std::cos(pose.theta), -std::sin(pose.theta));
   for (double d = 0.05; d <= config_.backoff_distance + 1e-9; d += 0.05) {
-    if (closes_in_on_contact(clearance(pose.translation() + d * back), now_clearance)) return std::nullopt;  // no room behind either
+    if (closes_in_on_contact(clearance(pose.translation() + d * back), now_clearance))
+      return std::nullopt;  // no room behind either
   }
   backoff_from_ = pose.translation();
   return continue_backoff(pose);

@@ -54,7 +54,8 @@ class MpcController {
   // The held-robot recovery: a command while backing off (nullopt when not), and the decision
   // to start after `best` was chosen.
   std::optional<Command> continue_backoff(const Pose2& pose);
-  std::optional<Command> start_backoff_if_held(int64_t utime, const Pose2& pose, const Command& best, double now_clearance);
+  std::optional<Command> start_backoff_if_held(int64_t utime, const Pose2& pose,
+                                               const Command& best, double now_clearance);
 
   ControllerConfig config_;
   std::vector<Eigen::Vector2d> path_;
@@ -66,8 +67,8 @@ class MpcController {
   double v_ = 0.0, omega_ = 0.0;
   std::optional<int64_t> last_utime_;
   std::optional<int64_t> estimate_utime_;
-  std::optional<int64_t> held_since_;              // pose time the robot began standing still
-  std::optional<Eigen::Vector2d> backoff_from_;    // where the back-off began
+  std::optional<int64_t> held_since_;            // pose time the robot began standing still
+  std::optional<Eigen::Vector2d> backoff_from_;  // where the back-off began
   // Distance (m) from each map cell to the nearest obstacle cell.
   std::optional<GridGeometry> clearance_geometry_;
   std::vector<float> clearance_;

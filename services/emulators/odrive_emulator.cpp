@@ -3,10 +3,10 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <spdlog/fmt/fmt.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <spdlog/fmt/fmt.h>
 
 #include "odrive_ascii.hpp"
 #include "pseudo_terminal.hpp"
@@ -42,15 +42,20 @@ OdriveFaults OdriveEmulator::faults() const {
   return faults_;
 }
 
-void OdriveEmulator::unplug() { plug_request_ = -1; }
-void OdriveEmulator::replug() { plug_request_ = +1; }
+void OdriveEmulator::unplug() {
+  plug_request_ = -1;
+}
+void OdriveEmulator::replug() {
+  plug_request_ = +1;
+}
 
 void OdriveEmulator::set_external_velocity(int axis, std::optional<double> turns_s) {
   std::lock_guard<std::mutex> lock(mutex_);
   axes_.at(static_cast<size_t>(axis)).external = turns_s;
 }
 
-void OdriveEmulator::set_external_velocities(std::optional<double> axis0, std::optional<double> axis1) {
+void OdriveEmulator::set_external_velocities(std::optional<double> axis0,
+                                             std::optional<double> axis1) {
   std::lock_guard<std::mutex> lock(mutex_);
   axes_[0].external = axis0;
   axes_[1].external = axis1;
@@ -76,7 +81,8 @@ std::vector<VelocityCommandRecord> OdriveEmulator::velocity_commands() const {
   return commands_;
 }
 
-std::optional<int64_t> OdriveEmulator::first_command_after(int axis, int64_t after, double turns_s) const {
+std::optional<int64_t> OdriveEmulator::first_command_after(int axis, int64_t after,
+                                                           double turns_s) const {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& c : commands_) {
     if (c.axis == axis && c.utime > after && c.turns_s == turns_s) return c.utime;
@@ -94,7 +100,10 @@ void OdriveEmulator::run() {
       }
       partial_line_.clear();
       delayed_.clear();
-      if (plug < 0) pty_.unplug(); else pty_.replug();
+      if (plug < 0)
+        pty_.unplug();
+      else
+        pty_.replug();
     }
     const int64_t now = clock_();
     step_physics(now);
@@ -151,7 +160,8 @@ void OdriveEmulator::handle_line(const std::string& line) {
   if (reply) respond(*reply, parsed->had_checksum);
 }
 
-OdriveEmulator::Axis* OdriveEmulator::axis_from_property(const std::string& name, std::string& rest) {
+OdriveEmulator::Axis* OdriveEmulator::axis_from_property(const std::string& name,
+                                                         std::string& rest) {
   if (name.rfind("axis", 0) != 0 || name.size() < 6 || name[5] != '.') return nullptr;
   const int index = name[4] - '0';
   if (index < 0 || index > 1) return nullptr;
@@ -165,7 +175,8 @@ std::optional<std::string> OdriveEmulator::read_property(const std::string& name
   std::string rest;
   Axis* a = axis_from_property(name, rest);
   if (!a) return std::nullopt;
-  const double quantised = std::floor(a->position * config_.states_per_turn) / config_.states_per_turn;
+  const double quantised =
+      std::floor(a->position * config_.states_per_turn) / config_.states_per_turn;
   if (rest == "current_state") return std::to_string(a->state);
   if (rest == "error") return std::to_string(a->error);
   if (rest == "config.enable_watchdog") return a->watchdog_enabled ? "1" : "0";
@@ -206,7 +217,8 @@ bool OdriveEmulator::write_property(const std::string& name, double value, int64
   return true;
 }
 
-std::optional<std::string> OdriveEmulator::execute(const std::vector<std::string>& words, int64_t now_us) {
+std::optional<std::string> OdriveEmulator::execute(const std::vector<std::string>& words,
+                                                   int64_t now_us) {
   if (words.empty()) return std::nullopt;
   const std::string& c = words[0];
   auto axis_arg = [&]() -> int {
@@ -219,7 +231,8 @@ std::optional<std::string> OdriveEmulator::execute(const std::vector<std::string
     if (axis < 0) return "invalid motor";
     std::lock_guard<std::mutex> lock(mutex_);
     const Axis& a = axes_[static_cast<size_t>(axis)];
-    const double quantised = std::floor(a.position * config_.states_per_turn) / config_.states_per_turn;
+    const double quantised =
+        std::floor(a.position * config_.states_per_turn) / config_.states_per_turn;
     return fmt::format("{:.6f} {:.6f}", quantised, a.velocity);
   }
   if (c == "v") {
@@ -267,14 +280,16 @@ void OdriveEmulator::respond(const std::string& text, bool with_checksum) {
     bytes = junk + "\n" + bytes;
   }
   if (f.reply_delay_s > 0.0) {
-    delayed_.push_back({monotonic_us() + static_cast<int64_t>(f.reply_delay_s * 1e6), std::move(bytes)});
+    delayed_.push_back(
+        {monotonic_us() + static_cast<int64_t>(f.reply_delay_s * 1e6), std::move(bytes)});
   } else {
     send(std::move(bytes));
   }
 }
 
 void OdriveEmulator::send(std::string bytes) {
-  if (pty_.plugged()) write_patiently(pty_.master_fd(), reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+  if (pty_.plugged())
+    write_patiently(pty_.master_fd(), reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
 }
 
 }  // namespace slamnav::emulators

@@ -20,8 +20,8 @@
 namespace slamnav::emulators {
 
 struct OdriveEmulatorConfig {
-  int states_per_turn = 90;        // 15 pole pairs x 6 hall states
-  double max_accel = 20.0;         // turns/s^2 the motor can follow
+  int states_per_turn = 90;  // 15 pole pairs x 6 hall states
+  double max_accel = 20.0;   // turns/s^2 the motor can follow
   double vbus_voltage = 36.4;
   uint32_t seed = 1;
 };
@@ -30,11 +30,11 @@ struct OdriveFaults {
   double garbage_probability = 0.0;  // per reply: a line of junk before it
   double drop_probability = 0.0;     // per reply: one of its bytes lost
   double reply_delay_s = 0.0;
-  bool mute = false;                 // answers nothing, ignores commands
+  bool mute = false;  // answers nothing, ignores commands
 };
 
 struct VelocityCommandRecord {
-  int64_t utime;     // emulator clock
+  int64_t utime;  // emulator clock
   int axis;
   double turns_s;
 };
@@ -57,8 +57,9 @@ class OdriveEmulator {
   // wheel model); nullopt hands it back to the motor controller.
   void set_external_velocity(int axis, std::optional<double> turns_s);
   // Both wheels at once (no instant where only one of them moves).
-  void set_external_velocities(std::optional<double> axis0_turns_s, std::optional<double> axis1_turns_s);
-  double position_turns(int axis) const;    // true position, not quantised
+  void set_external_velocities(std::optional<double> axis0_turns_s,
+                               std::optional<double> axis1_turns_s);
+  double position_turns(int axis) const;  // true position, not quantised
   double velocity_turns_s(int axis) const;
   int axis_state(int axis) const;
   std::vector<VelocityCommandRecord> velocity_commands() const;

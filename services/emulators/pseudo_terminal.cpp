@@ -12,9 +12,13 @@
 
 namespace slamnav::emulators {
 
-PseudoTerminal::PseudoTerminal(std::string link_path) : link_path_(std::move(link_path)) { open_pty(); }
+PseudoTerminal::PseudoTerminal(std::string link_path) : link_path_(std::move(link_path)) {
+  open_pty();
+}
 
-PseudoTerminal::~PseudoTerminal() { unplug(); }
+PseudoTerminal::~PseudoTerminal() {
+  unplug();
+}
 
 void PseudoTerminal::open_pty() {
   char slave_name[256] = {0};

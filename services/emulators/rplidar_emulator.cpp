@@ -18,7 +18,8 @@ namespace ans = rplidar::ans;
 namespace conf = rplidar::conf;
 
 // The text an A-series prints after RESET (drivers must skip it).
-constexpr const char* kBootBanner = "RP LIDAR System.\r\nFirmware Ver 1.29 - rc9, HW Ver 6\r\nModel: 61\r\n";
+constexpr const char* kBootBanner =
+    "RP LIDAR System.\r\nFirmware Ver 1.29 - rc9, HW Ver 6\r\nModel: 61\r\n";
 
 void append_le(std::vector<uint8_t>& out, uint32_t value, int bytes) {
   for (int i = 0; i < bytes; ++i) out.push_back(static_cast<uint8_t>((value >> (8 * i)) & 0xFF));
@@ -72,8 +73,12 @@ FaultConfig RplidarEmulator::faults() {
   return faults_;
 }
 
-void RplidarEmulator::unplug() { plug_request_ = -1; }
-void RplidarEmulator::replug() { plug_request_ = +1; }
+void RplidarEmulator::unplug() {
+  plug_request_ = -1;
+}
+void RplidarEmulator::replug() {
+  plug_request_ = +1;
+}
 
 void RplidarEmulator::run() {
   while (running_) {
@@ -81,7 +86,10 @@ void RplidarEmulator::run() {
       scanning_ = false;
       rx_.clear();
       delayed_.clear();
-      if (plug < 0) pty_.unplug(); else pty_.replug();
+      if (plug < 0)
+        pty_.unplug();
+      else
+        pty_.replug();
     }
     if (!pty_.plugged()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -237,13 +245,18 @@ void RplidarEmulator::answer_lidar_conf(const std::vector<uint8_t>& payload) {
   data.reserve(64);  // also keeps GCC 12's -Wstringop-overflow false positive away
   append_le(data, type, 4);
   switch (type) {
-    case conf::kScanModeCount: append_le(data, static_cast<uint32_t>(config_.modes.size()), 2); break;
-    case conf::kTypicalMode: append_le(data, static_cast<uint32_t>(config_.typical_mode), 2); break;
+    case conf::kScanModeCount:
+      append_le(data, static_cast<uint32_t>(config_.modes.size()), 2);
+      break;
+    case conf::kTypicalMode:
+      append_le(data, static_cast<uint32_t>(config_.typical_mode), 2);
+      break;
     case conf::kUsPerSample:
       if (mode) append_le(data, static_cast<uint32_t>(std::lround(mode->us_per_sample * 256.0)), 4);
       break;
     case conf::kMaxDistance:
-      if (mode) append_le(data, static_cast<uint32_t>(std::lround(mode->max_distance_m * 256.0)), 4);
+      if (mode)
+        append_le(data, static_cast<uint32_t>(std::lround(mode->max_distance_m * 256.0)), 4);
       break;
     case conf::kAnswerType:
       if (mode) data.push_back(mode->answer_type);
@@ -275,7 +288,8 @@ RplidarEmulator::Sample RplidarEmulator::take_sample(uint64_t index) {
   const double encoder_deg = std::fmod(360.0 * config_.rotation_hz * t_s, 360.0);
   // Express capsules carry an angle compensation: the optics look slightly behind the
   // turret. Vary it so the driver's decoding of it is exercised.
-  const uint8_t offset_q3 = mode_.answer_type == ans::kCapsuled ? static_cast<uint8_t>((index * 7) % 48) : 0;
+  const uint8_t offset_q3 =
+      mode_.answer_type == ans::kCapsuled ? static_cast<uint8_t>((index * 7) % 48) : 0;
   const double look_deg = encoder_deg - offset_q3 / 8.0;
   const double angle_rad = -look_deg * M_PI / 180.0;  // clockwise on the wire
   const auto utime = scan_start_us_ + static_cast<int64_t>(t_s * 1e6);

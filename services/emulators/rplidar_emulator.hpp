@@ -40,16 +40,16 @@ std::vector<EmulatedScanMode> a3_scan_modes();
 
 struct RplidarEmulatorConfig {
   std::vector<EmulatedScanMode> modes = a3_scan_modes();
-  int typical_mode = 3;            // Sensitivity
+  int typical_mode = 3;  // Sensitivity
   double rotation_hz = 10.0;
   double range_min_m = 0.15;
-  bool legacy_firmware = false;    // answers no GET_LIDAR_CONF, like an old A1
-  uint8_t model = 0x61;            // A3
+  bool legacy_firmware = false;  // answers no GET_LIDAR_CONF, like an old A1
+  uint8_t model = 0x61;          // A3
   uint8_t firmware_major = 1;
   uint8_t firmware_minor = 29;
   uint8_t hardware = 6;
-  uint8_t health_status = 0;       // 0 good, 1 warning, 2 error
-  uint32_t seed = 1;               // for fault injection
+  uint8_t health_status = 0;  // 0 good, 1 warning, 2 error
+  uint32_t seed = 1;          // for fault injection
 };
 
 struct FaultConfig {
@@ -85,7 +85,7 @@ class RplidarEmulator {
   struct Sample {
     double encoder_deg;  // turret angle, clockwise
     uint32_t distance_mm;
-    uint8_t offset_q3;   // express angle compensation
+    uint8_t offset_q3;  // express angle compensation
   };
   struct DelayedReply {
     int64_t due_us;

@@ -23,12 +23,15 @@ struct CarmenState {
   double rear_fov_deg = 180.0;
   double front_offset = 0.0;  // laser x on the robot (m)
   double rear_offset = 0.0;
-  double max_range = 0.0;     // 0 = unknown
+  double max_range = 0.0;  // 0 = unknown
 };
 
-double deg(double d) { return d * M_PI / 180.0; }
+double deg(double d) {
+  return d * M_PI / 180.0;
+}
 
-bool parse_all(const std::vector<std::string>& f, size_t from, size_t count, std::vector<double>& out) {
+bool parse_all(const std::vector<std::string>& f, size_t from, size_t count,
+               std::vector<double>& out) {
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     if (!parse_double(f[from + i], out[i])) return false;
@@ -37,15 +40,18 @@ bool parse_all(const std::vector<std::string>& f, size_t from, size_t count, std
 }
 
 // Fills a scan's ranges and angles; invalid (non-positive) ranges are kept out.
-void fill_beams(LaserScan& scan, const std::vector<double>& ranges, double start, double step, double max_range) {
+void fill_beams(LaserScan& scan, const std::vector<double>& ranges, double start, double step,
+                double max_range) {
   for (size_t i = 0; i < ranges.size(); ++i) {
     const double r = ranges[i];
     if (!(r > 0.0) || (max_range > 0.0 && r >= max_range)) continue;
-    scan.push_back(static_cast<float>(r), static_cast<float>(wrap_angle(start + step * static_cast<double>(i))), 0);
+    scan.push_back(static_cast<float>(r),
+                   static_cast<float>(wrap_angle(start + step * static_cast<double>(i))), 0);
   }
 }
 
-void add_scan_and_odometry(Dataset& d, int64_t utime, LaserScan scan, const Pose2& pose, const Pose2& odom) {
+void add_scan_and_odometry(Dataset& d, int64_t utime, LaserScan scan, const Pose2& pose,
+                           const Pose2& odom) {
   OdometryReading reading;
   reading.pose = odom;
   d.add_odometry_and_scan(utime, reading, std::move(scan));
@@ -80,17 +86,21 @@ class CarmenParser {
 
   void old_laser(const std::vector<std::string>& f, bool rear) {
     long n = 0;
-    if (f.size() < 2 || !parse_int(f[1], n) || n <= 0 || n > 100000) return bad("beam count is not a positive integer");
+    if (f.size() < 2 || !parse_int(f[1], n) || n <= 0 || n > 100000)
+      return bad("beam count is not a positive integer");
     const size_t expected = 2 + static_cast<size_t>(n) + 6 + 3;
     if (f.size() != expected) {
-      return bad("expected " + std::to_string(expected) + " fields for " + std::to_string(n) + " beams, got " +
-                 std::to_string(f.size()));
+      return bad("expected " + std::to_string(expected) + " fields for " + std::to_string(n) +
+                 " beams, got " + std::to_string(f.size()));
     }
     std::vector<double> ranges, poses;
-    if (!parse_all(f, 2, static_cast<size_t>(n), ranges)) return bad("a range is not a finite number");
-    if (!parse_all(f, 2 + static_cast<size_t>(n), 6, poses)) return bad("a pose value is not a finite number");
+    if (!parse_all(f, 2, static_cast<size_t>(n), ranges))
+      return bad("a range is not a finite number");
+    if (!parse_all(f, 2 + static_cast<size_t>(n), 6, poses))
+      return bad("a pose value is not a finite number");
     int64_t utime = 0;
-    if (!timestamp(f, 2 + static_cast<size_t>(n) + 6, utime)) return bad("ipc_timestamp is not a number");
+    if (!timestamp(f, 2 + static_cast<size_t>(n) + 6, utime))
+      return bad("ipc_timestamp is not a number");
     ++recognised_;
     const double fov = deg(rear ? state_.rear_fov_deg : state_.front_fov_deg);
     const double step = fov / static_cast<double>(n % 2 == 1 ? n - 1 : n);
@@ -99,7 +109,8 @@ class CarmenParser {
     scan.range_max = static_cast<float>(state_.max_range);
     scan.sensor_pose = rear ? Pose2(state_.rear_offset, 0, M_PI) : Pose2(state_.front_offset, 0, 0);
     fill_beams(scan, ranges, -fov / 2.0, step, state_.max_range);
-    add_scan_and_odometry(d_, utime, std::move(scan), {poses[0], poses[1], poses[2]}, {poses[3], poses[4], poses[5]});
+    add_scan_and_odometry(d_, utime, std::move(scan), {poses[0], poses[1], poses[2]},
+                          {poses[3], poses[4], poses[5]});
   }
 
   void robot_laser(const std::vector<std::string>& f) {
@@ -107,17 +118,21 @@ class CarmenParser {
     std::vector<double> head;
     if (f.size() < 9 || !parse_all(f, 1, 7, head)) return bad("ROBOTLASER1 header is not numeric");
     long n = 0;
-    if (!parse_int(f[8], n) || n <= 0 || n > 100000) return bad("beam count is not a positive integer");
+    if (!parse_int(f[8], n) || n <= 0 || n > 100000)
+      return bad("beam count is not a positive integer");
     const size_t rem_at = 9 + static_cast<size_t>(n);
     long m = 0;
-    if (f.size() <= rem_at || !parse_int(f[rem_at], m) || m < 0) return bad("remission count missing or bad");
+    if (f.size() <= rem_at || !parse_int(f[rem_at], m) || m < 0)
+      return bad("remission count missing or bad");
     const size_t tail = rem_at + 1 + static_cast<size_t>(m);
     const size_t expected = tail + 11 + 3;
     if (f.size() != expected) {
-      return bad("expected " + std::to_string(expected) + " fields, got " + std::to_string(f.size()));
+      return bad("expected " + std::to_string(expected) + " fields, got " +
+                 std::to_string(f.size()));
     }
     std::vector<double> ranges, poses;
-    if (!parse_all(f, 9, static_cast<size_t>(n), ranges)) return bad("a range is not a finite number");
+    if (!parse_all(f, 9, static_cast<size_t>(n), ranges))
+      return bad("a range is not a finite number");
     if (!parse_all(f, tail, 11, poses)) return bad("a pose value is not a finite number");
     int64_t utime = 0;
     if (!timestamp(f, tail + 11, utime)) return bad("ipc_timestamp is not a number");
@@ -135,7 +150,8 @@ class CarmenParser {
 
   void odom(const std::vector<std::string>& f) {
     std::vector<double> v;
-    if (f.size() != 10 || !parse_all(f, 1, 6, v)) return bad("ODOM needs x y theta tv rv accel timestamp host logger_ts");
+    if (f.size() != 10 || !parse_all(f, 1, 6, v))
+      return bad("ODOM needs x y theta tv rv accel timestamp host logger_ts");
     int64_t utime = 0;
     if (!timestamp(f, 7, utime)) return bad("ipc_timestamp is not a number");
     ++recognised_;
@@ -146,7 +162,8 @@ class CarmenParser {
 
   void truepos(const std::vector<std::string>& f) {
     std::vector<double> v;
-    if (f.size() != 10 || !parse_all(f, 1, 6, v)) return bad("TRUEPOS needs 6 pose values, timestamp, host, logger_ts");
+    if (f.size() != 10 || !parse_all(f, 1, 6, v))
+      return bad("TRUEPOS needs 6 pose values, timestamp, host, logger_ts");
     int64_t utime = 0;
     if (!timestamp(f, 7, utime)) return bad("ipc_timestamp is not a number");
     ++recognised_;
@@ -196,7 +213,8 @@ Dataset read_carmen(const std::string& path) {
     parser.line(f, in.line_number());
   }
   if (parser.recognised() == 0) {
-    throw ReadError(path + ": not a CARMEN log (no FLASER, RLASER, ROBOTLASER1, ODOM or PARAM line in " +
+    throw ReadError(path +
+                    ": not a CARMEN log (no FLASER, RLASER, ROBOTLASER1, ODOM or PARAM line in " +
                     std::to_string(d.report.lines) + " lines)");
   }
   // TRUEPOS, where present, is the ground truth; else the laser lines' pose (a corrected log).

@@ -4,10 +4,12 @@ namespace slamnav::eval {
 
 void ReadReport::skip(const std::string& file, size_t line, const std::string& reason) {
   ++skipped;
-  if (problems.size() < kMaxProblems) problems.push_back(file + ":" + std::to_string(line) + ": " + reason);
+  if (problems.size() < kMaxProblems)
+    problems.push_back(file + ":" + std::to_string(line) + ": " + reason);
 }
 
-void Dataset::add_odometry_and_scan(int64_t utime, const OdometryReading& odometry, LaserScan scan) {
+void Dataset::add_odometry_and_scan(int64_t utime, const OdometryReading& odometry,
+                                    LaserScan scan) {
   Event o;
   o.kind = Event::Kind::kOdometry;
   o.utime = utime;

@@ -18,17 +18,17 @@ struct StampedPose {
 using Trajectory = std::vector<StampedPose>;
 
 struct OdometryReading {
-  Pose2 pose;                 // dead-reckoned pose in the odometry frame
-  double v = 0.0;             // m/s (0 when the log has none)
-  double omega = 0.0;         // rad/s
-  double left_distance = 0.0; // cumulative wheel travel (m), when the log has encoders
+  Pose2 pose;                  // dead-reckoned pose in the odometry frame
+  double v = 0.0;              // m/s (0 when the log has none)
+  double omega = 0.0;          // rad/s
+  double left_distance = 0.0;  // cumulative wheel travel (m), when the log has encoders
   double right_distance = 0.0;
 };
 
 struct LandmarkObservation {
-  int id = -1;          // the log's landmark id (barcode subject), -1 when unknown
-  double range = 0.0;   // m
-  double bearing = 0.0; // rad, counter-clockwise in the robot frame
+  int id = -1;           // the log's landmark id (barcode subject), -1 when unknown
+  double range = 0.0;    // m
+  double bearing = 0.0;  // rad, counter-clockwise in the robot frame
 };
 
 struct Event {
@@ -48,9 +48,9 @@ struct LandmarkTruth {
 
 // What a reader met on its way: it never stops for a bad line, it reports it.
 struct ReadReport {
-  size_t lines = 0;       // lines read (including comments and metadata)
-  size_t skipped = 0;     // bad lines skipped
-  size_t ignored = 0;     // well-formed lines of kinds the reader does not use
+  size_t lines = 0;                   // lines read (including comments and metadata)
+  size_t skipped = 0;                 // bad lines skipped
+  size_t ignored = 0;                 // well-formed lines of kinds the reader does not use
   std::vector<std::string> problems;  // "file:line: reason", the first kMaxProblems
   std::vector<std::string> warnings;  // about the log as a whole (e.g. unusable timestamps)
   static constexpr size_t kMaxProblems = 50;
@@ -59,10 +59,10 @@ struct ReadReport {
 };
 
 struct Dataset {
-  std::string source;  // the path it was read from
-  std::string format;  // "carmen", "slambot", "breezyslam", "mrclam", "rplidar-c1", "lcm"
-  std::vector<Event> events;      // in the log's order (merged by time for multi-file logs)
-  Trajectory reference;           // ground truth or a corrected trajectory; may be empty
+  std::string source;         // the path it was read from
+  std::string format;         // "carmen", "slambot", "breezyslam", "mrclam", "rplidar-c1", "lcm"
+  std::vector<Event> events;  // in the log's order (merged by time for multi-file logs)
+  Trajectory reference;       // ground truth or a corrected trajectory; may be empty
   std::vector<LandmarkTruth> landmark_truth;
   ReadReport report;
 

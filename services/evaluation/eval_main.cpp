@@ -4,10 +4,10 @@
 // slamnav-eval make-relations --reference R --out F [--window N] [--random N] [--seed S]
 // slamnav-eval map-distances --map MAP.yaml --spans SPANS.txt [--json]
 // slamnav-eval compare --trajectory T --reference R [--tolerance 1e-6]
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 #include <stdexcept>
 
 #include "map_accuracy.hpp"
@@ -19,12 +19,15 @@ namespace {
 
 using namespace slamnav::eval;
 
-nlohmann::json to_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+nlohmann::json to_json(const MeanStd& m) {
+  return {{"mean", m.mean}, {"std", m.std}};
+}
 
 // Under half of what could be scored matched: the figure speaks for part of the run only.
 void warn_if_few(size_t matched, size_t total, const char* what) {
   if (matched * 2 < total) {
-    spdlog::warn("only {} of {} {} matched: the figures cover part of the run only", matched, total, what);
+    spdlog::warn("only {} of {} {} matched: the figures cover part of the run only", matched, total,
+                 what);
   }
 }
 
@@ -35,28 +38,38 @@ void print_relations(const RelationsResult& r, bool json) {
                         {"total", r.total},
                         {"translational_error_m", to_json(r.translational_m)},
                         {"rotational_error_deg", to_json(r.rotational_deg)},
-                        {"squared", {{"translational_error_m2", to_json(r.translational_sq_m2)},
-                                     {"rotational_error_deg2", to_json(r.rotational_sq_deg2)}}}};
+                        {"squared",
+                         {{"translational_error_m2", to_json(r.translational_sq_m2)},
+                          {"rotational_error_deg2", to_json(r.rotational_sq_deg2)}}}};
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
   std::printf("relations: %zu matched of %zu\n", r.matched, r.total);
-  std::printf("translational error (m):     %.4f +- %.4f\n", r.translational_m.mean, r.translational_m.std);
-  std::printf("rotational error (deg):      %.4f +- %.4f\n", r.rotational_deg.mean, r.rotational_deg.std);
-  std::printf("squared translational (m2):  %.6f +- %.6f\n", r.translational_sq_m2.mean, r.translational_sq_m2.std);
-  std::printf("squared rotational (deg2):   %.4f +- %.4f\n", r.rotational_sq_deg2.mean, r.rotational_sq_deg2.std);
+  std::printf("translational error (m):     %.4f +- %.4f\n", r.translational_m.mean,
+              r.translational_m.std);
+  std::printf("rotational error (deg):      %.4f +- %.4f\n", r.rotational_deg.mean,
+              r.rotational_deg.std);
+  std::printf("squared translational (m2):  %.6f +- %.6f\n", r.translational_sq_m2.mean,
+              r.translational_sq_m2.std);
+  std::printf("squared rotational (deg2):   %.4f +- %.4f\n", r.rotational_sq_deg2.mean,
+              r.rotational_sq_deg2.std);
 }
 
 void print_ate(const AteResult& a, bool json) {
   if (json) {
-    nlohmann::json j = {{"matched", a.matched}, {"rmse_m", a.rmse_m}, {"mean_m", a.mean_m}, {"max_m", a.max_m},
+    nlohmann::json j = {{"matched", a.matched},
+                        {"rmse_m", a.rmse_m},
+                        {"mean_m", a.mean_m},
+                        {"max_m", a.max_m},
                         {"rotational_mean_deg", a.rotational_mean_deg},
                         {"alignment", {a.alignment.x, a.alignment.y, a.alignment.theta}}};
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("ate: %zu poses matched\nrmse (m): %.4f\nmean (m): %.4f\nmax (m):  %.4f\nrotational mean (deg): %.4f\n",
-              a.matched, a.rmse_m, a.mean_m, a.max_m, a.rotational_mean_deg);
+  std::printf(
+      "ate: %zu poses matched\nrmse (m): %.4f\nmean (m): %.4f\nmax (m):  %.4f\nrotational mean "
+      "(deg): %.4f\n",
+      a.matched, a.rmse_m, a.mean_m, a.max_m, a.rotational_mean_deg);
 }
 
 }  // namespace
@@ -74,7 +87,8 @@ int main(int argc, char** argv) {
     rel->add_option("--trajectory", trajectory)->required();
     rel->add_option("--relations", relations)->required();
     rel->add_flag("--json", json);
-    auto* ate = app.add_subcommand("ate", "absolute trajectory error after the best SE(2) alignment");
+    auto* ate =
+        app.add_subcommand("ate", "absolute trajectory error after the best SE(2) alignment");
     ate->add_option("--trajectory", trajectory)->required();
     ate->add_option("--reference", reference)->required();
     ate->add_flag("--json", json);
@@ -90,14 +104,18 @@ int main(int argc, char** argv) {
     make->add_option("--random", options.random_pairs, "random long pairs (default 1000)");
     make->add_option("--seed", options.seed);
     double tolerance = 1e-6;
-    auto* compare = app.add_subcommand("compare", "same poses at the same times? (exit 1 when not)");
+    auto* compare =
+        app.add_subcommand("compare", "same poses at the same times? (exit 1 when not)");
     compare->add_option("--trajectory", trajectory)->required();
     compare->add_option("--reference", reference)->required();
-    compare->add_option("--tolerance", tolerance, "largest difference allowed (m, rad; default 1e-6)");
+    compare->add_option("--tolerance", tolerance,
+                        "largest difference allowed (m, rad; default 1e-6)");
     std::string map_path, spans_path;
-    auto* distances_cmd = app.add_subcommand("map-distances", "wall-to-wall distances in a map against the truth");
+    auto* distances_cmd =
+        app.add_subcommand("map-distances", "wall-to-wall distances in a map against the truth");
     distances_cmd->add_option("--map", map_path, "map_server YAML")->required();
-    distances_cmd->add_option("--spans", spans_path, "'name x y direction length' per line")->required();
+    distances_cmd->add_option("--spans", spans_path, "'name x y direction length' per line")
+        ->required();
     distances_cmd->add_flag("--json", json);
     slamnav::parse_options(app, argc, argv);
     slamnav::init_logging("eval", "info");
@@ -105,8 +123,8 @@ int main(int argc, char** argv) {
     if (compare->parsed()) {
       const auto a = read_trajectory(trajectory), b = read_trajectory(reference);
       const TrajectoryDifference d = compare_trajectories(a, b);
-      std::printf("compare: %zu and %zu poses, %zu without a partner, largest difference %.3g\n", a.size(), b.size(),
-                  d.unpaired, d.largest);
+      std::printf("compare: %zu and %zu poses, %zu without a partner, largest difference %.3g\n",
+                  a.size(), b.size(), d.unpaired, d.largest);
       return d.unpaired == 0 && d.largest <= tolerance ? 0 : 1;
     }
     if (distances_cmd->parsed()) {
@@ -116,18 +134,24 @@ int main(int argc, char** argv) {
       for (const auto& e : errors) {
         if (e.measured) worst = std::max(worst, std::abs(e.error()));
         if (json) {
-          j.push_back({{"name", e.name}, {"truth_m", e.truth}, {"measured_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()},
+          j.push_back({{"name", e.name},
+                       {"truth_m", e.truth},
+                       {"measured_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()},
                        {"error_m", e.measured ? nlohmann::json(e.error()) : nlohmann::json()}});
         } else if (e.measured) {
-          std::printf("%-20s truth %.3f m  map %.3f m  error %+.3f m\n", e.name.c_str(), e.truth, *e.measured, e.error());
+          std::printf("%-20s truth %.3f m  map %.3f m  error %+.3f m\n", e.name.c_str(), e.truth,
+                      *e.measured, e.error());
         } else {
           std::printf("%-20s truth %.3f m  map: no wall found\n", e.name.c_str(), e.truth);
         }
       }
-      if (json) std::printf("%s\n", j.dump(2).c_str());
-      else std::printf("largest error: %.3f m\n", worst);
+      if (json)
+        std::printf("%s\n", j.dump(2).c_str());
+      else
+        std::printf("largest error: %.3f m\n", worst);
     } else if (rel->parsed()) {
-      print_relations(relations_error(read_trajectory(trajectory), read_relations(relations)), json);
+      print_relations(relations_error(read_trajectory(trajectory), read_relations(relations)),
+                      json);
     } else if (ate->parsed()) {
       const auto estimate = read_trajectory(trajectory);
       const auto a = absolute_trajectory_error(estimate, read_trajectory(reference));
@@ -144,11 +168,14 @@ int main(int argc, char** argv) {
         if (r.pairs == 0 && !json) {
           std::printf("rpe over %.1f m: no pair of poses that far apart along the reference\n", d);
         } else if (json) {
-          j.push_back({{"distance_m", d}, {"pairs", r.pairs}, {"translational_rmse_m", r.translational_rmse_m},
+          j.push_back({{"distance_m", d},
+                       {"pairs", r.pairs},
+                       {"translational_rmse_m", r.translational_rmse_m},
                        {"rotational_mean_deg", r.rotational_mean_deg}});
         } else {
-          std::printf("rpe over %.1f m: %zu pairs, translational rmse %.4f m, rotational mean %.4f deg\n", d, r.pairs,
-                      r.translational_rmse_m, r.rotational_mean_deg);
+          std::printf(
+              "rpe over %.1f m: %zu pairs, translational rmse %.4f m, rotational mean %.4f deg\n",
+              d, r.pairs, r.translational_rmse_m, r.rotational_mean_deg);
         }
       }
       if (json) std::printf("%s\n", j.dump(2).c_str());

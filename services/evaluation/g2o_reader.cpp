@@ -32,7 +32,8 @@ PoseGraph read_g2o(const std::string& path) {
     } else if (f[0] == "EDGE_SE2") {
       long from = 0, to = 0;
       if (f.size() != 12 || !parse_int(f[1], from) || !parse_int(f[2], to) || !numbers(3, 9)) {
-        g.report.skip(path, in.line_number(), "EDGE_SE2 needs i j dx dy dtheta and 6 information values");
+        g.report.skip(path, in.line_number(),
+                      "EDGE_SE2 needs i j dx dy dtheta and 6 information values");
         continue;
       }
       PoseGraphEdge e;
@@ -46,7 +47,8 @@ PoseGraph read_g2o(const std::string& path) {
       ++g.report.ignored;  // FIX, other vertex types
     }
   }
-  if (recognised == 0) throw ReadError(path + ": not a g2o 2D pose graph (no VERTEX_SE2 or EDGE_SE2 line)");
+  if (recognised == 0)
+    throw ReadError(path + ": not a g2o 2D pose graph (no VERTEX_SE2 or EDGE_SE2 line)");
   return g;
 }
 

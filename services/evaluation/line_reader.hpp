@@ -58,7 +58,8 @@ void read_number_rows(const std::string& path, size_t columns, ReadReport& repor
     bool ok = f.size() == columns;
     for (size_t i = 0; ok && i < columns; ++i) ok = parse_double(f[i], v[i]);
     if (!ok) {
-      report.skip(path, in.line_number(), "expected " + std::to_string(columns) + " finite numbers");
+      report.skip(path, in.line_number(),
+                  "expected " + std::to_string(columns) + " finite numbers");
       continue;
     }
     row(v);

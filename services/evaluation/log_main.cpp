@@ -4,8 +4,8 @@
 //   live services.
 // slamnav-log poses --input run.lcm [--channel POSE_ESTIMATE] --out trajectory.txt
 //   The pose_estimate_t messages of a recorded run as a trajectory file (t x y theta).
-#include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include "readers.hpp"
 #include "slamnav/common/channels.hpp"
@@ -16,7 +16,6 @@
 #include "slamnav/wheel_odometry_t.hpp"
 #include "trajectory_io.hpp"
 
-
 int main(int argc, char** argv) {
   return slamnav::run_guarded("slamnav-log", [&] {
     CLI::App app{"Convert real datasets to LCM logs"};
@@ -24,10 +23,12 @@ int main(int argc, char** argv) {
     std::string input, out, format = "auto";
     auto* convert = app.add_subcommand("convert", "dataset -> LCM log");
     convert->add_option("--input", input)->required();
-    convert->add_option("--format", format, std::string("one of: ") + slamnav::eval::dataset_formats());
+    convert->add_option("--format", format,
+                        std::string("one of: ") + slamnav::eval::dataset_formats());
     convert->add_option("--out", out)->required();
     std::string channel = slamnav::channels::kPoseEstimate;
-    auto* poses = app.add_subcommand("poses", "pose_estimate_t messages of an LCM log -> trajectory file");
+    auto* poses =
+        app.add_subcommand("poses", "pose_estimate_t messages of an LCM log -> trajectory file");
     poses->add_option("--input", input)->required();
     poses->add_option("--channel", channel, "default POSE_ESTIMATE");
     poses->add_option("--out", out)->required();
@@ -46,7 +47,8 @@ int main(int argc, char** argv) {
         }
         t.push_back({m.utime, slamnav::Pose2(m.x, m.y, m.theta)});
       }
-      if (bad > 0) spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);
+      if (bad > 0)
+        spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);
       slamnav::eval::write_trajectory(out, t);
       return 0;
     }
@@ -58,7 +60,8 @@ int main(int argc, char** argv) {
     size_t scans = 0, odometry = 0;
     for (const auto& e : dataset.events) {
       if (e.kind == slamnav::eval::Event::Kind::kScan) {
-        slamnav::write_log_event(log, slamnav::channels::kLidarScan, e.utime, slamnav::to_message(e.scan), out);
+        slamnav::write_log_event(log, slamnav::channels::kLidarScan, e.utime,
+                                 slamnav::to_message(e.scan), out);
         ++scans;
       } else if (e.kind == slamnav::eval::Event::Kind::kOdometry) {
         slamnav::wheel_odometry_t m{};
@@ -74,8 +77,8 @@ int main(int argc, char** argv) {
         ++odometry;
       }
     }
-    spdlog::info("{}: {} scans and {} odometry readings written to {} ({} bad lines skipped)", input, scans,
-                 odometry, out, dataset.report.skipped);
+    spdlog::info("{}: {} scans and {} odometry readings written to {} ({} bad lines skipped)",
+                 input, scans, odometry, out, dataset.report.skipped);
     return 0;
   });
 }

@@ -13,30 +13,35 @@ namespace {
 // Distance from `point` along `direction` to the first occupied cell's centre. A mapped wall
 // surface lies somewhere inside the cells its beams ended in; the centre is the unbiased
 // guess (the cell's near edge would make every span about a cell short).
-std::optional<double> to_wall(const OccupancyMap& map, const Eigen::Vector2d& point, double direction, double max_length) {
+std::optional<double> to_wall(const OccupancyMap& map, const Eigen::Vector2d& point,
+                              double direction, double max_length) {
   const double step = map.geometry().resolution() / 4.0;
   const Eigen::Vector2d d(std::cos(direction), std::sin(direction));
   for (double t = 0.0; t <= max_length; t += step) {
     const Cell c = map.geometry().world_to_cell(point + t * d);
     if (!map.geometry().contains(c)) return std::nullopt;
-    if (map.at(c) == kCellOccupied) return std::max(0.0, (map.geometry().cell_center(c) - point).dot(d));
+    if (map.at(c) == kCellOccupied)
+      return std::max(0.0, (map.geometry().cell_center(c) - point).dot(d));
   }
   return std::nullopt;
 }
 
 }  // namespace
 
-std::optional<double> measure_span(const OccupancyMap& map, const Eigen::Vector2d& point, double direction,
-                                   double max_length) {
+std::optional<double> measure_span(const OccupancyMap& map, const Eigen::Vector2d& point,
+                                   double direction, double max_length) {
   const auto forward = to_wall(map, point, direction, max_length);
   const auto backward = to_wall(map, point, direction + M_PI, max_length);
   if (!forward || !backward) return std::nullopt;
   return *forward + *backward;
 }
 
-std::vector<SpanError> map_accuracy(const OccupancyMap& map, const std::vector<FeatureSpan>& spans) {
+std::vector<SpanError> map_accuracy(const OccupancyMap& map,
+                                    const std::vector<FeatureSpan>& spans) {
   std::vector<SpanError> out;
-  for (const auto& s : spans) out.push_back({s.name, s.length, measure_span(map, s.point, s.direction, 2.0 * s.length + 1.0)});
+  for (const auto& s : spans)
+    out.push_back(
+        {s.name, s.length, measure_span(map, s.point, s.direction, 2.0 * s.length + 1.0)});
   return out;
 }
 
@@ -79,9 +84,10 @@ std::vector<FeatureSpan> read_spans(const std::string& path) {
     if (f.empty() || f[0][0] == '#') continue;
     FeatureSpan s;
     double x = 0, y = 0;
-    if (f.size() != 5 || !parse_double(f[1], x) || !parse_double(f[2], y) || !parse_double(f[3], s.direction) ||
-        !parse_double(f[4], s.length)) {
-      throw ReadError(path + ":" + std::to_string(in.line_number()) + ": expected 'name x y direction length'");
+    if (f.size() != 5 || !parse_double(f[1], x) || !parse_double(f[2], y) ||
+        !parse_double(f[3], s.direction) || !parse_double(f[4], s.length)) {
+      throw ReadError(path + ":" + std::to_string(in.line_number()) +
+                      ": expected 'name x y direction length'");
     }
     s.name = f[0];
     s.point = {x, y};
@@ -94,7 +100,8 @@ void write_spans(const std::string& path, const std::vector<FeatureSpan>& spans)
   std::ofstream out(path);
   out << "# name x y direction_rad length_m\n";
   for (const auto& s : spans) {
-    out << s.name << ' ' << s.point.x() << ' ' << s.point.y() << ' ' << s.direction << ' ' << s.length << '\n';
+    out << s.name << ' ' << s.point.x() << ' ' << s.point.y() << ' ' << s.direction << ' '
+        << s.length << '\n';
   }
   if (!out) throw ReadError(path + ": cannot write");
 }

@@ -21,8 +21,8 @@ struct FeatureSpan {
 // Wall-to-wall distance through `point` along `direction` in `map`: each side ends at the
 // centre of the first occupied cell, projected on the direction (samples every resolution / 4).
 // nullopt when a side meets no wall within max_length or leaves the map.
-std::optional<double> measure_span(const OccupancyMap& map, const Eigen::Vector2d& point, double direction,
-                                   double max_length = 100.0);
+std::optional<double> measure_span(const OccupancyMap& map, const Eigen::Vector2d& point,
+                                   double direction, double max_length = 100.0);
 
 struct SpanError {
   std::string name;

@@ -69,7 +69,8 @@ MeanStd mean_std(const std::vector<double>& values) {
   return r;
 }
 
-RelationsResult relations_error(const Trajectory& estimate_in, const std::vector<Relation>& relations) {
+RelationsResult relations_error(const Trajectory& estimate_in,
+                                const std::vector<Relation>& relations) {
   const Trajectory estimate = sorted_by_time(estimate_in);
   RelationsResult out;
   out.total = relations.size();
@@ -90,7 +91,8 @@ RelationsResult relations_error(const Trajectory& estimate_in, const std::vector
   out.matched = trans.size();
   if (out.matched == 0) {
     throw std::invalid_argument("relations: none of the " + std::to_string(relations.size()) +
-                                " relations has both its times within the trajectory (are they of the same log and clock?)");
+                                " relations has both its times within the trajectory (are they of "
+                                "the same log and clock?)");
   }
   out.translational_m = mean_std(trans);
   out.rotational_deg = mean_std(rot);
@@ -107,7 +109,8 @@ TrajectoryDifference compare_trajectories(const Trajectory& a, const Trajectory&
     } else if (i >= a.size() || b[j].utime < a[i].utime) {
       ++d.unpaired, ++j;
     } else {
-      d.largest = std::max({d.largest, std::abs(a[i].pose.x - b[j].pose.x), std::abs(a[i].pose.y - b[j].pose.y),
+      d.largest = std::max({d.largest, std::abs(a[i].pose.x - b[j].pose.x),
+                            std::abs(a[i].pose.y - b[j].pose.y),
                             std::abs(wrap_angle(a[i].pose.theta - b[j].pose.theta))});
       ++i, ++j;
     }
@@ -120,8 +123,9 @@ AteResult absolute_trajectory_error(const Trajectory& estimate, const Trajectory
   const Matched m = match(estimate, reference);
   out.matched = m.estimate.size();
   if (m.estimate.empty()) {
-    throw std::invalid_argument("ate: none of the " + std::to_string(estimate.size()) +
-                                " poses has a reference pose at its time (are they of the same log and clock?)");
+    throw std::invalid_argument(
+        "ate: none of the " + std::to_string(estimate.size()) +
+        " poses has a reference pose at its time (are they of the same log and clock?)");
   }
   Eigen::Vector2d ce = Eigen::Vector2d::Zero(), cr = Eigen::Vector2d::Zero();
   for (size_t i = 0; i < m.estimate.size(); ++i) {
@@ -158,14 +162,16 @@ AteResult absolute_trajectory_error(const Trajectory& estimate, const Trajectory
   return out;
 }
 
-RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& reference, double distance_m) {
+RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& reference,
+                              double distance_m) {
   RpeResult out;
   out.distance_m = distance_m;
   const Matched m = match(estimate, reference);
   if (m.reference.size() < 2) return out;
   std::vector<double> along(m.reference.size(), 0.0);
   for (size_t i = 1; i < along.size(); ++i) {
-    along[i] = along[i - 1] + (m.reference[i].translation() - m.reference[i - 1].translation()).norm();
+    along[i] =
+        along[i - 1] + (m.reference[i].translation() - m.reference[i - 1].translation()).norm();
   }
   double sq = 0.0, rot = 0.0;
   size_t j = 0;
@@ -173,7 +179,8 @@ RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& refe
     j = std::max(j, i + 1);
     while (j < along.size() && along[j] - along[i] < distance_m) ++j;
     if (j >= along.size()) break;
-    const Pose2 error = between(between(m.reference[i], m.reference[j]), between(m.estimate[i], m.estimate[j]));
+    const Pose2 error =
+        between(between(m.reference[i], m.reference[j]), between(m.estimate[i], m.estimate[j]));
     sq += error.x * error.x + error.y * error.y;
     rot += std::abs(error.theta) * kRadToDeg;
     ++out.pairs;
@@ -190,7 +197,8 @@ std::vector<Relation> make_relations(const Trajectory& reference, const Relation
   const size_t n = reference.size();
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n && j <= i + static_cast<size_t>(options.window); ++j) {
-      out.push_back({reference[i].utime, reference[j].utime, between(reference[i].pose, reference[j].pose)});
+      out.push_back(
+          {reference[i].utime, reference[j].utime, between(reference[i].pose, reference[j].pose)});
     }
   }
   if (n >= 2) {
@@ -200,7 +208,8 @@ std::vector<Relation> make_relations(const Trajectory& reference, const Relation
       size_t i = pick(rng), j = pick(rng);
       if (i == j) continue;
       if (i > j) std::swap(i, j);
-      out.push_back({reference[i].utime, reference[j].utime, between(reference[i].pose, reference[j].pose)});
+      out.push_back(
+          {reference[i].utime, reference[j].utime, between(reference[i].pose, reference[j].pose)});
     }
   }
   return out;

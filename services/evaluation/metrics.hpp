@@ -15,7 +15,8 @@ Trajectory sorted_by_time(Trajectory trajectory);
 
 // The pose of a time-sorted trajectory at `utime`: the nearest pose when one is within
 // `tolerance_us`, else interpolated between the poses around it; nullopt outside the span.
-std::optional<Pose2> pose_at(const Trajectory& trajectory, int64_t utime, int64_t tolerance_us = 100000);
+std::optional<Pose2> pose_at(const Trajectory& trajectory, int64_t utime,
+                             int64_t tolerance_us = 100000);
 
 struct MeanStd {
   double mean = 0.0;
@@ -29,7 +30,7 @@ MeanStd mean_std(const std::vector<double>& values);
 struct RelationsResult {
   size_t matched = 0;
   size_t total = 0;
-  MeanStd translational_m;      // absolute
+  MeanStd translational_m;  // absolute
   MeanStd rotational_deg;
   MeanStd translational_sq_m2;  // squared
   MeanStd rotational_sq_deg2;
@@ -58,7 +59,8 @@ struct RpeResult {
   double rotational_mean_deg = 0.0;
 };
 // `pairs` is 0 when the reference is shorter than `distance_m`: the caller says so.
-RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& reference, double distance_m);
+RpeResult relative_pose_error(const Trajectory& estimate, const Trajectory& reference,
+                              double distance_m);
 
 // Two runs of the same method on the same log (a replay against the offline run): poses are
 // paired by equal time; `unpaired` counts those without a partner, `largest` is the largest

@@ -14,7 +14,8 @@ namespace {
 constexpr int kRobotSubjects = 5;
 
 // "dir/Robot3_Odometry.dat.gz" -> "dir/Robot3_<part>.dat[.gz]" (whichever exists).
-std::string sibling(const std::string& odometry_path, const std::string& from, const std::string& to) {
+std::string sibling(const std::string& odometry_path, const std::string& from,
+                    const std::string& to) {
   std::string base = odometry_path;
   const auto at = base.rfind(from);
   if (at == std::string::npos) return "";
@@ -38,7 +39,9 @@ void read_table(Dataset& d, const std::string& path, size_t columns, Row row) {
   read_number_rows(path, columns, d.report, row);
 }
 
-int64_t us(double seconds) { return std::llround(seconds * 1e6); }
+int64_t us(double seconds) {
+  return std::llround(seconds * 1e6);
+}
 
 }  // namespace
 
@@ -51,13 +54,16 @@ Dataset read_mrclam(const std::string& path) {
   d.format = "mrclam";
 
   std::map<int, int> subject_of_barcode;
-  read_table(d, shared_file(path, "Barcodes.dat"), 2,
-             [&](const std::vector<double>& v) { subject_of_barcode[static_cast<int>(v[1])] = static_cast<int>(v[0]); });
-  read_table(d, shared_file(path, "Landmark_Groundtruth.dat"), 5, [&](const std::vector<double>& v) {
-    d.landmark_truth.push_back({static_cast<int>(v[0]), v[1], v[2]});
+  read_table(d, shared_file(path, "Barcodes.dat"), 2, [&](const std::vector<double>& v) {
+    subject_of_barcode[static_cast<int>(v[1])] = static_cast<int>(v[0]);
   });
-  read_table(d, sibling(path, "_Odometry", "_Groundtruth"), 4,
-             [&](const std::vector<double>& v) { d.reference.push_back({us(v[0]), {v[1], v[2], v[3]}}); });
+  read_table(d, shared_file(path, "Landmark_Groundtruth.dat"), 5,
+             [&](const std::vector<double>& v) {
+               d.landmark_truth.push_back({static_cast<int>(v[0]), v[1], v[2]});
+             });
+  read_table(d, sibling(path, "_Odometry", "_Groundtruth"), 4, [&](const std::vector<double>& v) {
+    d.reference.push_back({us(v[0]), {v[1], v[2], v[3]}});
+  });
 
   // Dead reckoning: each (v, omega) holds until the next sample.
   Pose2 pose;
@@ -91,7 +97,8 @@ Dataset read_mrclam(const std::string& path) {
       return;
     }
     const int64_t t = us(v[0]);
-    if (d.events.empty() || d.events.back().kind != Event::Kind::kLandmarks || d.events.back().utime != t) {
+    if (d.events.empty() || d.events.back().kind != Event::Kind::kLandmarks ||
+        d.events.back().utime != t) {
       Event e;
       e.kind = Event::Kind::kLandmarks;
       e.utime = t;

@@ -24,8 +24,9 @@ void add_odometry_noise(Dataset& dataset, const OdometryNoise& noise) {
       const double scale = 1.0 + noise.trans_per_m * gauss(rng);
       const double along = noise.trans_per_rad * a * gauss(rng);
       const double heading = d > 1e-9 ? std::atan2(step.y, step.x) : 0.0;
-      const Pose2 noisy_step(step.x * scale + along * std::cos(heading), step.y * scale + along * std::sin(heading),
-                             step.theta + (noise.rot_per_rad * a + noise.rot_per_m * d) * gauss(rng));
+      const Pose2 noisy_step(
+          step.x * scale + along * std::cos(heading), step.y * scale + along * std::sin(heading),
+          step.theta + (noise.rot_per_rad * a + noise.rot_per_m * d) * gauss(rng));
       noisy = noisy * noisy_step;
     }
     previous_original = original;

@@ -3,8 +3,8 @@
 // trajectory but no raw odometry, so odometry is rebuilt from the reference increments with
 // seeded noise. Noise model (per increment between consecutive odometry readings, in the
 // robot frame; d = translation length, a = |rotation|):
-//   translation: the increment's (dx, dy) scaled by (1 + N(0, trans_per_m)) plus N(0, trans_per_rad * a) along
-//   rotation:    dtheta + N(0, rot_per_rad * a + rot_per_m * d)
+//   translation: the increment's (dx, dy) scaled by (1 + N(0, trans_per_m)) plus N(0, trans_per_rad
+//   * a) along rotation:    dtheta + N(0, rot_per_rad * a + rot_per_m * d)
 // so drift grows with distance driven and turned, as wheel odometry does.
 #include <cstdint>
 

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     CLI::App app{"Run a localisation method over a recorded log"};
     std::string method, input, out, config_path, log_level = "info";
     std::string format = "auto";
-    app.add_option("--method", method, "one of: " + slamnav::eval::offline_method_names())->required();
+    app.add_option("--method", method, "one of: " + slamnav::eval::offline_method_names())
+        ->required();
     app.add_option("--input", input, "the log")->required();
     app.add_option("--format", format, std::string("one of: ") + slamnav::eval::dataset_formats());
     app.add_option("--config", config_path, "YAML: odometry_noise and the methods' settings");
@@ -38,14 +39,16 @@ int main(int argc, char** argv) {
     slamnav::eval::add_odometry_noise(dataset, config.odometry_noise);
 
     const auto result = slamnav::eval::run_offline(dataset, *runner, [](size_t done, size_t all) {
-      std::fprintf(stderr, "slamnav-offline: %zu of %zu events (%.0f %%)\n", done, all, 100.0 * done / all);
+      std::fprintf(stderr, "slamnav-offline: %zu of %zu events (%.0f %%)\n", done, all,
+                   100.0 * done / all);
     });
     std::filesystem::create_directories(out);
     slamnav::eval::write_trajectory(out + "/trajectory.txt", result.trajectory);
     std::ofstream(out + "/stats.json") << slamnav::eval::stats_json(dataset, result, method);
     runner->write_outputs(out);
-    spdlog::info("{}: {} scans, {} poses, {} bad lines skipped, {:.2f} s -> {}", input, dataset.scan_count(),
-                 result.trajectory.size(), dataset.report.skipped, result.wall_s, out);
+    spdlog::info("{}: {} scans, {} poses, {} bad lines skipped, {:.2f} s -> {}", input,
+                 dataset.scan_count(), result.trajectory.size(), dataset.report.skipped,
+                 result.wall_s, out);
     return 0;
   });
 }

@@ -41,8 +41,12 @@ class MapperMethod : public OfflineMethod {
 class LandmarkMethod : public OfflineMethod {
  public:
   explicit LandmarkMethod(const landmarks::LandmarkSlamConfig& config) : tracker_(config) {}
-  void on_odometry(int64_t utime, const OdometryReading& odometry) override { tracker_.on_odometry(utime, odometry.pose); }
-  Pose2 on_scan(const LaserScan& scan) override { return pose_ = tracker_.on_scan(scan).estimate.pose; }
+  void on_odometry(int64_t utime, const OdometryReading& odometry) override {
+    tracker_.on_odometry(utime, odometry.pose);
+  }
+  Pose2 on_scan(const LaserScan& scan) override {
+    return pose_ = tracker_.on_scan(scan).estimate.pose;
+  }
   Pose2 on_landmarks(int64_t utime, const std::vector<LandmarkObservation>& seen) override {
     std::vector<landmarks::Observation> obs;
     const auto& x = tracker_.config().extraction;
@@ -51,7 +55,9 @@ class LandmarkMethod : public OfflineMethod {
       o.range = s.range;
       o.bearing = s.bearing;
       o.id = s.id;
-      o.covariance = Eigen::Vector2d(x.range_sigma * x.range_sigma, x.bearing_sigma * x.bearing_sigma).asDiagonal();
+      o.covariance =
+          Eigen::Vector2d(x.range_sigma * x.range_sigma, x.bearing_sigma * x.bearing_sigma)
+              .asDiagonal();
       obs.push_back(o);
     }
     return pose_ = tracker_.on_observations(utime, std::move(obs)).estimate.pose;
@@ -61,13 +67,14 @@ class LandmarkMethod : public OfflineMethod {
     std::ofstream out(dir + "/landmarks.txt");
     out << "# id x y cov_xx cov_xy cov_yy\n";
     for (const auto& l : tracker_.landmarks()) {
-      out << l.id << ' ' << l.mean.x() << ' ' << l.mean.y() << ' ' << l.covariance(0, 0) << ' ' << l.covariance(0, 1) << ' '
-          << l.covariance(1, 1) << '\n';
+      out << l.id << ' ' << l.mean.x() << ' ' << l.mean.y() << ' ' << l.covariance(0, 0) << ' '
+          << l.covariance(0, 1) << ' ' << l.covariance(1, 1) << '\n';
     }
   }
   std::map<std::string, long> counts() const override {
     const auto& c = tracker_.counts();
-    return {{"observations_associated", c.associated}, {"observations_new", c.new_landmarks},
+    return {{"observations_associated", c.associated},
+            {"observations_new", c.new_landmarks},
             {"observations_rejected", c.rejected}};
   }
 
@@ -112,10 +119,12 @@ std::string offline_method_names() {
   return known;
 }
 
-std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name, const OfflineConfig& config) {
+std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name,
+                                                   const OfflineConfig& config) {
   const auto it = offline_methods().find(name);
   if (it == offline_methods().end()) {
-    throw std::invalid_argument("--method '" + name + "' is not known (known methods: " + offline_method_names() + ")");
+    throw std::invalid_argument("--method '" + name +
+                                "' is not known (known methods: " + offline_method_names() + ")");
   }
   return it->second(config);
 }

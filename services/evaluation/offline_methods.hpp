@@ -16,7 +16,8 @@ namespace slamnav::eval {
 struct OfflineConfig {
   OdometryNoise odometry_noise;
   mapper::MapperConfig mapper;  // methods icp and icp-pcl (the matcher is set by the method name)
-  landmarks::LandmarkSlamConfig landmarks;  // fastslam1, fastslam2, simpleslam (filter.method set by the name)
+  landmarks::LandmarkSlamConfig
+      landmarks;  // fastslam1, fastslam2, simpleslam (filter.method set by the name)
   template <class V>
   void visit(V& v) {
     v.section("odometry_noise", odometry_noise);
@@ -28,7 +29,8 @@ struct OfflineConfig {
 using MethodFactory = std::function<std::unique_ptr<OfflineMethod>(const OfflineConfig&)>;
 const std::map<std::string, MethodFactory>& offline_methods();
 // Throws std::invalid_argument listing the known methods.
-std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name, const OfflineConfig& config);
+std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name,
+                                                   const OfflineConfig& config);
 std::string offline_method_names();
 
 }  // namespace slamnav::eval

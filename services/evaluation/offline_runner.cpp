@@ -9,7 +9,8 @@
 
 namespace slamnav::eval {
 
-RunResult run_offline(const Dataset& dataset, OfflineMethod& method, const std::function<void(size_t, size_t)>& progress) {
+RunResult run_offline(const Dataset& dataset, OfflineMethod& method,
+                      const std::function<void(size_t, size_t)>& progress) {
   RunResult result;
   const bool has_scans = dataset.scan_count() > 0;
   const int64_t start = monotonic_us();
@@ -60,9 +61,12 @@ std::string stats_json(const Dataset& dataset, const RunResult& result, const st
   j["data_duration_s"] = dataset.duration_s();
   j["wall_time_s"] = result.wall_s;
   j["realtime_factor"] = result.wall_s > 0.0 ? dataset.duration_s() / result.wall_s : 0.0;
-  j["per_scan_ms"] = {{"median", percentile(result.update_ms, 0.5)},
-                      {"p95", percentile(result.update_ms, 0.95)},
-                      {"max", result.update_ms.empty() ? 0.0 : *std::max_element(result.update_ms.begin(), result.update_ms.end())}};
+  j["per_scan_ms"] = {
+      {"median", percentile(result.update_ms, 0.5)},
+      {"p95", percentile(result.update_ms, 0.95)},
+      {"max", result.update_ms.empty()
+                  ? 0.0
+                  : *std::max_element(result.update_ms.begin(), result.update_ms.end())}};
   j["peak_rss_mb"] = peak_resident_mb();
   j["counts"] = nlohmann::json::object();
   for (const auto& [name, n] : result.counts) j["counts"][name] = n;

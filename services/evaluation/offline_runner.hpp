@@ -18,7 +18,8 @@ class OfflineMethod {
   virtual void on_odometry(int64_t utime, const OdometryReading& odometry) = 0;
   // Returns the robot pose at the scan's time.
   virtual Pose2 on_scan(const LaserScan& scan) = 0;
-  virtual Pose2 on_landmarks(int64_t utime, const std::vector<LandmarkObservation>& observations) = 0;
+  virtual Pose2 on_landmarks(int64_t utime,
+                             const std::vector<LandmarkObservation>& observations) = 0;
   // Writes method-specific outputs (map.png + map.yaml, landmarks.txt) into `dir`.
   virtual void write_outputs(const std::string& dir) const { (void)dir; }
   // How the run went, by name (the mapper: matched, recovered, poor, lost scans ...); empty
@@ -27,8 +28,8 @@ class OfflineMethod {
 };
 
 struct RunResult {
-  Trajectory trajectory;            // one pose per scan (landmark event when the log has no scans)
-  std::vector<double> update_ms;    // time the method spent per scan
+  Trajectory trajectory;          // one pose per scan (landmark event when the log has no scans)
+  std::vector<double> update_ms;  // time the method spent per scan
   double wall_s = 0.0;
   std::map<std::string, long> counts;  // the method's, after the run
 };

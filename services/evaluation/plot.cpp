@@ -8,8 +8,8 @@
 
 namespace slamnav::eval {
 
-void write_trajectory_plot(const std::string& path, const Trajectory& estimate, const Trajectory& reference,
-                           const std::string& title) {
+void write_trajectory_plot(const std::string& path, const Trajectory& estimate,
+                           const Trajectory& reference, const std::string& title) {
   constexpr int kSize = 600;
   constexpr int kMargin = 30;
   double min_x = std::numeric_limits<double>::max(), min_y = min_x;
@@ -30,13 +30,15 @@ void write_trajectory_plot(const std::string& path, const Trajectory& estimate, 
   };
   cv::Mat image(kSize, kSize, CV_8UC3, cv::Scalar(255, 255, 255));
   auto draw = [&](const Trajectory& t, const cv::Scalar& colour) {
-    for (size_t i = 1; i < t.size(); ++i) cv::line(image, pixel(t[i - 1].pose), pixel(t[i].pose), colour, 1, cv::LINE_AA);
+    for (size_t i = 1; i < t.size(); ++i)
+      cv::line(image, pixel(t[i - 1].pose), pixel(t[i].pose), colour, 1, cv::LINE_AA);
   };
   draw(reference, cv::Scalar(0, 0, 0));
   draw(estimate, cv::Scalar(0, 0, 220));
-  cv::line(image, {kMargin, kSize - 12}, {kMargin + static_cast<int>(scale), kSize - 12}, cv::Scalar(0, 0, 0), 2);
-  cv::putText(image, "1 m", {kMargin + static_cast<int>(scale) + 5, kSize - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-              cv::Scalar(0, 0, 0));
+  cv::line(image, {kMargin, kSize - 12}, {kMargin + static_cast<int>(scale), kSize - 12},
+           cv::Scalar(0, 0, 0), 2);
+  cv::putText(image, "1 m", {kMargin + static_cast<int>(scale) + 5, kSize - 8},
+              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
   cv::putText(image, title, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
   if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the plot");
 }

@@ -40,7 +40,8 @@ Dataset read_rplidar_c1(const std::string& path) {
         continue;
       }
       const double r = s[0].get<double>();
-      if (r > 0.0 && std::isfinite(r)) e.scan.push_back(static_cast<float>(r), static_cast<float>(s[1].get<double>()), 0);
+      if (r > 0.0 && std::isfinite(r))
+        e.scan.push_back(static_cast<float>(r), static_cast<float>(s[1].get<double>()), 0);
     }
     d.events.push_back(std::move(e));
     utime += 1'000'000;

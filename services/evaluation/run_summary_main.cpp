@@ -2,9 +2,9 @@
 // The summary of a recorded navigation run (the demo's): completion, collisions, time,
 // distance, paths, planning delay, position error, map distance errors, CPU per service.
 // Writes DIR/summary.md and DIR/summary.json (keys in docs/deploy.md).
+#include <spdlog/spdlog.h>
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <cstdio>
@@ -45,7 +45,8 @@ Recorded read_log(const std::string& path) {
     const std::string ch = e->channel;
     if (ch == channels::kPoseEstimate) {
       pose_estimate_t m;
-      if (decode_exact(e->data, e->datalen, m)) r.estimate.push_back({m.utime, Pose2(m.x, m.y, m.theta)});
+      if (decode_exact(e->data, e->datalen, m))
+        r.estimate.push_back({m.utime, Pose2(m.x, m.y, m.theta)});
     } else if (ch == channels::kGroundTruth) {
       ground_truth_t m;
       if (decode_exact(e->data, e->datalen, m)) {
@@ -57,8 +58,10 @@ Recorded read_log(const std::string& path) {
       if (!decode_exact(e->data, e->datalen, m)) continue;
       r.navigation = m;
       // Statuses come on every change, so the first one after exploring has the exact time.
-      if (m.stage == navigation_status_t::STAGE_EXPLORING) r.explored = true;
-      else if (r.explored && !r.exploring_s) r.exploring_s = m.elapsed;
+      if (m.stage == navigation_status_t::STAGE_EXPLORING)
+        r.explored = true;
+      else if (r.explored && !r.exploring_s)
+        r.exploring_s = m.elapsed;
     } else if (ch == channels::kServiceStatus) {
       service_status_t m;
       if (decode_exact(e->data, e->datalen, m)) r.cpu_pct[m.name] = m.cpu_pct;
@@ -69,7 +72,8 @@ Recorded read_log(const std::string& path) {
 
 double distance(const eval::Trajectory& t) {
   double d = 0.0;
-  for (size_t i = 1; i < t.size(); ++i) d += (t[i].pose.translation() - t[i - 1].pose.translation()).norm();
+  for (size_t i = 1; i < t.size(); ++i)
+    d += (t[i].pose.translation() - t[i - 1].pose.translation()).norm();
   return d;
 }
 
@@ -81,7 +85,8 @@ int main(int argc, char** argv) {
     std::string log_path, sim_dir, map_path, out;
     app.add_option("--log", log_path, "the run's LCM log")->required();
     app.add_option("--sim-dir", sim_dir, "the simulator's --out folder (spans.txt)");
-    app.add_option("--map", map_path, "the final visual map (map_server YAML), in world coordinates");
+    app.add_option("--map", map_path,
+                   "the final visual map (map_server YAML), in world coordinates");
     app.add_option("--out", out, "output folder")->required();
     slamnav::parse_options(app, argc, argv);
     slamnav::init_logging("run-summary", "info");
@@ -92,7 +97,9 @@ int main(int argc, char** argv) {
     j["completed"] = nav && nav->stage == navigation_status_t::STAGE_DONE;
     j["stage_detail"] = nav ? nav->detail : "no NAVIGATION_STATUS recorded";
     j["collisions"] = r.collisions;
-    j["duration_s"] = r.truth.size() > 1 ? static_cast<double>(r.truth.back().utime - r.truth.front().utime) * 1e-6 : 0.0;
+    j["duration_s"] = r.truth.size() > 1
+                          ? static_cast<double>(r.truth.back().utime - r.truth.front().utime) * 1e-6
+                          : 0.0;
     j["distance_m"] = distance(r.truth);
     // Until the map was complete, without the drive back to the start.
     j["exploring_s"] = r.exploring_s ? nlohmann::json(*r.exploring_s) : nlohmann::json();
@@ -106,7 +113,8 @@ int main(int argc, char** argv) {
       } catch (const std::invalid_argument& e) {
         spdlog::warn("{}", e.what());
       }
-      eval::write_trajectory_plot(out + "/trajectory.png", r.estimate, r.truth, "estimate (red) against the truth (black)");
+      eval::write_trajectory_plot(out + "/trajectory.png", r.estimate, r.truth,
+                                  "estimate (red) against the truth (black)");
     }
     j["map_distance_error_max_m"] = nullptr;
     j["explored_area_m2"] = nullptr;
@@ -116,7 +124,9 @@ int main(int argc, char** argv) {
     if (!map_path.empty() && !sim_dir.empty()) {
       double worst = 0.0;
       for (const auto& e : eval::map_accuracy(map, eval::read_spans(sim_dir + "/spans.txt"))) {
-        spans.push_back({{"name", e.name}, {"truth_m", e.truth}, {"map_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()}});
+        spans.push_back({{"name", e.name},
+                         {"truth_m", e.truth},
+                         {"map_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()}});
         if (e.measured) worst = std::max(worst, std::abs(e.error()));
       }
       j["map_distance_error_max_m"] = worst;
@@ -126,11 +136,13 @@ int main(int argc, char** argv) {
     std::ofstream(out + "/summary.json") << j.dump(2) << "\n";
     std::ofstream md(out + "/summary.md");
     md << "# slamnav run\n\n| what | value |\n|---|---|\n";
-    for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "exploring_s", "distance_m", "paths", "replans",
-                          "planning_delay_s", "ate_m", "map_distance_error_max_m", "explored_area_m2"}) {
+    for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "exploring_s",
+                          "distance_m", "paths", "replans", "planning_delay_s", "ate_m",
+                          "map_distance_error_max_m", "explored_area_m2"}) {
       md << "| " << k << " | " << j[k].dump() << " |\n";
     }
-    md << "\nCPU per service (% of one core): " << j["cpu_pct"].dump() << "\n\nMap distances: " << spans.dump() << "\n";
+    md << "\nCPU per service (% of one core): " << j["cpu_pct"].dump()
+       << "\n\nMap distances: " << spans.dump() << "\n";
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   });

@@ -30,8 +30,8 @@ void write_trajectory(const std::string& path, const Trajectory& trajectory) {
   auto f = open_for_writing(path);
   for (const auto& p : trajectory) {
     // Microsecond times and full double precision for the pose.
-    std::fprintf(f.get(), "%.6f %.17g %.17g %.17g\n", static_cast<double>(p.utime) * 1e-6, p.pose.x, p.pose.y,
-                 p.pose.theta);
+    std::fprintf(f.get(), "%.6f %.17g %.17g %.17g\n", static_cast<double>(p.utime) * 1e-6, p.pose.x,
+                 p.pose.y, p.pose.theta);
   }
 }
 
@@ -57,7 +57,8 @@ std::vector<Relation> read_relations(const std::string& path, ReadReport* report
   read_numbers(path, 8, report, [&](const std::vector<double>& v) {
     out.push_back({std::llround(v[0] * 1e6), std::llround(v[1] * 1e6), {v[2], v[3], v[7]}});
   });
-  if (out.empty()) throw ReadError(path + ": no 't1 t2 x y z roll pitch yaw' line in this relations file");
+  if (out.empty())
+    throw ReadError(path + ": no 't1 t2 x y z roll pitch yaw' line in this relations file");
   return out;
 }
 

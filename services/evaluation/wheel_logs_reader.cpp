@@ -36,9 +36,10 @@ class TickOdometry {
       started_ = true;
     }
     const double left = (left_ticks - left0_) / robot_.ticks_per_turn * robot_.wheel_circumference;
-    const double right = (right_ticks - right0_) / robot_.ticks_per_turn * robot_.wheel_circumference;
-    reading_.pose = drive_wheels(reading_.pose, left - reading_.left_distance, right - reading_.right_distance,
-                                 robot_.wheelbase);
+    const double right =
+        (right_ticks - right0_) / robot_.ticks_per_turn * robot_.wheel_circumference;
+    reading_.pose = drive_wheels(reading_.pose, left - reading_.left_distance,
+                                 right - reading_.right_distance, robot_.wheelbase);
     reading_.left_distance = left;
     reading_.right_distance = right;
     return reading_;
@@ -53,7 +54,9 @@ class TickOdometry {
 };
 
 // The shortest way from a to b round a 16-bit counter's circle.
-long step16(long a, long b) { return ((b - a) % 65536 + 65536 + 32768) % 65536 - 32768; }
+long step16(long a, long b) {
+  return ((b - a) % 65536 + 65536 + 32768) % 65536 - 32768;
+}
 
 // A 16-bit counter that wraps around, made continuous: each step is taken the short way round
 // the circle, or, for a clock, always forward.
@@ -85,17 +88,19 @@ struct MmRanges {
   size_t count = 0;      // beams in the line
   size_t used_from = 0;  // beams [used_from, used_to) join the scan ...
   size_t used_to = 0;
-  long min_mm = 0;       // ... when within [min_mm, max_mm]
+  long min_mm = 0;  // ... when within [min_mm, max_mm]
   long max_mm = 0;
 };
 
 // Beam i joins the scan at angle(i). False when a field is not a non-negative integer.
 template <class Angle>
-bool parse_mm_ranges(const std::vector<std::string>& f, const MmRanges& layout, Angle angle, LaserScan& scan) {
+bool parse_mm_ranges(const std::vector<std::string>& f, const MmRanges& layout, Angle angle,
+                     LaserScan& scan) {
   for (size_t i = 0; i < layout.count; ++i) {
     long mm = 0;
     if (!parse_int(f[layout.first + i], mm) || mm < 0) return false;
-    const bool used = i >= layout.used_from && i < layout.used_to && mm >= layout.min_mm && mm <= layout.max_mm;
+    const bool used =
+        i >= layout.used_from && i < layout.used_to && mm >= layout.min_mm && mm <= layout.max_mm;
     if (used) scan.push_back(static_cast<float>(mm) * 1e-3f, static_cast<float>(angle(i)), 0);
   }
   return true;
@@ -112,8 +117,9 @@ void require_some(const Dataset& d, const std::string& path, const char* what) {
 // The SLAMbot as its authors' base station configures it (breezySLAM_XBee.py): tracks 185 mm
 // apart whose turns the encoders over-count by their empirical ANGULAR_FLUX of 1.62 (track
 // slip), and the laser 35 mm behind the centre of rotation.
-constexpr double kSlambotTurnTrack = 0.185 * 1.62;  // m, the wheelbase that turns come out right with
-constexpr double kSlambotLaserAhead = -0.035;      // m
+constexpr double kSlambotTurnTrack =
+    0.185 * 1.62;                              // m, the wheelbase that turns come out right with
+constexpr double kSlambotLaserAhead = -0.035;  // m
 
 // One SLAMbot line as recorded: raw 16-bit counters and the scan.
 struct SlambotRecord {
@@ -133,10 +139,12 @@ bool far_apart(const SlambotRecord& a, const SlambotRecord& b) {
 std::vector<SlambotRecord> without_glitches(std::vector<SlambotRecord> records, Dataset& d) {
   std::vector<SlambotRecord> kept;
   for (size_t i = 0; i < records.size(); ++i) {
-    const bool glitch = !kept.empty() && i + 1 < records.size() && far_apart(kept.back(), records[i]) &&
-                        far_apart(records[i], records[i + 1]) && !far_apart(kept.back(), records[i + 1]);
+    const bool glitch =
+        !kept.empty() && i + 1 < records.size() && far_apart(kept.back(), records[i]) &&
+        far_apart(records[i], records[i + 1]) && !far_apart(kept.back(), records[i + 1]);
     if (glitch) {
-      d.report.skip(d.source, records[i].line, "a corrupt record: ticks or time jump away from both neighbouring lines");
+      d.report.skip(d.source, records[i].line,
+                    "a corrupt record: ticks or time jump away from both neighbouring lines");
       continue;
     }
     kept.push_back(std::move(records[i]));
@@ -154,8 +162,9 @@ std::vector<SlambotRecord> read_slambot_records(const std::string& path, Dataset
     const auto f = split_fields(line);
     if (f.empty()) continue;
     if (f.size() != kFields) {
-      d.report.skip(path, in.line_number(), "expected 363 fields (ticks, ticks, t_ms, 360 ranges), got " +
-                                               std::to_string(f.size()) + (f.size() < kFields ? " (cut off?)" : ""));
+      d.report.skip(path, in.line_number(),
+                    "expected 363 fields (ticks, ticks, t_ms, 360 ranges), got " +
+                        std::to_string(f.size()) + (f.size() < kFields ? " (cut off?)" : ""));
       continue;
     }
     SlambotRecord r;
@@ -169,7 +178,9 @@ std::vector<SlambotRecord> read_slambot_records(const std::string& path, Dataset
     r.scan.range_max = 6.0f;
     r.scan.sensor_pose = Pose2(kSlambotLaserAhead, 0.0, 0.0);
     // One range per degree, clockwise as the RPLIDAR measures.
-    const auto angle = [](size_t deg) { return wrap_angle(-static_cast<double>(deg) * M_PI / 180.0); };
+    const auto angle = [](size_t deg) {
+      return wrap_angle(-static_cast<double>(deg) * M_PI / 180.0);
+    };
     if (!parse_mm_ranges(f, {3, 360, 0, 360, 100, 6000}, angle, r.scan)) {
       d.report.skip(path, in.line_number(), "a range is not a non-negative integer (mm)");
       continue;
@@ -188,7 +199,8 @@ Dataset read_slambot(const std::string& path) {
   TickOdometry odometry({1000.0 / 3.0, M_PI * 0.0582, kSlambotTurnTrack});
   Unwrapped16 left_ticks(false), right_ticks(false), clock_ms(true);
   for (auto& r : without_glitches(read_slambot_records(path, d), d)) {
-    const OdometryReading reading = odometry.update(left_ticks.next(r.left), right_ticks.next(r.right));
+    const OdometryReading reading =
+        odometry.update(left_ticks.next(r.left), right_ticks.next(r.right));
     d.add_odometry_and_scan(clock_ms.next(r.t_ms) * 1000, reading, std::move(r.scan));
   }
   require_some(d, path, "SLAMbot");
@@ -213,8 +225,9 @@ Dataset read_breezyslam(const std::string& path) {
     const auto f = split_fields(line);
     if (f.empty()) continue;
     if (f.size() < kFirstRange + kRanges) {
-      d.report.skip(path, in.line_number(), "expected at least " + std::to_string(kFirstRange + kRanges) +
-                                               " fields, got " + std::to_string(f.size()));
+      d.report.skip(path, in.line_number(),
+                    "expected at least " + std::to_string(kFirstRange + kRanges) + " fields, got " +
+                        std::to_string(f.size()));
       continue;
     }
     long t_us = 0, left = 0, right = 0;
@@ -229,8 +242,11 @@ Dataset read_breezyslam(const std::string& path) {
     scan.sensor_pose = Pose2(kLaserAhead, 0.0, 0.0);
     scan.scan_duration = kScanDuration;
     const double fov = 240.0 * M_PI / 180.0;
-    const auto angle = [&](size_t i) { return -fov / 2 + fov * static_cast<double>(i) / (kRanges - 1); };
-    const MmRanges layout{kFirstRange, kRanges, kDetectionMargin + 1, kRanges - kDetectionMargin, 20, 4000};
+    const auto angle = [&](size_t i) {
+      return -fov / 2 + fov * static_cast<double>(i) / (kRanges - 1);
+    };
+    const MmRanges layout{kFirstRange, kRanges, kDetectionMargin + 1, kRanges - kDetectionMargin,
+                          20,          4000};
     if (!parse_mm_ranges(f, layout, angle, scan)) {
       d.report.skip(path, in.line_number(), "a range is not a non-negative integer (mm)");
       continue;

@@ -40,9 +40,11 @@ Extraction CornerExtractor::extract(const LaserScan& scan) const {
   out.points.reserve(scan.size());
   for (size_t i = 0; i < scan.size(); ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || !std::isfinite(scan.angles[i]) || r <= scan.range_min || r <= 0.0) continue;
+    if (!std::isfinite(r) || !std::isfinite(scan.angles[i]) || r <= scan.range_min || r <= 0.0)
+      continue;
     if (scan.range_max > 0.0f && r >= scan.range_max) continue;
-    out.points.push_back(scan.sensor_pose.transform({r * std::cos(scan.angles[i]), r * std::sin(scan.angles[i])}));
+    out.points.push_back(
+        scan.sensor_pose.transform({r * std::cos(scan.angles[i]), r * std::sin(scan.angles[i])}));
   }
   out.segments = segments(out.points);
   const size_t n = out.segments.size();
@@ -56,7 +58,10 @@ Extraction CornerExtractor::extract(const LaserScan& scan) const {
 std::vector<Segment> CornerExtractor::segments(const std::vector<Eigen::Vector2d>& points) const {
   std::vector<Segment> result;
   const int n = static_cast<int>(points.size());
-  const auto close = [&](int i) { return (points[static_cast<size_t>(i)] - points[static_cast<size_t>(i - 1)]).norm() <= config_.max_gap; };
+  const auto close = [&](int i) {
+    return (points[static_cast<size_t>(i)] - points[static_cast<size_t>(i - 1)]).norm() <=
+           config_.max_gap;
+  };
   int start = 0;
   while (start + config_.min_points <= n) {
     // A seed of min_points consecutive, close points that all lie on one line.
@@ -77,14 +82,17 @@ std::vector<Segment> CornerExtractor::segments(const std::vector<Eigen::Vector2d
       continue;
     }
     int end = start + config_.min_points;  // one past the last point
-    while (end < n && close(end) && fit.distance(points[static_cast<size_t>(end)]) <= config_.epsilon) {
+    while (end < n && close(end) &&
+           fit.distance(points[static_cast<size_t>(end)]) <= config_.epsilon) {
       fit.add(points[static_cast<size_t>(end)]);
       ++end;
     }
     Segment s;
     s.point = fit.centroid();
     s.direction = fit.direction();
-    const auto project = [&](const Eigen::Vector2d& p) { return s.point + s.direction * s.direction.dot(p - s.point); };
+    const auto project = [&](const Eigen::Vector2d& p) {
+      return s.point + s.direction * s.direction.dot(p - s.point);
+    };
     s.first = project(points[static_cast<size_t>(start)]);
     s.last = project(points[static_cast<size_t>(end - 1)]);
     if ((s.last - s.first).dot(s.direction) < 0) s.direction = -s.direction;
@@ -102,10 +110,12 @@ std::vector<Segment> CornerExtractor::segments(const std::vector<Eigen::Vector2d
 
 void CornerExtractor::add_corner(const Segment& a, const Segment& b, Extraction& out) const {
   const double cos_angle = std::abs(a.direction.dot(b.direction));
-  const double angle = std::acos(std::min(1.0, cos_angle)) * 180.0 / M_PI;  // 0..90 between the lines
+  const double angle =
+      std::acos(std::min(1.0, cos_angle)) * 180.0 / M_PI;  // 0..90 between the lines
   // Lines meet at `angle` and 180 - angle; the corner's angle is the one between the limits.
-  const bool fits = (angle >= config_.corner_min_angle && angle <= config_.corner_max_angle) ||
-                    (180.0 - angle >= config_.corner_min_angle && 180.0 - angle <= config_.corner_max_angle);
+  const bool fits =
+      (angle >= config_.corner_min_angle && angle <= config_.corner_max_angle) ||
+      (180.0 - angle >= config_.corner_min_angle && 180.0 - angle <= config_.corner_max_angle);
   if (!fits) return;
   if ((a.last - b.first).norm() > config_.corner_max_distance) return;
   // The corner is where the two lines cross.
@@ -114,7 +124,8 @@ void CornerExtractor::add_corner(const Segment& a, const Segment& b, Extraction&
   m.col(1) = -b.direction;
   const Eigen::Vector2d t = m.colPivHouseholderQr().solve(b.point - a.point);
   const Eigen::Vector2d corner = a.point + t(0) * a.direction;
-  if ((corner - a.last).norm() > 2.0 * config_.corner_max_distance || (corner - b.first).norm() > 2.0 * config_.corner_max_distance) {
+  if ((corner - a.last).norm() > 2.0 * config_.corner_max_distance ||
+      (corner - b.first).norm() > 2.0 * config_.corner_max_distance) {
     return;
   }
   out.corners.push_back(observe(corner));
@@ -133,7 +144,9 @@ void CornerExtractor::add_spikes(Extraction& out) const {
         nearest = std::max(nearest, p[k].norm());
         sum += p[k];
       }
-      if (p[i - 1].norm() - nearest < config_.spike_min_jump || p[i + len].norm() - nearest < config_.spike_min_jump) continue;
+      if (p[i - 1].norm() - nearest < config_.spike_min_jump ||
+          p[i + len].norm() - nearest < config_.spike_min_jump)
+        continue;
       out.corners.push_back(observe(sum / static_cast<double>(len)));
       out.corner_points.push_back(sum / static_cast<double>(len));
       i += len;
@@ -146,7 +159,9 @@ Observation CornerExtractor::observe(const Eigen::Vector2d& p) const {
   Observation o;
   o.range = p.norm();
   o.bearing = std::atan2(p.y(), p.x());
-  o.covariance = Eigen::Vector2d(config_.range_sigma * config_.range_sigma, config_.bearing_sigma * config_.bearing_sigma).asDiagonal();
+  o.covariance = Eigen::Vector2d(config_.range_sigma * config_.range_sigma,
+                                 config_.bearing_sigma * config_.bearing_sigma)
+                     .asDiagonal();
   return o;
 }
 

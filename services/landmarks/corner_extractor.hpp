@@ -13,9 +13,9 @@
 namespace slamnav::landmarks {
 
 struct Segment {
-  Eigen::Vector2d first, last;   // end points projected on the line (robot frame)
-  Eigen::Vector2d point;         // a point on the fitted line (the centroid)
-  Eigen::Vector2d direction;     // unit, from first towards last
+  Eigen::Vector2d first, last;          // end points projected on the line (robot frame)
+  Eigen::Vector2d point;                // a point on the fitted line (the centroid)
+  Eigen::Vector2d direction;            // unit, from first towards last
   int first_index = 0, last_index = 0;  // into the scan's usable points
 };
 

@@ -28,12 +28,16 @@ LandmarkList& Particle::own_map() {
 }
 
 FastSlam::FastSlam(const FilterConfig& config, int version)
-    : config_(config), version_(version), motion_(config.motion), rng_(static_cast<unsigned>(config.seed)),
+    : config_(config),
+      version_(version),
+      motion_(config.motion),
+      rng_(static_cast<unsigned>(config.seed)),
       particles_(static_cast<size_t>(config.particles)) {
   if (version != 1 && version != 2) throw std::invalid_argument("FastSLAM version must be 1 or 2");
 }
 
-FastSlam::Match FastSlam::associate(const Particle& p, const Observation& o, const Eigen::Matrix3d* pose_cov) const {
+FastSlam::Match FastSlam::associate(const Particle& p, const Observation& o,
+                                    const Eigen::Matrix3d* pose_cov) const {
   Match best;
   const Eigen::Vector2d seen = landmark_position(p.pose, o);
   const LandmarkList& map = *p.map;
@@ -51,7 +55,8 @@ FastSlam::Match FastSlam::associate(const Particle& p, const Observation& o, con
     if (lik > best.likelihood) best = {static_cast<int>(j), lik};
   }
   if (config_.association == "known") return {-1, config_.new_landmark_likelihood};
-  if (best.likelihood < config_.new_landmark_likelihood) return {-1, config_.new_landmark_likelihood};
+  if (best.likelihood < config_.new_landmark_likelihood)
+    return {-1, config_.new_landmark_likelihood};
   return best;
 }
 
@@ -70,7 +75,8 @@ void FastSlam::update_landmark(Particle& p, int index, const Observation& o) {
   LandmarkList& map = p.own_map();
   auto l = std::make_shared<Landmark>(*map[static_cast<size_t>(index)]);  // copy on write
   const Predicted pr = predict_observation(p.pose, l->mean);
-  const Eigen::Matrix2d s = pr.h_landmark * l->covariance * pr.h_landmark.transpose() + o.covariance;
+  const Eigen::Matrix2d s =
+      pr.h_landmark * l->covariance * pr.h_landmark.transpose() + o.covariance;
   const Eigen::Matrix2d k = l->covariance * pr.h_landmark.transpose() * s.inverse();
   l->mean += k * innovation(o, pr.z);
   l->covariance = (Eigen::Matrix2d::Identity() - k * pr.h_landmark) * l->covariance;
@@ -79,8 +85,8 @@ void FastSlam::update_landmark(Particle& p, int index, const Observation& o) {
   map[static_cast<size_t>(index)] = std::move(l);
 }
 
-void FastSlam::update_particle_v1(Particle& p, const Pose2& increment, const std::vector<Observation>& obs,
-                                  std::vector<int>& ids) {
+void FastSlam::update_particle_v1(Particle& p, const Pose2& increment,
+                                  const std::vector<Observation>& obs, std::vector<int>& ids) {
   p.pose = motion_.sample(p.pose, increment, rng_);
   for (size_t i = 0; i < obs.size(); ++i) {
     const Match m = associate(p, obs[i], nullptr);
@@ -96,8 +102,8 @@ void FastSlam::update_particle_v1(Particle& p, const Pose2& increment, const std
 
 // The pose is drawn from a proposal that already includes this scan's observations of known
 // landmarks: each one narrows the Gaussian (mean, cov) in turn, then one sample is drawn.
-void FastSlam::update_particle_v2(Particle& p, const Pose2& increment, const std::vector<Observation>& obs,
-                                  std::vector<int>& ids) {
+void FastSlam::update_particle_v2(Particle& p, const Pose2& increment,
+                                  const std::vector<Observation>& obs, std::vector<int>& ids) {
   const Pose2 predicted = p.pose * increment;
   Eigen::Vector3d mean(predicted.x, predicted.y, predicted.theta);
   Eigen::Matrix3d cov = motion_.covariance(p.pose, increment) + Eigen::Matrix3d::Identity() * 1e-10;
@@ -110,7 +116,8 @@ void FastSlam::update_particle_v2(Particle& p, const Pose2& increment, const std
     if (matches[i].index < 0) continue;
     const Landmark& l = *(*p.map)[static_cast<size_t>(matches[i].index)];
     const Predicted pr = predict_observation(at_mean.pose, l.mean);
-    const Eigen::Matrix2d q = pr.h_landmark * l.covariance * pr.h_landmark.transpose() + obs[i].covariance;
+    const Eigen::Matrix2d q =
+        pr.h_landmark * l.covariance * pr.h_landmark.transpose() + obs[i].covariance;
     const Eigen::Matrix2d q_inv = q.inverse();
     const Eigen::Matrix3d info = pr.h_pose.transpose() * q_inv * pr.h_pose + cov.inverse();
     const Eigen::Matrix3d new_cov = info.inverse();
@@ -122,7 +129,9 @@ void FastSlam::update_particle_v2(Particle& p, const Pose2& increment, const std
   const Eigen::LLT<Eigen::Matrix3d> llt(cov);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const Eigen::Vector3d n(gauss(rng_), gauss(rng_), gauss(rng_));
-  const Eigen::Vector3d x = mean + (llt.info() == Eigen::Success ? Eigen::Matrix3d(llt.matrixL()) : Eigen::Matrix3d::Zero()) * n;
+  const Eigen::Vector3d x =
+      mean +
+      (llt.info() == Eigen::Success ? Eigen::Matrix3d(llt.matrixL()) : Eigen::Matrix3d::Zero()) * n;
   p.pose = Pose2(x.x(), x.y(), wrap_angle(x.z()));
   for (size_t i = 0; i < obs.size(); ++i) {
     if (matches[i].index < 0) {
@@ -153,7 +162,8 @@ Estimate FastSlam::update(const std::vector<Observation>& observations) {
   // The spread of the particles about the best one.
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (const auto& p : particles_) {
-    const Eigen::Vector3d d(p.pose.x - e.pose.x, p.pose.y - e.pose.y, wrap_angle(p.pose.theta - e.pose.theta));
+    const Eigen::Vector3d d(p.pose.x - e.pose.x, p.pose.y - e.pose.y,
+                            wrap_angle(p.pose.theta - e.pose.theta));
     cov += d * d.transpose();
   }
   e.covariance = cov / static_cast<double>(particles_.size()) + Eigen::Matrix3d::Identity() * 1e-8;
@@ -178,10 +188,12 @@ bool FastSlam::resample() {
   for (auto& x : w) x /= sum;
   if (config_.resampling == "neff" &&
       effective_sample_size(w) >= config_.neff_threshold * static_cast<double>(particles_.size())) {
-    for (size_t k = 0; k < w.size(); ++k) particles_[k].log_weight = std::log(std::max(1e-300, w[k]));
+    for (size_t k = 0; k < w.size(); ++k)
+      particles_[k].log_weight = std::log(std::max(1e-300, w[k]));
     return false;
   }
-  const auto chosen = config_.resampling == "multinomial" ? resample_multinomial(w, rng_) : resample_low_variance(w, rng_);
+  const auto chosen = config_.resampling == "multinomial" ? resample_multinomial(w, rng_)
+                                                          : resample_low_variance(w, rng_);
   std::vector<Particle> next;
   next.reserve(particles_.size());
   for (const size_t k : chosen) {

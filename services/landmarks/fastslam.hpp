@@ -35,12 +35,14 @@ class FastSlam : public LandmarkSlam {
 
  private:
   struct Match {
-    int index = -1;             // into the particle's map; -1 = a new landmark
+    int index = -1;  // into the particle's map; -1 = a new landmark
     double likelihood = 0.0;
   };
   Match associate(const Particle& p, const Observation& o, const Eigen::Matrix3d* pose_cov) const;
-  void update_particle_v1(Particle& p, const Pose2& increment, const std::vector<Observation>& obs, std::vector<int>& ids);
-  void update_particle_v2(Particle& p, const Pose2& increment, const std::vector<Observation>& obs, std::vector<int>& ids);
+  void update_particle_v1(Particle& p, const Pose2& increment, const std::vector<Observation>& obs,
+                          std::vector<int>& ids);
+  void update_particle_v2(Particle& p, const Pose2& increment, const std::vector<Observation>& obs,
+                          std::vector<int>& ids);
   void update_landmark(Particle& p, int index, const Observation& o);
   int add_landmark(Particle& p, const Observation& o);
   size_t best() const;

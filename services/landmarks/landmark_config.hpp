@@ -8,17 +8,17 @@ namespace slamnav::landmarks {
 
 // Line segments (thesis Algorithm 1) and corners between consecutive ones (Algorithm 2).
 struct ExtractionConfig {
-  int min_points = 6;            // measurements a segment needs
-  double min_length = 0.3;       // m, real length a segment needs
-  double epsilon = 0.03;         // m, every point of a segment lies this close to its line
-  double max_gap = 0.3;          // m, consecutive points farther apart end a segment
-  double corner_min_angle = 60.0;   // degrees between the two segments
+  int min_points = 6;              // measurements a segment needs
+  double min_length = 0.3;         // m, real length a segment needs
+  double epsilon = 0.03;           // m, every point of a segment lies this close to its line
+  double max_gap = 0.3;            // m, consecutive points farther apart end a segment
+  double corner_min_angle = 60.0;  // degrees between the two segments
   double corner_max_angle = 120.0;
   double corner_max_distance = 0.15;  // m, the segments' nearest ends must be this close
-  double range_sigma = 0.02;     // m, observation noise (range)
-  double bearing_sigma = 0.01;   // rad
-  bool spikes = false;           // also spike landmarks (off: legs look the same, thesis 3.3)
-  double spike_min_jump = 0.5;   // m, a spike stands this much in front of both neighbours
+  double range_sigma = 0.02;          // m, observation noise (range)
+  double bearing_sigma = 0.01;        // rad
+  bool spikes = false;                // also spike landmarks (off: legs look the same, thesis 3.3)
+  double spike_min_jump = 0.5;        // m, a spike stands this much in front of both neighbours
   template <class V>
   void visit(V& v) {
     v("min_points", min_points, config::in_range(2, 10000));
@@ -38,9 +38,9 @@ struct ExtractionConfig {
 // Odometry noise as the thesis models it (3.1.1): each wheel's distance gets zero-mean
 // Gaussian noise with sigma = base + k * distance.
 struct MotionNoise {
-  double wheelbase = 0.52;       // m, to split an odometry increment into wheel distances
-  double sigma_base = 0.001;     // m per increment
-  double sigma_per_m = 0.02;     // m per m travelled
+  double wheelbase = 0.52;    // m, to split an odometry increment into wheel distances
+  double sigma_base = 0.001;  // m per increment
+  double sigma_per_m = 0.02;  // m per m travelled
   template <class V>
   void visit(V& v) {
     v("wheelbase", wheelbase, config::in_range(0.05, 5.0));
@@ -50,13 +50,14 @@ struct MotionNoise {
 };
 
 struct FilterConfig {
-  std::string method = "fastslam2";    // fastslam1, fastslam2, simpleslam
-  int particles = 30;                  // 10-50 in the thesis
-  std::string association = "ml";      // "ml": maximum likelihood; "known": the observations' ids
-  double new_landmark_likelihood = 1e-3;  // below this best likelihood an observation is a new landmark
-  std::string resampling = "neff";     // "multinomial" (thesis Algorithm 3), "low-variance", "neff"
-  double neff_threshold = 0.5;         // share of particles: resample when N_eff falls below
-  double simple_association = 0.2;     // m, SimpleSLAM: an observation this close is the landmark
+  std::string method = "fastslam2";  // fastslam1, fastslam2, simpleslam
+  int particles = 30;                // 10-50 in the thesis
+  std::string association = "ml";    // "ml": maximum likelihood; "known": the observations' ids
+  double new_landmark_likelihood =
+      1e-3;                         // below this best likelihood an observation is a new landmark
+  std::string resampling = "neff";  // "multinomial" (thesis Algorithm 3), "low-variance", "neff"
+  double neff_threshold = 0.5;      // share of particles: resample when N_eff falls below
+  double simple_association = 0.2;  // m, SimpleSLAM: an observation this close is the landmark
   int seed = 1;
   MotionNoise motion;
   template <class V>

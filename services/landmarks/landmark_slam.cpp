@@ -25,7 +25,8 @@ std::unique_ptr<LandmarkSlam> make_landmark_slam(const FilterConfig& config) {
   if (config.method == "fastslam1") return std::make_unique<FastSlam>(config, 1);
   if (config.method == "fastslam2") return std::make_unique<FastSlam>(config, 2);
   if (config.method == "simpleslam") return std::make_unique<SimpleSlam>(config);
-  throw std::invalid_argument("landmark method '" + config.method + "' is not known (fastslam1, fastslam2, simpleslam)");
+  throw std::invalid_argument("landmark method '" + config.method +
+                              "' is not known (fastslam1, fastslam2, simpleslam)");
 }
 
 Predicted predict_observation(const Pose2& pose, const Eigen::Vector2d& landmark) {
@@ -62,14 +63,17 @@ WheelSplit split(const Pose2& inc, double b) {
 Pose2 MotionModel::sample(const Pose2& pose, const Pose2& increment, std::mt19937& rng) const {
   const WheelSplit w = split(increment, noise_.wheelbase);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  const double left = w.left + gauss(rng) * (noise_.sigma_base + noise_.sigma_per_m * std::abs(w.left));
-  const double right = w.right + gauss(rng) * (noise_.sigma_base + noise_.sigma_per_m * std::abs(w.right));
+  const double left =
+      w.left + gauss(rng) * (noise_.sigma_base + noise_.sigma_per_m * std::abs(w.left));
+  const double right =
+      w.right + gauss(rng) * (noise_.sigma_base + noise_.sigma_per_m * std::abs(w.right));
   const double d = (left + right) / 2.0;
   const double dtheta = (right - left) / noise_.wheelbase;
   // Keep the increment's own direction of travel, scaled to the noisy distance.
   const double scale = std::abs(w.distance) > 1e-9 ? d / w.distance : 0.0;
-  const Pose2 noisy = std::abs(w.distance) > 1e-9 ? Pose2(increment.x * scale, increment.y * scale, dtheta)
-                                                  : drive_wheels(Pose2(), left, right, noise_.wheelbase);
+  const Pose2 noisy = std::abs(w.distance) > 1e-9
+                          ? Pose2(increment.x * scale, increment.y * scale, dtheta)
+                          : drive_wheels(Pose2(), left, right, noise_.wheelbase);
   return pose * noisy;
 }
 

@@ -29,7 +29,9 @@ class LandmarkTracker {
       : config_(config), extractor_(config.extraction), slam_(make_landmark_slam(config.filter)) {}
 
   void on_odometry(int64_t utime, const Pose2& pose) { odometry_.push(utime, pose); }
-  TrackerUpdate on_scan(const LaserScan& scan) { return on_observations(scan.utime, extractor_.extract(scan).corners); }
+  TrackerUpdate on_scan(const LaserScan& scan) {
+    return on_observations(scan.utime, extractor_.extract(scan).corners);
+  }
   // Observations from elsewhere (a dataset's own landmark detector).
   TrackerUpdate on_observations(int64_t utime, std::vector<Observation> observations) {
     if (const auto pose = odometry_.at(utime)) slam_->on_odometry(*pose);

@@ -16,7 +16,7 @@ struct Observation {
 struct Landmark {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();  // map frame (m)
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
-  int id = -1;       // the filter's own number (or the known id)
+  int id = -1;  // the filter's own number (or the known id)
   int seen = 1;
 };
 

@@ -23,10 +23,12 @@ class LandmarkService {
  public:
   LandmarkService(const LandmarkServiceConfig& config, slamnav::LcmNode& node)
       : config_(config), tracker_(config.landmarks), node_(node) {
-    node_.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
-      tracker_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
-    });
-    node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this, &LandmarkService::on_scan);
+    node_.subscribe<slamnav::wheel_odometry_t>(
+        slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
+          tracker_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
+        });
+    node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this,
+                                           &LandmarkService::on_scan);
   }
 
  private:
@@ -45,11 +47,13 @@ class LandmarkService {
     p.match_quality = u.observations.empty() ? 0.0f : 1.0f;
     node_.publish(config_.pose_channel, p);
     node_.publish(slamnav::channels::kLandmarks, landmarks_message(msg.utime, u));
-    node_.set_detail(fmt::format("{} observations={} landmarks={} {:.3f} ms", config_.landmarks.filter.method,
-                                 u.observations.size(), tracker_.landmarks().size(), ms));
+    node_.set_detail(fmt::format("{} observations={} landmarks={} {:.3f} ms",
+                                 config_.landmarks.filter.method, u.observations.size(),
+                                 tracker_.landmarks().size(), ms));
   }
 
-  slamnav::landmarks_t landmarks_message(int64_t utime, const slamnav::landmarks::TrackerUpdate& u) const {
+  slamnav::landmarks_t landmarks_message(int64_t utime,
+                                         const slamnav::landmarks::TrackerUpdate& u) const {
     slamnav::landmarks_t m{};
     m.utime = utime;
     m.source = config_.landmarks.filter.method;

@@ -7,19 +7,19 @@ namespace slamnav::lidar {
 
 struct LidarConfig {
   std::string device = "/dev/ttyUSB0";
-  int baud = 256000;                // RPLIDAR A3 (A1/A2: 115200)
-  std::string scan_mode = "typical"; // a mode name the device reports (e.g. "Sensitivity",
-                                     // "Standard"), or "typical" for the device's own choice
-  int motor_pwm = 660;               // A2/A3 motor speed command; 0 = do not send one
-  double reply_timeout = 0.5;        // s to wait for an answer to a request
-  double reconnect_period = 1.0;     // s between attempts while the device is missing
-  double max_silence = 1.0;          // s without scan data before the device counts as lost
-  double range_min = 0.15;           // m
-  double range_max = 25.0;           // m
-  int decimation = 1;                // publish every Nth valid sample
+  int baud = 256000;                  // RPLIDAR A3 (A1/A2: 115200)
+  std::string scan_mode = "typical";  // a mode name the device reports (e.g. "Sensitivity",
+                                      // "Standard"), or "typical" for the device's own choice
+  int motor_pwm = 660;                // A2/A3 motor speed command; 0 = do not send one
+  double reply_timeout = 0.5;         // s to wait for an answer to a request
+  double reconnect_period = 1.0;      // s between attempts while the device is missing
+  double max_silence = 1.0;           // s without scan data before the device counts as lost
+  double range_min = 0.15;            // m
+  double range_max = 25.0;            // m
+  int decimation = 1;                 // publish every Nth valid sample
   int min_quality = 0;
   std::string sensor = "rplidar_a3";
-  double mount_x = 0.0;              // sensor pose on the robot (m, m, rad)
+  double mount_x = 0.0;  // sensor pose on the robot (m, m, rad)
   double mount_y = 0.0;
   double mount_theta = 0.0;
 

@@ -31,7 +31,8 @@ class LidarService {
     if (device_.connected()) {
       const int64_t quiet_since = std::max(device_.last_data_utime(), connected_utime_);
       const double silence = static_cast<double>(node_.now_utime() - quiet_since) * 1e-6;
-      if (silence > config_.max_silence) disconnect(fmt::format("no scan data for {:.1f} s", silence));
+      if (silence > config_.max_silence)
+        disconnect(fmt::format("no scan data for {:.1f} s", silence));
       return;
     }
     try {
@@ -83,7 +84,8 @@ class LidarService {
 
 int main(int argc, char** argv) {
   return slamnav::run_guarded("slamnav-lidar", [&] {
-    CLI::App app{"RPLIDAR reader: publishes laser_scan_t on " + std::string(slamnav::channels::kLidarScan)};
+    CLI::App app{"RPLIDAR reader: publishes laser_scan_t on " +
+                 std::string(slamnav::channels::kLidarScan)};
     slamnav::ServiceOptions options;
     slamnav::add_service_options(app, options);
     std::string device;

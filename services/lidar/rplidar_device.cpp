@@ -47,7 +47,8 @@ std::vector<uint8_t> RplidarDevice::read_exact(size_t size, const char* what) {
   while (pending_.size() < size) {
     const int64_t left_ms = (deadline - monotonic_us()) / 1000;
     if (left_ms <= 0) {
-      throw DeviceError(fmt::format("{}: answer cut short ({} of {} bytes)", what, pending_.size(), size));
+      throw DeviceError(
+          fmt::format("{}: answer cut short ({} of {} bytes)", what, pending_.size(), size));
     }
     const size_t n = port_.read_some(buf, sizeof(buf), static_cast<int>(left_ms));
     pending_.insert(pending_.end(), buf, buf + n);
@@ -63,7 +64,9 @@ Descriptor RplidarDevice::read_descriptor(const char* what) {
   for (;;) {
     // Skip anything before A5 5A: leftovers of a scan, or a late answer to an earlier request.
     auto it = pending_.begin();
-    while (it + 1 < pending_.end() && !(it[0] == rplidar::kAnswerSync1 && it[1] == rplidar::kAnswerSync2)) ++it;
+    while (it + 1 < pending_.end() &&
+           !(it[0] == rplidar::kAnswerSync1 && it[1] == rplidar::kAnswerSync2))
+      ++it;
     pending_.erase(pending_.begin(), it);
     if (pending_.size() >= rplidar::kDescriptorSize) {
       Descriptor d;
@@ -73,7 +76,8 @@ Descriptor RplidarDevice::read_descriptor(const char* what) {
     }
     const int64_t left_ms = (deadline - monotonic_us()) / 1000;
     if (left_ms <= 0) {
-      throw DeviceError(fmt::format("{}: no answer within {:.0f} ms", what, config_.reply_timeout * 1e3));
+      throw DeviceError(
+          fmt::format("{}: no answer within {:.0f} ms", what, config_.reply_timeout * 1e3));
     }
     const size_t n = port_.read_some(buf, sizeof(buf), static_cast<int>(left_ms));
     pending_.insert(pending_.end(), buf, buf + n);
@@ -89,11 +93,13 @@ std::vector<uint8_t> RplidarDevice::request(uint8_t command, const std::vector<u
     throw DeviceError(fmt::format("{}: answer type 0x{:02X} where 0x{:02X} was expected", what,
                                   d.type, expected_type));
   }
-  if (d.size > kMaxAnswerSize) throw DeviceError(fmt::format("{}: implausible answer size {}", what, d.size));
+  if (d.size > kMaxAnswerSize)
+    throw DeviceError(fmt::format("{}: implausible answer size {}", what, d.size));
   return read_exact(d.size, what);
 }
 
-std::optional<std::vector<uint8_t>> RplidarDevice::lidar_conf(uint32_t type, std::optional<uint16_t> mode) {
+std::optional<std::vector<uint8_t>> RplidarDevice::lidar_conf(uint32_t type,
+                                                              std::optional<uint16_t> mode) {
   std::vector<uint8_t> payload = le_bytes(type, 4);
   if (mode) {
     const auto m = le_bytes(*mode, 2);
@@ -143,15 +149,18 @@ const ScanMode& RplidarDevice::choose_mode() const {
   for (const auto& m : modes_) {
     if (wanted == "typical" ? m.id == typical_mode_ : m.name == wanted) {
       if (rplidar::scan_frame_size(m.answer_type) == 0) {
-        throw DeviceError(fmt::format("scan mode '{}' uses answer type 0x{:02X}, which this driver "
-                                      "does not decode", m.name, m.answer_type));
+        throw DeviceError(
+            fmt::format("scan mode '{}' uses answer type 0x{:02X}, which this driver "
+                        "does not decode",
+                        m.name, m.answer_type));
       }
       return m;
     }
   }
   std::string names;
   for (const auto& m : modes_) names += (names.empty() ? "" : ", ") + m.name;
-  throw DeviceError(fmt::format("scan_mode '{}' is not offered by this device (it has: {})", wanted, names));
+  throw DeviceError(
+      fmt::format("scan_mode '{}' is not offered by this device (it has: {})", wanted, names));
 }
 
 void RplidarDevice::start_scan(const ScanMode& mode) {
@@ -199,7 +208,8 @@ void RplidarDevice::connect() {
         health = request(cmd::kGetHealth, {}, ans::kHealth, "GET_HEALTH");
       } catch (const DeviceError& e) {
         if (attempt >= kHealthAttempts) {
-          throw DeviceError(fmt::format("no RPLIDAR answered on {} ({})", config_.device, e.what()));
+          throw DeviceError(
+              fmt::format("no RPLIDAR answered on {} ({})", config_.device, e.what()));
         }
       }
     }
@@ -216,7 +226,8 @@ void RplidarDevice::connect() {
     read_scan_modes();
     const ScanMode mode = choose_mode();
     if (config_.motor_pwm > 0) {
-      const auto bytes = rplidar::encode_request(cmd::kMotorPwm, le_bytes(static_cast<uint32_t>(config_.motor_pwm), 2));
+      const auto bytes = rplidar::encode_request(
+          cmd::kMotorPwm, le_bytes(static_cast<uint32_t>(config_.motor_pwm), 2));
       port_.write_all(bytes.data(), bytes.size());
     }
     start_scan(mode);

@@ -11,7 +11,9 @@ constexpr int kFullTurnQ16 = 360 << 16;
 // would be absurd; real capsules span 2-25 degrees.
 constexpr int kMaxCapsuleSpanDeg = 60;
 
-uint16_t read_u16(const uint8_t* p) { return static_cast<uint16_t>(p[0] | (p[1] << 8)); }
+uint16_t read_u16(const uint8_t* p) {
+  return static_cast<uint16_t>(p[0] | (p[1] << 8));
+}
 uint32_t read_u32(const uint8_t* p) {
   return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) |
          (static_cast<uint32_t>(p[2]) << 16) | (static_cast<uint32_t>(p[3]) << 24);
@@ -85,21 +87,31 @@ bool decode_descriptor(const uint8_t* in, Descriptor& out) {
 
 size_t scan_frame_size(uint8_t answer_type) {
   switch (answer_type) {
-    case ans::kMeasurement: return 5;
-    case ans::kCapsuled: return 84;
-    case ans::kDenseCapsuled: return 84;
-    case ans::kUltraCapsuled: return 132;
-    default: return 0;
+    case ans::kMeasurement:
+      return 5;
+    case ans::kCapsuled:
+      return 84;
+    case ans::kDenseCapsuled:
+      return 84;
+    case ans::kUltraCapsuled:
+      return 132;
+    default:
+      return 0;
   }
 }
 
 size_t samples_per_frame(uint8_t answer_type) {
   switch (answer_type) {
-    case ans::kMeasurement: return 1;
-    case ans::kCapsuled: return 32;
-    case ans::kDenseCapsuled: return 40;
-    case ans::kUltraCapsuled: return 96;
-    default: return 0;
+    case ans::kMeasurement:
+      return 1;
+    case ans::kCapsuled:
+      return 32;
+    case ans::kDenseCapsuled:
+      return 40;
+    case ans::kUltraCapsuled:
+      return 96;
+    default:
+      return 0;
   }
 }
 
@@ -118,8 +130,10 @@ bool decode_standard_node(const uint8_t* in, Measurement& out) {
 }
 
 void encode_standard_node(const Measurement& m, uint8_t* out) {
-  const int angle_q6 = std::clamp(static_cast<int>(std::lround(m.angle_deg * 64.0f)), 0, 360 * 64 - 1);
-  const auto dist_q2 = static_cast<uint16_t>(std::clamp(std::lround(m.distance_mm * 4.0f), 0L, 65535L));
+  const int angle_q6 =
+      std::clamp(static_cast<int>(std::lround(m.angle_deg * 64.0f)), 0, 360 * 64 - 1);
+  const auto dist_q2 =
+      static_cast<uint16_t>(std::clamp(std::lround(m.distance_mm * 4.0f), 0L, 65535L));
   out[0] = static_cast<uint8_t>((m.quality & 0xFC) | (m.start ? 0x1 : 0x2));
   out[1] = static_cast<uint8_t>(((angle_q6 & 0x7F) << 1) | 0x1);
   out[2] = static_cast<uint8_t>(angle_q6 >> 7);
@@ -145,7 +159,9 @@ uint16_t capsule_start_angle_q6(const uint8_t* capsule) {
   return static_cast<uint16_t>(read_u16(capsule + 2) & 0x7FFF);
 }
 
-bool capsule_new_scan(const uint8_t* capsule) { return read_u16(capsule + 2) & 0x8000; }
+bool capsule_new_scan(const uint8_t* capsule) {
+  return read_u16(capsule + 2) & 0x8000;
+}
 
 void encode_express_capsule(uint16_t start_angle_q6, bool new_scan,
                             const ExpressSample (&samples)[32], uint8_t* out) {
@@ -154,15 +170,17 @@ void encode_express_capsule(uint16_t start_angle_q6, bool new_scan,
     const ExpressSample& a = samples[2 * cabin];
     const ExpressSample& b = samples[2 * cabin + 1];
     uint8_t* c = out + 4 + 5 * cabin;
-    write_u16(c, static_cast<uint16_t>(((a.distance_mm & 0x3FFF) << 2) | ((a.offset_q3 >> 4) & 0x3)));
-    write_u16(c + 2, static_cast<uint16_t>(((b.distance_mm & 0x3FFF) << 2) | ((b.offset_q3 >> 4) & 0x3)));
+    write_u16(c,
+              static_cast<uint16_t>(((a.distance_mm & 0x3FFF) << 2) | ((a.offset_q3 >> 4) & 0x3)));
+    write_u16(c + 2,
+              static_cast<uint16_t>(((b.distance_mm & 0x3FFF) << 2) | ((b.offset_q3 >> 4) & 0x3)));
     c[4] = static_cast<uint8_t>((a.offset_q3 & 0xF) | ((b.offset_q3 & 0xF) << 4));
   }
   seal_capsule(out, 84);
 }
 
-void encode_dense_capsule(uint16_t start_angle_q6, bool new_scan, const uint16_t (&distances_mm)[40],
-                          uint8_t* out) {
+void encode_dense_capsule(uint16_t start_angle_q6, bool new_scan,
+                          const uint16_t (&distances_mm)[40], uint8_t* out) {
   write_capsule_start(out, start_angle_q6, new_scan);
   for (int i = 0; i < 40; ++i) write_u16(out + 4 + 2 * i, distances_mm[i]);
   seal_capsule(out, 84);
@@ -193,8 +211,9 @@ uint32_t varbitscale_encode(uint32_t distance_mm) {
   return 0;
 }
 
-void encode_ultra_capsule(uint16_t start_angle_q6, bool new_scan, const uint32_t (&distances_mm)[96],
-                          uint32_t next_capsule_first_mm, uint8_t* out) {
+void encode_ultra_capsule(uint16_t start_angle_q6, bool new_scan,
+                          const uint32_t (&distances_mm)[96], uint32_t next_capsule_first_mm,
+                          uint8_t* out) {
   write_capsule_start(out, start_angle_q6, new_scan);
   for (int cabin = 0; cabin < 32; ++cabin) {
     const uint32_t major = varbitscale_encode(distances_mm[3 * cabin]);
@@ -236,10 +255,17 @@ void CapsuleDecoder::push(const uint8_t* capsule, std::vector<Measurement>& out)
     }
     const int step_q16 = (span_q8 << 8) / static_cast<int>(samples_per_frame(type_));
     switch (type_) {
-      case ans::kCapsuled: decode_express(start_q8, step_q16, out); break;
-      case ans::kDenseCapsuled: decode_dense(start_q8, step_q16, out); break;
-      case ans::kUltraCapsuled: decode_ultra(capsule, start_q8, step_q16, out); break;
-      default: break;
+      case ans::kCapsuled:
+        decode_express(start_q8, step_q16, out);
+        break;
+      case ans::kDenseCapsuled:
+        decode_dense(start_q8, step_q16, out);
+        break;
+      case ans::kUltraCapsuled:
+        decode_ultra(capsule, start_q8, step_q16, out);
+        break;
+      default:
+        break;
     }
   }
   std::copy(capsule, capsule + size_, previous_.begin());
@@ -274,10 +300,10 @@ void CapsuleDecoder::decode_ultra(const uint8_t* next, int start_q8, int step_q1
   int encoder_q16 = start_q8 << 8;
   for (int cabin = 0; cabin < 32; ++cabin) {
     const uint32_t word = read_u32(previous_.data() + 4 + 4 * cabin);
-    const uint32_t next_word = cabin < 31 ? read_u32(previous_.data() + 4 + 4 * (cabin + 1))
-                                          : read_u32(next + 4);
+    const uint32_t next_word =
+        cabin < 31 ? read_u32(previous_.data() + 4 + 4 * (cabin + 1)) : read_u32(next + 4);
     const int predict1 = static_cast<int32_t>(word << 10) >> 22;  // bits 12..21, signed
-    const int predict2 = static_cast<int32_t>(word) >> 22;         // bits 22..31, signed
+    const int predict2 = static_cast<int32_t>(word) >> 22;        // bits 22..31, signed
     uint32_t level1 = 0;
     uint32_t level2 = 0;
     const uint32_t major = varbitscale_decode(word & 0xFFF, level1);

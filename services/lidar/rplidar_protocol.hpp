@@ -34,29 +34,29 @@ inline constexpr uint8_t kDeviceInfo = 0x04;
 inline constexpr uint8_t kHealth = 0x06;
 inline constexpr uint8_t kSampleRate = 0x15;
 inline constexpr uint8_t kLidarConf = 0x20;
-inline constexpr uint8_t kMeasurement = 0x81;        // SCAN: 5-byte nodes
-inline constexpr uint8_t kCapsuled = 0x82;           // express: 84-byte capsules, 32 samples
-inline constexpr uint8_t kUltraCapsuled = 0x84;      // ultra: 132-byte capsules, 96 samples
-inline constexpr uint8_t kDenseCapsuled = 0x85;      // dense: 84-byte capsules, 40 samples
+inline constexpr uint8_t kMeasurement = 0x81;    // SCAN: 5-byte nodes
+inline constexpr uint8_t kCapsuled = 0x82;       // express: 84-byte capsules, 32 samples
+inline constexpr uint8_t kUltraCapsuled = 0x84;  // ultra: 132-byte capsules, 96 samples
+inline constexpr uint8_t kDenseCapsuled = 0x85;  // dense: 84-byte capsules, 40 samples
 inline constexpr uint8_t kAccBoardFlag = 0xFF;
 }  // namespace ans
 
 namespace conf {
-inline constexpr uint32_t kScanModeCount = 0x70;     // -> u16
-inline constexpr uint32_t kUsPerSample = 0x71;       // (u16 mode) -> u32, Q8 microseconds
-inline constexpr uint32_t kMaxDistance = 0x74;       // (u16 mode) -> u32, Q8 metres
-inline constexpr uint32_t kAnswerType = 0x75;        // (u16 mode) -> u8
-inline constexpr uint32_t kTypicalMode = 0x7C;       // -> u16
-inline constexpr uint32_t kModeName = 0x7F;          // (u16 mode) -> NUL-terminated string
+inline constexpr uint32_t kScanModeCount = 0x70;  // -> u16
+inline constexpr uint32_t kUsPerSample = 0x71;    // (u16 mode) -> u32, Q8 microseconds
+inline constexpr uint32_t kMaxDistance = 0x74;    // (u16 mode) -> u32, Q8 metres
+inline constexpr uint32_t kAnswerType = 0x75;     // (u16 mode) -> u8
+inline constexpr uint32_t kTypicalMode = 0x7C;    // -> u16
+inline constexpr uint32_t kModeName = 0x7F;       // (u16 mode) -> NUL-terminated string
 }  // namespace conf
 
 // Request: A5 cmd, and for commands with bit 7 set: size payload checksum (XOR of all before).
 std::vector<uint8_t> encode_request(uint8_t command, const std::vector<uint8_t>& payload = {});
 
 struct Descriptor {
-  uint32_t size = 0;       // bytes of one answer (30 bits)
-  uint8_t send_mode = 0;   // 0 = single answer, 1 = a stream of answers
-  uint8_t type = 0;        // ans::*
+  uint32_t size = 0;      // bytes of one answer (30 bits)
+  uint8_t send_mode = 0;  // 0 = single answer, 1 = a stream of answers
+  uint8_t type = 0;       // ans::*
 };
 void encode_descriptor(const Descriptor& d, uint8_t* out);
 // False when the bytes do not start with A5 5A.
@@ -71,7 +71,7 @@ struct Measurement {
   float angle_deg = 0.0f;    // clockwise, [0, 360)
   float distance_mm = 0.0f;  // 0 = no return
   uint8_t quality = 0;
-  bool start = false;        // first sample of a new revolution
+  bool start = false;  // first sample of a new revolution
 };
 
 // SCAN nodes: quality/start bits, angle_q6 with check bit, distance_q2.
@@ -93,13 +93,14 @@ struct ExpressSample {
 };
 void encode_express_capsule(uint16_t start_angle_q6, bool new_scan,
                             const ExpressSample (&samples)[32], uint8_t* out);
-void encode_dense_capsule(uint16_t start_angle_q6, bool new_scan, const uint16_t (&distances_mm)[40],
-                          uint8_t* out);
+void encode_dense_capsule(uint16_t start_angle_q6, bool new_scan,
+                          const uint16_t (&distances_mm)[40], uint8_t* out);
 // Ultra capsules predict samples 2 and 3 of each cabin from the cabin's and the next cabin's
 // major distance, so the encoder needs the first distance of the following capsule.
 // Samples the 10-bit prediction cannot hold are sent as "no return", as the device does.
-void encode_ultra_capsule(uint16_t start_angle_q6, bool new_scan, const uint32_t (&distances_mm)[96],
-                          uint32_t next_capsule_first_mm, uint8_t* out);
+void encode_ultra_capsule(uint16_t start_angle_q6, bool new_scan,
+                          const uint32_t (&distances_mm)[96], uint32_t next_capsule_first_mm,
+                          uint8_t* out);
 
 // Ultra capsules' 12-bit variable-scale distance code.
 uint32_t varbitscale_decode(uint32_t scaled, uint32_t& scale_level);

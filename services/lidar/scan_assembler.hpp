@@ -16,13 +16,13 @@ struct AssemblerConfig {
   int min_quality = 0;      // drop samples below this quality (0..255)
   int min_samples = 10;     // a revolution with fewer valid samples is not published
   std::string sensor = "rplidar_a3";
-  Pose2 mount;              // sensor pose on the robot
+  Pose2 mount;  // sensor pose on the robot
 };
 
 struct AssemblerStats {
-  uint64_t revolutions = 0;   // published
-  uint64_t too_sparse = 0;    // revolutions dropped for min_samples
-  uint64_t invalid = 0;       // samples dropped (no return, out of range, low quality)
+  uint64_t revolutions = 0;  // published
+  uint64_t too_sparse = 0;   // revolutions dropped for min_samples
+  uint64_t invalid = 0;      // samples dropped (no return, out of range, low quality)
 };
 
 class ScanAssembler {
@@ -30,7 +30,8 @@ class ScanAssembler {
   explicit ScanAssembler(AssemblerConfig config) : config_(std::move(config)) {}
 
   // Measurements that arrived at `utime` (us, node clock). Completed revolutions are appended.
-  void add(const std::vector<Measurement>& measurements, int64_t utime, std::vector<LaserScan>& done);
+  void add(const std::vector<Measurement>& measurements, int64_t utime,
+           std::vector<LaserScan>& done);
   const AssemblerStats& stats() const { return stats_; }
 
  private:

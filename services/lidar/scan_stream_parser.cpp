@@ -8,7 +8,8 @@ namespace slamnav::rplidar {
 ScanStreamParser::ScanStreamParser(uint8_t answer_type)
     : type_(answer_type), frame_size_(scan_frame_size(answer_type)), capsules_(answer_type) {
   if (frame_size_ == 0) {
-    throw std::invalid_argument("answer type " + std::to_string(answer_type) + " is not a scan answer");
+    throw std::invalid_argument("answer type " + std::to_string(answer_type) +
+                                " is not a scan answer");
   }
 }
 

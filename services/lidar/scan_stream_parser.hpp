@@ -10,9 +10,9 @@
 namespace slamnav::rplidar {
 
 struct StreamStats {
-  uint64_t frames = 0;          // valid frames decoded
-  uint64_t bad_frames = 0;      // places where the stream lost sync (one per run of garbage)
-  uint64_t skipped_bytes = 0;   // bytes thrown away while resynchronising
+  uint64_t frames = 0;         // valid frames decoded
+  uint64_t bad_frames = 0;     // places where the stream lost sync (one per run of garbage)
+  uint64_t skipped_bytes = 0;  // bytes thrown away while resynchronising
 };
 
 class ScanStreamParser {

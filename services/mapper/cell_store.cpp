@@ -5,7 +5,9 @@
 
 namespace slamnav::mapper {
 namespace {
-int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int floor_div(int a, int b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
 }  // namespace
 
 void CellBounds::include(const Cell& c) {
@@ -21,7 +23,8 @@ void CellBounds::include(const Cell& c) {
 }
 
 SparseCellStore::SparseCellStore(int block_cells) : block_cells_(block_cells) {
-  if (block_cells <= 0) throw std::invalid_argument("SparseCellStore: block size must be > 0 cells");
+  if (block_cells <= 0)
+    throw std::invalid_argument("SparseCellStore: block size must be > 0 cells");
 }
 
 int64_t SparseCellStore::key_of(const Cell& c, int& local) const {
@@ -73,7 +76,8 @@ void SparseCellStore::for_each(const std::function<void(const Cell&, const MapCe
 }
 
 size_t SparseCellStore::memory_bytes() const {
-  const size_t per_block = sizeof(Block) + static_cast<size_t>(block_cells_ * block_cells_) * sizeof(MapCell);
+  const size_t per_block =
+      sizeof(Block) + static_cast<size_t>(block_cells_ * block_cells_) * sizeof(MapCell);
   return blocks_.size() * (per_block + 32);  // + the hash node
 }
 
@@ -102,7 +106,8 @@ void DenseCellStore::for_each(const std::function<void(const Cell&, const MapCel
   for (size_t i = 0; i < cells_.size(); ++i) {
     if (!touched_[i]) continue;
     const int s = size_;
-    f(Cell{first_col_ + static_cast<int>(i % static_cast<size_t>(s)), first_row_ + static_cast<int>(i / static_cast<size_t>(s))},
+    f(Cell{first_col_ + static_cast<int>(i % static_cast<size_t>(s)),
+           first_row_ + static_cast<int>(i / static_cast<size_t>(s))},
       cells_[i]);
   }
 }

@@ -15,11 +15,11 @@
 namespace slamnav::mapper {
 
 struct MapCell {
-  uint16_t hits = 0;          // beam ends seen in this cell (saturates)
-  float log_odds = 0.0f;      // occupancy evidence: hits raise it, beams passing lower it
-  int32_t own_point = -1;     // the reference point this cell contributed (first seen here)
-  int32_t nearest = -1;       // reference point nearest to this cell's centre, within reach
-  float nearest_d2 = 0.0f;    // its squared distance (m^2), valid when nearest >= 0
+  uint16_t hits = 0;        // beam ends seen in this cell (saturates)
+  float log_odds = 0.0f;    // occupancy evidence: hits raise it, beams passing lower it
+  int32_t own_point = -1;   // the reference point this cell contributed (first seen here)
+  int32_t nearest = -1;     // reference point nearest to this cell's centre, within reach
+  float nearest_d2 = 0.0f;  // its squared distance (m^2), valid when nearest >= 0
 };
 
 struct CellBounds {
@@ -77,10 +77,12 @@ class DenseCellStore : public CellStore {
 
  private:
   bool inside(const Cell& c) const {
-    return c.col >= first_col_ && c.row >= first_row_ && c.col < first_col_ + size_ && c.row < first_row_ + size_;
+    return c.col >= first_col_ && c.row >= first_row_ && c.col < first_col_ + size_ &&
+           c.row < first_row_ + size_;
   }
   size_t index(const Cell& c) const {
-    return static_cast<size_t>(c.row - first_row_) * static_cast<size_t>(size_) + static_cast<size_t>(c.col - first_col_);
+    return static_cast<size_t>(c.row - first_row_) * static_cast<size_t>(size_) +
+           static_cast<size_t>(c.col - first_col_);
   }
   int first_col_, first_row_, size_;
   std::vector<MapCell> cells_;

@@ -4,8 +4,8 @@
 
 namespace slamnav::mapper {
 
-Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess,
-                         const RecoveryConfig& config) {
+Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                         const Pose2& guess, const RecoveryConfig& config) {
   std::vector<Eigen::Vector2d> subset;
   const size_t stride = std::max<size_t>(1, points.size() / static_cast<size_t>(config.points));
   for (size_t i = 0; i < points.size(); i += stride) subset.push_back(points[i]);
@@ -25,7 +25,8 @@ Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>&
         double score = 0.0;
         for (const auto& p : rotated) {
           const Eigen::Vector2d w = p + t;
-          if (const ReferencePoint* ref = map.nearest(w)) score += std::exp(-(w - ref->position).squaredNorm() / sigma2);
+          if (const ReferencePoint* ref = map.nearest(w))
+            score += std::exp(-(w - ref->position).squaredNorm() / sigma2);
         }
         if (score > best_score) {
           best_score = score;

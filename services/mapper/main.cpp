@@ -61,10 +61,12 @@ class MapperService {
  public:
   MapperService(const MapperServiceConfig& config, slamnav::LcmNode& node)
       : config_(config), mapper_(make_mapper(config)), node_(node) {
-    node_.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
-      mapper_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
-    });
-    node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this, &MapperService::on_scan);
+    node_.subscribe<slamnav::wheel_odometry_t>(
+        slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
+          mapper_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
+        });
+    node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this,
+                                           &MapperService::on_scan);
     node_.on_shutdown([this] { save(); });
   }
 
@@ -76,7 +78,8 @@ class MapperService {
     const double ms = static_cast<double>(slamnav::monotonic_us() - t0) / 1e3;
     publish_pose(update);
     if (update.status == TrackingStatus::kLost && last_status_ != TrackingStatus::kLost) {
-      node_.report_error(fmt::format("lost: {} poor matches in a row (quality {:.2f})", update.poor_in_a_row, update.fit.quality));
+      node_.report_error(fmt::format("lost: {} poor matches in a row (quality {:.2f})",
+                                     update.poor_in_a_row, update.fit.quality));
     }
     last_status_ = update.status;
     node_.set_state(to_service_state(update.status));
@@ -84,12 +87,14 @@ class MapperService {
       publish_maps(scan.utime);
       last_publish_ = scan.utime;
     }
-    if (!config_.map_dir.empty() && scan.utime - last_save_ >= static_cast<int64_t>(config_.save_period * 1e6)) {
+    if (!config_.map_dir.empty() &&
+        scan.utime - last_save_ >= static_cast<int64_t>(config_.save_period * 1e6)) {
       if (last_save_ != 0) save();
       last_save_ = scan.utime;
     }
-    node_.set_detail(fmt::format("{} q={:.2f} {:.2f} ms ref={} mem={:.1f} MB {}", slamnav::mapper::to_string(update.status),
-                                 update.fit.quality, ms, mapper_.map().reference_size(),
+    node_.set_detail(fmt::format("{} q={:.2f} {:.2f} ms ref={} mem={:.1f} MB {}",
+                                 slamnav::mapper::to_string(update.status), update.fit.quality, ms,
+                                 mapper_.map().reference_size(),
                                  static_cast<double>(mapper_.map().memory_bytes()) / 1e6,
                                  slamnav::mapper::to_string(mapper_.counts())));
   }
@@ -111,8 +116,10 @@ class MapperService {
 
   void publish_maps(int64_t utime) {
     const auto& map = mapper_.map();
-    node_.publish(slamnav::channels::kMapVisual, slamnav::to_message(map.visual_map(config_.publish_margin), "visual", utime));
-    node_.publish(slamnav::channels::kMapPathing, slamnav::to_message(map.pathing_map(config_.publish_margin), "pathing", utime));
+    node_.publish(slamnav::channels::kMapVisual,
+                  slamnav::to_message(map.visual_map(config_.publish_margin), "visual", utime));
+    node_.publish(slamnav::channels::kMapPathing,
+                  slamnav::to_message(map.pathing_map(config_.publish_margin), "pathing", utime));
   }
 
   void save() {
@@ -140,10 +147,12 @@ int main(int argc, char** argv) {
     slamnav::ServiceOptions options;
     slamnav::add_service_options(app, options);
     std::string map_dir, load_map;
-    app.add_option("--map-dir", map_dir, "save (and resume) the map here (overrides the config's map_dir)");
+    app.add_option("--map-dir", map_dir,
+                   "save (and resume) the map here (overrides the config's map_dir)");
     app.add_option("--load-map", load_map, "localise in this saved map (overrides load_map)");
     std::vector<double> initial_pose;
-    app.add_option("--initial-pose", initial_pose, "x y theta of the robot in a new map (overrides mapper.initial_pose)")
+    app.add_option("--initial-pose", initial_pose,
+                   "x y theta of the robot in a new map (overrides mapper.initial_pose)")
         ->expected(3);
     slamnav::parse_options(app, argc, argv);
 

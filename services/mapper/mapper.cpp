@@ -25,13 +25,17 @@ const char* to_string(TrackingStatus status) {
 }
 
 std::map<std::string, long> to_map(const TrackingCounts& c) {
-  return {{"scans_matched", c.matched}, {"scans_recovered", c.recovered}, {"scans_poor", c.poor},
-          {"scans_lost", c.lost}, {"odometry_refused", c.odometry_refused}};
+  return {{"scans_matched", c.matched},
+          {"scans_recovered", c.recovered},
+          {"scans_poor", c.poor},
+          {"scans_lost", c.lost},
+          {"odometry_refused", c.odometry_refused}};
 }
 
 std::string to_string(const TrackingCounts& c) {
   std::string out;
-  for (const auto& [name, n] : to_map(c)) out += (out.empty() ? "" : " ") + name + "=" + std::to_string(n);
+  for (const auto& [name, n] : to_map(c))
+    out += (out.empty() ? "" : " ") + name + "=" + std::to_string(n);
   return out;
 }
 
@@ -44,7 +48,9 @@ Mapper::Mapper(const MapperConfig& config, ScanMap map, const Pose2& map_from_od
       odometry_(config.odometry_buffer),
       map_from_odom_(map_from_odom) {}
 
-void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) { odometry_.push(utime, odometry_pose); }
+void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
+  odometry_.push(utime, odometry_pose);
+}
 
 std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
   std::vector<Eigen::Vector2d> points;
@@ -54,12 +60,16 @@ std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
   const bool moving = std::abs(motion.x) + std::abs(motion.y) + std::abs(motion.theta) > 1e-9;
   for (size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || !std::isfinite(scan.angles[i]) || r < config_.range_min || r > config_.range_max) continue;
+    if (!std::isfinite(r) || !std::isfinite(scan.angles[i]) || r < config_.range_min ||
+        r > config_.range_max)
+      continue;
     if (scan.range_max > 0.0f && r >= scan.range_max) continue;  // "no return" readings
     const Eigen::Vector2d in_sensor{r * std::cos(scan.angles[i]), r * std::sin(scan.angles[i])};
     Eigen::Vector2d p = scan.sensor_pose.transform(in_sensor);
     // Samples come evenly in time over the revolution; the robot moved meanwhile.
-    if (moving) p = interpolate(Pose2(), motion, static_cast<double>(i) / static_cast<double>(n)).transform(p);
+    if (moving)
+      p = interpolate(Pose2(), motion, static_cast<double>(i) / static_cast<double>(n))
+              .transform(p);
     points.push_back(p);
   }
   return prefilter(points, config_.prefilter);
@@ -87,10 +97,12 @@ std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& 
                         distance <= config_.max_odometry_speed * dt &&
                         std::abs(wrap_angle(step.theta)) <= config_.max_odometry_turn_rate * dt;
   if (!possible) {
-    spdlog::warn("odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible (limits {} m/s, {} rad/s): "
-                 "matching from the last pose",
-                 distance, step.theta, static_cast<double>(dt_us) * 1e-6, config_.max_odometry_speed,
-                 config_.max_odometry_turn_rate);
+    spdlog::warn(
+        "odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible (limits {} m/s, {} "
+        "rad/s): "
+        "matching from the last pose",
+        distance, step.theta, static_cast<double>(dt_us) * 1e-6, config_.max_odometry_speed,
+        config_.max_odometry_turn_rate);
     return std::nullopt;
   }
   return *last_pose_ * step;
@@ -109,7 +121,8 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
     prior = from_odometry ? *from_odometry : *last_pose_;
   } else if (odometry) {
     // A new map with an initial pose: put the odometry frame where that pose says.
-    if (map_.reference_size() == 0 && !config_.initial_pose.empty()) map_from_odom_ = config_.initial() * odometry->inverse();
+    if (map_.reference_size() == 0 && !config_.initial_pose.empty())
+      map_from_odom_ = config_.initial() * odometry->inverse();
     prior = map_from_odom_ * *odometry;
   } else if (last_pose_) {
     prior = *last_pose_;
@@ -120,7 +133,8 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   ScanUpdate update = localise(points, prior, refused);
   update.utime = scan.utime;
   update.odometry_refused = refused;
-  if (config_.update_map && (update.matched || map_.reference_size() < static_cast<size_t>(config_.match.min_points))) {
+  if (config_.update_map &&
+      (update.matched || map_.reference_size() < static_cast<size_t>(config_.match.min_points))) {
     const Eigen::Vector2d origin = update.pose.transform(scan.sensor_pose.translation());
     std::vector<Eigen::Vector2d> world;
     transform_points(update.pose, points, world);
@@ -149,7 +163,8 @@ void Mapper::count(const ScanUpdate& update) {
   }
 }
 
-ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior, bool widen) {
+ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
+                            bool widen) {
   ScanUpdate u;
   u.prior = prior;
   u.pose = prior;
@@ -161,9 +176,9 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
   map_.refresh_normals();
   const auto good = [&](const MatchResult& m, const Pose2& from) {
     const double jump = (m.pose.translation() - from.translation()).norm();
-    return m.fit.covered >= config_.match.min_points && m.fit.quality >= config_.match.min_quality &&
-           m.fit.overlap >= config_.match.min_overlap &&
-           jump <= config_.match.max_correction;
+    return m.fit.covered >= config_.match.min_points &&
+           m.fit.quality >= config_.match.min_quality &&
+           m.fit.overlap >= config_.match.min_overlap && jump <= config_.match.max_correction;
   };
   // Without a prior from odometry the robot may be anywhere near its last pose: look wide first.
   const bool wide_first = widen && config_.recovery.enabled;
@@ -181,7 +196,8 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
     u.recovered = ok;
   }
   u.fit = m.fit;
-  spdlog::trace("match quality {:.3f} overlap {:.3f} covered {}", m.fit.quality, m.fit.overlap, m.fit.covered);
+  spdlog::trace("match quality {:.3f} overlap {:.3f} covered {}", m.fit.quality, m.fit.overlap,
+                m.fit.covered);
   u.covariance = m.covariance;
   if (ok) {
     u.pose = m.pose;
@@ -189,27 +205,29 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
     poor_in_a_row_ = 0;
   } else {
     ++poor_in_a_row_;  // the prior stands; the scan adds nothing to the map
-    spdlog::debug("poor match: quality {:.2f} of {} covered points, jump {:.3f} m", m.fit.quality, m.fit.covered,
-                  (m.pose.translation() - prior.translation()).norm());
+    spdlog::debug("poor match: quality {:.2f} of {} covered points, jump {:.3f} m", m.fit.quality,
+                  m.fit.covered, (m.pose.translation() - prior.translation()).norm());
   }
   u.poor_in_a_row = poor_in_a_row_;
-  u.status = poor_in_a_row_ == 0                       ? TrackingStatus::kOk
+  u.status = poor_in_a_row_ == 0                    ? TrackingStatus::kOk
              : poor_in_a_row_ >= config_.lost_after ? TrackingStatus::kLost
-                                                     : TrackingStatus::kDegraded;
+                                                    : TrackingStatus::kDegraded;
   return u;
 }
 
 void Mapper::save(const std::string& dir) const {
   std::filesystem::create_directories(dir);
   map_.save_raw(dir + "/map.cells");
-  write_text_atomically(dir + "/map_from_odom.txt", std::to_string(map_from_odom_.x) + " " + std::to_string(map_from_odom_.y) +
-                                                   " " + std::to_string(map_from_odom_.theta) + "\n");
+  write_text_atomically(dir + "/map_from_odom.txt",
+                        std::to_string(map_from_odom_.x) + " " + std::to_string(map_from_odom_.y) +
+                            " " + std::to_string(map_from_odom_.theta) + "\n");
   save_map(map_.visual_map(), dir + "/visual");
   save_map(map_.pathing_map(), dir + "/pathing");
 }
 
 bool Mapper::has_saved_map(const std::string& dir) {
-  return std::filesystem::exists(dir + "/map.cells") && std::filesystem::exists(dir + "/map_from_odom.txt");
+  return std::filesystem::exists(dir + "/map.cells") &&
+         std::filesystem::exists(dir + "/map_from_odom.txt");
 }
 
 Mapper Mapper::load(const std::string& dir, const MapperConfig& config) {

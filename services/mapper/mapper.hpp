@@ -18,12 +18,12 @@ enum class TrackingStatus { kOk, kDegraded, kLost };
 
 struct ScanUpdate {
   int64_t utime = 0;
-  Pose2 pose;                // robot pose in the map frame at the scan's start
-  Pose2 prior;               // what odometry alone said
+  Pose2 pose;   // robot pose in the map frame at the scan's start
+  Pose2 prior;  // what odometry alone said
   TrackingStatus status = TrackingStatus::kOk;
   MatchQuality fit;
-  bool matched = false;      // a good match corrected the pose
-  bool recovered = false;    // ... found by the wider search after poor matches
+  bool matched = false;    // a good match corrected the pose
+  bool recovered = false;  // ... found by the wider search after poor matches
   bool map_updated = false;
   bool odometry_refused = false;  // the odometry step was impossible: matched from the last pose
   int poor_in_a_row = 0;

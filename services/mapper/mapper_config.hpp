@@ -10,12 +10,13 @@
 namespace slamnav::mapper {
 
 struct MapConfig {
-  double resolution = 0.05;      // m per cell (the thesis's 5 cm)
-  std::string storage = "sparse";  // "sparse": 1 x 1 m blocks in a hash map; "dense": a fixed window
-  double dense_size = 30.0;      // m, side of the dense window centred on the start
-  int obstacle_hits = 5;         // observations before a cell is an obstacle (suppresses glass)
-  double robot_radius = 0.30;    // m, pathing map: every cell this close to an obstacle is blocked
-  bool ray_clearing = true;      // free space along each beam lowers a cell's evidence (log-odds)
+  double resolution = 0.05;  // m per cell (the thesis's 5 cm)
+  std::string storage =
+      "sparse";                // "sparse": 1 x 1 m blocks in a hash map; "dense": a fixed window
+  double dense_size = 30.0;    // m, side of the dense window centred on the start
+  int obstacle_hits = 5;       // observations before a cell is an obstacle (suppresses glass)
+  double robot_radius = 0.30;  // m, pathing map: every cell this close to an obstacle is blocked
+  bool ray_clearing = true;    // free space along each beam lowers a cell's evidence (log-odds)
   // A beam meeting a wall at a grazing angle runs through the wall's own cells before its end:
   // leave those (within 1.5 cells of the surface) uncleared, and any cell whose own wall surface
   // a passing beam meets at less than about 14 degrees. Off by default: on the 180° carmen
@@ -27,8 +28,8 @@ struct MapConfig {
   // (0.5) in the code and in deploy/config/mapper.yaml: 0.3 did not change the office runs'
   // jamb collisions beyond run-to-run variation (docs/mapper.md).
   double clear_cell_core = 0.5;
-  double log_odds_hit = 0.85;    // added at a beam's end
-  double log_odds_miss = -0.4;   // added to each cell a beam passes through
+  double log_odds_hit = 0.85;   // added at a beam's end
+  double log_odds_miss = -0.4;  // added to each cell a beam passes through
   double log_odds_min = -2.0;
   double log_odds_max = 3.5;
   double nearest_radius = 0.35;  // m, how far the nearest-reference field reaches from each point
@@ -53,20 +54,22 @@ struct MapConfig {
 };
 
 struct MatchConfig {
-  std::string matcher = "icp";   // "icp" (ours: point-to-line, grid-indexed) or "icp-pcl" (reference)
+  std::string matcher =
+      "icp";  // "icp" (ours: point-to-line, grid-indexed) or "icp-pcl" (reference)
   int max_iterations = 30;
   double max_correspondence = 0.3;  // m, first iterations; shrinks to min_correspondence
-  double min_correspondence = 0.3;  // m (equal to max: no shrinking; shrinking drifted more on the carmen logs)
+  double min_correspondence =
+      0.3;  // m (equal to max: no shrinking; shrinking drifted more on the carmen logs)
   int point_to_point_iterations = 10;  // the first iterations match point to point (wider basin)
   // m, Cauchy weight scale. Tighter (0.05) matched single simulated scans 0.3 mm better but
   // drifted more on every cluttered real log (docs/mapper.md).
   double robust_scale = 0.15;
-  double prior_weight = 1e-3;    // pull towards the odometry prior (keeps corridors well posed)
-  double inlier_distance = 0.10; // m, a point nearer than this to its match is an inlier
-  double min_quality = 0.5;      // inlier share of the covered points below which a match is poor
-  double min_overlap = 0.25;     // inlier share of all points below which a match is poor
-  double max_correction = 0.5;   // m, a larger jump from the prior counts as a poor match
-  int min_points = 30;           // fewer usable points: a poor match
+  double prior_weight = 1e-3;     // pull towards the odometry prior (keeps corridors well posed)
+  double inlier_distance = 0.10;  // m, a point nearer than this to its match is an inlier
+  double min_quality = 0.5;       // inlier share of the covered points below which a match is poor
+  double min_overlap = 0.25;      // inlier share of all points below which a match is poor
+  double max_correction = 0.5;    // m, a larger jump from the prior counts as a poor match
+  int min_points = 30;            // fewer usable points: a poor match
   template <class V>
   void visit(V& v) {
     v("matcher", matcher, config::one_of({"icp", "icp-pcl"}));
@@ -87,12 +90,12 @@ struct MatchConfig {
 // Correlative search over a wider window, tried after each poor match (then ICP from its best).
 struct RecoveryConfig {
   bool enabled = true;
-  double window_xy = 0.5;        // m, half-width
-  double window_theta = 0.35;    // rad, half-width
-  double step_xy = 0.05;         // m
-  double step_theta = 0.02;      // rad
-  int points = 120;              // scan points used for the search
-  double min_overlap = 0.5;      // a jump is a big claim: more of the scan must fit than usual
+  double window_xy = 0.5;      // m, half-width
+  double window_theta = 0.35;  // rad, half-width
+  double step_xy = 0.05;       // m
+  double step_theta = 0.02;    // rad
+  int points = 120;            // scan points used for the search
+  double min_overlap = 0.5;    // a jump is a big claim: more of the scan must fit than usual
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
@@ -106,8 +109,8 @@ struct RecoveryConfig {
 };
 
 struct PrefilterConfig {
-  double voxel = 0.0;             // m, voxel grid leaf; 0 = off
-  double outlier_radius = 0.0;    // m, radius outlier removal; 0 = off
+  double voxel = 0.0;           // m, voxel grid leaf; 0 = off
+  double outlier_radius = 0.0;  // m, radius outlier removal; 0 = off
   int outlier_min_neighbours = 2;
   template <class V>
   void visit(V& v) {
@@ -134,11 +137,14 @@ struct MapperConfig {
   double max_odometry_speed = 5.0;       // m/s
   double max_odometry_turn_rate = 10.0;  // rad/s
   // Scans closer in time than this (repeated or jittery timestamps) are judged as this far apart.
-  double odometry_min_dt = 0.2;          // s
+  double odometry_min_dt = 0.2;  // s
   // The robot's pose in the map frame at the first scan of a new map (e.g. a simulator's start,
   // so the map is in world coordinates); empty = the map frame is the odometry frame.
   std::vector<double> initial_pose = {};
-  Pose2 initial() const { return initial_pose.size() == 3 ? Pose2(initial_pose[0], initial_pose[1], initial_pose[2]) : Pose2(); }
+  Pose2 initial() const {
+    return initial_pose.size() == 3 ? Pose2(initial_pose[0], initial_pose[1], initial_pose[2])
+                                    : Pose2();
+  }
   template <class V>
   void visit(V& v) {
     v.section("map", map);
@@ -155,7 +161,8 @@ struct MapperConfig {
     v("max_odometry_turn_rate", max_odometry_turn_rate, config::in_range(0.01, 1000.0));
     v("odometry_min_dt", odometry_min_dt, config::in_range(0.0, 10.0));
     v("initial_pose", initial_pose, [](const std::vector<double>& p) {
-      return p.empty() || p.size() == 3 ? std::string{} : std::string("must be [x, y, theta] or empty");
+      return p.empty() || p.size() == 3 ? std::string{}
+                                        : std::string("must be [x, y, theta] or empty");
     });
   }
 };

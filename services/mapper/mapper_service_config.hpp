@@ -7,12 +7,12 @@
 namespace slamnav::mapper {
 
 struct MapperServiceConfig {
-  double publish_period = 1.0;   // s of scan time between MAP_VISUAL / MAP_PATHING messages
-  int publish_margin = 10;       // cells of unknown around the published window
-  std::string map_dir;           // where the map is saved ("" = never); a restart resumes from it
-  double save_period = 10.0;     // s of scan time between saves (and one at shutdown)
-  bool resume = true;            // start from the map in map_dir when there is one
-  std::string load_map;          // a saved map folder to localise in (with mapper.update_map)
+  double publish_period = 1.0;  // s of scan time between MAP_VISUAL / MAP_PATHING messages
+  int publish_margin = 10;      // cells of unknown around the published window
+  std::string map_dir;          // where the map is saved ("" = never); a restart resumes from it
+  double save_period = 10.0;    // s of scan time between saves (and one at shutdown)
+  bool resume = true;           // start from the map in map_dir when there is one
+  std::string load_map;         // a saved map folder to localise in (with mapper.update_map)
   MapperConfig mapper;
   template <class V>
   void visit(V& v) {

@@ -18,20 +18,24 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 class PclIcp : public ScanMatcher {
  public:
   explicit PclIcp(const MatchConfig& config) : config_(config) {
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // "not enough correspondences" is a poor match here
+    pcl::console::setVerbosityLevel(
+        pcl::console::L_ALWAYS);  // "not enough correspondences" is a poor match here
     icp_.setTransformationEstimation(
-        std::make_shared<pcl::registration::TransformationEstimation2D<pcl::PointXYZ, pcl::PointXYZ>>());
+        std::make_shared<
+            pcl::registration::TransformationEstimation2D<pcl::PointXYZ, pcl::PointXYZ>>());
     icp_.setMaximumIterations(config.max_iterations);
     icp_.setMaxCorrespondenceDistance(config.max_correspondence);
     icp_.setTransformationEpsilon(1e-10);
     icp_.setEuclideanFitnessEpsilon(1e-8);
   }
 
-  MatchResult match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess) override {
+  MatchResult match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                    const Pose2& guess) override {
     if (!target_ || version_ != map.reference_version()) rebuild_target(map);
     auto source = std::make_shared<Cloud>();
     source->reserve(points.size());
-    for (const auto& p : points) source->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f));
+    for (const auto& p : points)
+      source->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f));
     icp_.setInputSource(source);
     Eigen::Matrix4f initial = Eigen::Matrix4f::Identity();
     initial.topLeftCorner<2, 2>() = guess.rotation().cast<float>();
@@ -56,7 +60,8 @@ class PclIcp : public ScanMatcher {
     target_->reserve(map.reference_size());
     for (const auto& r : map.reference()) {
       if (!r.removed) {
-        target_->push_back(pcl::PointXYZ(static_cast<float>(r.position.x()), static_cast<float>(r.position.y()), 0.0f));
+        target_->push_back(pcl::PointXYZ(static_cast<float>(r.position.x()),
+                                         static_cast<float>(r.position.y()), 0.0f));
       }
     }
     icp_.setInputTarget(target_);
@@ -71,6 +76,8 @@ class PclIcp : public ScanMatcher {
 
 }  // namespace
 
-std::unique_ptr<ScanMatcher> make_pcl_icp(const MatchConfig& config) { return std::make_unique<PclIcp>(config); }
+std::unique_ptr<ScanMatcher> make_pcl_icp(const MatchConfig& config) {
+  return std::make_unique<PclIcp>(config);
+}
 
 }  // namespace slamnav::mapper

@@ -8,8 +8,8 @@
 
 namespace slamnav::mapper {
 
-MatchQuality evaluate_match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& pose,
-                            double inlier_distance) {
+MatchQuality evaluate_match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                            const Pose2& pose, double inlier_distance) {
   MatchQuality q;
   const Eigen::Matrix2d rot = pose.rotation();
   const Eigen::Vector2d t = pose.translation();
@@ -30,22 +30,25 @@ MatchQuality evaluate_match(const ScanMap& map, const std::vector<Eigen::Vector2
     sum2 += d2;
   }
   q.quality = q.covered > 0 ? static_cast<double>(inliers) / q.covered : 0.0;
-  q.overlap = points.empty() ? 0.0 : static_cast<double>(inliers) / static_cast<double>(points.size());
+  q.overlap =
+      points.empty() ? 0.0 : static_cast<double>(inliers) / static_cast<double>(points.size());
   q.rms = inliers > 0 ? std::sqrt(sum2 / inliers) : 0.0;
   return q;
 }
 
-MatchResult PointToLineIcp::match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess) {
+MatchResult PointToLineIcp::match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                                  const Pose2& guess) {
   MatchResult result;
   Pose2 pose = guess;
-  
+
   Eigen::Matrix3d h = Eigen::Matrix3d::Identity();
   double residual2 = 0.0;
   int used = 0;
   for (int it = 0; it < config_.max_iterations; ++it) {
     // The gate shrinks over the first half: far matches pull a bad prior in, near ones refine.
     const double f = std::min(1.0, 2.0 * it / std::max(1, config_.max_iterations));
-    const double gate = config_.max_correspondence + f * (config_.min_correspondence - config_.max_correspondence);
+    const double gate =
+        config_.max_correspondence + f * (config_.min_correspondence - config_.max_correspondence);
     const double gate2 = gate * gate;
     const bool point_to_point = it < config_.point_to_point_iterations;
     const double k2 = config_.robust_scale * config_.robust_scale;
@@ -85,12 +88,14 @@ MatchResult PointToLineIcp::match(const ScanMap& map, const std::vector<Eigen::V
     if (used < 3) break;
     // A weak pull to the prior: directions the scan cannot fix (a corridor's length) keep odometry.
     const double lambda = config_.prior_weight * used;
-    const Eigen::Vector3d off{pose.x - guess.x, pose.y - guess.y, wrap_angle(pose.theta - guess.theta)};
+    const Eigen::Vector3d off{pose.x - guess.x, pose.y - guess.y,
+                              wrap_angle(pose.theta - guess.theta)};
     h += lambda * Eigen::Matrix3d::Identity();
     g += lambda * off;
     const Eigen::Vector3d delta = -h.ldlt().solve(g);
     pose = Pose2(pose.x + delta.x(), pose.y + delta.y(), wrap_angle(pose.theta + delta.z()));
-    if (f >= 1.0 && !point_to_point && delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5) break;
+    if (f >= 1.0 && !point_to_point && delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5)
+      break;
   }
   result.pose = pose;
   result.fit = evaluate_match(map, points, pose, config_.inlier_distance);

@@ -7,11 +7,13 @@
 
 namespace slamnav::mapper {
 
-std::vector<Eigen::Vector2d> prefilter(const std::vector<Eigen::Vector2d>& points, const PrefilterConfig& config) {
+std::vector<Eigen::Vector2d> prefilter(const std::vector<Eigen::Vector2d>& points,
+                                       const PrefilterConfig& config) {
   if (config.voxel <= 0.0 && config.outlier_radius <= 0.0) return points;
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   cloud->reserve(points.size());
-  for (const auto& p : points) cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f));
+  for (const auto& p : points)
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f));
   if (config.voxel > 0.0) {
     pcl::VoxelGrid<pcl::PointXYZ> grid;
     grid.setInputCloud(cloud);

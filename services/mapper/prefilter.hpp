@@ -10,6 +10,7 @@
 
 namespace slamnav::mapper {
 
-std::vector<Eigen::Vector2d> prefilter(const std::vector<Eigen::Vector2d>& points, const PrefilterConfig& config);
+std::vector<Eigen::Vector2d> prefilter(const std::vector<Eigen::Vector2d>& points,
+                                       const PrefilterConfig& config);
 
 }  // namespace slamnav::mapper

@@ -15,7 +15,8 @@ ScanMap::ScanMap(const MapConfig& config)
     const int size = static_cast<int>(std::ceil(config.dense_size / config.resolution));
     store_ = std::make_unique<DenseCellStore>(-size / 2, -size / 2, size);
   } else {
-    store_ = std::make_unique<SparseCellStore>(std::max(1, static_cast<int>(std::lround(1.0 / config.resolution))));
+    store_ = std::make_unique<SparseCellStore>(
+        std::max(1, static_cast<int>(std::lround(1.0 / config.resolution))));
   }
 }
 
@@ -28,8 +29,8 @@ Eigen::Vector2d ScanMap::center_of(const Cell& c) const {
   return {(c.col + 0.5) * config_.resolution, (c.row + 0.5) * config_.resolution};
 }
 
-void ScanMap::integrate(const Eigen::Vector2d& sensor_origin, const std::vector<Eigen::Vector2d>& points,
-                        bool add_reference) {
+void ScanMap::integrate(const Eigen::Vector2d& sensor_origin,
+                        const std::vector<Eigen::Vector2d>& points, bool add_reference) {
   const Cell origin = cell_of(sensor_origin);
   const auto hit = static_cast<float>(config_.log_odds_hit);
   const auto most = static_cast<float>(config_.log_odds_max);
@@ -37,14 +38,16 @@ void ScanMap::integrate(const Eigen::Vector2d& sensor_origin, const std::vector<
     const Eigen::Vector2d& p = points[i];
     const Cell end = cell_of(p);
     if (config_.ray_clearing) {
-      clear_along(sensor_origin, p, origin, end, config_.keep_grazed_walls ? grazing_reach(sensor_origin, points, i) : 0.0);
+      clear_along(sensor_origin, p, origin, end,
+                  config_.keep_grazed_walls ? grazing_reach(sensor_origin, points, i) : 0.0);
     }
     MapCell* cell = store_->get(end);
     if (cell == nullptr) continue;  // outside a dense window
     if (cell->hits < UINT16_MAX) ++cell->hits;
     cell->log_odds = std::min(most, cell->log_odds + hit);
     if (!add_reference) continue;
-    const bool has_point = cell->own_point >= 0 && !reference_[static_cast<size_t>(cell->own_point)].removed;
+    const bool has_point =
+        cell->own_point >= 0 && !reference_[static_cast<size_t>(cell->own_point)].removed;
     if (!has_point && cell->log_odds > 0.0f) add_reference_point(end, *cell, p);
   }
 }
@@ -52,7 +55,8 @@ void ScanMap::integrate(const Eigen::Vector2d& sensor_origin, const std::vector<
 // How far before its end a beam runs within 1.5 cells of the surface it hits: the surface's
 // direction from the neighbouring points of the scan. A beam meeting a wall at a grazing
 // angle passes through that wall's own cells on its way; clearing them eroded corridor walls.
-double ScanMap::grazing_reach(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& points, size_t i) const {
+double ScanMap::grazing_reach(const Eigen::Vector2d& origin,
+                              const std::vector<Eigen::Vector2d>& points, size_t i) const {
   if (i == 0 || i + 1 >= points.size()) return 0.0;
   const Eigen::Vector2d& p = points[i];
   const Eigen::Vector2d along = points[i + 1] - points[i - 1];
@@ -62,11 +66,15 @@ double ScanMap::grazing_reach(const Eigen::Vector2d& origin, const std::vector<E
   // Neighbours on the same surface: at a grazing angle they lie far apart along it (up to
   // half the range), but p lies on the line between them.
   const double gap = std::max(4.0 * config_.resolution, 0.5 * length);
-  if ((points[i + 1] - p).norm() > gap || (points[i - 1] - p).norm() > gap || along.norm() < 1e-9) return 0.0;
+  if ((points[i + 1] - p).norm() > gap || (points[i - 1] - p).norm() > gap || along.norm() < 1e-9)
+    return 0.0;
   const Eigen::Vector2d to_p = p - points[i - 1];
-  if (std::abs(along.x() * to_p.y() - along.y() * to_p.x()) / along.norm() > 1.5 * config_.resolution) return 0.0;
+  if (std::abs(along.x() * to_p.y() - along.y() * to_p.x()) / along.norm() >
+      1.5 * config_.resolution)
+    return 0.0;
   // The sine of the angle between the beam and the surface.
-  const double sine = std::abs(beam.x() * along.y() - beam.y() * along.x()) / (length * along.norm());
+  const double sine =
+      std::abs(beam.x() * along.y() - beam.y() * along.x()) / (length * along.norm());
   return std::min(length, 1.5 * config_.resolution / std::max(sine, 1e-3));
 }
 
@@ -75,7 +83,8 @@ double ScanMap::grazing_reach(const Eigen::Vector2d& origin, const std::vector<E
 // `clear_cell_core` cells from the beam (a beam clipping a cell's corner, e.g. a door jamb's
 // end, says little about what fills the cell) and, with keep_grazed_walls, cells whose own
 // wall surface the beam runs nearly along.
-void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from, const Cell& to, double keep) {
+void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from,
+                          const Cell& to, double keep) {
   int x = from.col, y = from.row;
   const int dx = std::abs(to.col - x), dy = -std::abs(to.row - y);
   const int sx = x < to.col ? 1 : -1, sy = y < to.row ? 1 : -1;
@@ -85,14 +94,17 @@ void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, co
   const double ab_norm = ab.norm();
   const double core = config_.clear_cell_core * config_.resolution;
   const bool all_cells = config_.clear_cell_core >= 0.5 || ab_norm < 1e-9;
-  const Eigen::Vector2d direction = ab_norm < 1e-9 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(ab / ab_norm);
+  const Eigen::Vector2d direction =
+      ab_norm < 1e-9 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(ab / ab_norm);
   while (x != to.col || y != to.row) {
     const double ex = to.col - x, ey = to.row - y;
     if (ex * ex + ey * ey <= keep_cells2) break;  // the rest of the beam runs along its surface
     const Eigen::Vector2d centre = center_of({x, y}) - a;
-    const bool crossed = all_cells || std::abs(ab.x() * centre.y() - ab.y() * centre.x()) / ab_norm <= core;
+    const bool crossed =
+        all_cells || std::abs(ab.x() * centre.y() - ab.y() * centre.x()) / ab_norm <= core;
     MapCell* c = crossed ? store_->get({x, y}) : nullptr;
-    if (c != nullptr && !(config_.keep_grazed_walls && runs_along_own_surface(*c, direction))) lower_evidence(*c);
+    if (c != nullptr && !(config_.keep_grazed_walls && runs_along_own_surface(*c, direction)))
+      lower_evidence(*c);
     const int e2 = 2 * err;
     if (e2 >= dy) {
       err += dy;
@@ -109,7 +121,8 @@ void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, co
 // normal) stays within a cell of that surface for 20 cm or more, so a few centimetres of pose
 // error across the wall put it on either side: that it passed says nothing about the wall. A
 // beam across the surface still clears it (what moved away), as do points with no line normal.
-bool ScanMap::runs_along_own_surface(const MapCell& cell, const Eigen::Vector2d& beam_direction) const {
+bool ScanMap::runs_along_own_surface(const MapCell& cell,
+                                     const Eigen::Vector2d& beam_direction) const {
   constexpr double kGrazedSurfaceSine = 0.25;
   if (cell.own_point < 0) return false;
   const ReferencePoint& point = reference_[static_cast<size_t>(cell.own_point)];
@@ -118,7 +131,8 @@ bool ScanMap::runs_along_own_surface(const MapCell& cell, const Eigen::Vector2d&
 }
 
 void ScanMap::lower_evidence(MapCell& cell) {
-  cell.log_odds = std::max(static_cast<float>(config_.log_odds_min), cell.log_odds + static_cast<float>(config_.log_odds_miss));
+  cell.log_odds = std::max(static_cast<float>(config_.log_odds_min),
+                           cell.log_odds + static_cast<float>(config_.log_odds_miss));
   if (cell.log_odds >= 0.0f || cell.own_point < 0) return;
   ReferencePoint& point = reference_[static_cast<size_t>(cell.own_point)];
   if (point.removed) return;
@@ -141,7 +155,8 @@ void ScanMap::add_reference_point(const Cell& cell, MapCell& map_cell, const Eig
       if (d2 > reach2) continue;
       MapCell* m = store_->get(c);
       if (m == nullptr) continue;
-      const bool replace = m->nearest < 0 || d2 < m->nearest_d2 || reference_[static_cast<size_t>(m->nearest)].removed;
+      const bool replace = m->nearest < 0 || d2 < m->nearest_d2 ||
+                           reference_[static_cast<size_t>(m->nearest)].removed;
       if (replace) {
         m->nearest = index;
         m->nearest_d2 = static_cast<float>(d2);
@@ -218,10 +233,12 @@ OccupancyMap ScanMap::visual_map(int margin) const {
   store_->for_each([&](const Cell& c, const MapCell& m) {
     if (m.hits > 0 || m.log_odds != 0.0f) b.include(c);
   });
-  if (b.empty()) return OccupancyMap(GridGeometry(config_.resolution, {0.0, 0.0}, 1, 1), kCellUnknown);
+  if (b.empty())
+    return OccupancyMap(GridGeometry(config_.resolution, {0.0, 0.0}, 1, 1), kCellUnknown);
   const Cell first{b.min_col - margin, b.min_row - margin};
-  const GridGeometry geometry(config_.resolution, {first.col * config_.resolution, first.row * config_.resolution},
-                              b.max_col - b.min_col + 1 + 2 * margin, b.max_row - b.min_row + 1 + 2 * margin);
+  const GridGeometry geometry(
+      config_.resolution, {first.col * config_.resolution, first.row * config_.resolution},
+      b.max_col - b.min_col + 1 + 2 * margin, b.max_row - b.min_row + 1 + 2 * margin);
   OccupancyMap map(geometry, kCellUnknown);
   store_->for_each([&](const Cell& c, const MapCell& m) {
     const Cell local{c.col - first.col, c.row - first.row};
@@ -243,7 +260,8 @@ OccupancyMap ScanMap::pathing_map(int margin) const {
   OccupancyMap map = visual_map(margin);
   const GridGeometry& g = map.geometry();
   cv::Mat not_obstacle(g.height(), g.width(), CV_8U);
-  for (size_t i = 0; i < g.cell_count(); ++i) not_obstacle.data[i] = map[i] == kCellOccupied ? 0 : 1;
+  for (size_t i = 0; i < g.cell_count(); ++i)
+    not_obstacle.data[i] = map[i] == kCellOccupied ? 0 : 1;
   cv::Mat distance;
   cv::distanceTransform(not_obstacle, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const auto reach = static_cast<float>(config_.robot_radius / config_.resolution + 1e-6);

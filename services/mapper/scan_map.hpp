@@ -18,7 +18,7 @@ namespace slamnav::mapper {
 struct ReferencePoint {
   Eigen::Vector2d position;
   Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // unit; zero when too few neighbours
-  bool removed = false;   // its cell was cleared by passing beams (a moved obstacle)
+  bool removed = false;  // its cell was cleared by passing beams (a moved obstacle)
   bool normal_dirty = true;
 };
 
@@ -65,8 +65,10 @@ class ScanMap {
 
  private:
   void add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p);
-  void clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from, const Cell& to, double keep);
-  double grazing_reach(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& points, size_t i) const;
+  void clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from,
+                   const Cell& to, double keep);
+  double grazing_reach(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& points,
+                       size_t i) const;
   bool runs_along_own_surface(const MapCell& cell, const Eigen::Vector2d& beam_direction) const;
   void lower_evidence(MapCell& cell);
   void compute_normal(ReferencePoint& point) const;

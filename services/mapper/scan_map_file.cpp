@@ -77,8 +77,9 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
   r.expect(kMagic, "not a slamnav scan map (bad header)");
   const auto resolution = r.get<double>("the header");
   if (std::abs(resolution - config.resolution) > 1e-9) {
-    throw std::runtime_error(path + ": resolution " + std::to_string(resolution) + " m differs from the config's " +
-                             std::to_string(config.resolution) + " m");
+    throw std::runtime_error(path + ": resolution " + std::to_string(resolution) +
+                             " m differs from the config's " + std::to_string(config.resolution) +
+                             " m");
   }
   const auto cell_count = r.get<uint64_t>("the header");
   const auto point_count = r.get<uint64_t>("the header");
@@ -87,7 +88,8 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
     const Cell c{r.get<int32_t>("a cell"), r.get<int32_t>("a cell")};
     const auto hits = r.get<uint16_t>("a cell");
     const auto log_odds = r.get<float>("a cell");
-    if (!std::isfinite(log_odds)) throw std::runtime_error(path + ": cell " + std::to_string(i) + " has non-finite evidence");
+    if (!std::isfinite(log_odds))
+      throw std::runtime_error(path + ": cell " + std::to_string(i) + " has non-finite evidence");
     if (MapCell* m = map.store_->get(c)) {
       m->hits = hits;
       m->log_odds = log_odds;
@@ -95,7 +97,8 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
   }
   for (uint64_t i = 0; i < point_count; ++i) {
     const Eigen::Vector2d p{r.get<double>("a reference point"), r.get<double>("a reference point")};
-    if (!p.allFinite()) throw std::runtime_error(path + ": reference point " + std::to_string(i) + " is not finite");
+    if (!p.allFinite())
+      throw std::runtime_error(path + ": reference point " + std::to_string(i) + " is not finite");
     const Cell c = map.cell_of(p);
     if (MapCell* m = map.store_->get(c)) map.add_reference_point(c, *m, p);
   }

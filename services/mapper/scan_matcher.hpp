@@ -28,20 +28,22 @@ struct MatchResult {
 };
 
 // How well `points` (robot frame) placed at `pose` fit the map; the same judge for every matcher.
-MatchQuality evaluate_match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& pose,
-                            double inlier_distance);
+MatchQuality evaluate_match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                            const Pose2& pose, double inlier_distance);
 
 class ScanMatcher {
  public:
   virtual ~ScanMatcher() = default;
   // The map's normals must be fresh (ScanMap::refresh_normals).
-  virtual MatchResult match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess) = 0;
+  virtual MatchResult match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                            const Pose2& guess) = 0;
 };
 
 class PointToLineIcp : public ScanMatcher {
  public:
   explicit PointToLineIcp(const MatchConfig& config) : config_(config) {}
-  MatchResult match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess) override;
+  MatchResult match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                    const Pose2& guess) override;
 
  private:
   MatchConfig config_;
@@ -53,7 +55,7 @@ std::unique_ptr<ScanMatcher> make_pcl_icp(const MatchConfig& config);
 
 // Correlative search: scores every pose on a grid around `guess` by how near the points fall
 // to reference points; returns the best (for recovery after poor matches).
-Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& guess,
-                         const RecoveryConfig& config);
+Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                         const Pose2& guess, const RecoveryConfig& config);
 
 }  // namespace slamnav::mapper

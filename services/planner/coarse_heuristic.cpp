@@ -25,7 +25,8 @@ void CoarseCostToGo::build_blocks(const PlanningGrid& grid, int block, bool use_
   for (int r = 0; r < h; ++r) {
     const size_t row_base = static_cast<size_t>(r / block) * static_cast<size_t>(blocks_wide_);
     for (int c = 0; c < w; ++c) {
-      const size_t i = static_cast<size_t>(r + 1) * static_cast<size_t>(padded_width_) + static_cast<size_t>(c + 1);
+      const size_t i = static_cast<size_t>(r + 1) * static_cast<size_t>(padded_width_) +
+                       static_cast<size_t>(c + 1);
       if (!pass[i]) continue;
       const size_t b = row_base + static_cast<size_t>(c / block);
       passable_[b] = 1;
@@ -39,7 +40,8 @@ void CoarseCostToGo::build_blocks(const PlanningGrid& grid, int block, bool use_
   }
 }
 
-void CoarseCostToGo::compute(const PlanningGrid& grid, int goal, int start, int block, bool use_cost) {
+void CoarseCostToGo::compute(const PlanningGrid& grid, int goal, int start, int block,
+                             bool use_cost) {
   if (grid.version() != version_ || block != block_ || use_cost != use_cost_) {
     build_blocks(grid, block, use_cost);
     version_ = grid.version();
@@ -55,7 +57,8 @@ void CoarseCostToGo::compute(const PlanningGrid& grid, int goal, int start, int 
   const auto scale = static_cast<float>(block);
   // The search stops a margin beyond the start's block: A*+ strays little further, and a block
   // never reached is at least `horizon_` away.
-  const int start_block = ((start / padded_width_ - 1) / block) * blocks_wide_ + (start % padded_width_ - 1) / block;
+  const int start_block =
+      ((start / padded_width_ - 1) / block) * blocks_wide_ + (start % padded_width_ - 1) / block;
   float stop_at = std::numeric_limits<float>::infinity();
   horizon_ = stop_at;
   while (!open.empty()) {
@@ -71,13 +74,17 @@ void CoarseCostToGo::compute(const PlanningGrid& grid, int goal, int start, int 
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const int nc = bc + dc, nr = br + dr;
-        if ((dr == 0 && dc == 0) || nc < 0 || nr < 0 || nc >= blocks_wide_ || nr >= blocks_high_) continue;
+        if ((dr == 0 && dc == 0) || nc < 0 || nr < 0 || nc >= blocks_wide_ || nr >= blocks_high_)
+          continue;
         const auto j = static_cast<size_t>(nr * blocks_wide_ + nc);
         if (!passable_[j]) continue;
         const bool diagonal = dr != 0 && dc != 0;
-        if (diagonal && (!passable_[static_cast<size_t>(br * blocks_wide_ + nc)] || !passable_[static_cast<size_t>(nr * blocks_wide_ + bc)])) continue;
+        if (diagonal && (!passable_[static_cast<size_t>(br * blocks_wide_ + nc)] ||
+                         !passable_[static_cast<size_t>(nr * blocks_wide_ + bc)]))
+          continue;
         // From block j towards the goal: the cells of b entered on the way.
-        const float step = scale * ((diagonal ? 1.41421356f : 1.0f) + entry_cost_[static_cast<size_t>(b)]);
+        const float step =
+            scale * ((diagonal ? 1.41421356f : 1.0f) + entry_cost_[static_cast<size_t>(b)]);
         if (d + step < cost_[j]) {
           cost_[j] = d + step;
           open.push({d + step, static_cast<int>(j)});

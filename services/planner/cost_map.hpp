@@ -23,7 +23,9 @@ class CostMap {
 
   int size() const { return size_; }
   int peak() const { return half_ * half_; }  // the value on a blocked cell
-  uint16_t at(int col, int row) const { return cost_[static_cast<size_t>(row) * width_ + static_cast<size_t>(col)]; }
+  uint16_t at(int col, int row) const {
+    return cost_[static_cast<size_t>(row) * width_ + static_cast<size_t>(col)];
+  }
   int width() const { return static_cast<int>(width_); }
   int height() const { return static_cast<int>(height_); }
 

@@ -18,7 +18,8 @@ bool is_frontier(const OccupancyMap& map, const Cell& c) {
 
 namespace {
 // Cells of the frontier through `seed` (8-connected), up to `enough`.
-int frontier_size(const OccupancyMap& map, const Cell& seed, int enough, std::vector<uint8_t>& marked) {
+int frontier_size(const OccupancyMap& map, const Cell& seed, int enough,
+                  std::vector<uint8_t>& marked) {
   const GridGeometry& g = map.geometry();
   std::vector<Cell> stack = {seed};
   marked[g.index(seed)] = 1;
@@ -41,7 +42,8 @@ int frontier_size(const OccupancyMap& map, const Cell& seed, int enough, std::ve
 // Unknown cells reachable through unknown cells (4-connected) from the unknown neighbours of
 // frontier cell `c`, up to `enough`. Cells counted once stay marked: a pocket too small for one
 // of its frontier cells is too small for the others.
-int unknown_area_beyond(const OccupancyMap& map, const Cell& c, int enough, std::vector<uint8_t>& marked) {
+int unknown_area_beyond(const OccupancyMap& map, const Cell& c, int enough,
+                        std::vector<uint8_t>& marked) {
   const GridGeometry& g = map.geometry();
   std::vector<Cell> stack;
   int area = 0;
@@ -50,36 +52,42 @@ int unknown_area_beyond(const OccupancyMap& map, const Cell& c, int enough, std:
     marked[g.index(n)] = 1;
     stack.push_back(n);
   };
-  for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}}) visit({c.col + d.col, c.row + d.row});
+  for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}})
+    visit({c.col + d.col, c.row + d.row});
   while (!stack.empty() && area < enough) {
     const Cell u = stack.back();
     stack.pop_back();
     ++area;
-    for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}}) visit({u.col + d.col, u.row + d.row});
+    for (const Cell d : {Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}})
+      visit({u.col + d.col, u.row + d.row});
   }
   return area + static_cast<int>(stack.size());
 }
 
 }  // namespace
 
-std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size, int min_unknown_area,
-                                     const std::vector<Cell>& excluded, int excluded_radius) {
+std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size,
+                                     int min_unknown_area, const std::vector<Cell>& excluded,
+                                     int excluded_radius) {
   const auto given_up = [&](const Cell& c) {
     for (const Cell& e : excluded) {
-      if (std::abs(e.col - c.col) <= excluded_radius && std::abs(e.row - c.row) <= excluded_radius) return true;
+      if (std::abs(e.col - c.col) <= excluded_radius && std::abs(e.row - c.row) <= excluded_radius)
+        return true;
     }
     return false;
   };
   const OccupancyMap& map = grid.map();
   const GridGeometry& g = map.geometry();
   if (!g.contains(robot)) return std::nullopt;
-  std::vector<uint8_t> visited(g.cell_count(), 0), marked(g.cell_count(), 0), pocket(g.cell_count(), 0);
+  std::vector<uint8_t> visited(g.cell_count(), 0), marked(g.cell_count(), 0),
+      pocket(g.cell_count(), 0);
   std::deque<Cell> queue = {robot};
   visited[g.index(robot)] = 1;
   while (!queue.empty()) {
     const Cell c = queue.front();
     queue.pop_front();
-    if (is_frontier(map, c) && !marked[g.index(c)] && !given_up(c) && frontier_size(map, c, min_size, marked) >= min_size &&
+    if (is_frontier(map, c) && !marked[g.index(c)] && !given_up(c) &&
+        frontier_size(map, c, min_size, marked) >= min_size &&
         unknown_area_beyond(map, c, min_unknown_area, pocket) >= min_unknown_area) {
       return c;
     }
@@ -88,13 +96,15 @@ std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot
       if (!g.contains(n) || visited[g.index(n)]) continue;
       visited[g.index(n)] = 1;
       // Through free cells only; near the robot also the padding it may stand in.
-      if (map.at(n) == kCellFree || (map.at(n) == kCellOccupied && grid.near_robot(n, robot))) queue.push_back(n);
+      if (map.at(n) == kCellFree || (map.at(n) == kCellOccupied && grid.near_robot(n, robot)))
+        queue.push_back(n);
     }
   }
   return std::nullopt;
 }
 
-std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot, const std::vector<Cell>& excluded) {
+std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot,
+                                    const std::vector<Cell>& excluded) {
   const GridGeometry& g = grid.map().geometry();
   if (!g.contains(robot)) return std::nullopt;
   std::optional<Cell> best;

@@ -1,7 +1,7 @@
 #pragma once
 // Exploration goals. Frontier-based exploration (Yamauchi 1997): a frontier cell is a seen-free
-// cell next to an unknown one. The target is the first frontier cell of a large enough frontier reached by a
-// breadth-first search from the robot over free, unpadded cells.
+// cell next to an unknown one. The target is the first frontier cell of a large enough frontier
+// reached by a breadth-first search from the robot over free, unpadded cells.
 #include <optional>
 
 #include "grid_planner.hpp"
@@ -13,13 +13,16 @@ namespace slamnav::planner {
 // not worth the trip; an unseen room is); nullopt when the known area is closed (exploration
 // complete). Frontier cells within `excluded_radius` cells of an `excluded` cell (goals given
 // up) are skipped.
-std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size, int min_unknown_area = 1,
-                                     const std::vector<Cell>& excluded = {}, int excluded_radius = 10);
+std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size,
+                                     int min_unknown_area = 1,
+                                     const std::vector<Cell>& excluded = {},
+                                     int excluded_radius = 10);
 bool is_frontier(const OccupancyMap& map, const Cell& c);
 
 // The thesis's strategy: a goal outside the known map. The nearest cell on the map's edge that
 // the robot can reach (through free or unknown cells); nullopt when none is: the area is closed.
 // Edge cells within 10 cells of an `excluded` cell (goals given up) are skipped.
-std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot, const std::vector<Cell>& excluded = {});
+std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot,
+                                    const std::vector<Cell>& excluded = {});
 
 }  // namespace slamnav::planner

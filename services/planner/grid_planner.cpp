@@ -19,7 +19,8 @@ void PlanningGrid::set_map(const OccupancyMap& map) {
 }
 
 void PlanningGrid::update_map(const OccupancyMap& map, int col0, int row0, int col1, int row1) {
-  const bool same = map.geometry().width() == map_.geometry().width() && map.geometry().height() == map_.geometry().height() &&
+  const bool same = map.geometry().width() == map_.geometry().width() &&
+                    map.geometry().height() == map_.geometry().height() &&
                     map.geometry().origin() == map_.geometry().origin();
   if (!same) return set_map(map);
   map_ = map;
@@ -36,13 +37,16 @@ void PlanningGrid::build_padded() {
   padded_passable_.assign(n, 0);
   padded_obstacle_cost_.assign(n, 0.0f);
   padded_unknown_cost_.assign(n, 0.0f);
-  const float scale = static_cast<float>(config_.cost_weight) * 16.0f / static_cast<float>(cost_.peak());
+  const float scale =
+      static_cast<float>(config_.cost_weight) * 16.0f / static_cast<float>(cost_.peak());
   for (int r = 0; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
-      const size_t i = static_cast<size_t>(r + 1) * static_cast<size_t>(pw) + static_cast<size_t>(c + 1);
+      const size_t i =
+          static_cast<size_t>(r + 1) * static_cast<size_t>(pw) + static_cast<size_t>(c + 1);
       padded_passable_[i] = passable({c, r});
       padded_obstacle_cost_[i] = scale * cost_.at(c, r);
-      padded_unknown_cost_[i] = map_.at({c, r}) == kCellUnknown ? static_cast<float>(config_.unknown_cost) : 0.0f;
+      padded_unknown_cost_[i] =
+          map_.at({c, r}) == kCellUnknown ? static_cast<float>(config_.unknown_cost) : 0.0f;
     }
   }
 }
@@ -89,7 +93,8 @@ bool PlanningGrid::connected(const Cell& start, const Cell& goal) const {
   return false;
 }
 
-std::vector<Eigen::Vector2d> to_world_path(const OccupancyMap& map, const std::vector<Cell>& cells) {
+std::vector<Eigen::Vector2d> to_world_path(const OccupancyMap& map,
+                                           const std::vector<Cell>& cells) {
   std::vector<Eigen::Vector2d> out;
   for (size_t i = 0; i < cells.size(); ++i) {
     const bool turn = i == 0 || i + 1 == cells.size() ||
@@ -109,7 +114,8 @@ double path_length(const std::vector<Eigen::Vector2d>& path) {
 Eigen::Vector2d point_along(const std::vector<Eigen::Vector2d>& path, double distance) {
   for (size_t k = 1; k < path.size(); ++k) {
     const double seg = (path[k] - path[k - 1]).norm();
-    if (distance <= seg) return path[k - 1] + (path[k] - path[k - 1]) * (seg > 0.0 ? distance / seg : 0.0);
+    if (distance <= seg)
+      return path[k - 1] + (path[k] - path[k - 1]) * (seg > 0.0 ? distance / seg : 0.0);
     distance -= seg;
   }
   return path.back();
@@ -139,14 +145,16 @@ class AStar : public Planner {
   AStar(const PlannerConfig& config, bool use_cost) : config_(config), use_cost_(use_cost) {}
   std::string name() const override { return use_cost_ ? "astar_plus" : "astar"; }
 
-  PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start_w, const Eigen::Vector2d& goal_w) override {
+  PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start_w,
+                  const Eigen::Vector2d& goal_w) override {
     PlanResult r;
     const OccupancyMap& map = grid.map();
     const GridGeometry& g = map.geometry();
     const Cell start = g.world_to_cell(start_w), goal = g.world_to_cell(goal_w);
     if (!g.contains(start) || !g.contains(goal)) return fail(r, "start or goal outside the map");
     if (!grid.passable(goal)) return fail(r, "the goal is blocked");
-    if (!grid.connected(start, goal)) return fail(r, "no path: the goal is not connected to the start");
+    if (!grid.connected(start, goal))
+      return fail(r, "no path: the goal is not connected to the start");
     // The search runs on the padded grid: no bounds checks, neighbours by index offsets.
     const int pw = grid.padded_width();
     const auto& pass = grid.padded_passable();
@@ -162,7 +170,8 @@ class AStar : public Planner {
     ++generation_;
     const auto pad = [&](const Cell& c) { return (c.row + 1) * pw + c.col + 1; };
     const int goal_col = goal.col + 1, goal_row = goal.row + 1;
-    const float weight = use_cost_ ? static_cast<float>(config_.heuristic_weight) : 1.0f;  // plain A* stays optimal
+    const float weight =
+        use_cost_ ? static_cast<float>(config_.heuristic_weight) : 1.0f;  // plain A* stays optimal
     const int32_t s = pad(start), t = pad(goal);
     const bool guided = use_cost_ && config_.coarse_block > 1;
     if (guided) coarse_.compute(grid, t, s, config_.coarse_block, true);
@@ -170,10 +179,12 @@ class AStar : public Planner {
     const float slack = static_cast<float>(config_.coarse_block);
     const auto h = [&](int i) {
       const int dx = std::abs(i % pw - goal_col), dy = std::abs(i / pw - goal_row);
-      const float octile = static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
+      const float octile =
+          static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
       return weight * (guided ? std::max(octile, coarse_.at(i) - slack) : octile);
     };
-    // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still optimal.
+    // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still
+    // optimal.
     struct Entry {
       float f, g;
       int32_t i;
@@ -187,7 +198,8 @@ class AStar : public Planner {
     closed_[static_cast<size_t>(s)] = 0;
     open.push({h(s), 0.0f, s});
     const int offsets[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
-    const float lengths[8] = {1.0f, 1.0f, 1.0f, 1.0f, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
+    const float lengths[8] = {1.0f,        1.0f,        1.0f,        1.0f,
+                              1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
     while (!open.empty()) {
       const Entry e = open.top();
       open.pop();
@@ -216,7 +228,8 @@ class AStar : public Planner {
       }
     }
     if (!seen(t) || !closed_[static_cast<size_t>(t)]) return fail(r, "no path found");
-    for (int32_t i = t; i != -1; i = parent_[static_cast<size_t>(i)]) r.cells.push_back({i % pw - 1, i / pw - 1});
+    for (int32_t i = t; i != -1; i = parent_[static_cast<size_t>(i)])
+      r.cells.push_back({i % pw - 1, i / pw - 1});
     std::reverse(r.cells.begin(), r.cells.end());
     r.found = true;
     r.cost = g_[static_cast<size_t>(t)];
@@ -251,7 +264,8 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerConf
   if (name == "astar_plus") return std::make_unique<AStar>(config, true);
   if (name == "rrt_star") return make_rrt_star(config);
   if (name == "phi_star") return make_phi_star(config);
-  throw std::invalid_argument("planner '" + name + "' is not known (astar, astar_plus, rrt_star, phi_star)");
+  throw std::invalid_argument("planner '" + name +
+                              "' is not known (astar, astar_plus, rrt_star, phi_star)");
 }
 
 }  // namespace slamnav::planner

@@ -39,7 +39,8 @@ class PlanningGrid {
   // A pose near a wall stands in the pathing map's padding: cells within the padding's reach
   // (robot_radius in cells, plus one) of the robot's cell do not block the way out.
   bool near_robot(const Cell& c, const Cell& robot) const {
-    const int reach = static_cast<int>(std::ceil(config_.robot_radius / map_.geometry().resolution() - 1e-9)) + 1;
+    const int reach =
+        static_cast<int>(std::ceil(config_.robot_radius / map_.geometry().resolution() - 1e-9)) + 1;
     return std::abs(c.col - robot.col) <= reach && std::abs(c.row - robot.row) <= reach;
   }
 
@@ -65,7 +66,6 @@ class PlanningGrid {
   uint64_t version_ = 0;
 };
 
-
 struct PlanResult {
   bool found = false;
   std::vector<Cell> cells;            // start .. goal
@@ -73,14 +73,15 @@ struct PlanResult {
   double length = 0.0;                // m
   double cost = 0.0;                  // planner's own cost
   size_t expanded = 0;
-  std::string reason;                 // why not found
+  std::string reason;  // why not found
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
-  virtual PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) = 0;
+  virtual PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start,
+                          const Eigen::Vector2d& goal) = 0;
 };
 
 // Throws std::invalid_argument for an unknown name.

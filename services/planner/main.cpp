@@ -25,13 +25,20 @@ using slamnav::planner::Stage;
 
 int8_t to_message_stage(Stage s) {
   switch (s) {
-    case Stage::kIdle: return slamnav::navigation_status_t::STAGE_IDLE;
-    case Stage::kExploring: return slamnav::navigation_status_t::STAGE_EXPLORING;
-    case Stage::kReturning: return slamnav::navigation_status_t::STAGE_RETURNING;
-    case Stage::kDriving: return slamnav::navigation_status_t::STAGE_DRIVING;
-    case Stage::kFollowing: return slamnav::navigation_status_t::STAGE_FOLLOWING;
-    case Stage::kDone: return slamnav::navigation_status_t::STAGE_DONE;
-    case Stage::kFailed: return slamnav::navigation_status_t::STAGE_FAILED;
+    case Stage::kIdle:
+      return slamnav::navigation_status_t::STAGE_IDLE;
+    case Stage::kExploring:
+      return slamnav::navigation_status_t::STAGE_EXPLORING;
+    case Stage::kReturning:
+      return slamnav::navigation_status_t::STAGE_RETURNING;
+    case Stage::kDriving:
+      return slamnav::navigation_status_t::STAGE_DRIVING;
+    case Stage::kFollowing:
+      return slamnav::navigation_status_t::STAGE_FOLLOWING;
+    case Stage::kDone:
+      return slamnav::navigation_status_t::STAGE_DONE;
+    case Stage::kFailed:
+      return slamnav::navigation_status_t::STAGE_FAILED;
   }
   return slamnav::navigation_status_t::STAGE_FAILED;
 }
@@ -40,11 +47,14 @@ class PlannerService {
  public:
   PlannerService(const PlannerServiceConfig& config, slamnav::LcmNode& node)
       : config_(config), navigator_(config.planner, config.navigator), node_(node) {
-    node_.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing, [this](const slamnav::occupancy_grid_t& m) {
-      navigator_.on_map(slamnav::from_message(m));
-    });
-    node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, this, &PlannerService::on_pose);
-    node_.subscribe<slamnav::navigation_command_t>(slamnav::channels::kNavigationCommand, this, &PlannerService::on_command);
+    node_.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing,
+                                               [this](const slamnav::occupancy_grid_t& m) {
+                                                 navigator_.on_map(slamnav::from_message(m));
+                                               });
+    node_.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, this,
+                                              &PlannerService::on_pose);
+    node_.subscribe<slamnav::navigation_command_t>(slamnav::channels::kNavigationCommand, this,
+                                                   &PlannerService::on_command);
     // Status, and the current path again: the controller stops on a path older than its
     // stale_after, so a dead planner stops the robot.
     node_.every(1.0, [this] {
@@ -64,7 +74,8 @@ class PlannerService {
       navigator_.explore(p.utime);
     }
     const Stage before = navigator_.status().stage;
-    if (const auto path = navigator_.on_pose(p.utime, slamnav::Pose2(p.x, p.y, p.theta))) publish_path(p.utime, *path);
+    if (const auto path = navigator_.on_pose(p.utime, slamnav::Pose2(p.x, p.y, p.theta)))
+      publish_path(p.utime, *path);
     if (navigator_.status().stage != before) publish_status();
   }
 
@@ -72,18 +83,26 @@ class PlannerService {
     using C = slamnav::navigation_command_t;
     const int64_t t = last_utime_ != 0 ? last_utime_ : c.utime;
     switch (c.command) {
-      case C::COMMAND_STOP: navigator_.stop(t); break;
+      case C::COMMAND_STOP:
+        navigator_.stop(t);
+        break;
       case C::COMMAND_EXPLORE:
         if (!c.strategy.empty() && c.strategy != "frontier" && c.strategy != "outside") {
-          node_.report_error(fmt::format("NAVIGATION_COMMAND: unknown exploration strategy '{}' (frontier, outside)", c.strategy));
+          node_.report_error(fmt::format(
+              "NAVIGATION_COMMAND: unknown exploration strategy '{}' (frontier, outside)",
+              c.strategy));
           return;
         }
         navigator_.explore(t, c.strategy);
         break;
-      case C::COMMAND_GO_TO: navigator_.go_to(t, {c.x, c.y}); break;
+      case C::COMMAND_GO_TO:
+        navigator_.go_to(t, {c.x, c.y});
+        break;
       case C::COMMAND_FOLLOW: {
         std::vector<Eigen::Vector2d> w;
-        for (int i = 0; i < c.nwaypoints; ++i) w.emplace_back(c.waypoints_x[static_cast<size_t>(i)], c.waypoints_y[static_cast<size_t>(i)]);
+        for (int i = 0; i < c.nwaypoints; ++i)
+          w.emplace_back(c.waypoints_x[static_cast<size_t>(i)],
+                         c.waypoints_y[static_cast<size_t>(i)]);
         navigator_.follow(t, w);
         break;
       }
@@ -98,7 +117,10 @@ class PlannerService {
     slamnav::path_t m{};
     m.utime = utime;
     m.planner = config_.planner.planner;
-    m.status = p.found ? slamnav::path_t::STATUS_OK : (p.points.empty() && p.planning_time == 0.0 ? slamnav::path_t::STATUS_CLEARED : slamnav::path_t::STATUS_NO_PATH);
+    m.status = p.found
+                   ? slamnav::path_t::STATUS_OK
+                   : (p.points.empty() && p.planning_time == 0.0 ? slamnav::path_t::STATUS_CLEARED
+                                                                 : slamnav::path_t::STATUS_NO_PATH);
     m.goal_x = p.goal.x();
     m.goal_y = p.goal.y();
     m.planning_time = static_cast<float>(p.planning_time);
@@ -126,7 +148,8 @@ class PlannerService {
     m.planning_delay = s.planning_delay;
     m.elapsed = s.elapsed;
     node_.publish(slamnav::channels::kNavigationStatus, m);
-    node_.set_detail(fmt::format("{}: {} paths={} replans={}", slamnav::planner::to_string(s.stage), s.detail, s.paths_planned, s.replans));
+    node_.set_detail(fmt::format("{}: {} paths={} replans={}", slamnav::planner::to_string(s.stage),
+                                 s.detail, s.paths_planned, s.replans));
   }
 
   PlannerServiceConfig config_;
@@ -145,7 +168,8 @@ int main(int argc, char** argv) {
     slamnav::ServiceOptions options;
     slamnav::add_service_options(app, options);
     bool explore = false;
-    app.add_flag("--explore", explore, "start exploring with the first pose (sets explore_on_start)");
+    app.add_flag("--explore", explore,
+                 "start exploring with the first pose (sets explore_on_start)");
     slamnav::parse_options(app, argc, argv);
     auto config = slamnav::start_service<PlannerServiceConfig>("planner", options);
     if (explore) config.explore_on_start = true;

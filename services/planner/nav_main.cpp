@@ -42,15 +42,19 @@ int main(int argc, char** argv) {
     std::string url, strategy, file;
     std::vector<double> goal;
     app.add_option("--lcm-url", url, "LCM URL (default: $LCM_DEFAULT_URL, else local ttl=0)");
-    auto* explore = app.add_subcommand("explore", "explore the area until the map is complete, then return");
-    explore->add_option("--strategy", strategy, "frontier or outside (default: the planner's navigator.exploration)")
+    auto* explore =
+        app.add_subcommand("explore", "explore the area until the map is complete, then return");
+    explore
+        ->add_option("--strategy", strategy,
+                     "frontier or outside (default: the planner's navigator.exploration)")
         ->check(CLI::IsMember({"frontier", "outside"}));
     auto* go = app.add_subcommand("go", "drive to a goal in the map frame");
     go->add_option("goal", goal, "x y [theta]")->required()->expected(2, 3);
     auto* follow = app.add_subcommand("follow", "follow a fixed waypoint list");
     follow->add_option("file", file, "one 'x y' per line")->required()->check(CLI::ExistingFile);
     auto* stop = app.add_subcommand("stop", "stop the robot and clear the path");
-    auto* wait = app.add_subcommand("wait", "wait until the planner reports done, idle after a goal, or failed");
+    auto* wait = app.add_subcommand(
+        "wait", "wait until the planner reports done, idle after a goal, or failed");
     double timeout = 3600.0;
     wait->add_option("--timeout", timeout, "wall-clock seconds to wait at most");
     app.require_subcommand(1);
@@ -79,7 +83,8 @@ int main(int argc, char** argv) {
         if (line.empty() || line[0] == '#') continue;
         std::istringstream fields(line);
         double x = 0, y = 0;
-        if (!(fields >> x >> y)) throw std::runtime_error(file + ":" + std::to_string(n) + ": expected 'x y'");
+        if (!(fields >> x >> y))
+          throw std::runtime_error(file + ":" + std::to_string(n) + ": expected 'x y'");
         c.waypoints_x.push_back(x);
         c.waypoints_y.push_back(y);
       }

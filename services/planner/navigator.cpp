@@ -9,21 +9,33 @@ namespace slamnav::planner {
 
 const char* to_string(Stage s) {
   switch (s) {
-    case Stage::kIdle: return "idle";
-    case Stage::kExploring: return "exploring";
-    case Stage::kReturning: return "returning";
-    case Stage::kDriving: return "driving";
-    case Stage::kFollowing: return "following";
-    case Stage::kDone: return "done";
-    case Stage::kFailed: return "failed";
+    case Stage::kIdle:
+      return "idle";
+    case Stage::kExploring:
+      return "exploring";
+    case Stage::kReturning:
+      return "returning";
+    case Stage::kDriving:
+      return "driving";
+    case Stage::kFollowing:
+      return "following";
+    case Stage::kDone:
+      return "done";
+    case Stage::kFailed:
+      return "failed";
   }
   return "?";
 }
 
 Navigator::Navigator(const PlannerConfig& planner, const NavigatorConfig& config)
-    : planner_config_(planner), config_(config), grid_(planner), planner_(make_planner(planner.planner, planner)) {}
+    : planner_config_(planner),
+      config_(config),
+      grid_(planner),
+      planner_(make_planner(planner.planner, planner)) {}
 
-void Navigator::on_map(const OccupancyMap& pathing) { grid_.set_map(pathing); }
+void Navigator::on_map(const OccupancyMap& pathing) {
+  grid_.set_map(pathing);
+}
 
 void Navigator::begin(Stage stage, int64_t utime, const std::string& why) {
   status_ = NavigationStatus{};
@@ -43,7 +55,9 @@ void Navigator::set(Stage stage, const std::string& why) {
 
 void Navigator::explore(int64_t utime, const std::string& strategy) {
   if (strategy == "frontier" || strategy == "outside") config_.exploration = strategy;
-  begin(Stage::kExploring, utime, config_.exploration == "frontier" ? "exploring: nearest frontier first" : "exploring: a goal outside the known map");
+  begin(Stage::kExploring, utime,
+        config_.exploration == "frontier" ? "exploring: nearest frontier first"
+                                          : "exploring: a goal outside the known map");
   start_.reset();
   given_up_.clear();
 }
@@ -57,7 +71,9 @@ void Navigator::follow(int64_t utime, const std::vector<Eigen::Vector2d>& waypoi
   waypoints_ = waypoints;
   next_waypoint_ = 0;
 }
-void Navigator::stop(int64_t utime) { begin(Stage::kIdle, utime, "stopped by command"); }
+void Navigator::stop(int64_t utime) {
+  begin(Stage::kIdle, utime, "stopped by command");
+}
 
 std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) {
   if (pose_) {
@@ -75,12 +91,14 @@ std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) 
   // the first map plans at once (the mapper sends a map after its first pose; waiting a
   // replan_period then was the whole 0.5 s planning delay of every run).
   if (!grid_.has_map()) return std::nullopt;
-  if (!new_command_ && utime - last_check_ < static_cast<int64_t>(config_.replan_period * 1e6)) return std::nullopt;
+  if (!new_command_ && utime - last_check_ < static_cast<int64_t>(config_.replan_period * 1e6))
+    return std::nullopt;
   last_check_ = utime;
   const bool was_new = new_command_;
   new_command_ = false;
   auto out = check(utime);
-  if (!out && was_new && status_.stage == Stage::kIdle) return PlannedPath{};  // stop: clear the path
+  if (!out && was_new && status_.stage == Stage::kIdle)
+    return PlannedPath{};  // stop: clear the path
   return out;
 }
 
@@ -98,7 +116,8 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
       }
       // The target got seen (no longer a frontier, or no longer outside the grown map), or
       // reached, or the way there is blocked: the next one.
-      const bool target_gone = goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
+      const bool target_gone =
+          goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
       if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
         if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
         return next_exploration_goal();
@@ -161,7 +180,8 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
 bool Navigator::still_a_target(const Cell& goal) const {
   if (config_.exploration == "frontier") return is_frontier(grid_.map(), goal);
   const GridGeometry& g = grid_.map().geometry();
-  const bool on_edge = goal.col <= 0 || goal.row <= 0 || goal.col >= g.width() - 1 || goal.row >= g.height() - 1;
+  const bool on_edge =
+      goal.col <= 0 || goal.row <= 0 || goal.col >= g.width() - 1 || goal.row >= g.height() - 1;
   return on_edge && grid_.passable(goal);
 }
 
@@ -175,9 +195,11 @@ std::optional<PlannedPath> Navigator::next_exploration_goal() {
     set(Stage::kReturning, "no way out of the known map: returning to the start");
     return plan_to(start_.value_or(pose_->translation()));
   }
-  const double cell_area = grid_.map().geometry().resolution() * grid_.map().geometry().resolution();
-  const auto frontier = nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size),
-                                         static_cast<int>(std::ceil(config_.frontier_min_unknown_area / cell_area)), given_up_);
+  const double cell_area =
+      grid_.map().geometry().resolution() * grid_.map().geometry().resolution();
+  const auto frontier = nearest_frontier(
+      grid_, robot, static_cast<int>(config_.frontier_min_size),
+      static_cast<int>(std::ceil(config_.frontier_min_unknown_area / cell_area)), given_up_);
   if (frontier) {
     auto planned = plan_to(grid_.map().geometry().cell_center(*frontier));
     if (planned && planned->found) return planned;
@@ -215,7 +237,8 @@ std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal) {
         ++next_waypoint_;  // reported, not retried forever
         failures_ = 0;
         goal_.reset();
-        set(next_waypoint_ >= waypoints_.size() ? Stage::kFailed : status_.stage, "unreachable goal: " + r.reason);
+        set(next_waypoint_ >= waypoints_.size() ? Stage::kFailed : status_.stage,
+            "unreachable goal: " + r.reason);
       } else if (status_.stage == Stage::kReturning) {
         set(Stage::kFailed, "cannot return to the start: " + r.reason);
       }

@@ -1,9 +1,9 @@
 #pragma once
 // The navigation stage machine (thesis 2.1.2, 3.7.3, 4.3), owned by the planner service:
-// exploring (frontiers, or a goal outside the known map) -> returning to the start -> done; driving to goals; following a
-// fixed waypoint list. Each check (every replan_period of pose time) looks only at the first
-// check_distance metres of the current path and replans when that part is blocked; a new path
-// replaces the old one without a stop.
+// exploring (frontiers, or a goal outside the known map) -> returning to the start -> done; driving
+// to goals; following a fixed waypoint list. Each check (every replan_period of pose time) looks
+// only at the first check_distance metres of the current path and replans when that part is
+// blocked; a new path replaces the old one without a stop.
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,7 +73,8 @@ class Navigator {
   int64_t pose_utime_ = 0, command_utime_ = 0, last_check_ = INT64_MIN;
   std::vector<Eigen::Vector2d> path_;
   std::optional<Eigen::Vector2d> goal_;
-  std::optional<Eigen::Vector2d> start_;  // where exploring began (the first pose after the command)
+  std::optional<Eigen::Vector2d>
+      start_;  // where exploring began (the first pose after the command)
   std::vector<Eigen::Vector2d> waypoints_;
   size_t next_waypoint_ = 0;
   int failures_ = 0;

@@ -25,15 +25,18 @@ class PhiStar : public Planner {
   explicit PhiStar(const PlannerConfig& config) : config_(config) {}
   std::string name() const override { return "phi_star"; }
 
-  PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start_w, const Eigen::Vector2d& goal_w) override {
+  PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start_w,
+                  const Eigen::Vector2d& goal_w) override {
     PlanResult r;
     const GridGeometry& g = grid.map().geometry();
     const Cell start = g.world_to_cell(start_w), goal = g.world_to_cell(goal_w);
     if (!g.contains(start) || !g.contains(goal)) return fail(r, "start or goal outside the map");
     if (!grid.passable(goal)) return fail(r, "the goal is blocked");
-    if (!grid.connected(start, goal)) return fail(r, "no path: the goal is not connected to the start");
+    if (!grid.connected(start, goal))
+      return fail(r, "no path: the goal is not connected to the start");
     pw_ = grid.padded_width();
-    const int32_t s = (start.row + 1) * pw_ + start.col + 1, t = (goal.row + 1) * pw_ + goal.col + 1;
+    const int32_t s = (start.row + 1) * pw_ + start.col + 1,
+                  t = (goal.row + 1) * pw_ + goal.col + 1;
     if (t != goal_ || pass_.size() != grid.padded_passable().size()) {
       reset(grid, t);
     } else if (grid.version() != version_) {
@@ -41,7 +44,8 @@ class PhiStar : public Planner {
     }
     start_ = s;
     guided_ = config_.coarse_block > 1;
-    if (guided_) coarse_.compute(grid, s, t, config_.coarse_block, true);  // cost-to-go of the start
+    if (guided_)
+      coarse_.compute(grid, s, t, config_.coarse_block, true);  // cost-to-go of the start
     rekey();
     r.expanded = search();
     if (!std::isfinite(g_[static_cast<size_t>(s)])) return fail(r, "no path found");
@@ -101,8 +105,10 @@ class PhiStar : public Planner {
     float cost = 0.0f, t_prev = 0.0f;
     int32_t i = a;
     for (int ix = 0, iy = 0; ix < nx || iy < ny;) {
-      // The next crossing: of a vertical cell side at t = (ix + 0.5) / nx, horizontal at (iy + 0.5) / ny.
-      const int64_t cross = static_cast<int64_t>(1 + 2 * ix) * ny - static_cast<int64_t>(1 + 2 * iy) * nx;
+      // The next crossing: of a vertical cell side at t = (ix + 0.5) / nx, horizontal at (iy + 0.5)
+      // / ny.
+      const int64_t cross =
+          static_cast<int64_t>(1 + 2 * ix) * ny - static_cast<int64_t>(1 + 2 * iy) * nx;
       float t;
       if (ny == 0 || (nx != 0 && cross < 0)) {
         t = (0.5f + static_cast<float>(ix)) / static_cast<float>(nx);
@@ -130,8 +136,10 @@ class PhiStar : public Planner {
 
   float h(int32_t i) const {
     const int dx = std::abs(i % pw_ - start_ % pw_), dy = std::abs(i / pw_ - start_ / pw_);
-    const float octile = static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
-    return guided_ ? std::max(octile, coarse_.at(i) - static_cast<float>(config_.coarse_block)) : octile;
+    const float octile =
+        static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
+    return guided_ ? std::max(octile, coarse_.at(i) - static_cast<float>(config_.coarse_block))
+                   : octile;
   }
 
   void push(int32_t i) {
@@ -213,12 +221,12 @@ class PhiStar : public Planner {
   int pw_ = 0;
   int32_t goal_ = -1, start_ = -1;
   uint64_t version_ = 0;
-  std::vector<uint8_t> pass_;      // the map the tree was built on
-  std::vector<float> cell_cost_;   // per metre: 1 + obstacle + unknown cost
-  std::vector<float> g_;           // cost to the goal
-  std::vector<int32_t> parent_;    // towards the goal (any cell in sight, not only a neighbour)
+  std::vector<uint8_t> pass_;     // the map the tree was built on
+  std::vector<float> cell_cost_;  // per metre: 1 + obstacle + unknown cost
+  std::vector<float> g_;          // cost to the goal
+  std::vector<int32_t> parent_;   // towards the goal (any cell in sight, not only a neighbour)
   std::vector<uint8_t> state_;
-  std::vector<Entry> open_;        // a heap, with stale entries skipped
+  std::vector<Entry> open_;  // a heap, with stale entries skipped
 };
 
 void PhiStar::repair(const PlanningGrid& grid) {
@@ -248,18 +256,21 @@ void PhiStar::repair(const PlanningGrid& grid) {
   // its parent is affected. Lines are walked only when their box meets the changed box.
   std::vector<uint8_t> mark(n, 0);  // 0 unknown, 1 kept, 2 affected
   const auto crosses = [&](int32_t a, int32_t b) {
-    if (std::max(a % pw_, b % pw_) < c0 || std::min(a % pw_, b % pw_) > c1 || std::max(a / pw_, b / pw_) < r0 ||
-        std::min(a / pw_, b / pw_) > r1) {
+    if (std::max(a % pw_, b % pw_) < c0 || std::min(a % pw_, b % pw_) > c1 ||
+        std::max(a / pw_, b / pw_) < r0 || std::min(a / pw_, b / pw_) > r1) {
       return false;
     }
     const int ac = a % pw_, ar = a / pw_, dx = b % pw_ - ac, dy = b / pw_ - ar;
     const int steps = std::max(std::abs(dx), std::abs(dy)) * 2;
     for (int k = 0; k <= steps; ++k) {  // half-cell samples and both neighbours at a corner
       const float f = steps == 0 ? 0.0f : static_cast<float>(k) / static_cast<float>(steps);
-      const float x = static_cast<float>(ac) + 0.5f + f * static_cast<float>(dx), y = static_cast<float>(ar) + 0.5f + f * static_cast<float>(dy);
+      const float x = static_cast<float>(ac) + 0.5f + f * static_cast<float>(dx),
+                  y = static_cast<float>(ar) + 0.5f + f * static_cast<float>(dy);
       for (const float ox : {-0.01f, 0.01f}) {
         for (const float oy : {-0.01f, 0.01f}) {
-          if (worse[static_cast<size_t>(static_cast<int>(y + oy)) * static_cast<size_t>(pw_) + static_cast<size_t>(static_cast<int>(x + ox))]) return true;
+          if (worse[static_cast<size_t>(static_cast<int>(y + oy)) * static_cast<size_t>(pw_) +
+                    static_cast<size_t>(static_cast<int>(x + ox))])
+            return true;
         }
       }
     }
@@ -327,6 +338,8 @@ void PhiStar::repair(const PlanningGrid& grid) {
 
 }  // namespace
 
-std::unique_ptr<Planner> make_phi_star(const PlannerConfig& config) { return std::make_unique<PhiStar>(config); }
+std::unique_ptr<Planner> make_phi_star(const PlannerConfig& config) {
+  return std::make_unique<PhiStar>(config);
+}
 
 }  // namespace slamnav::planner

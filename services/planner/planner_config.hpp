@@ -9,7 +9,7 @@ namespace slamnav::planner {
 struct PlannerConfig {
   std::string planner = "astar_plus";  // astar, astar_plus, rrt_star, phi_star
   int cost_size = 7;                   // N of the obstacle cost matrix (odd: 7, 9, 11)
-  double cost_weight = 1.0;            // how much a unit of obstacle cost weighs against a cell of length
+  double cost_weight = 1.0;  // how much a unit of obstacle cost weighs against a cell of length
   // A*+ only: weight on its heuristic (>= 1). The obstacle cost makes the octile heuristic weak
   // (far goals expand most of the map); a weight w keeps the cost within w of the optimum.
   double heuristic_weight = 1.0;
@@ -19,18 +19,20 @@ struct PlannerConfig {
   // m, the pathing map's padding (the mapper's map.robot_radius): a robot standing in it may
   // still leave through it.
   double robot_radius = 0.30;
-  bool unknown_passable = true;        // exploring: paths may cross unknown cells
-  double unknown_cost = 2.0;           // extra cost per unknown cell entered (prefers known free space)
+  bool unknown_passable = true;  // exploring: paths may cross unknown cells
+  double unknown_cost = 2.0;     // extra cost per unknown cell entered (prefers known free space)
   // RRT*
   int rrt_iterations = 20000;
-  double rrt_step = 1.0;               // m
-  double rrt_radius = 1.5;             // m, rewiring
+  double rrt_step = 1.0;    // m
+  double rrt_radius = 1.5;  // m, rewiring
   double rrt_goal_bias = 0.1;
   int seed = 1;
   template <class V>
   void visit(V& v) {
     v("planner", planner, config::one_of({"astar", "astar_plus", "rrt_star", "phi_star"}));
-    v("cost_size", cost_size, [](const int& n) { return n >= 3 && n % 2 == 1 ? std::string{} : std::string("must be odd and >= 3"); });
+    v("cost_size", cost_size, [](const int& n) {
+      return n >= 3 && n % 2 == 1 ? std::string{} : std::string("must be odd and >= 3");
+    });
     v("cost_weight", cost_weight, config::in_range(0.0, 1000.0));
     v("heuristic_weight", heuristic_weight, config::in_range(1.0, 100.0));
     v("coarse_block", coarse_block, config::in_range(0, 64));
@@ -49,14 +51,14 @@ struct NavigatorConfig {
   // How exploring picks its goals: "frontier" (nearest frontier; also maps semi-closed inner
   // spaces) or "outside" (the thesis's: a goal outside the known map, until none is reachable).
   std::string exploration = "frontier";
-  double check_distance = 2.0;     // m of the path ahead checked against each new map
-  double goal_tolerance = 0.15;    // m, a goal this close is reached
-  double replan_period = 0.5;      // s of message time between checks of the path
-  double frontier_min_size = 5;    // cells: smaller frontiers are noise
+  double check_distance = 2.0;             // m of the path ahead checked against each new map
+  double goal_tolerance = 0.15;            // m, a goal this close is reached
+  double replan_period = 0.5;              // s of message time between checks of the path
+  double frontier_min_size = 5;            // cells: smaller frontiers are noise
   double frontier_min_unknown_area = 0.0;  // m² of unknown a frontier must face (0: any)
-  int max_failures = 3;            // a goal unreachable this many plans in a row is reported failed
-  double stuck_after = 15.0;       // s of pose time without stuck_distance of progress: give the goal up
-  double stuck_distance = 0.2;     // m
+  int max_failures = 3;       // a goal unreachable this many plans in a row is reported failed
+  double stuck_after = 15.0;  // s of pose time without stuck_distance of progress: give the goal up
+  double stuck_distance = 0.2;  // m
   template <class V>
   void visit(V& v) {
     v("exploration", exploration, config::one_of({"frontier", "outside"}));

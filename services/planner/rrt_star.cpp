@@ -14,8 +14,11 @@ namespace {
 class Buckets {
  public:
   Buckets(const GridGeometry& g, double size)
-      : origin_(g.origin()), size_(size), wide_(static_cast<int>(g.width() * g.resolution() / size) + 1),
-        high_(static_cast<int>(g.height() * g.resolution() / size) + 1), cells_(static_cast<size_t>(wide_ * high_)) {}
+      : origin_(g.origin()),
+        size_(size),
+        wide_(static_cast<int>(g.width() * g.resolution() / size) + 1),
+        high_(static_cast<int>(g.height() * g.resolution() / size) + 1),
+        cells_(static_cast<size_t>(wide_ * high_)) {}
   void add(const Eigen::Vector2d& p, int node) { cells_[index(col(p), row(p))].push_back(node); }
   template <class F>
   void within(const Eigen::Vector2d& p, double radius, F&& visit) const {
@@ -36,7 +39,9 @@ class Buckets {
       if (best >= 0 && (k - 1) * size_ > best_d) break;
       for (int r = row(p) - k; r <= row(p) + k; ++r) {
         for (int c = col(p) - k; c <= col(p) + k; ++c) {
-          if (std::max(std::abs(r - row(p)), std::abs(c - col(p))) != k || c < 0 || r < 0 || c >= wide_ || r >= high_) continue;
+          if (std::max(std::abs(r - row(p)), std::abs(c - col(p))) != k || c < 0 || r < 0 ||
+              c >= wide_ || r >= high_)
+            continue;
           for (const int n : cells_[index(c, r)]) {
             const double d = (at(n) - p).norm();
             if (d < best_d) {
@@ -51,8 +56,12 @@ class Buckets {
   }
 
  private:
-  int col(const Eigen::Vector2d& p) const { return std::clamp(static_cast<int>((p.x() - origin_.x()) / size_), 0, wide_ - 1); }
-  int row(const Eigen::Vector2d& p) const { return std::clamp(static_cast<int>((p.y() - origin_.y()) / size_), 0, high_ - 1); }
+  int col(const Eigen::Vector2d& p) const {
+    return std::clamp(static_cast<int>((p.x() - origin_.x()) / size_), 0, wide_ - 1);
+  }
+  int row(const Eigen::Vector2d& p) const {
+    return std::clamp(static_cast<int>((p.y() - origin_.y()) / size_), 0, high_ - 1);
+  }
   size_t index(int c, int r) const { return static_cast<size_t>(r * wide_ + c); }
   Eigen::Vector2d origin_;
   double size_;
@@ -65,7 +74,8 @@ class RrtStar : public Planner {
   explicit RrtStar(const PlannerConfig& config) : config_(config) {}
   std::string name() const override { return "rrt_star"; }
 
-  PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) override {
+  PlanResult plan(const PlanningGrid& grid, const Eigen::Vector2d& start,
+                  const Eigen::Vector2d& goal) override {
     PlanResult r;
     const GridGeometry& g = grid.map().geometry();
     const Cell gc = g.world_to_cell(goal), sc = g.world_to_cell(start);
@@ -78,8 +88,10 @@ class RrtStar : public Planner {
       return r;
     }
     std::mt19937 rng(static_cast<unsigned>(config_.seed));
-    std::uniform_real_distribution<double> ux(g.origin().x(), g.origin().x() + g.width() * g.resolution());
-    std::uniform_real_distribution<double> uy(g.origin().y(), g.origin().y() + g.height() * g.resolution());
+    std::uniform_real_distribution<double> ux(g.origin().x(),
+                                              g.origin().x() + g.width() * g.resolution());
+    std::uniform_real_distribution<double> uy(g.origin().y(),
+                                              g.origin().y() + g.height() * g.resolution());
     std::uniform_real_distribution<double> coin(0.0, 1.0);
     struct Node {
       Eigen::Vector2d p;
@@ -100,11 +112,14 @@ class RrtStar : public Planner {
       return true;
     };
     for (int it = 0; it < config_.rrt_iterations; ++it) {
-      const Eigen::Vector2d sample = coin(rng) < config_.rrt_goal_bias ? goal : Eigen::Vector2d(ux(rng), uy(rng));
-      const int nearest = buckets.nearest(sample, [&](int i) { return nodes[static_cast<size_t>(i)].p; });
+      const Eigen::Vector2d sample =
+          coin(rng) < config_.rrt_goal_bias ? goal : Eigen::Vector2d(ux(rng), uy(rng));
+      const int nearest =
+          buckets.nearest(sample, [&](int i) { return nodes[static_cast<size_t>(i)].p; });
       Eigen::Vector2d p = sample;
       const Eigen::Vector2d from = nodes[static_cast<size_t>(nearest)].p;
-      if ((p - from).norm() > config_.rrt_step) p = from + (p - from).normalized() * config_.rrt_step;
+      if ((p - from).norm() > config_.rrt_step)
+        p = from + (p - from).normalized() * config_.rrt_step;
       if (!free_line(from, p)) continue;
       // Choose the cheapest parent nearby, then rewire the neighbours through the new node.
       std::vector<int> near;
@@ -114,7 +129,8 @@ class RrtStar : public Planner {
       int parent = nearest;
       double cost = nodes[static_cast<size_t>(nearest)].cost + (p - from).norm();
       for (const int i : near) {
-        const double c = nodes[static_cast<size_t>(i)].cost + (nodes[static_cast<size_t>(i)].p - p).norm();
+        const double c =
+            nodes[static_cast<size_t>(i)].cost + (nodes[static_cast<size_t>(i)].p - p).norm();
         if (c < cost && free_line(nodes[static_cast<size_t>(i)].p, p)) {
           cost = c;
           parent = i;
@@ -144,7 +160,8 @@ class RrtStar : public Planner {
       r.reason = "no path found within " + std::to_string(config_.rrt_iterations) + " samples";
       return r;
     }
-    for (int i = best_goal; i != -1; i = nodes[static_cast<size_t>(i)].parent) r.path.push_back(nodes[static_cast<size_t>(i)].p);
+    for (int i = best_goal; i != -1; i = nodes[static_cast<size_t>(i)].parent)
+      r.path.push_back(nodes[static_cast<size_t>(i)].p);
     std::reverse(r.path.begin(), r.path.end());
     r.found = true;
     r.length = path_length(r.path);
@@ -158,6 +175,8 @@ class RrtStar : public Planner {
 
 }  // namespace
 
-std::unique_ptr<Planner> make_rrt_star(const PlannerConfig& config) { return std::make_unique<RrtStar>(config); }
+std::unique_ptr<Planner> make_rrt_star(const PlannerConfig& config) {
+  return std::make_unique<RrtStar>(config);
+}
 
 }  // namespace slamnav::planner

@@ -11,8 +11,13 @@ constexpr double kRightDirection = -1.0;
 constexpr int64_t kHistoryUs = 1'000'000;
 }  // namespace
 
-WorldRangeSource::WorldRangeSource(const World& world, const SimConfig& config, int64_t epoch_us, uint32_t seed)
-    : world_(world), lidar_(config.lidar), person_(config.person), epoch_us_(epoch_us), rng_(seed) {}
+WorldRangeSource::WorldRangeSource(const World& world, const SimConfig& config, int64_t epoch_us,
+                                   uint32_t seed)
+    : world_(world),
+      lidar_(config.lidar),
+      person_(config.person),
+      epoch_us_(epoch_us),
+      rng_(seed) {}
 
 void WorldRangeSource::record(int64_t utime, const Pose2& sensor_pose) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -28,7 +33,9 @@ Pose2 WorldRangeSource::pose_at(int64_t utime) {
     if (history_[i].first >= utime) {
       const auto& [t0, p0] = history_[i - 1];
       const auto& [t1, p1] = history_[i];
-      return interpolate(p0, p1, static_cast<double>(utime - t0) / static_cast<double>(std::max<int64_t>(1, t1 - t0)));
+      return interpolate(
+          p0, p1,
+          static_cast<double>(utime - t0) / static_cast<double>(std::max<int64_t>(1, t1 - t0)));
     }
   }
   return history_.back().second;
@@ -38,7 +45,8 @@ double WorldRangeSource::range(double angle_rad, int64_t utime) {
   const Pose2 sensor = pose_at(utime);
   // The person's position depends on time alone: no state shared with the sim thread.
   const auto person = person_at(person_, utime - epoch_us_);
-  const auto hit = world_.cast(sensor.translation(), sensor.theta + angle_rad + lidar_.angle_jitter * gauss_(rng_),
+  const auto hit = world_.cast(sensor.translation(),
+                               sensor.theta + angle_rad + lidar_.angle_jitter * gauss_(rng_),
                                lidar_.range_max, person ? &*person : nullptr);
   if (!hit || uniform_(rng_) < lidar_.dropout) return 0.0;
   return *hit + lidar_.range_noise * gauss_(rng_);
@@ -48,7 +56,8 @@ EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& path
     : sim_(simulation),
       epoch_us_(epoch_us),
       now_us_(epoch_us + simulation.utime()),
-      source_(simulation.world(), simulation.config(), epoch_us, static_cast<uint32_t>(simulation.config().seed) + 17) {
+      source_(simulation.world(), simulation.config(), epoch_us,
+              static_cast<uint32_t>(simulation.config().seed) + 17) {
   const auto clock = [this] { return now_us_.load(); };
   emulators::RplidarEmulatorConfig lidar;
   lidar.rotation_hz = sim_.config().lidar.rotation_hz;
@@ -69,8 +78,9 @@ EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& path
 
 void EmulatedDevices::before_step() {
   const auto& r = sim_.config().robot;
-  sim_.set_wheel_speeds(odrive_->velocity_turns_s(kLeftAxis) * r.left_circumference,
-                        odrive_->velocity_turns_s(kRightAxis) * kRightDirection * r.right_circumference);
+  sim_.set_wheel_speeds(
+      odrive_->velocity_turns_s(kLeftAxis) * r.left_circumference,
+      odrive_->velocity_turns_s(kRightAxis) * kRightDirection * r.right_circumference);
 }
 
 void EmulatedDevices::after_step() {

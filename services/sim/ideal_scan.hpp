@@ -9,7 +9,7 @@
 
 namespace slamnav::sim {
 
-LaserScan ideal_scan(const World& world, const Pose2& pose, int samples, double noise, std::mt19937& rng,
-                     const Circle* extra = nullptr);
+LaserScan ideal_scan(const World& world, const Pose2& pose, int samples, double noise,
+                     std::mt19937& rng, const Circle* extra = nullptr);
 
 }  // namespace slamnav::sim

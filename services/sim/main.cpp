@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "emulated_devices.hpp"
 #include "base_config.hpp"
+#include "emulated_devices.hpp"
 #include "odometry.hpp"
 #include "odometry_message.hpp"
 #include "render.hpp"
@@ -31,8 +31,8 @@ using namespace slamnav;
 
 // Simulated time starts here (1 s), not at 0, so "no time yet" stays distinguishable.
 constexpr int64_t kEpochUs = 1'000'000;
-constexpr int64_t kClockPeriodUs = 10'000;   // SIM_CLOCK at 100 Hz simulated
-constexpr int64_t kTruthPeriodUs = 20'000;   // GROUND_TRUTH at 50 Hz simulated
+constexpr int64_t kClockPeriodUs = 10'000;  // SIM_CLOCK at 100 Hz simulated
+constexpr int64_t kTruthPeriodUs = 20'000;  // GROUND_TRUTH at 50 Hz simulated
 
 struct Options {
   double speed = 1.0;     // 0 = as fast as the machine goes (needs a duration)
@@ -48,7 +48,10 @@ struct Options {
 class SimService {
  public:
   SimService(sim::Simulation& simulation, LcmNode& node, const Options& options)
-      : sim_(simulation), node_(node), options_(options), odometry_(options.base.wheelbase),
+      : sim_(simulation),
+        node_(node),
+        options_(options),
+        odometry_(options.base.wheelbase),
         script_(simulation.config().command_steps()) {
     if (!options_.log.empty()) {
       log_ = std::make_unique<lcm::LogFile>(options_.log, "w");
@@ -57,23 +60,30 @@ class SimService {
     if (!options_.device_dir.empty()) {
       std::filesystem::create_directories(options_.device_dir);
       devices_ = std::make_unique<sim::EmulatedDevices>(
-          sim_, sim::DevicePaths{options_.device_dir + "/ttyUSB0", options_.device_dir + "/ttyACM0"}, kEpochUs);
-      spdlog::info("emulated RPLIDAR on {0}/ttyUSB0 and ODrive on {0}/ttyACM0", options_.device_dir);
+          sim_,
+          sim::DevicePaths{options_.device_dir + "/ttyUSB0", options_.device_dir + "/ttyACM0"},
+          kEpochUs);
+      spdlog::info("emulated RPLIDAR on {0}/ttyUSB0 and ODrive on {0}/ttyACM0",
+                   options_.device_dir);
       return;  // the base service drives the motors; the drivers publish the sensor data
     }
     if (script_.empty()) {
-      node_.subscribe<velocity_command_t>(channels::kVelocityCommand,
-                                          [this](const velocity_command_t& c) { sim_.set_command(c.v, c.omega); });
+      node_.subscribe<velocity_command_t>(
+          channels::kVelocityCommand,
+          [this](const velocity_command_t& c) { sim_.set_command(c.v, c.omega); });
     }
   }
 
   // Advances the simulation to where the wall clock (times the speed) says it should be.
   // Returns false when the scenario's duration is over.
   bool advance(int64_t wall_elapsed_us) {
-    const int64_t end = options_.duration > 0.0 ? static_cast<int64_t>(options_.duration * 1e6) : INT64_MAX;
+    const int64_t end =
+        options_.duration > 0.0 ? static_cast<int64_t>(options_.duration * 1e6) : INT64_MAX;
     // Unpaced: a chunk of 0.1 s per call, so commands and signals are still handled.
-    const auto target = options_.speed > 0.0 ? static_cast<int64_t>(static_cast<double>(wall_elapsed_us) * options_.speed)
-                                             : sim_.utime() + 100'000;
+    const auto target =
+        options_.speed > 0.0
+            ? static_cast<int64_t>(static_cast<double>(wall_elapsed_us) * options_.speed)
+            : sim_.utime() + 100'000;
     while (sim_.utime() < std::min(target, end)) {
       out_ = {};
       if (devices_) {
@@ -100,8 +110,9 @@ class SimService {
     for (const auto& s : truth_) t.push_back({kEpochUs + s.utime, s.pose});
     eval::write_trajectory(options_.out + "/ground_truth.txt", t);
     eval::write_spans(options_.out + "/spans.txt", sim_.world().spans);
-    std::ofstream(options_.out + "/sim.json") << "{\"world\": \"" << sim_.world().name << "\", \"duration_s\": "
-                                              << sim_.utime() * 1e-6 << ", \"collisions\": " << sim_.collisions() << "}\n";
+    std::ofstream(options_.out + "/sim.json")
+        << "{\"world\": \"" << sim_.world().name << "\", \"duration_s\": " << sim_.utime() * 1e-6
+        << ", \"collisions\": " << sim_.collisions() << "}\n";
     spdlog::info("wrote {}/world.png, ground_truth.txt, spans.txt", options_.out);
   }
 
@@ -150,8 +161,8 @@ class SimService {
     for (const auto& e : out.encoders) {
       const double lc = options_.base.left_circumference;
       const double rc = options_.base.right_circumference;
-      odometry_.update(e.left_turns * lc, e.right_turns * rc, e.left_velocity * lc, e.right_velocity * rc,
-                       kEpochUs + e.utime);
+      odometry_.update(e.left_turns * lc, e.right_turns * rc, e.left_velocity * lc,
+                       e.right_velocity * rc, kEpochUs + e.utime);
       emit(channels::kWheelOdometry, base::to_message(odometry_.state()));
     }
     for (auto scan : out.scans) {
@@ -207,35 +218,43 @@ int main(int argc, char** argv) {
     Options options;
     std::string world;
     app.add_option("--speed", options.speed,
-                   "simulated seconds per wall-clock second (default 1; 0 = as fast as possible, with --duration)")
+                   "simulated seconds per wall-clock second (default 1; 0 = as fast as possible, "
+                   "with --duration)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--log", options.log, "also write every published message to this LCM log");
-    app.add_option("--duration", options.duration, "simulated seconds to run (default: until stopped)");
+    app.add_option("--duration", options.duration,
+                   "simulated seconds to run (default: until stopped)");
     app.add_option("--world", world,
                    std::string("overrides the scenario's world: ") + sim::builtin_world_names() +
                        ", or a map_server map.yaml");
-    app.add_option("--out", options.out, "write world.png with the true trajectory, ground_truth.txt, spans.txt");
+    app.add_option("--out", options.out,
+                   "write world.png with the true trajectory, ground_truth.txt, spans.txt");
     options.device_dir = "/tmp/slamnav-sim";
     bool direct = false;
-    app.add_option("--devices", options.device_dir,
-                   "emulator mode (the default): an RPLIDAR on DIR/ttyUSB0 and an ODrive on DIR/ttyACM0 for "
-                   "slamnav-lidar and slamnav-base (default DIR: /tmp/slamnav-sim)");
-    app.add_flag("--direct", direct, "direct mode: publish scans and wheel odometry on LCM, no emulators");
+    app.add_option(
+        "--devices", options.device_dir,
+        "emulator mode (the default): an RPLIDAR on DIR/ttyUSB0 and an ODrive on DIR/ttyACM0 for "
+        "slamnav-lidar and slamnav-base (default DIR: /tmp/slamnav-sim)");
+    app.add_flag("--direct", direct,
+                 "direct mode: publish scans and wheel odometry on LCM, no emulators");
     bool print_start = false;
     app.add_flag("--print-start", print_start,
-                 "print the robot's start pose \"x y theta\" (world frame) and exit: the mapper's --initial-pose");
+                 "print the robot's start pose \"x y theta\" (world frame) and exit: the mapper's "
+                 "--initial-pose");
     slamnav::parse_options(app, argc, argv);
 
     if (direct) options.device_dir.clear();
     auto config = start_service<sim::SimConfig>("sim", service);
     if (options.duration <= 0.0) options.duration = config.duration;
     if (options.speed == 0.0 && options.duration <= 0.0) {
-      throw std::invalid_argument("--speed 0 needs a duration (--duration or the scenario's 'duration')");
+      throw std::invalid_argument(
+          "--speed 0 needs a duration (--duration or the scenario's 'duration')");
     }
     if (!world.empty()) config.world = world;
     sim::Simulation simulation(sim::load_world(config.world), config);
     if (print_start) {
-      std::printf("%.3f %.3f %.6f\n", simulation.pose().x, simulation.pose().y, simulation.pose().theta);
+      std::printf("%.3f %.3f %.6f\n", simulation.pose().x, simulation.pose().y,
+                  simulation.pose().theta);
       return 0;
     }
     LcmNode node("sim", resolve_lcm_url(service.lcm_url));

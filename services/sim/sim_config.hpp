@@ -9,15 +9,15 @@
 namespace slamnav::sim {
 
 struct RobotConfig {
-  double wheelbase = 0.52;             // m, true
-  double left_circumference = 0.501;   // m, true (the thesis measured 501 / 496 mm)
+  double wheelbase = 0.52;            // m, true
+  double left_circumference = 0.501;  // m, true (the thesis measured 501 / 496 mm)
   double right_circumference = 0.496;
-  double radius = 0.30;                // footprint: 60 cm wide
-  double max_speed = 0.2;              // m/s (direct mode; with emulators the base service clamps)
-  double max_omega = 1.0;              // rad/s
-  double max_accel = 0.5;              // m/s^2 the motors follow commands with
-  int encoder_states_per_turn = 90;    // hall sensors: 15 pole pairs x 6 states
-  double encoder_noise = 0.0005;       // m, sigma of each wheel's travel per reading
+  double radius = 0.30;              // footprint: 60 cm wide
+  double max_speed = 0.2;            // m/s (direct mode; with emulators the base service clamps)
+  double max_omega = 1.0;            // rad/s
+  double max_accel = 0.5;            // m/s^2 the motors follow commands with
+  int encoder_states_per_turn = 90;  // hall sensors: 15 pole pairs x 6 states
+  double encoder_noise = 0.0005;     // m, sigma of each wheel's travel per reading
   template <class V>
   void visit(V& v) {
     v("wheelbase", wheelbase, config::in_range(0.05, 5.0));
@@ -34,13 +34,13 @@ struct RobotConfig {
 
 struct LidarConfig {
   double rotation_hz = 10.0;
-  int samples_per_turn = 650;          // ~6500 samples/s as the thesis read them
-  double range_min = 0.15;             // m
-  double range_max = 25.0;             // m
-  double range_noise = 0.008;          // m sigma (thesis Table 3.1: 5.1-11.0 mm at 5 m)
-  double dropout = 0.01;               // share of samples with no return
-  double angle_jitter = 0.0005;        // rad sigma
-  double mount_x = 0.0;                // sensor pose on the robot
+  int samples_per_turn = 650;    // ~6500 samples/s as the thesis read them
+  double range_min = 0.15;       // m
+  double range_max = 25.0;       // m
+  double range_noise = 0.008;    // m sigma (thesis Table 3.1: 5.1-11.0 mm at 5 m)
+  double dropout = 0.01;         // share of samples with no return
+  double angle_jitter = 0.0005;  // rad sigma
+  double mount_x = 0.0;          // sensor pose on the robot
   double mount_y = 0.0;
   double mount_theta = 0.0;
   template <class V>
@@ -64,7 +64,7 @@ struct CableConfig {
   bool enabled = false;
   std::vector<double> from = {0.0, 0.0};  // m
   std::vector<double> to = {0.0, 0.0};
-  double slip = 0.01;                     // m of encoder travel per wheel crossing
+  double slip = 0.01;  // m of encoder travel per wheel crossing
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
@@ -73,7 +73,9 @@ struct CableConfig {
     v("slip", slip, config::in_range(0.0, 0.5));
   }
   static config::Check<std::vector<double>> points() {
-    return [](const std::vector<double>& p) { return p.size() == 2 ? std::string{} : std::string("must be [x, y]"); };
+    return [](const std::vector<double>& p) {
+      return p.size() == 2 ? std::string{} : std::string("must be [x, y]");
+    };
   }
 };
 
@@ -88,8 +90,9 @@ struct PersonConfig {
   void visit(V& v) {
     v("enabled", enabled);
     v("path", path, [](const std::vector<double>& p) {
-      return p.empty() || (p.size() >= 4 && p.size() % 2 == 0) ? std::string{}
-                                                                 : std::string("must be x, y pairs, at least two points");
+      return p.empty() || (p.size() >= 4 && p.size() % 2 == 0)
+                 ? std::string{}
+                 : std::string("must be x, y pairs, at least two points");
     });
     v("speed", speed, config::in_range(0.0, 5.0));
     v("radius", radius, config::in_range(0.01, 2.0));
@@ -104,22 +107,23 @@ struct CommandStep {
 };
 
 struct SimConfig {
-  std::string world = "office";        // a built-in world
-  std::vector<double> start = {};      // [x, y, theta]; empty = the world's own start
+  std::string world = "office";    // a built-in world
+  std::vector<double> start = {};  // [x, y, theta]; empty = the world's own start
   int seed = 1;
-  double duration = 0.0;               // simulated seconds to run; 0 = until stopped (--duration overrides)
-  double physics_rate = 200.0;         // Hz of integration
-  double odometry_rate = 50.0;         // Hz of encoder readings
+  double duration = 0.0;  // simulated seconds to run; 0 = until stopped (--duration overrides)
+  double physics_rate = 200.0;  // Hz of integration
+  double odometry_rate = 50.0;  // Hz of encoder readings
   RobotConfig robot;
   LidarConfig lidar;
   CableConfig cable;
   PersonConfig person;
-  std::vector<double> commands = {};   // flat list of (duration, v, omega) steps, open loop
+  std::vector<double> commands = {};  // flat list of (duration, v, omega) steps, open loop
   template <class V>
   void visit(V& v) {
     v("world", world);
     v("start", start, [](const std::vector<double>& s) {
-      return s.empty() || s.size() == 3 ? std::string{} : std::string("must be [x, y, theta] or empty");
+      return s.empty() || s.size() == 3 ? std::string{}
+                                        : std::string("must be [x, y, theta] or empty");
     });
     v("seed", seed, config::non_negative<int>());
     v("duration", duration, config::non_negative<double>());
@@ -130,7 +134,8 @@ struct SimConfig {
     v.section("cable", cable);
     v.section("person", person);
     v("commands", commands, [](const std::vector<double>& c) {
-      return c.size() % 3 == 0 ? std::string{} : std::string("must be a list of (duration, v, omega) triples");
+      return c.size() % 3 == 0 ? std::string{}
+                               : std::string("must be a list of (duration, v, omega) triples");
     });
   }
   std::vector<CommandStep> command_steps() const;

@@ -7,7 +7,9 @@
 namespace slamnav::sim {
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 bool segments_cross(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, const Eigen::Vector2d& q1,
                     const Eigen::Vector2d& q2) {
@@ -26,7 +28,8 @@ double approach(double current, double target, double max_step) {
 
 std::vector<CommandStep> SimConfig::command_steps() const {
   std::vector<CommandStep> steps;
-  for (size_t i = 0; i + 2 < commands.size(); i += 3) steps.push_back({commands[i], commands[i + 1], commands[i + 2]});
+  for (size_t i = 0; i + 2 < commands.size(); i += 3)
+    steps.push_back({commands[i], commands[i + 1], commands[i + 2]});
   return steps;
 }
 
@@ -37,7 +40,8 @@ Simulation::Simulation(World world, SimConfig config)
       mount_(config_.lidar.mount_x, config_.lidar.mount_y, config_.lidar.mount_theta),
       physics_dt_us_(static_cast<int64_t>(std::llround(1e6 / config_.physics_rate))),
       encoder_period_us_(static_cast<int64_t>(std::llround(1e6 / config_.odometry_rate))) {
-  pose_ = config_.start.size() == 3 ? Pose2(config_.start[0], config_.start[1], config_.start[2]) : world_.start;
+  pose_ = config_.start.size() == 3 ? Pose2(config_.start[0], config_.start[1], config_.start[2])
+                                    : world_.start;
   scan_.sensor = "sim_rplidar_a3";
   scan_.range_min = static_cast<float>(config_.lidar.range_min);
   scan_.range_max = static_cast<float>(config_.lidar.range_max);
@@ -58,7 +62,8 @@ void Simulation::set_wheel_speeds(double left, double right) {
 
 void Simulation::step(int64_t dt_us, StepOutput& out) {
   const int64_t end = utime_ + dt_us;
-  while (utime_ + physics_dt_us_ <= end) physics_step(static_cast<double>(physics_dt_us_) * 1e-6, out);
+  while (utime_ + physics_dt_us_ <= end)
+    physics_step(static_cast<double>(physics_dt_us_) * 1e-6, out);
 }
 
 void Simulation::move_wheels(double dt) {
@@ -76,12 +81,16 @@ void Simulation::cross_cable(const Pose2& before, const Pose2& after) {
   const double half = config_.robot.wheelbase / 2.0;
   // A wheel crossing the cable spins a little without moving the robot.
   if (segments_cross(before.transform({0, half}), after.transform({0, half}), a, c)) {
-    if (external_wheels_) left_ground_loss_ += config_.cable.slip;
-    else left_travel_ += std::copysign(config_.cable.slip, left_speed_);
+    if (external_wheels_)
+      left_ground_loss_ += config_.cable.slip;
+    else
+      left_travel_ += std::copysign(config_.cable.slip, left_speed_);
   }
   if (segments_cross(before.transform({0, -half}), after.transform({0, -half}), a, c)) {
-    if (external_wheels_) right_ground_loss_ += config_.cable.slip;
-    else right_travel_ += std::copysign(config_.cable.slip, right_speed_);
+    if (external_wheels_)
+      right_ground_loss_ += config_.cable.slip;
+    else
+      right_travel_ += std::copysign(config_.cable.slip, right_speed_);
   }
 }
 
@@ -135,11 +144,13 @@ void Simulation::physics_step(double dt, StepOutput& out) {
                        (right_speed_ - left_speed_) / config_.robot.wheelbase, in_collision_});
 }
 
-void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1, StepOutput& out) {
+void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1,
+                              StepOutput& out) {
   const auto& l = config_.lidar;
   const double rate = l.samples_per_turn * l.rotation_hz;  // samples per second
   for (;;) {
-    const auto t = static_cast<int64_t>(std::llround(static_cast<double>(lidar_sample_) / rate * 1e6));
+    const auto t =
+        static_cast<int64_t>(std::llround(static_cast<double>(lidar_sample_) / rate * 1e6));
     if (t >= t1) break;
     const uint64_t k = lidar_sample_ % static_cast<uint64_t>(l.samples_per_turn);
     if (k == 0) {
@@ -158,7 +169,8 @@ void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, in
     const Pose2 sensor = interpolate(from, to, f) * mount_;
     const double jitter = l.angle_jitter * gauss_(rng_);
     const auto person = person_at(config_.person, t);
-    const auto hit = world_.cast(sensor.translation(), sensor.theta + angle + jitter, l.range_max, person ? &*person : nullptr);
+    const auto hit = world_.cast(sensor.translation(), sensor.theta + angle + jitter, l.range_max,
+                                 person ? &*person : nullptr);
     const bool dropped = uniform_(rng_) < l.dropout;
     if (!hit || dropped) continue;
     const double range = *hit + l.range_noise * gauss_(rng_);

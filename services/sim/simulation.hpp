@@ -14,9 +14,9 @@ namespace slamnav::sim {
 
 struct EncoderReading {
   int64_t utime = 0;
-  double left_turns = 0.0;   // wheel turns counted by the encoder (quantised), forward positive
+  double left_turns = 0.0;  // wheel turns counted by the encoder (quantised), forward positive
   double right_turns = 0.0;
-  double left_velocity = 0.0;   // turns/s
+  double left_velocity = 0.0;  // turns/s
   double right_velocity = 0.0;
 };
 
@@ -76,9 +76,9 @@ class Simulation {
   // With emulated motors the encoder is the ODrive's: a slip is ground the wheel does not
   // cover, taken off its next motion.
   double left_ground_loss_ = 0.0, right_ground_loss_ = 0.0;
-  double left_speed_ = 0.0, right_speed_ = 0.0;       // ground speed of each wheel (m/s)
-  double left_travel_ = 0.0, right_travel_ = 0.0;     // encoder travel (m), includes slip and noise
-  uint64_t lidar_sample_ = 0;                         // index of the next sample since start
+  double left_speed_ = 0.0, right_speed_ = 0.0;    // ground speed of each wheel (m/s)
+  double left_travel_ = 0.0, right_travel_ = 0.0;  // encoder travel (m), includes slip and noise
+  uint64_t lidar_sample_ = 0;                      // index of the next sample since start
   LaserScan scan_;
   bool in_collision_ = false;
   int collisions_ = 0;

@@ -10,10 +10,13 @@
 namespace slamnav::sim {
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // Ray (origin, unit dir) against segment [a, b]: distance, if it hits.
-std::optional<double> ray_segment(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Segment& s) {
+std::optional<double> ray_segment(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
+                                  const Segment& s) {
   const Eigen::Vector2d e = s.b - s.a;
   const double denom = cross(d, e);
   if (std::abs(denom) < 1e-12) return std::nullopt;  // parallel
@@ -24,7 +27,8 @@ std::optional<double> ray_segment(const Eigen::Vector2d& o, const Eigen::Vector2
   return t;
 }
 
-std::optional<double> ray_circle(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Circle& c) {
+std::optional<double> ray_circle(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
+                                 const Circle& c) {
   const Eigen::Vector2d oc = o - c.centre;
   const double b = oc.dot(d);
   const double disc = b * b - (oc.squaredNorm() - c.radius * c.radius);
@@ -48,7 +52,8 @@ void World::box(double x1, double y1, double x2, double y2) {
   wall(x1, y2, x1, y1);
 }
 
-void World::wall_with_doors(double x1, double y1, double x2, double y2, const std::vector<double>& gaps, double door) {
+void World::wall_with_doors(double x1, double y1, double x2, double y2,
+                            const std::vector<double>& gaps, double door) {
   const bool along_x = std::abs(y2 - y1) < 1e-9;
   const double from = along_x ? std::min(x1, x2) : std::min(y1, y2);
   const double to = along_x ? std::max(x1, x2) : std::max(y1, y2);
@@ -62,11 +67,17 @@ void World::wall_with_doors(double x1, double y1, double x2, double y2, const st
   const double half = kFrame / 2.0;
   auto frame = [&](double at, double inwards) {
     const double a = std::min(at, at + inwards), b = std::max(at, at + inwards);
-    if (along_x) box(a, y1 - half, b, y1 + half); else box(x1 - half, a, x1 + half, b);
+    if (along_x)
+      box(a, y1 - half, b, y1 + half);
+    else
+      box(x1 - half, a, x1 + half, b);
   };
   auto piece = [&](double a, double b, bool door_before, bool door_after) {
     if (b - a < 1e-6) return;
-    if (along_x) wall(a, y1, b, y1); else wall(x1, a, x1, b);
+    if (along_x)
+      wall(a, y1, b, y1);
+    else
+      wall(x1, a, x1, b);
     if (door_before) frame(a, std::min(kFrame, b - a));
     if (door_after) frame(b, -std::min(kFrame, b - a));
   };
@@ -87,8 +98,8 @@ bool blocked(const OccupancyMap& map, const Eigen::Vector2d& p) {
 }
 
 // Marches the ray in quarter cells; the hit is where it enters a blocked cell.
-std::optional<double> grid_cast(const OccupancyMap& map, const Eigen::Vector2d& o, const Eigen::Vector2d& d,
-                                double max_range) {
+std::optional<double> grid_cast(const OccupancyMap& map, const Eigen::Vector2d& o,
+                                const Eigen::Vector2d& d, double max_range) {
   const double step = map.geometry().resolution() / 4.0;
   for (double t = 0.0; t <= max_range; t += step) {
     if (blocked(map, o + t * d)) return t;
@@ -148,7 +159,8 @@ std::optional<double> World::cast(const Eigen::Vector2d& origin, double angle, d
 double World::clearance(const Eigen::Vector2d& p, const Circle* extra) const {
   double best = std::numeric_limits<double>::infinity();
   if (extra) best = (p - extra->centre).norm() - extra->radius;
-  if (grid) best = std::min(best, grid_clearance(*grid, p, 1.0));  // collisions only need the near field
+  if (grid)
+    best = std::min(best, grid_clearance(*grid, p, 1.0));  // collisions only need the near field
   for (const auto& s : segments) best = std::min(best, point_segment(p, s));
   for (const auto& c : circles) best = std::min(best, (p - c.centre).norm() - c.radius);
   return best;
@@ -176,13 +188,13 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> World::bounds() const {
 World office_world() {
   World w;
   w.name = "office";
-  w.box(0, 0, 30, 30);                                            // closed perimeter
+  w.box(0, 0, 30, 30);  // closed perimeter
   // A corridor along y = 13.5..16.5 with rooms north and south, and a cross corridor.
-  w.wall_with_doors(0, 13.5, 30, 13.5, {4, 11, 19, 26}, 1.0);     // south corridor wall
-  w.wall_with_doors(0, 16.5, 30, 16.5, {4, 11, 19, 26}, 0.9);     // north corridor wall
+  w.wall_with_doors(0, 13.5, 30, 13.5, {4, 11, 19, 26}, 1.0);  // south corridor wall
+  w.wall_with_doors(0, 16.5, 30, 16.5, {4, 11, 19, 26}, 0.9);  // north corridor wall
   for (double x : {7.5, 15.0, 22.5}) {
-    w.wall(x, 0, x, 13.5);                                        // south rooms
-    w.wall(x, 16.5, x, 30);                                       // north rooms
+    w.wall(x, 0, x, 13.5);   // south rooms
+    w.wall(x, 16.5, x, 30);  // north rooms
   }
   // Desks (0.8 x 1.6 m) and shelves (0.4 m deep) in the rooms.
   for (double x0 : {0.0, 7.5, 15.0, 22.5}) {
@@ -220,7 +232,8 @@ World corridor_world() {
   w.name = "corridor";
   w.box(0, 0, 40, 2);
   w.start = {1.0, 1.0, 0.0};
-  w.spans = {{"corridor_length", {20.0, 1.0}, 0.0, 40.0}, {"corridor_width", {20.0, 1.0}, M_PI / 2, 2.0}};
+  w.spans = {{"corridor_length", {20.0, 1.0}, 0.0, 40.0},
+             {"corridor_width", {20.0, 1.0}, M_PI / 2, 2.0}};
   return w;
 }
 
@@ -241,7 +254,9 @@ World semi_closed_world() {
   w.wall(7, 5, 8, 5);
   w.wall(9, 5, 10, 5);
   w.start = {1.0, 1.0, 0.0};
-  w.spans = {{"room_width", {6.0, 0.8}, 0.0, 12.0}, {"inner_a_width", {3.5, 7.5}, 0.0, 3.0}, {"room_depth", {6.0, 5.0}, M_PI / 2, 10.0}};
+  w.spans = {{"room_width", {6.0, 0.8}, 0.0, 12.0},
+             {"inner_a_width", {3.5, 7.5}, 0.0, 3.0},
+             {"room_depth", {6.0, 5.0}, M_PI / 2, 10.0}};
   return w;
 }
 
@@ -251,7 +266,8 @@ World map_world(const std::string& yaml_path) {
   w.grid = load_map(yaml_path);
   const auto& g = w.grid->geometry();
   // The free cell with 0.3 m of room nearest the map's centre.
-  const Eigen::Vector2d centre = g.origin() + Eigen::Vector2d(g.width(), g.height()) * (g.resolution() / 2.0);
+  const Eigen::Vector2d centre =
+      g.origin() + Eigen::Vector2d(g.width(), g.height()) * (g.resolution() / 2.0);
   double best = std::numeric_limits<double>::infinity();
   bool found = false;
   for (size_t i = 0; i < g.cell_count(); i += 3) {
@@ -263,7 +279,8 @@ World map_world(const std::string& yaml_path) {
       found = true;
     }
   }
-  if (!found) throw std::runtime_error(yaml_path + ": no free space with room for the robot in this map");
+  if (!found)
+    throw std::runtime_error(yaml_path + ": no free space with room for the robot in this map");
   return w;
 }
 
@@ -279,7 +296,8 @@ World load_world(const std::string& name_or_path) {
 std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
   if (!person.enabled || person.path.size() < 4) return std::nullopt;
   std::vector<Eigen::Vector2d> points;
-  for (size_t i = 0; i + 1 < person.path.size(); i += 2) points.emplace_back(person.path[i], person.path[i + 1]);
+  for (size_t i = 0; i + 1 < person.path.size(); i += 2)
+    points.emplace_back(person.path[i], person.path[i + 1]);
   double length = 0.0;
   for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
   if (length <= 0.0) return Circle{points.front(), person.radius};
@@ -297,14 +315,17 @@ std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
   return Circle{points.back(), person.radius};
 }
 
-const char* builtin_world_names() { return "office, small_room, corridor, semi_closed"; }
+const char* builtin_world_names() {
+  return "office, small_room, corridor, semi_closed";
+}
 
 World builtin_world(const std::string& name) {
   if (name == "office") return office_world();
   if (name == "small_room") return small_room_world();
   if (name == "corridor") return corridor_world();
   if (name == "semi_closed") return semi_closed_world();
-  throw std::invalid_argument("world '" + name + "' is not built in (built-in worlds: " + builtin_world_names() + ")");
+  throw std::invalid_argument("world '" + name +
+                              "' is not built in (built-in worlds: " + builtin_world_names() + ")");
 }
 
 }  // namespace slamnav::sim

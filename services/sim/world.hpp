@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "map_accuracy.hpp"
-#include "slamnav/common/occupancy_map.hpp"
 #include "sim_config.hpp"
+#include "slamnav/common/occupancy_map.hpp"
 #include "slamnav/common/pose2.hpp"
 
 namespace slamnav::sim {
@@ -34,14 +34,17 @@ class World {
   Pose2 start;                           // where the robot starts
   std::optional<OccupancyMap> grid;      // a loaded map_server world: occupied cells are walls
 
-  void wall(double x1, double y1, double x2, double y2) { segments.push_back({{x1, y1}, {x2, y2}, false}); }
+  void wall(double x1, double y1, double x2, double y2) {
+    segments.push_back({{x1, y1}, {x2, y2}, false});
+  }
   // An axis-aligned box (desk, shelf, pillar) of its four sides.
   void box(double x1, double y1, double x2, double y2);
   // Side of the square door frames (m).
   static constexpr double kFrame = 0.05;
   // A wall along x or y with door gaps of `door` width centred at `gaps`; each gap is framed
   // by kFrame x kFrame boxes at the wall's ends (the jambs).
-  void wall_with_doors(double x1, double y1, double x2, double y2, const std::vector<double>& gaps, double door);
+  void wall_with_doors(double x1, double y1, double x2, double y2, const std::vector<double>& gaps,
+                       double door);
 
   // Distance along the ray to the first surface, or nullopt within max_range. `extra` is a
   // moving obstacle where it is at the ray's time.

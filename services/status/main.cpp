@@ -34,11 +34,11 @@ int main(int argc, char** argv) {
     slamnav::status::StatusBoard board(config);
     slamnav::LcmNode node("status", slamnav::resolve_lcm_url(options.lcm_url));
     slamnav::LcmNode::install_signal_handlers();
-    node.subscribe<slamnav::service_status_t>(
-        slamnav::channels::kServiceStatus,
-        [&](const slamnav::service_status_t& s) {
-          if (s.name != node.name()) board.update(s, slamnav::monotonic_us());
-        });
+    node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus,
+                                              [&](const slamnav::service_status_t& s) {
+                                                if (s.name != node.name())
+                                                  board.update(s, slamnav::monotonic_us());
+                                              });
 
     if (once_after > 0.0) {
       const int64_t end = slamnav::monotonic_us() + static_cast<int64_t>(once_after * 1e6);

@@ -1,9 +1,9 @@
 // slamnav-lcm-relay --a URL --b URL [--drop 0.1] [--seed 1]
 // Forwards every message between two LCM networks in both directions, dropping a share of
 // them at random: a lossy link for tests (a robot on a bad Wi-Fi).
-#include <lcm/lcm-cpp.hpp>
 #include <poll.h>
 #include <spdlog/spdlog.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <csignal>
 #include <random>
@@ -18,12 +18,14 @@ namespace {
 // A message's identity, to recognise the copies the relay itself published (an LCM instance
 // hears its own messages; without this they would bounce back and forth).
 size_t digest(const std::string& channel, const void* data, size_t size) {
-  return std::hash<std::string_view>{}(channel) ^ (std::hash<std::string_view>{}({static_cast<const char*>(data), size}) << 1);
+  return std::hash<std::string_view>{}(channel) ^
+         (std::hash<std::string_view>{}({static_cast<const char*>(data), size}) << 1);
 }
 
 class Relay {
  public:
-  Relay(lcm::LCM& from, lcm::LCM& to, double drop, std::mt19937& rng) : to_(to), drop_(drop), rng_(rng) {
+  Relay(lcm::LCM& from, lcm::LCM& to, double drop, std::mt19937& rng)
+      : to_(to), drop_(drop), rng_(rng) {
     from.subscribe(".*", &Relay::forward, this);
   }
   // Messages this relay put on `from` (by the other direction): heard back, not forwarded.
@@ -42,7 +44,8 @@ class Relay {
       }
     }
     // SERVICE_STATUS stays lossless: tests find the services through it.
-    if (channel != "SERVICE_STATUS" && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < drop_) {
+    if (channel != "SERVICE_STATUS" &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < drop_) {
       ++dropped;
       return;
     }
@@ -67,7 +70,8 @@ int main(int argc, char** argv) {
     int seed = 1;
     app.add_option("--a", a, "first LCM URL")->required();
     app.add_option("--b", b, "second LCM URL")->required();
-    app.add_option("--drop", drop, "share of messages dropped, each way")->check(CLI::Range(0.0, 1.0));
+    app.add_option("--drop", drop, "share of messages dropped, each way")
+        ->check(CLI::Range(0.0, 1.0));
     app.add_option("--seed", seed);
     slamnav::parse_options(app, argc, argv);
     slamnav::init_logging("relay", "info");
@@ -85,7 +89,8 @@ int main(int argc, char** argv) {
       if (fds[0].revents & POLLIN) la.handle();
       if (fds[1].revents & POLLIN) lb.handle();
     }
-    spdlog::info("forwarded {} and {}, dropped {} and {}", ab.forwarded, ba.forwarded, ab.dropped, ba.dropped);
+    spdlog::info("forwarded {} and {}, dropped {} and {}", ab.forwarded, ba.forwarded, ab.dropped,
+                 ba.dropped);
     return 0;
   });
 }

@@ -95,7 +95,8 @@ TEST(Config, InvalidYamlAndMissingFile) {
     config::load_file<MapperLikeConfig>("/nonexistent/slamnav.yaml");
     FAIL() << "no error";
   } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/slamnav.yaml: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/slamnav.yaml: cannot open"),
+              std::string::npos);
   }
 }
 

@@ -1,10 +1,10 @@
 // The shared helpers behind saved maps and reported figures.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <stdexcept>
 
 #include "slamnav/common/atomic_file.hpp"
@@ -20,7 +20,8 @@ std::string read(const std::string& path) {
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("slamnav-" + name + "-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("slamnav-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -46,7 +47,9 @@ TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporary) {
   slamnav::write_text_atomically(path, "old\n");
   slamnav::write_text_atomically(path, "new\n");
   EXPECT_EQ(read(path), "new\n");
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir),
+                          std::filesystem::directory_iterator()),
+            1);
   std::filesystem::remove_all(dir);
 }
 

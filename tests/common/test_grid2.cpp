@@ -57,7 +57,8 @@ TEST(Grid2, FillDiscSetsTheCellsWithinTheRadiusAndStaysInTheGrid) {
   EXPECT_EQ(grid.at({12, 12}), 7);  // 2² + 2² = 8
   EXPECT_EQ(grid.at({12, 13}), 0);  // 2² + 3² = 13
   Grid2<int> corner(GridGeometry(0.1, {0.0, 0.0}, 20, 20), 0);
-  slamnav::fill_disc(corner, Cell{0, 0}, 3, 1);  // the quarter inside the grid, nothing written outside
+  slamnav::fill_disc(corner, Cell{0, 0}, 3,
+                     1);  // the quarter inside the grid, nothing written outside
   int in_corner = 0;
   for (int v : corner.cells()) in_corner += v;
   EXPECT_EQ(in_corner, 11);

@@ -14,8 +14,7 @@ TEST(LcmMultiProcess, EchoProcessAnswersAndStopsCleanlyOnSigterm) {
   node.subscribe<slamnav::velocity_command_t>(
       "ECHO_OUT", [&](const slamnav::velocity_command_t& m) { replies.push_back(m); });
 
-  slamnav::testing::ChildProcess echo(
-      {SLAMNAV_ECHO_BIN, "--lcm-url", url, "--log-level", "warn"});
+  slamnav::testing::ChildProcess echo({SLAMNAV_ECHO_BIN, "--lcm-url", url, "--log-level", "warn"});
 
   // The echo is ready when it first answers: keep asking until then (bounded at 10 s).
   slamnav::velocity_command_t ping{};

@@ -47,7 +47,9 @@ TEST(LcmNode, ABurstBeyondLcmsThirtyMessageQueueIsDeliveredWhole) {
     cmd.v = i;
     node.publish("CMD", cmd);
   }
-  ASSERT_TRUE(spin_until(node, [&] { return receiver.speeds.size() >= 100; }, 400)) << receiver.speeds.size();
+  ASSERT_TRUE(spin_until(
+      node, [&] { return receiver.speeds.size() >= 100; }, 400))
+      << receiver.speeds.size();
   EXPECT_DOUBLE_EQ(receiver.speeds.front(), 0.0);
   EXPECT_DOUBLE_EQ(receiver.speeds.back(), 99.0);
 }
@@ -66,7 +68,8 @@ TEST(LcmNode, UndecodableBytesAreCountedNotDelivered) {
   const char garbage[] = "definitely not a velocity command";
   node.lcm().publish("CMD", garbage, sizeof(garbage));
   // The status published within about a second reports the decode error.
-  ASSERT_TRUE(spin_until(node, [&] { return statuses > 0; }, 400));
+  ASSERT_TRUE(spin_until(
+      node, [&] { return statuses > 0; }, 400));
   EXPECT_TRUE(receiver.speeds.empty());
   EXPECT_EQ(last.error_count, 1);
   EXPECT_NE(last.last_error.find("channel CMD"), std::string::npos) << last.last_error;

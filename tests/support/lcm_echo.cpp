@@ -18,11 +18,12 @@ int main(int argc, char** argv) {
 
     slamnav::LcmNode node("echo", slamnav::resolve_lcm_url(options.lcm_url));
     slamnav::LcmNode::install_signal_handlers();
-    node.subscribe<slamnav::velocity_command_t>(in_channel, [&](const slamnav::velocity_command_t& m) {
-      slamnav::velocity_command_t reply = m;
-      reply.source = "echo";
-      node.publish(out_channel, reply);
-    });
+    node.subscribe<slamnav::velocity_command_t>(in_channel,
+                                                [&](const slamnav::velocity_command_t& m) {
+                                                  slamnav::velocity_command_t reply = m;
+                                                  reply.source = "echo";
+                                                  node.publish(out_channel, reply);
+                                                });
     return node.run();
   });
 }

@@ -8,9 +8,9 @@
 namespace slamnav::testing {
 
 struct SquareRoom : emulators::RangeSource {
-  double half_x = 2.0;   // m
-  double half_y = 1.5;   // m
-  double sensor_x = 0.3; // sensor position in the room (m); its axes are the room's
+  double half_x = 2.0;    // m
+  double half_y = 1.5;    // m
+  double sensor_x = 0.3;  // sensor position in the room (m); its axes are the room's
   double sensor_y = -0.2;
 
   double range(double angle_rad, int64_t) override { return expected(angle_rad); }

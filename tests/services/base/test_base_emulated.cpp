@@ -120,7 +120,8 @@ TEST_F(BaseEmulated, MissingRepliesTimeOutAndASilentDeviceIsNotAnOdrive) {
     base.connect();
     FAIL();
   } catch (const slamnav::DeviceError& e) {
-    EXPECT_NE(std::string(e.what()).find("no ODrive answered on " + link), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no ODrive answered on " + link), std::string::npos)
+        << e.what();
   }
 }
 
@@ -160,14 +161,16 @@ TEST_F(BaseEmulated, UnplugThrowsAndReplugReconnectsWithoutAJump) {
   base.disconnect();
   odrive.replug();  // a rebooted ODrive: encoder counts restart at zero
   // As the service does: retry until the device is back.
-  ASSERT_TRUE(slamnav::testing::wait_for([&] {
-    try {
-      base.connect();
-      return true;
-    } catch (const slamnav::SerialError&) {
-      return false;
-    }
-  }, 3.0));
+  ASSERT_TRUE(slamnav::testing::wait_for(
+      [&] {
+        try {
+          base.connect();
+          return true;
+        } catch (const slamnav::SerialError&) {
+          return false;
+        }
+      },
+      3.0));
   const auto after = base.read_odometry(slamnav::monotonic_us());
   ASSERT_TRUE(after);
   EXPECT_NEAR(after->left_distance, before->left_distance, 0.05) << "no jump back to zero";
@@ -190,7 +193,8 @@ TEST_F(BaseEmulated, AnAxisIdledByTheWatchdogIsClearedAndPutBackIntoClosedLoop) 
   base.connect();
   EXPECT_TRUE(base.recover_axes().empty()) << "nothing to recover while both axes run";
   base.drive(0.1, 0.0);
-  ASSERT_TRUE(slamnav::testing::wait_for([&] { return odrive.axis_state(0) == 1 && odrive.axis_state(1) == 1; }, 2.0));
+  ASSERT_TRUE(slamnav::testing::wait_for(
+      [&] { return odrive.axis_state(0) == 1 && odrive.axis_state(1) == 1; }, 2.0));
   const auto recovered = base.recover_axes();
   ASSERT_EQ(recovered.size(), 2u);
   EXPECT_NE(recovered[0].find("error 0x"), std::string::npos) << recovered[0];
@@ -198,5 +202,6 @@ TEST_F(BaseEmulated, AnAxisIdledByTheWatchdogIsClearedAndPutBackIntoClosedLoop) 
   EXPECT_EQ(odrive.axis_state(1), 8);
   // And it drives again: the wheels turn forward.
   base.drive(0.2, 0.0);
-  EXPECT_TRUE(slamnav::testing::wait_for([&] { return std::abs(odrive.velocity_turns_s(0)) > 0.1; }, 2.0));
+  EXPECT_TRUE(
+      slamnav::testing::wait_for([&] { return std::abs(odrive.velocity_turns_s(0)) > 0.1; }, 2.0));
 }

@@ -25,8 +25,9 @@ class BaseService : public ::testing::Test {
         url(slamnav::testing::loopback_lcm_url()),
         node("tester", url),
         base({SLAMNAV_BASE_BIN, "--device", link, "--lcm-url", url, "--log-level", "warn"}) {
-    node.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry,
-                                              [this](const slamnav::wheel_odometry_t& m) { odometry.push_back(m); });
+    node.subscribe<slamnav::wheel_odometry_t>(
+        slamnav::channels::kWheelOdometry,
+        [this](const slamnav::wheel_odometry_t& m) { odometry.push_back(m); });
   }
   static std::string make_link() {
     char pattern[] = "/tmp/slamnav-base-svc-XXXXXX";
@@ -68,7 +69,8 @@ class BaseService : public ::testing::Test {
 TEST_F(BaseService, PublishesOdometryAtFiftyHertz) {
   ASSERT_TRUE(spin_until([&] { return odometry.size() >= 60; }, 10.0));
   std::vector<int64_t> gaps;
-  for (size_t i = 30; i < odometry.size(); ++i) gaps.push_back(odometry[i].utime - odometry[i - 1].utime);
+  for (size_t i = 30; i < odometry.size(); ++i)
+    gaps.push_back(odometry[i].utime - odometry[i - 1].utime);
   std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
   EXPECT_LE(gaps[gaps.size() / 2], 20500) << "median period in us";
   EXPECT_EQ(base.stop(SIGTERM), 0);
@@ -91,10 +93,12 @@ TEST_F(BaseService, ClampsASenderAskingFiveMetresPerSecond) {
 
 TEST_F(BaseService, WatchdogStopsTheMotorsWithin300msOfTheLastCommand) {
   ASSERT_TRUE(spin_until([&] { return !odometry.empty(); }, 10.0));
-  ASSERT_TRUE(spin_until([&] {
-    command(0.1, 0.0);
-    return left_wheel_mps() > 0.09;
-  }, 5.0));
+  ASSERT_TRUE(spin_until(
+      [&] {
+        command(0.1, 0.0);
+        return left_wheel_mps() > 0.09;
+      },
+      5.0));
   command(0.1, 0.0);
   const int64_t last_command = slamnav::monotonic_us();
   ASSERT_TRUE(spin_until([&] { return left_wheel_mps() == 0.0; }, 2.0));
@@ -109,18 +113,22 @@ TEST_F(BaseService, WatchdogStopsTheMotorsWithin300msOfTheLastCommand) {
 
 TEST_F(BaseService, LostLocalisationStopsAndSigtermLeavesTheAxesIdle) {
   ASSERT_TRUE(spin_until([&] { return !odometry.empty(); }, 10.0));
-  ASSERT_TRUE(spin_until([&] {
-    command(0.1, 0.0);
-    return left_wheel_mps() > 0.09;
-  }, 5.0));
+  ASSERT_TRUE(spin_until(
+      [&] {
+        command(0.1, 0.0);
+        return left_wheel_mps() > 0.09;
+      },
+      5.0));
   slamnav::pose_estimate_t lost{};
   lost.status = slamnav::pose_estimate_t::STATUS_LOST;
   lost.source = "test";
   node.publish(slamnav::channels::kPoseEstimate, lost);
-  ASSERT_TRUE(spin_until([&] {
-    command(0.1, 0.0);  // still asked to drive
-    return left_wheel_mps() == 0.0;
-  }, 2.0));
+  ASSERT_TRUE(spin_until(
+      [&] {
+        command(0.1, 0.0);  // still asked to drive
+        return left_wheel_mps() == 0.0;
+      },
+      2.0));
   EXPECT_EQ(base.stop(SIGTERM), 0);
   EXPECT_TRUE(slamnav::testing::wait_for(
       [&] { return odrive.axis_state(0) == 1 && odrive.axis_state(1) == 1; }, 2.0))

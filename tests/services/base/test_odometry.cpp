@@ -8,8 +8,8 @@ using slamnav::base::DiffDriveOdometry;
 
 namespace {
 // Feeds constant wheel speeds for `seconds` at 50 Hz.
-void drive(DiffDriveOdometry& odo, double left_mps, double right_mps, double seconds, double& left, double& right,
-           int64_t& utime) {
+void drive(DiffDriveOdometry& odo, double left_mps, double right_mps, double seconds, double& left,
+           double& right, int64_t& utime) {
   for (long i = 0; i < std::lround(seconds * 50); ++i) {
     left += left_mps / 50.0;
     right += right_mps / 50.0;

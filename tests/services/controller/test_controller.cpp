@@ -38,7 +38,8 @@ std::vector<Eigen::Vector2d> circle(double radius, int points) {
   std::vector<Eigen::Vector2d> c;
   for (int i = 0; i <= points; ++i) {
     const double a = -M_PI / 2 + 2.0 * M_PI * i / points;
-    c.emplace_back(radius * std::cos(a), radius + radius * std::sin(a));  // starts at the origin heading +x
+    c.emplace_back(radius * std::cos(a),
+                   radius + radius * std::sin(a));  // starts at the origin heading +x
   }
   return c;
 }
@@ -64,7 +65,8 @@ TEST(Mpc, KeepsItsSpeedAndAccelerationLimits) {
     EXPECT_LE(std::abs(r.commands[i].omega), c.omega_max + 1e-12);
     if (i > 0 && r.commands[i].stop_reason.empty() && r.commands[i - 1].stop_reason.empty()) {
       EXPECT_LE(std::abs(r.commands[i].v - r.commands[i - 1].v), c.accel_v * 0.1 + 1e-9);
-      EXPECT_LE(std::abs(r.commands[i].omega - r.commands[i - 1].omega), c.accel_omega * 0.1 + 1e-9);
+      EXPECT_LE(std::abs(r.commands[i].omega - r.commands[i - 1].omega),
+                c.accel_omega * 0.1 + 1e-9);
     }
   }
 }
@@ -82,7 +84,8 @@ double distance_to(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector
 
 TEST(Mpc, TracksALineAndTheTwoMetreCircleWithinTwoCentimetresRms) {
   for (const bool round : {false, true}) {
-    const auto path = round ? circle(1.0, 120) : std::vector<Eigen::Vector2d>{{0, 0}, {2, 0}, {6, 0}};
+    const auto path =
+        round ? circle(1.0, 120) : std::vector<Eigen::Vector2d>{{0, 0}, {2, 0}, {6, 0}};
     MpcController mpc{held()};
     mpc.set_path(path, 0);
     Pose2 pose;
@@ -96,7 +99,8 @@ TEST(Mpc, TracksALineAndTheTwoMetreCircleWithinTwoCentimetresRms) {
       }
     }
     const double rms = std::sqrt(sum2 / n);
-    std::printf("%s: RMS cross-track error %.2f mm over %d steps\n", round ? "circle" : "line", rms * 1e3, n);
+    std::printf("%s: RMS cross-track error %.2f mm over %d steps\n", round ? "circle" : "line",
+                rms * 1e3, n);
     EXPECT_LT(rms, 0.02);
     EXPECT_TRUE(mpc.goal_reached());
   }
@@ -111,7 +115,8 @@ TEST(Mpc, StopsWhenLostWhenThePathIsStaleOrEmpty) {
   EXPECT_EQ(mpc.step(700000, Pose2()).v, 0.0);
   EXPECT_EQ(mpc.step(700000, Pose2()).stop_reason, "localisation lost");
   mpc.set_lost(false);
-  EXPECT_EQ(mpc.step(5'000'000, Pose2()).stop_reason, "the path is stale");  // 5 s after the path came
+  EXPECT_EQ(mpc.step(5'000'000, Pose2()).stop_reason,
+            "the path is stale");  // 5 s after the path came
   mpc.set_path({}, 5'000'000);
   EXPECT_EQ(mpc.step(5'100'000, Pose2()).stop_reason, "no path");
 }
@@ -130,7 +135,8 @@ TEST(Mpc, StopsDrivingOnOdometryFromAnEstimateTooOld) {
 TEST(Mpc, TheCrashCheckRefusesADriveIntoAWall) {
   // A wall 0.6 m ahead; the path runs through it.
   OccupancyMap map(GridGeometry(0.05, {-2.0, -2.0}, 80, 80), kCellFree);
-  for (int r = 0; r < 80; ++r) map.at(map.geometry().world_to_cell({0.6, -2.0 + 0.05 * r})) = kCellOccupied;
+  for (int r = 0; r < 80; ++r)
+    map.at(map.geometry().world_to_cell({0.6, -2.0 + 0.05 * r})) = kCellOccupied;
   for (const bool check : {true, false}) {
     ControllerConfig c = held();
     c.crash_check = check;
@@ -155,7 +161,8 @@ TEST(Mpc, EntersAPassageInsideTheCrashMarginWithoutTouching) {
   for (int col = 0; col < 250; ++col) {
     const double x = map.geometry().cell_center({col, 0}).x();
     if (x < 1.0 || x > 2.0) continue;
-    for (const double y : {-0.38, 0.38}) map.at(map.geometry().world_to_cell({x, y})) = kCellOccupied;
+    for (const double y : {-0.38, 0.38})
+      map.at(map.geometry().world_to_cell({x, y})) = kCellOccupied;
   }
   for (const bool soft : {true, false}) {
     ControllerConfig c = held();
@@ -198,7 +205,8 @@ TEST(Mpc, AHeldRobotBacksOffAndPassesADoorItEnteredOffCentre) {
   for (int col = 0; col < 80; ++col) {
     const double x = map.geometry().cell_center({col, 0}).x();
     if (std::abs(x) < 0.40) continue;
-    for (const double y : {0.01, -0.01}) map.at(map.geometry().world_to_cell({x, y})) = kCellOccupied;
+    for (const double y : {0.01, -0.01})
+      map.at(map.geometry().world_to_cell({x, y})) = kCellOccupied;
   }
   for (const bool backoff : {true, false}) {
     ControllerConfig c = held();
@@ -238,7 +246,8 @@ TEST(Mpc, ARobotThatTurnedPastAHookInThePathFollowsItOn) {
     const Command command = mpc.step(i * 20000, pose);
     pose = unicycle_step(pose, command.v, command.omega, 0.02);
   }
-  EXPECT_LT((pose.translation() - Eigen::Vector2d(-0.2, -3.5)).norm(), 0.06) << pose.x << " " << pose.y;
+  EXPECT_LT((pose.translation() - Eigen::Vector2d(-0.2, -3.5)).norm(), 0.06)
+      << pose.x << " " << pose.y;
   EXPECT_TRUE(mpc.goal_reached()) << pose.x << " " << pose.y << " target " << mpc.target_index();
 }
 

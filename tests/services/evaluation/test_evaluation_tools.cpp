@@ -64,7 +64,8 @@ TEST(OfflineTool, WritesTrajectoryAndStats) {
   EXPECT_EQ(stats["scans"], 910);
   EXPECT_EQ(stats["skipped_lines"], 0);
   EXPECT_GT(stats["data_duration_s"].get<double>(), 2600.0);
-  for (const char* key : {"wall_time_s", "peak_rss_mb", "per_scan_ms"}) EXPECT_TRUE(stats.contains(key)) << key;
+  for (const char* key : {"wall_time_s", "peak_rss_mb", "per_scan_ms"})
+    EXPECT_TRUE(stats.contains(key)) << key;
   EXPECT_TRUE(stats["per_scan_ms"].contains("p95"));
 }
 
@@ -72,15 +73,18 @@ TEST(OfflineTool, UnknownMethodListsTheKnownOnesAndBadInputsAreOneLine) {
   const auto dir = temp_dir();
   auto r = run({kBin + "/slamnav-offline", "--method", "magic", "--input", "x", "--out", dir});
   EXPECT_NE(r.code, 0);
-  for (const char* m : {"known methods:", "odometry", "icp-pcl", "fastslam1", "fastslam2", "simpleslam"}) {
+  for (const char* m :
+       {"known methods:", "odometry", "icp-pcl", "fastslam1", "fastslam2", "simpleslam"}) {
     EXPECT_NE(r.output.find(m), std::string::npos) << m << " in " << r.output;
   }
   std::ofstream(dir + "/bad.yaml") << "odometry_noise:\n  sead: 3\n";
-  r = run({kBin + "/slamnav-offline", "--method", "odometry", "--input", "x", "--config", dir + "/bad.yaml", "--out", dir});
+  r = run({kBin + "/slamnav-offline", "--method", "odometry", "--input", "x", "--config",
+           dir + "/bad.yaml", "--out", dir});
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("unknown key 'odometry_noise.sead'"), std::string::npos) << r.output;
   std::ofstream(dir + "/text.log") << "just some text\n";
-  r = run({kBin + "/slamnav-offline", "--method", "odometry", "--input", dir + "/text.log", "--out", dir});
+  r = run({kBin + "/slamnav-offline", "--method", "odometry", "--input", dir + "/text.log", "--out",
+           dir});
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("not a log slamnav can read"), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
@@ -91,18 +95,22 @@ TEST(EvalTool, RelationsOnTheReferenceAreZeroAndJsonHasTheKeys) {
   slamnav::eval::Trajectory ref;
   for (int i = 0; i < 50; ++i) ref.push_back({i * 200'000LL, {0.1 * i, 0.01 * i * i, 0.02 * i}});
   slamnav::eval::write_trajectory(dir + "/ref.txt", ref);
-  auto r = run({kBin + "/slamnav-eval", "make-relations", "--reference", dir + "/ref.txt", "--out", dir + "/rel.txt"});
+  auto r = run({kBin + "/slamnav-eval", "make-relations", "--reference", dir + "/ref.txt", "--out",
+                dir + "/rel.txt"});
   ASSERT_EQ(r.code, 0) << r.output;
-  r = run({kBin + "/slamnav-eval", "relations", "--trajectory", dir + "/ref.txt", "--relations", dir + "/rel.txt"});
+  r = run({kBin + "/slamnav-eval", "relations", "--trajectory", dir + "/ref.txt", "--relations",
+           dir + "/rel.txt"});
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("relations: "), std::string::npos) << r.output;
-  r = run({kBin + "/slamnav-eval", "relations", "--trajectory", dir + "/ref.txt", "--relations", dir + "/rel.txt", "--json"});
+  r = run({kBin + "/slamnav-eval", "relations", "--trajectory", dir + "/ref.txt", "--relations",
+           dir + "/rel.txt", "--json"});
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["matched"], j["total"]);
   EXPECT_DOUBLE_EQ(j["translational_error_m"]["mean"].get<double>(), 0.0);
   EXPECT_TRUE(j["rotational_error_deg"].contains("std"));
   EXPECT_TRUE(j["squared"].is_object());
-  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/ref.txt", "--reference", dir + "/ref.txt", "--json"});
+  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/ref.txt", "--reference",
+           dir + "/ref.txt", "--json"});
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(r.output)["rmse_m"].get<double>(), 0.0) << r.output;
 }
 
@@ -115,19 +123,23 @@ TEST(EvalTool, ScoresOverNothingAreErrorsNotZeros) {
   }
   slamnav::eval::write_trajectory(dir + "/ref.txt", ref);
   slamnav::eval::write_trajectory(dir + "/later.txt", later);
-  auto r = run({kBin + "/slamnav-eval", "make-relations", "--reference", dir + "/ref.txt", "--out", dir + "/rel.txt"});
+  auto r = run({kBin + "/slamnav-eval", "make-relations", "--reference", dir + "/ref.txt", "--out",
+                dir + "/rel.txt"});
   ASSERT_EQ(r.code, 0) << r.output;
-  r = run({kBin + "/slamnav-eval", "relations", "--trajectory", dir + "/later.txt", "--relations", dir + "/rel.txt"});
+  r = run({kBin + "/slamnav-eval", "relations", "--trajectory", dir + "/later.txt", "--relations",
+           dir + "/rel.txt"});
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("none of the"), std::string::npos) << r.output;
-  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/later.txt", "--reference", dir + "/ref.txt"});
+  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/later.txt", "--reference",
+           dir + "/ref.txt"});
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("none of the 50 poses"), std::string::npos) << r.output;
   // Half the poses on the reference's clock: scored, with a warning.
   slamnav::eval::Trajectory part(ref.begin(), ref.begin() + 20);
   part.insert(part.end(), later.begin(), later.begin() + 30);
   slamnav::eval::write_trajectory(dir + "/part.txt", part);
-  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/part.txt", "--reference", dir + "/ref.txt"});
+  r = run({kBin + "/slamnav-eval", "ate", "--trajectory", dir + "/part.txt", "--reference",
+           dir + "/ref.txt"});
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("only 20 of 50 poses matched"), std::string::npos) << r.output;
 }
@@ -136,9 +148,16 @@ TEST(LogConvert, ReplayedWithLcmLogplayerGivesTheSameOfflineTrajectory) {
   if (!std::filesystem::exists(kData)) GTEST_SKIP();
   const auto dir = temp_dir();
   const std::string input = kData + "/rplidar-a1-slambot/data_24JUL14_14m.log.gz";
-  ASSERT_EQ(run({kBin + "/slamnav-log", "convert", "--input", input, "--out", dir + "/run.lcm"}).code, 0);
-  ASSERT_EQ(run({kBin + "/slamnav-offline", "--method", "odometry", "--input", input, "--out", dir + "/file"}).code, 0);
-  ASSERT_EQ(run({kBin + "/slamnav-offline", "--method", "odometry", "--input", dir + "/run.lcm", "--out", dir + "/lcm"}).code, 0);
+  ASSERT_EQ(
+      run({kBin + "/slamnav-log", "convert", "--input", input, "--out", dir + "/run.lcm"}).code, 0);
+  ASSERT_EQ(run({kBin + "/slamnav-offline", "--method", "odometry", "--input", input, "--out",
+                 dir + "/file"})
+                .code,
+            0);
+  ASSERT_EQ(run({kBin + "/slamnav-offline", "--method", "odometry", "--input", dir + "/run.lcm",
+                 "--out", dir + "/lcm"})
+                .code,
+            0);
   const auto from_file = slamnav::eval::read_trajectory(dir + "/file/trajectory.txt");
   expect_same(slamnav::eval::read_trajectory(dir + "/lcm/trajectory.txt"), from_file);
 
@@ -146,8 +165,8 @@ TEST(LogConvert, ReplayedWithLcmLogplayerGivesTheSameOfflineTrajectory) {
   // in its help but only accepts --lcm-url=.)
   const std::string url = slamnav::testing::loopback_lcm_url();
   const std::string recorded_path = dir + "/recorded.lcm";
-  slamnav::testing::ChildProcess logger(
-      {"/usr/bin/lcm-logger", "-q", "-f", "--flush-interval=10", "--lcm-url=" + url, recorded_path});
+  slamnav::testing::ChildProcess logger({"/usr/bin/lcm-logger", "-q", "-f", "--flush-interval=10",
+                                         "--lcm-url=" + url, recorded_path});
   const auto recorded = [&]() -> std::pair<size_t, size_t> {  // (events, scans) on disk
     try {
       const auto d = slamnav::eval::read_lcm_log(recorded_path);
@@ -160,17 +179,24 @@ TEST(LogConvert, ReplayedWithLcmLogplayerGivesTheSameOfflineTrajectory) {
   // interval), so probes keep coming while we wait for it.
   slamnav::LcmNode probe("probe", url);
   const auto probe_until = [&](auto done) {
-    return slamnav::testing::wait_for([&] {
-      probe.publish("PROBE", slamnav::velocity_command_t{});
-      return done();
-    }, 20.0);
+    return slamnav::testing::wait_for(
+        [&] {
+          probe.publish("PROBE", slamnav::velocity_command_t{});
+          return done();
+        },
+        20.0);
   };
   ASSERT_TRUE(probe_until([&] { return recorded().first > 0; })) << "the logger is not recording";
-  slamnav::testing::ChildProcess player({"/usr/bin/lcm-logplayer", "--speed=10", "--lcm-url=" + url, dir + "/run.lcm"});
+  slamnav::testing::ChildProcess player(
+      {"/usr/bin/lcm-logplayer", "--speed=10", "--lcm-url=" + url, dir + "/run.lcm"});
   ASSERT_EQ(player.wait(), 0);
   const size_t expected = from_file.size();
-  ASSERT_TRUE(probe_until([&] { return recorded().second >= expected; })) << recorded().second << " scans recorded";
+  ASSERT_TRUE(probe_until([&] { return recorded().second >= expected; }))
+      << recorded().second << " scans recorded";
   EXPECT_EQ(logger.stop(SIGINT), 0);
-  ASSERT_EQ(run({kBin + "/slamnav-offline", "--method", "odometry", "--input", recorded_path, "--out", dir + "/replayed"}).code, 0);
+  ASSERT_EQ(run({kBin + "/slamnav-offline", "--method", "odometry", "--input", recorded_path,
+                 "--out", dir + "/replayed"})
+                .code,
+            0);
   expect_same(slamnav::eval::read_trajectory(dir + "/replayed/trajectory.txt"), from_file);
 }

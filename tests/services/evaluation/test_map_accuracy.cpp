@@ -40,7 +40,8 @@ TEST(MapAccuracy, MeasuresWallToWallWithinACell) {
 TEST(MapAccuracy, NoWallMeansNoMeasurement) {
   OccupancyMap open(GridGeometry(0.05, {0, 0}, 40, 40), kCellFree);
   EXPECT_FALSE(eval::measure_span(open, {1.0, 1.0}, 0.0));
-  const auto errors = eval::map_accuracy(room(), {{"width", {1.0, 1.0}, 0.0, 4.0}, {"outside", {-0.5, 1.0}, 0.0, 1.0}});
+  const auto errors = eval::map_accuracy(
+      room(), {{"width", {1.0, 1.0}, 0.0, 4.0}, {"outside", {-0.5, 1.0}, 0.0, 1.0}});
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NEAR(errors[0].error(), 0.0, 0.05);
   EXPECT_FALSE(errors[1].measured);
@@ -64,8 +65,10 @@ TEST(MapAccuracy, CrispShareCountsWallsSeenFromOneSide) {
   for (int i = 0; i < 10; ++i) map.at({30 + 5 * i, 40}) = kCellOccupied;
   for (int r = 30; r < 70; ++r) map.at({24, r}) = kCellOccupied;
   // Only the second line's two ends have free space on one side.
-  EXPECT_NEAR(eval::crisp_share(map), static_cast<double>(walls + 2) / static_cast<double>(walls + 10 + 40), 1e-12);
-  EXPECT_THROW(eval::crisp_share(OccupancyMap(GridGeometry(0.05, {0, 0}, 10, 10), kCellFree)), std::invalid_argument);
+  EXPECT_NEAR(eval::crisp_share(map),
+              static_cast<double>(walls + 2) / static_cast<double>(walls + 10 + 40), 1e-12);
+  EXPECT_THROW(eval::crisp_share(OccupancyMap(GridGeometry(0.05, {0, 0}, 10, 10), kCellFree)),
+               std::invalid_argument);
 }
 
 TEST(OccupancyMapFiles, SaveThenLoadIsTheSameMap) {

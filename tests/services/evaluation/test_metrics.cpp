@@ -156,7 +156,8 @@ TEST(OdometryNoise, SeededDriftThatGrowsWithDistance) {
   add_odometry_noise(b, noise);
   EXPECT_DOUBLE_EQ(a.events.back().odometry.pose.x, b.events.back().odometry.pose.x);
   auto error_at = [&](size_t i) {
-    return (a.events[i].odometry.pose.translation() - d.events[i].odometry.pose.translation()).norm();
+    return (a.events[i].odometry.pose.translation() - d.events[i].odometry.pose.translation())
+        .norm();
   };
   EXPECT_DOUBLE_EQ(error_at(0), 0.0);
   EXPECT_GT(error_at(499), error_at(20));

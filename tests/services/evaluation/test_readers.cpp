@@ -32,7 +32,8 @@ std::string write(const std::string& path, const std::string& text, bool gzip = 
 std::string flaser(int n, double range, double x, double t, const std::string& tail = " host 1") {
   std::string line = "FLASER " + std::to_string(n);
   for (int i = 0; i < n; ++i) line += " " + std::to_string(range);
-  line += " " + std::to_string(x) + " 0 0 " + std::to_string(x) + " 0 0 " + std::to_string(t) + tail;
+  line +=
+      " " + std::to_string(x) + " 0 0 " + std::to_string(x) + " 0 0 " + std::to_string(t) + tail;
   return line + "\n";
 }
 
@@ -51,8 +52,8 @@ bool has_problem(const Dataset& d, const std::string& line_marker, const std::st
 
 TEST(CarmenReader, ReadsFlaserWithPosesTimesAndBeamAngles) {
   const std::string dir = temp_dir();
-  const std::string log = "# comment\nPARAM robot_frontlaser_offset 0.1 nohost 0\n" + flaser(181, 2.0, 0.5, 100.25) +
-                          flaser(180, 3.0, 0.7, 100.75);
+  const std::string log = "# comment\nPARAM robot_frontlaser_offset 0.1 nohost 0\n" +
+                          flaser(181, 2.0, 0.5, 100.25) + flaser(180, 3.0, 0.7, 100.75);
   const auto d = read_carmen(write(dir + "/a.log.gz", log, true));
   ASSERT_EQ(d.scan_count(), 2u);
   EXPECT_EQ(d.report.skipped, 0u);
@@ -75,8 +76,10 @@ TEST(CarmenReader, FieldOfViewFromParamAndRobotLaser) {
   const std::string dir = temp_dir();
   // 5 beams from -1.5 rad every 0.75 rad, max 8 m; no remissions; laser pose (1.5, 1, 0),
   // robot pose (1, 1, 0); tv rv and three safety fields; timestamp, host, logger timestamp.
-  std::string robot = "ROBOTLASER1 0 -1.5 3.0 0.75 8.0 0.01 0 5 1 2 9 3 4 0 1.5 1 0 1 1 0 0 0 0 0 0 5.5 host 5.5\n";
-  const auto d = read_carmen(write(dir + "/b.log", "PARAM laser_front_laser_fov 90 h 0\n" + flaser(181, 1.0, 0, 1) + robot));
+  std::string robot =
+      "ROBOTLASER1 0 -1.5 3.0 0.75 8.0 0.01 0 5 1 2 9 3 4 0 1.5 1 0 1 1 0 0 0 0 0 0 5.5 host 5.5\n";
+  const auto d = read_carmen(write(
+      dir + "/b.log", "PARAM laser_front_laser_fov 90 h 0\n" + flaser(181, 1.0, 0, 1) + robot));
   ASSERT_EQ(d.scan_count(), 2u);
   EXPECT_NEAR(d.events[1].scan.angles.front(), -M_PI / 4, 1e-6);
   const auto& rl = d.events[3].scan;
@@ -88,14 +91,14 @@ TEST(CarmenReader, FieldOfViewFromParamAndRobotLaser) {
 
 TEST(CarmenReader, BadLinesAreReportedWithLineNumbersAndSkipped) {
   const std::string dir = temp_dir();
-  std::string log = flaser(180, 1.0, 0, 1);                        // 1: good
-  log += "FLASER 180 1 2 3\n";                                      // 2: truncated
+  std::string log = flaser(180, 1.0, 0, 1);                              // 1: good
+  log += "FLASER 180 1 2 3\n";                                           // 2: truncated
   log += replace_first(flaser(180, 1.0, 0, 2), " 1.000000", " 1.0abc");  // 3: non-numeric range
   log += replace_first(flaser(180, 1.0, 0, 3), " 1.000000", " nan");     // 4: NaN
-  log += "FLASER -5 1 2\n";                                         // 5: bad count
-  log += "ODOM 1 2 3 0 0 0 x host 1\n";                             // 6: bad timestamp
-  log += flaser(180, 1.0, 0, 4, "");                                // 7: wrong field count
-  log += flaser(180, 1.0, 0, 5);                                    // 8: good
+  log += "FLASER -5 1 2\n";                                              // 5: bad count
+  log += "ODOM 1 2 3 0 0 0 x host 1\n";                                  // 6: bad timestamp
+  log += flaser(180, 1.0, 0, 4, "");                                     // 7: wrong field count
+  log += flaser(180, 1.0, 0, 5);                                         // 8: good
   const auto d = read_carmen(write(dir + "/bad.log", log));
   EXPECT_EQ(d.scan_count(), 2u);
   EXPECT_EQ(d.report.skipped, 6u);
@@ -114,7 +117,9 @@ TEST(CarmenReader, AFileThatIsNotALogIsOneClearError) {
     read_dataset(path);
     FAIL();
   } catch (const ReadError& e) {
-    EXPECT_NE(std::string(e.what()).find("notes.txt: not a log slamnav can read"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("notes.txt: not a log slamnav can read"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(read_carmen(path), ReadError);
   EXPECT_THROW(read_dataset(dir + "/missing.log"), ReadError);
@@ -150,18 +155,21 @@ std::string slambot_line(long left, long right, long t_ms) {
 
 TEST(SlambotReader, SixteenBitTicksAndClockAreUnwrapped) {
   const std::string dir = temp_dir();
-  // Both wheels 100 ticks forward across the signed wrap; the clock 200 ms across its unsigned wrap.
+  // Both wheels 100 ticks forward across the signed wrap; the clock 200 ms across its unsigned
+  // wrap.
   const std::string log = slambot_line(32700, -32758, 65400) + slambot_line(-32736, -32658, 64);
   const auto d = read_slambot(write(dir + "/s.log", log));
   ASSERT_EQ(d.scan_count(), 2u);
-  EXPECT_NEAR(d.events[2].odometry.pose.x - d.events[0].odometry.pose.x, 100 / (1000.0 / 3.0) * M_PI * 0.0582, 1e-9);
+  EXPECT_NEAR(d.events[2].odometry.pose.x - d.events[0].odometry.pose.x,
+              100 / (1000.0 / 3.0) * M_PI * 0.0582, 1e-9);
   EXPECT_NEAR(d.events[2].odometry.pose.y, 0.0, 1e-9);
   EXPECT_EQ(d.events[2].utime - d.events[0].utime, 200'000);
 }
 
 TEST(SlambotReader, ACorruptLineThatJumpsAwayAndBackIsSkipped) {
   const std::string dir = temp_dir();
-  const std::string log = slambot_line(100, 100, 1000) + slambot_line(-24, 22683, 65444) + slambot_line(110, 110, 1180);
+  const std::string log =
+      slambot_line(100, 100, 1000) + slambot_line(-24, 22683, 65444) + slambot_line(110, 110, 1180);
   const auto d = read_slambot(write(dir + "/s.log", log));
   ASSERT_EQ(d.scan_count(), 2u);
   EXPECT_TRUE(has_problem(d, "s.log:2:", "corrupt record"));
@@ -195,7 +203,8 @@ double fastest_odometry_step(const Dataset& d) {
     if (e.kind != Event::Kind::kOdometry) continue;
     if (last) {
       const double dt = static_cast<double>(e.utime - last->utime) * 1e-6;
-      const double step = (e.odometry.pose.translation() - last->odometry.pose.translation()).norm();
+      const double step =
+          (e.odometry.pose.translation() - last->odometry.pose.translation()).norm();
       fastest = std::max(fastest, dt > 0.0 ? step / dt : (step > 1e-6 ? INFINITY : 0.0));
     }
     last = &e;
@@ -211,10 +220,13 @@ TEST(RealDatasets, WheelLogsNeverDriveFasterThanTheirRobots) {
   for (const char* log : {"data_24JUL14_14m", "data_6AUG14_16m", "data_1AUG14_30m"}) {
     const auto d = read_dataset(root + "/rplidar-a1-slambot/" + log + ".log.gz");
     EXPECT_LT(fastest_odometry_step(d), 0.5) << log;
-    for (size_t i = 1; i < d.events.size(); ++i) ASSERT_GE(d.events[i].utime, d.events[i - 1].utime) << log << " event " << i;
+    for (size_t i = 1; i < d.events.size(); ++i)
+      ASSERT_GE(d.events[i].utime, d.events[i - 1].utime) << log << " event " << i;
   }
   for (const char* log : {"exp1", "exp2"}) {
-    EXPECT_LT(fastest_odometry_step(read_dataset(root + "/hokuyo-breezyslam/" + log + ".dat.gz")), 5.0) << log;
+    EXPECT_LT(fastest_odometry_step(read_dataset(root + "/hokuyo-breezyslam/" + log + ".dat.gz")),
+              5.0)
+        << log;
   }
 }
 
@@ -227,7 +239,8 @@ TEST(RealDatasets, EveryShippedLogReads) {
   EXPECT_NEAR(intel.duration_s(), 2650.0, 10.0);
   EXPECT_EQ(intel.non_increasing_scan_steps(), 4u) << "Intel steps back in time 4 times";
   EXPECT_FALSE(intel.clock_broken());
-  EXPECT_TRUE(read_dataset(root + "/carmen-corrected/orebro-corrected.log.gz").clock_broken()) << "all-zero times";
+  EXPECT_TRUE(read_dataset(root + "/carmen-corrected/orebro-corrected.log.gz").clock_broken())
+      << "all-zero times";
   const auto cut = read_dataset(root + "/rplidar-a1-slambot/data_1AUG14_30m.log.gz");
   EXPECT_EQ(cut.scan_count(), 6304u);
   EXPECT_EQ(cut.report.skipped, 5u) << "the README's cut-off last line and four corrupt records";
@@ -243,7 +256,8 @@ TEST(RealDatasets, EveryShippedLogReads) {
     }
   }
   EXPECT_GT(observations, 100u);
-  const auto c1 = read_dataset(root + "/rplidar-c1-static/kitchenette__scans_2025-09-04-16-43-09.json");
+  const auto c1 =
+      read_dataset(root + "/rplidar-c1-static/kitchenette__scans_2025-09-04-16-43-09.json");
   EXPECT_GE(c1.scan_count(), 4u);
   const auto graph = read_g2o(root + "/posegraph-2d/intel.g2o.gz");
   EXPECT_EQ(graph.vertices.size(), 1728u);
@@ -252,8 +266,9 @@ TEST(RealDatasets, EveryShippedLogReads) {
 
 TEST(G2oReader, EdgesWithInformationAndBadLines) {
   const std::string dir = temp_dir();
-  const auto g = read_g2o(write(dir + "/g.g2o", "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0.1\n"
-                                                "EDGE_SE2 0 1 1 0 0.1 10 0 0 20 0 30\nEDGE_SE2 0 1 1\n"));
+  const auto g = read_g2o(write(dir + "/g.g2o",
+                                "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0.1\n"
+                                "EDGE_SE2 0 1 1 0 0.1 10 0 0 20 0 30\nEDGE_SE2 0 1 1\n"));
   EXPECT_EQ(g.vertices.size(), 2u);
   ASSERT_EQ(g.edges.size(), 1u);
   EXPECT_DOUBLE_EQ(g.edges[0].information(1, 1), 20.0);
@@ -263,13 +278,15 @@ TEST(G2oReader, EdgesWithInformationAndBadLines) {
 
 TEST(CarmenReader, KeepsTheLogsOrderWhenItsClockGoesBack) {
   const std::string dir = temp_dir();
-  const auto d = read_dataset(write(dir + "/back.log", flaser(180, 1.0, 0.0, -0.4) + flaser(180, 1.0, 1.0, -0.9) +
-                                                           flaser(180, 1.0, 2.0, -1.3)));
+  const auto d = read_dataset(write(
+      dir + "/back.log",
+      flaser(180, 1.0, 0.0, -0.4) + flaser(180, 1.0, 1.0, -0.9) + flaser(180, 1.0, 2.0, -1.3)));
   ASSERT_EQ(d.scan_count(), 3u);
   EXPECT_DOUBLE_EQ(d.reference[0].pose.x, 0.0) << "not re-sorted by time";
   EXPECT_DOUBLE_EQ(d.reference[2].pose.x, 2.0);
   EXPECT_EQ(d.non_increasing_scan_steps(), 2u);
   EXPECT_TRUE(d.clock_broken());
   ASSERT_EQ(d.report.warnings.size(), 1u);
-  EXPECT_NE(d.report.warnings[0].find("cannot be matched by time"), std::string::npos) << d.report.warnings[0];
+  EXPECT_NE(d.report.warnings[0].find("cannot be matched by time"), std::string::npos)
+      << d.report.warnings[0];
 }

@@ -7,9 +7,9 @@
 
 #include "corner_extractor.hpp"
 #include "fastslam.hpp"
+#include "ideal_scan.hpp"
 #include "resampling.hpp"
 #include "simple_slam.hpp"
-#include "ideal_scan.hpp"
 #include "world.hpp"
 
 namespace slamnav::landmarks {
@@ -31,13 +31,15 @@ sim::World room() {
 
 TEST(CornerExtractor, FindsTheFourCornersOfARoomWithinNoise) {
   const Pose2 pose(0.3, -0.2, 0.4);
-  const auto extraction = CornerExtractor(ExtractionConfig{}).extract(scan_of(room(), pose, 0.005, 1));
+  const auto extraction =
+      CornerExtractor(ExtractionConfig{}).extract(scan_of(room(), pose, 0.005, 1));
   ASSERT_EQ(extraction.corners.size(), 4u);
-  for (const Eigen::Vector2d& truth : {Eigen::Vector2d(2, 1.5), Eigen::Vector2d(-2, 1.5), Eigen::Vector2d(-2, -1.5),
-                                      Eigen::Vector2d(2, -1.5)}) {
+  for (const Eigen::Vector2d& truth : {Eigen::Vector2d(2, 1.5), Eigen::Vector2d(-2, 1.5),
+                                       Eigen::Vector2d(-2, -1.5), Eigen::Vector2d(2, -1.5)}) {
     const Eigen::Vector2d in_robot = pose.inverse().transform(truth);
     double nearest = 1e9;
-    for (const auto& c : extraction.corner_points) nearest = std::min(nearest, (c - in_robot).norm());
+    for (const auto& c : extraction.corner_points)
+      nearest = std::min(nearest, (c - in_robot).norm());
     EXPECT_LT(nearest, 0.02) << truth.transpose();
   }
   for (size_t i = 0; i < extraction.corners.size(); ++i) {
@@ -107,14 +109,16 @@ struct RunStats {
   double mean_error = 0.0;
   double inside_3_sigma = 0.0;
 };
-RunStats simulated_run(const std::string& method, int particles, unsigned seed, double odometry_error = 0.05) {
+RunStats simulated_run(const std::string& method, int particles, unsigned seed,
+                       double odometry_error = 0.05) {
   FilterConfig c;
   c.method = method;
   c.particles = particles;
   c.seed = static_cast<int>(seed);
   c.motion.sigma_per_m = odometry_error;
   auto slam = make_landmark_slam(c);
-  const std::vector<Eigen::Vector2d> marks = {{3, 0}, {3, 3}, {0, 3}, {-3, 3}, {-3, 0}, {-3, -3}, {0, -3}, {3, -3}};
+  const std::vector<Eigen::Vector2d> marks = {{3, 0},  {3, 3},   {0, 3},  {-3, 3},
+                                              {-3, 0}, {-3, -3}, {0, -3}, {3, -3}};
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   Pose2 truth(0.0, -1.5, 0.0), odometry;
@@ -124,7 +128,8 @@ RunStats simulated_run(const std::string& method, int particles, unsigned seed, 
   for (int i = 0; i < 300; ++i) {
     const Pose2 step(0.05, 0.0, 2.0 * M_PI / 300 * 1.0);
     truth = truth * step;
-    odometry = odometry * Pose2(step.x * (1.0 + odometry_error * g(rng)), 0.0, step.theta + 0.2 * odometry_error * g(rng));
+    odometry = odometry * Pose2(step.x * (1.0 + odometry_error * g(rng)), 0.0,
+                                step.theta + 0.2 * odometry_error * g(rng));
     slam->on_odometry(odometry);
     std::vector<Observation> obs;
     for (const auto& m : marks) {
@@ -173,7 +178,8 @@ TEST(Resampling, KeepsTheCountAndFavoursHeavyParticles) {
       ASSERT_EQ(k.size(), w.size());
       for (const size_t i : k) heavy += i == 0, ++total;
     }
-    EXPECT_NEAR(static_cast<double>(heavy) / total, 0.7, 0.05) << (low_variance ? "low variance" : "multinomial");
+    EXPECT_NEAR(static_cast<double>(heavy) / total, 0.7, 0.05)
+        << (low_variance ? "low variance" : "multinomial");
   }
   EXPECT_NEAR(effective_sample_size({0.25, 0.25, 0.25, 0.25}), 4.0, 1e-12);
   EXPECT_NEAR(effective_sample_size({1.0, 0.0, 0.0, 0.0}), 1.0, 1e-12);
@@ -210,7 +216,8 @@ TEST(SimpleSlam, CorrectsByTheMeanOffsetOfMatchedLandmarks) {
   s.update({observe(Pose2(), {2.0, 0.0}), observe(Pose2(), {0.0, 2.0})});
   // Odometry says 1 m forward; the robot went 1.1 m: both landmarks seem 0.1 m nearer.
   s.on_odometry(Pose2(1.0, 0.0, 0.0));
-  const auto e = s.update({observe(Pose2(1.1, 0.0, 0.0), {2.0, 0.0}), observe(Pose2(1.1, 0.0, 0.0), {0.0, 2.0})});
+  const auto e = s.update(
+      {observe(Pose2(1.1, 0.0, 0.0), {2.0, 0.0}), observe(Pose2(1.1, 0.0, 0.0), {0.0, 2.0})});
   EXPECT_NEAR(e.pose.x, 1.1, 1e-9);
   EXPECT_NEAR(e.pose.y, 0.0, 1e-9);
   EXPECT_EQ(e.associations[0], 0);

@@ -14,11 +14,11 @@
 #include "wait_for.hpp"
 
 using slamnav::LaserScan;
+using slamnav::emulators::RplidarEmulator;
+using slamnav::emulators::RplidarEmulatorConfig;
 using slamnav::lidar::DeviceError;
 using slamnav::lidar::LidarConfig;
 using slamnav::lidar::RplidarDevice;
-using slamnav::emulators::RplidarEmulator;
-using slamnav::emulators::RplidarEmulatorConfig;
 
 namespace {
 
@@ -72,8 +72,11 @@ class LidarEmulated : public ::testing::Test {
 TEST_F(LidarEmulated, EveryScanModeDecodesToTheRoom) {
   RplidarEmulator emulator(link, room);
   // (mode, samples per revolution at 10 Hz)
-  const std::pair<std::string, double> modes[] = {
-      {"Standard", 400}, {"Express", 800}, {"Sensitivity", 1600}, {"Stability", 1000}, {"DenseBoost", 1600}};
+  const std::pair<std::string, double> modes[] = {{"Standard", 400},
+                                                  {"Express", 800},
+                                                  {"Sensitivity", 1600},
+                                                  {"Stability", 1000},
+                                                  {"DenseBoost", 1600}};
   for (const auto& [mode, per_revolution] : modes) {
     RplidarDevice device(config_for(link, mode));
     device.connect();
@@ -140,14 +143,16 @@ TEST_F(LidarEmulated, UnplugIsReportedAndAReplugReconnects) {
   device.disconnect();
   emulator.replug();
   // As the service does: retry until the emulator thread has re-created the pty.
-  ASSERT_TRUE(slamnav::testing::wait_for([&] {
-    try {
-      device.connect();
-      return true;
-    } catch (const slamnav::SerialError&) {
-      return false;
-    }
-  }, 3.0));
+  ASSERT_TRUE(slamnav::testing::wait_for(
+      [&] {
+        try {
+          device.connect();
+          return true;
+        } catch (const slamnav::SerialError&) {
+          return false;
+        }
+      },
+      3.0));
   EXPECT_EQ(read_scans(device, 2).size(), 2u);
 }
 
@@ -161,7 +166,8 @@ TEST_F(LidarEmulated, SilentDeviceIsNotAnRplidar) {
     device.connect();
     FAIL() << "connected to a silent device";
   } catch (const DeviceError& e) {
-    EXPECT_NE(std::string(e.what()).find("no RPLIDAR answered on " + link), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no RPLIDAR answered on " + link), std::string::npos)
+        << e.what();
   }
   EXPECT_FALSE(device.connected());
 }
@@ -222,7 +228,8 @@ TEST_F(LidarEmulated, MissingOrWrongDevicesGiveClearErrors) {
     missing.connect();
     FAIL();
   } catch (const slamnav::SerialError& e) {
-    EXPECT_NE(std::string(e.what()).find(dir + "/ttyUSB9: no such device"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir + "/ttyUSB9: no such device"), std::string::npos)
+        << e.what();
   }
   const std::string file = dir + "/not-a-tty";
   std::ofstream(file) << "x";

@@ -33,8 +33,8 @@ TEST(LidarService, PublishesScansAndSurvivesAnUnplug) {
   slamnav::LcmNode node("tester", url);
   std::vector<slamnav::laser_scan_t> scans;
   slamnav::service_status_t status{};
-  node.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan,
-                                        [&](const slamnav::laser_scan_t& s) { scans.push_back(s); });
+  node.subscribe<slamnav::laser_scan_t>(
+      slamnav::channels::kLidarScan, [&](const slamnav::laser_scan_t& s) { scans.push_back(s); });
   node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus,
                                             [&](const slamnav::service_status_t& s) {
                                               if (s.name == "lidar") status = s;
@@ -42,7 +42,8 @@ TEST(LidarService, PublishesScansAndSurvivesAnUnplug) {
 
   slamnav::testing::ChildProcess lidar(
       {SLAMNAV_LIDAR_BIN, "--device", link, "--lcm-url", url, "--log-level", "warn"});
-  ASSERT_TRUE(spin_until(node, [&] { return scans.size() >= 3; }, 10.0));
+  ASSERT_TRUE(spin_until(
+      node, [&] { return scans.size() >= 3; }, 10.0));
   const auto& scan = scans.back();
   EXPECT_NEAR(scan.nsamples, 1600, 80);  // Sensitivity mode at 10 Hz
   EXPECT_EQ(scan.sensor, "rplidar_a3");
@@ -52,15 +53,21 @@ TEST(LidarService, PublishesScansAndSurvivesAnUnplug) {
 
   emulator.unplug();
   // Lost, then "no such device" while it keeps retrying: either names the device.
-  ASSERT_TRUE(spin_until(node, [&] {
-    return status.state == slamnav::service_status_t::STATE_ERROR &&
-           status.last_error.find(link) != std::string::npos;
-  }, 10.0)) << "last error: " << status.last_error;
+  ASSERT_TRUE(spin_until(
+      node,
+      [&] {
+        return status.state == slamnav::service_status_t::STATE_ERROR &&
+               status.last_error.find(link) != std::string::npos;
+      },
+      10.0))
+      << "last error: " << status.last_error;
 
   emulator.replug();
   const size_t before = scans.size();
-  ASSERT_TRUE(spin_until(node, [&] { return scans.size() >= before + 3; }, 10.0));
-  ASSERT_TRUE(spin_until(node, [&] { return status.state == slamnav::service_status_t::STATE_OK; }, 5.0));
+  ASSERT_TRUE(spin_until(
+      node, [&] { return scans.size() >= before + 3; }, 10.0));
+  ASSERT_TRUE(spin_until(
+      node, [&] { return status.state == slamnav::service_status_t::STATE_OK; }, 5.0));
 
   const uint64_t stops = emulator.stop_requests();
   EXPECT_EQ(lidar.stop(SIGTERM), 0);

@@ -13,7 +13,8 @@ TEST(RplidarRequest, PlainAndPayloadCommands) {
   EXPECT_EQ(encode_request(cmd::kExpressScan, {0, 0, 0, 0, 0}),
             (std::vector<uint8_t>{0xA5, 0x82, 0x05, 0, 0, 0, 0, 0, 0x22}));
   const auto pwm = encode_request(cmd::kMotorPwm, {0x94, 0x02});  // 660
-  EXPECT_EQ(pwm, (std::vector<uint8_t>{0xA5, 0xF0, 0x02, 0x94, 0x02, 0xA5 ^ 0xF0 ^ 0x02 ^ 0x94 ^ 0x02}));
+  EXPECT_EQ(pwm,
+            (std::vector<uint8_t>{0xA5, 0xF0, 0x02, 0x94, 0x02, 0xA5 ^ 0xF0 ^ 0x02 ^ 0x94 ^ 0x02}));
 }
 
 TEST(RplidarDescriptor, KnownScanDescriptorAndRoundTrip) {
@@ -75,7 +76,8 @@ namespace {
 
 // Two consecutive capsules of `type` with samples at distance f(i), spanning 360*k/n degrees.
 template <class Encode>
-std::vector<Measurement> decode_pair(uint8_t type, double start_deg, double span_deg, Encode encode) {
+std::vector<Measurement> decode_pair(uint8_t type, double start_deg, double span_deg,
+                                     Encode encode) {
   const size_t size = scan_frame_size(type);
   std::vector<uint8_t> a(size), b(size);
   encode(static_cast<uint16_t>(std::lround(start_deg * 64)), 0, a.data());
@@ -94,7 +96,8 @@ std::vector<Measurement> decode_pair(uint8_t type, double start_deg, double span
 TEST(RplidarCapsules, ExpressAnglesInterpolateAndSubtractCompensation) {
   const auto out = decode_pair(ans::kCapsuled, 10.0, 8.0, [](uint16_t q6, int, uint8_t* p) {
     ExpressSample s[32];
-    for (int i = 0; i < 32; ++i) s[i] = {static_cast<uint16_t>(1000 + 10 * i), static_cast<uint8_t>(i % 48)};
+    for (int i = 0; i < 32; ++i)
+      s[i] = {static_cast<uint16_t>(1000 + 10 * i), static_cast<uint8_t>(i % 48)};
     encode_express_capsule(q6, false, s, p);
   });
   ASSERT_EQ(out.size(), 32u);
@@ -130,15 +133,16 @@ TEST(RplidarCapsules, UltraPredictionsReproduceSmoothRanges) {
     uint32_t d[96];
     const double base = 300.0 + 20000.0 * (trial / 50.0);
     for (int i = 0; i < 96; ++i) d[i] = static_cast<uint32_t>(base + 3.0 * i + rng() % 5);
-    const auto out = decode_pair(ans::kUltraCapsuled, 100.0, 6.0, [&](uint16_t q6, int, uint8_t* p) {
-      encode_ultra_capsule(q6, false, d, d[0], p);
-    });
+    const auto out = decode_pair(
+        ans::kUltraCapsuled, 100.0, 6.0,
+        [&](uint16_t q6, int, uint8_t* p) { encode_ultra_capsule(q6, false, d, d[0], p); });
     ASSERT_EQ(out.size(), 96u);
     for (int i = 0; i < 96; ++i) {
       uint32_t level = 0;
       varbitscale_decode(varbitscale_encode(d[i]), level);
       // Majors are quantised down by the scale; predictions round to its step.
-      EXPECT_NEAR(out[i].distance_mm, d[i], 1 << (level + 1)) << "trial " << trial << " sample " << i;
+      EXPECT_NEAR(out[i].distance_mm, d[i], 1 << (level + 1))
+          << "trial " << trial << " sample " << i;
       EXPECT_NEAR(out[i].angle_deg, 100.0 + 6.0 * i / 96.0, 1e-3);
     }
   }

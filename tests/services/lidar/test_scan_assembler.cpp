@@ -57,8 +57,8 @@ TEST(ScanAssembler, DropsInvalidReturnsAndDecimates) {
 
 TEST(ScanAssembler, AnglesBecomeCounterClockwiseRadians) {
   EXPECT_NEAR(wire_angle_to_ccw_rad(0.0f), 0.0f, 1e-6f);
-  EXPECT_NEAR(wire_angle_to_ccw_rad(90.0f), -M_PI / 2, 1e-6f);   // clockwise 90 = right
-  EXPECT_NEAR(wire_angle_to_ccw_rad(270.0f), M_PI / 2, 1e-6f);   // = left
+  EXPECT_NEAR(wire_angle_to_ccw_rad(90.0f), -M_PI / 2, 1e-6f);  // clockwise 90 = right
+  EXPECT_NEAR(wire_angle_to_ccw_rad(270.0f), M_PI / 2, 1e-6f);  // = left
   EXPECT_NEAR(std::abs(wire_angle_to_ccw_rad(180.0f)), M_PI, 1e-6f);
 }
 

@@ -45,7 +45,8 @@ std::vector<uint8_t> clean_stream(uint8_t type, int count) {
   return out;
 }
 
-const uint8_t kTypes[] = {ans::kMeasurement, ans::kCapsuled, ans::kUltraCapsuled, ans::kDenseCapsuled};
+const uint8_t kTypes[] = {ans::kMeasurement, ans::kCapsuled, ans::kUltraCapsuled,
+                          ans::kDenseCapsuled};
 
 }  // namespace
 

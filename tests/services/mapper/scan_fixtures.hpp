@@ -2,14 +2,15 @@
 // Scans of the simulator's analytic worlds, exact or with noise, for the mapper's tests.
 #include <random>
 
-#include "slamnav/common/laser_scan.hpp"
 #include "ideal_scan.hpp"
+#include "slamnav/common/laser_scan.hpp"
 #include "world.hpp"
 
 namespace slamnav::testing {
 
-inline LaserScan scan_of(const sim::World& world, const Pose2& pose, int samples = 650, double noise = 0.0,
-                         unsigned seed = 1, const sim::Circle* extra = nullptr) {
+inline LaserScan scan_of(const sim::World& world, const Pose2& pose, int samples = 650,
+                         double noise = 0.0, unsigned seed = 1,
+                         const sim::Circle* extra = nullptr) {
   std::mt19937 rng(seed);
   return sim::ideal_scan(world, pose, samples, noise, rng, extra);
 }

@@ -23,20 +23,25 @@ TEST(Mapper, FiveBadMatchesInARowMeanLostAndAGoodOneRecovers) {
   int64_t t = 0;
   for (int i = 0; i < 3; ++i) {
     mapper.on_odometry(t, Pose2());
-    EXPECT_EQ(mapper.on_scan(stamped(testing::scan_of(office, office.start, 650, 0.005, i), t)).status, TrackingStatus::kOk);
+    EXPECT_EQ(
+        mapper.on_scan(stamped(testing::scan_of(office, office.start, 650, 0.005, i), t)).status,
+        TrackingStatus::kOk);
     t += 100000;
   }
   const size_t points = mapper.map().reference_size();
   for (int i = 1; i <= 5; ++i) {
     mapper.on_odometry(t, Pose2());
-    const auto u = mapper.on_scan(stamped(testing::scan_of(corridor, corridor.start, 650, 0.005, i), t));
-    EXPECT_EQ(u.status, i < 5 ? TrackingStatus::kDegraded : TrackingStatus::kLost) << "bad match " << i << ": quality " << u.fit.quality << " overlap " << u.fit.overlap;
+    const auto u =
+        mapper.on_scan(stamped(testing::scan_of(corridor, corridor.start, 650, 0.005, i), t));
+    EXPECT_EQ(u.status, i < 5 ? TrackingStatus::kDegraded : TrackingStatus::kLost)
+        << "bad match " << i << ": quality " << u.fit.quality << " overlap " << u.fit.overlap;
     EXPECT_FALSE(u.map_updated);
     t += 100000;
   }
   EXPECT_EQ(mapper.map().reference_size(), points) << "poor matches add no points";
   mapper.on_odometry(t, Pose2());
-  const auto back = mapper.on_scan(stamped(testing::scan_of(office, office.start, 650, 0.005, 7), t));
+  const auto back =
+      mapper.on_scan(stamped(testing::scan_of(office, office.start, 650, 0.005, 7), t));
   EXPECT_EQ(back.status, TrackingStatus::kOk);
 }
 
@@ -50,16 +55,19 @@ ScanUpdate after_a_jump(bool recovery, const Pose2& moved) {
   mapper.on_odometry(0, Pose2());
   mapper.on_scan(stamped(testing::scan_of(office, office.start), 0));
   mapper.on_odometry(100000, Pose2());
-  return mapper.on_scan(stamped(testing::scan_of(office, office.start * moved, 650, 0.005, 3), 100000));
+  return mapper.on_scan(
+      stamped(testing::scan_of(office, office.start * moved, 650, 0.005, 3), 100000));
 }
 
 TEST(Mapper, TheWiderSearchRecoversFromJumpsTheIcpCannotBridge) {
   // Jumps in the map frame (where the robot started); ICP alone bridges some of them.
-  const std::vector<Pose2> jumps = {{0.45, 0.2, 0.33}, {-0.4, 0.3, -0.33}, {0.2, -0.45, 0.3}, {0.45, 0.45, 0.0}};
+  const std::vector<Pose2> jumps = {
+      {0.45, 0.2, 0.33}, {-0.4, 0.3, -0.33}, {0.2, -0.45, 0.3}, {0.45, 0.45, 0.0}};
   int beyond_icp = 0;
   for (const Pose2& moved : jumps) {
     const auto without = after_a_jump(false, moved);
-    if ((without.pose.translation() - moved.translation()).norm() < 0.05 && without.matched) continue;
+    if ((without.pose.translation() - moved.translation()).norm() < 0.05 && without.matched)
+      continue;
     ++beyond_icp;
     const auto u = after_a_jump(true, moved);
     EXPECT_TRUE(u.recovered) << moved.x << " " << moved.y << " " << moved.theta;
@@ -86,7 +94,8 @@ TEST(Mapper, OdometryThatStartsAfterTheFirstScansStartsWhereTheRobotIs) {
   EXPECT_NEAR(second.pose.x, 2.0, 0.02);
   EXPECT_NEAR(second.pose.y, 15.0, 0.02);
   mapper.on_odometry(200000, Pose2(0.1, 0.0, 0.0));
-  const auto third = mapper.on_scan(stamped(testing::scan_of(office, at * Pose2(0.1, 0.0, 0.0), 650, 0.005, 3), 200000));
+  const auto third = mapper.on_scan(
+      stamped(testing::scan_of(office, at * Pose2(0.1, 0.0, 0.0), 650, 0.005, 3), 200000));
   EXPECT_EQ(third.status, TrackingStatus::kOk);
   EXPECT_NEAR(third.pose.x, 2.1, 0.02);
 }
@@ -150,7 +159,8 @@ TEST(Mapper, AScanEarlierThanTheLastIsNotMatchedFromItsOdometry) {
   mapper.on_scan(stamped(testing::scan_of(office, office.start), 1'000'000));
   // A clock that went back a second, with the odometry 0.05 m on: a step of no known length.
   mapper.on_odometry(0, Pose2(0.05, 0.0, 0.0));
-  const auto u = mapper.on_scan(stamped(testing::scan_of(office, office.start * Pose2(0.05, 0.0, 0.0), 650, 0.005, 2), 0));
+  const auto u = mapper.on_scan(
+      stamped(testing::scan_of(office, office.start * Pose2(0.05, 0.0, 0.0), 650, 0.005, 2), 0));
   EXPECT_TRUE(u.odometry_refused);
   EXPECT_EQ(u.status, TrackingStatus::kOk);
   EXPECT_NEAR(u.pose.x, 0.05, 0.02);
@@ -162,7 +172,8 @@ TEST(Mapper, ALoadedMapIsNotChangedWhenUpdatesAreOff) {
   const auto office = sim::office_world();
   mapper.on_odometry(0, Pose2());
   mapper.on_scan(testing::scan_of(office, office.start));
-  const auto dir = std::filesystem::temp_directory_path() / ("slamnav-frozen-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("slamnav-frozen-" + std::to_string(::getpid()));
   mapper.save(dir.string());
   MapperConfig frozen = c;
   frozen.update_map = false;
@@ -184,8 +195,8 @@ TEST(Mapper, NanAndOutOfRangeSamplesAreDropped) {
   scan.range_max = 12.0f;
   scan.push_back(std::numeric_limits<float>::quiet_NaN(), 0.0f, 10);
   scan.push_back(1.0f, std::numeric_limits<float>::infinity(), 10);
-  scan.push_back(0.05f, 0.1f, 10);   // on the robot
-  scan.push_back(12.0f, 0.2f, 10);   // "no return"
+  scan.push_back(0.05f, 0.1f, 10);  // on the robot
+  scan.push_back(12.0f, 0.2f, 10);  // "no return"
   scan.push_back(2.0f, 0.3f, 10);
   EXPECT_EQ(mapper.scan_points(scan).size(), 1u);
 }

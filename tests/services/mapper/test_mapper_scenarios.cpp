@@ -10,16 +10,16 @@
 #include <set>
 
 #include "child_process.hpp"
+#include "map_accuracy.hpp"
+#include "metrics.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/occupancy_map.hpp"
+#include "slamnav/common/pose2.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/service_status_t.hpp"
-#include "map_accuracy.hpp"
-#include "metrics.hpp"
-#include "slamnav/common/occupancy_map.hpp"
 #include "test_lcm_url.hpp"
-#include "slamnav/common/pose2.hpp"
 #include "trajectory_io.hpp"
 
 namespace {
@@ -30,8 +30,9 @@ using slamnav::testing::ChildProcess;
 class MapperScenario : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("slamnav-mapper-scenario-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("slamnav-mapper-scenario-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -39,17 +40,19 @@ class MapperScenario : public ::testing::Test {
   // Simulates the scenario as fast as possible into run.lcm, then runs `method` over it with
   // the map frame set to the world's (initial_pose = the scenario's start).
   void simulate(const std::string& scenario) {
-    ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--speed", "0", "--config", scenario, "--log",
-                      (dir_ / "run.lcm").string(), "--out", (dir_ / "sim").string(), "--lcm-url",
-                      slamnav::testing::loopback_lcm_url(), "--log-level", "warn"});
+    ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--speed", "0", "--config",
+                      scenario, "--log", (dir_ / "run.lcm").string(), "--out",
+                      (dir_ / "sim").string(), "--lcm-url", slamnav::testing::loopback_lcm_url(),
+                      "--log-level", "warn"});
     ASSERT_EQ(sim.wait(), 0);
   }
   fs::path run_method(const std::string& method, const std::vector<double>& start) {
     const fs::path out = dir_ / method;
-    std::ofstream(dir_ / "offline.yaml") << "mapper:\n  initial_pose: [" << start[0] << ", " << start[1] << ", " << start[2]
-                                         << "]\n";
-    ChildProcess run({SLAMNAV_BIN_DIR "/slamnav-offline", "--method", method, "--input", (dir_ / "run.lcm").string(),
-                      "--config", (dir_ / "offline.yaml").string(), "--out", out.string(), "--log-level", "warn"});
+    std::ofstream(dir_ / "offline.yaml") << "mapper:\n  initial_pose: [" << start[0] << ", "
+                                         << start[1] << ", " << start[2] << "]\n";
+    ChildProcess run({SLAMNAV_BIN_DIR "/slamnav-offline", "--method", method, "--input",
+                      (dir_ / "run.lcm").string(), "--config", (dir_ / "offline.yaml").string(),
+                      "--out", out.string(), "--log-level", "warn"});
     EXPECT_EQ(run.wait(), 0);
     return out;
   }
@@ -62,7 +65,8 @@ struct StopErrors {
 
 // Position errors at the 10 stops of the circle test, in the frame where the robot started
 // (every method's map frame starts there, or at `initial_pose`, which is the same place).
-StopErrors circle_stop_errors(const fs::path& estimate_file, const fs::path& truth_file, const std::string& label) {
+StopErrors circle_stop_errors(const fs::path& estimate_file, const fs::path& truth_file,
+                              const std::string& label) {
   const auto truth = slamnav::eval::read_trajectory(truth_file.string());
   const auto estimate = slamnav::eval::read_trajectory(estimate_file.string());
   StopErrors s;
@@ -73,7 +77,8 @@ StopErrors circle_stop_errors(const fs::path& estimate_file, const fs::path& tru
   const slamnav::Pose2 start = truth.front().pose;
   const auto first = slamnav::eval::pose_at(estimate, truth.front().utime, 200000);
   // Methods without an initial pose start at the origin: bring them to the start.
-  const slamnav::Pose2 frame = first && first->translation().norm() < 0.5 ? start : slamnav::Pose2();
+  const slamnav::Pose2 frame =
+      first && first->translation().norm() < 0.5 ? start : slamnav::Pose2();
   const int64_t t0 = truth.front().utime;
   constexpr int kLaps = 10;
   std::printf("%s:", label.c_str());
@@ -94,7 +99,8 @@ StopErrors circle_stop_errors(const fs::path& estimate_file, const fs::path& tru
     s.largest = std::max(s.largest, std::hypot(dx, dy));
     std::printf(" %.1f/%.1f", dx * 1e3, dy * 1e3);
   }
-  std::printf(" mm; mean |dx| %.1f mm, |dy| %.1f mm, largest %.1f mm\n", s.mean_x * 1e3, s.mean_y * 1e3, s.largest * 1e3);
+  std::printf(" mm; mean |dx| %.1f mm, |dy| %.1f mm, largest %.1f mm\n", s.mean_x * 1e3,
+              s.mean_y * 1e3, s.largest * 1e3);
   return s;
 }
 
@@ -102,15 +108,20 @@ StopErrors circle_stop_errors(const fs::path& estimate_file, const fs::path& tru
 TEST_F(MapperScenario, CircleTestErrorAtTheStartLine) {
   simulate(SLAMNAV_SCENARIOS "/circle_10_laps.yaml");
   const fs::path truth = dir_ / "sim" / "ground_truth.txt";
-  const auto icp = circle_stop_errors(run_method("icp", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "icp");
+  const auto icp =
+      circle_stop_errors(run_method("icp", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "icp");
   EXPECT_LE(icp.mean, 0.02);
-  const auto fs2 = circle_stop_errors(run_method("fastslam2", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "fastslam2");
+  const auto fs2 = circle_stop_errors(run_method("fastslam2", {2.0, 5.0, 0.0}) / "trajectory.txt",
+                                      truth, "fastslam2");
   EXPECT_LE(fs2.mean, 0.03);
-  const auto odometry = circle_stop_errors(run_method("odometry", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "odometry");
+  const auto odometry = circle_stop_errors(
+      run_method("odometry", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "odometry");
   EXPECT_LT(fs2.mean, odometry.mean);
-  const auto fs1 = circle_stop_errors(run_method("fastslam1", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "fastslam1");
+  const auto fs1 = circle_stop_errors(run_method("fastslam1", {2.0, 5.0, 0.0}) / "trajectory.txt",
+                                      truth, "fastslam1");
   EXPECT_LT(fs2.mean, fs1.mean) << "FastSLAM 2 beats FastSLAM 1 at equal particle count";
-  circle_stop_errors(run_method("simpleslam", {2.0, 5.0, 0.0}) / "trajectory.txt", truth, "simpleslam");
+  circle_stop_errors(run_method("simpleslam", {2.0, 5.0, 0.0}) / "trajectory.txt", truth,
+                     "simpleslam");
 }
 
 // The same circle through the live services: slamnav-mapper (ICP) and slamnav-landmarks
@@ -123,22 +134,30 @@ TEST_F(MapperScenario, CircleTestThroughTheLiveServices) {
   slamnav::LcmNode node("test", url);
   std::set<std::string> up;
   slamnav::eval::Trajectory icp, fs2;
-  node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus,
-                                            [&](const slamnav::service_status_t& s) { up.insert(s.name); });
+  node.subscribe<slamnav::service_status_t>(
+      slamnav::channels::kServiceStatus,
+      [&](const slamnav::service_status_t& s) { up.insert(s.name); });
   const auto collect = [](slamnav::eval::Trajectory& into) {
-    return [&into](const slamnav::pose_estimate_t& p) { into.push_back({p.utime, slamnav::Pose2(p.x, p.y, p.theta)}); };
+    return [&into](const slamnav::pose_estimate_t& p) {
+      into.push_back({p.utime, slamnav::Pose2(p.x, p.y, p.theta)});
+    };
   };
   node.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, collect(icp));
   node.subscribe<slamnav::pose_estimate_t>(landmarks_channel, collect(fs2));
-  ChildProcess mapper({SLAMNAV_BIN_DIR "/slamnav-mapper", "--config", SLAMNAV_DEPLOY "/config/mapper.yaml", "--map-dir",
-                       (dir_ / "map").string(), "--initial-pose", "2.0", "5.0", "0.0", "--lcm-url", url, "--log-level", "warn"});
-  ChildProcess landmarks({SLAMNAV_BIN_DIR "/slamnav-landmarks", "--config", (dir_ / "landmarks.yaml").string(), "--lcm-url", url,
-                          "--log-level", "warn"});
+  ChildProcess mapper({SLAMNAV_BIN_DIR "/slamnav-mapper", "--config",
+                       SLAMNAV_DEPLOY "/config/mapper.yaml", "--map-dir", (dir_ / "map").string(),
+                       "--initial-pose", "2.0", "5.0", "0.0", "--lcm-url", url, "--log-level",
+                       "warn"});
+  ChildProcess landmarks({SLAMNAV_BIN_DIR "/slamnav-landmarks", "--config",
+                          (dir_ / "landmarks.yaml").string(), "--lcm-url", url, "--log-level",
+                          "warn"});
   const int64_t wait_until = slamnav::monotonic_us() + 10'000'000;
-  while ((!up.count("mapper") || !up.count("landmarks")) && slamnav::monotonic_us() < wait_until) node.spin_once(20);
+  while ((!up.count("mapper") || !up.count("landmarks")) && slamnav::monotonic_us() < wait_until)
+    node.spin_once(20);
   ASSERT_TRUE(up.count("mapper") && up.count("landmarks")) << "the services never reported";
-  ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--config", SLAMNAV_SCENARIOS "/circle_10_laps.yaml", "--speed",
-                    "10", "--out", (dir_ / "sim").string(), "--lcm-url", url, "--log-level", "warn"});
+  ChildProcess sim({SLAMNAV_BIN_DIR "/slamnav-sim", "--direct", "--config",
+                    SLAMNAV_SCENARIOS "/circle_10_laps.yaml", "--speed", "10", "--out",
+                    (dir_ / "sim").string(), "--lcm-url", url, "--log-level", "warn"});
   const int64_t deadline = slamnav::monotonic_us() + 120'000'000;
   while (slamnav::monotonic_us() < deadline && sim.running()) node.spin_once(10);
   for (int i = 0; i < 20; ++i) node.spin_once(10);  // what is still in flight
@@ -157,7 +176,8 @@ TEST_F(MapperScenario, OfficeMapDistancesAreWithinFiveCentimetres) {
   simulate(SLAMNAV_SCENARIOS "/office_drive.yaml");
   const auto out = run_method("icp", {2.0, 15.0, 0.0});
   const auto map = slamnav::load_map((out / "visual.yaml").string());
-  const auto errors = slamnav::eval::map_accuracy(map, slamnav::eval::read_spans((dir_ / "sim" / "spans.txt").string()));
+  const auto errors = slamnav::eval::map_accuracy(
+      map, slamnav::eval::read_spans((dir_ / "sim" / "spans.txt").string()));
   int measured = 0;
   double longest = 0.0;
   for (const auto& e : errors) {

@@ -6,16 +6,16 @@
 #include <filesystem>
 #include <fstream>
 
+#include "service_under_sim.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/grid_message.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/pose2.hpp"
 #include "slamnav/common/process_stats.hpp"
-#include "slamnav/service_status_t.hpp"
 #include "slamnav/ground_truth_t.hpp"
 #include "slamnav/occupancy_grid_t.hpp"
 #include "slamnav/pose_estimate_t.hpp"
-#include "service_under_sim.hpp"
+#include "slamnav/service_status_t.hpp"
 #include "test_lcm_url.hpp"
 
 namespace {
@@ -34,10 +34,12 @@ size_t count(const slamnav::OccupancyMap& map, uint8_t value) {
 class MapperService : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("slamnav-mapper-svc-" + std::to_string(::getpid()));
+    dir_ = std::filesystem::temp_directory_path() /
+           ("slamnav-mapper-svc-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_);
     // 12 s in the office's corridor: forward, a gentle turn, forward.
-    std::ofstream(dir_ / "drive.yaml") << "world: office\nduration: 12\ncommands: [5.0, 0.2, 0.0, 3.0, 0.2, 0.15, 4.0, 0.2, 0.0]\n";
+    std::ofstream(dir_ / "drive.yaml") << "world: office\nduration: 12\ncommands: [5.0, 0.2, 0.0, "
+                                          "3.0, 0.2, 0.15, 4.0, 0.2, 0.0]\n";
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
@@ -45,15 +47,22 @@ class MapperService : public ::testing::Test {
   Observed run(const std::string& url) {
     slamnav::LcmNode node("tester", url);
     Observed seen;
-    node.subscribe<slamnav::ground_truth_t>(slamnav::channels::kGroundTruth, [&](const auto& g) { seen.truth.push_back(g); });
-    node.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate, [&](const auto& p) { seen.poses.push_back(p); });
-    node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapVisual, [&](const auto& m) { seen.visual = m; });
-    node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing, [&](const auto& m) { seen.pathing = m; });
-    node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus, [&](const auto& s) {
-      if (s.name == "mapper" && s.state != slamnav::service_status_t::STATE_STOPPING) seen.status = s;
-    });
+    node.subscribe<slamnav::ground_truth_t>(slamnav::channels::kGroundTruth,
+                                            [&](const auto& g) { seen.truth.push_back(g); });
+    node.subscribe<slamnav::pose_estimate_t>(slamnav::channels::kPoseEstimate,
+                                             [&](const auto& p) { seen.poses.push_back(p); });
+    node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapVisual,
+                                              [&](const auto& m) { seen.visual = m; });
+    node.subscribe<slamnav::occupancy_grid_t>(slamnav::channels::kMapPathing,
+                                              [&](const auto& m) { seen.pathing = m; });
+    node.subscribe<slamnav::service_status_t>(
+        slamnav::channels::kServiceStatus, [&](const auto& s) {
+          if (s.name == "mapper" && s.state != slamnav::service_status_t::STATE_STOPPING)
+            seen.status = s;
+        });
     EXPECT_EQ(slamnav::testing::run_service_under_sim(
-                  node, "mapper", {SLAMNAV_BIN_DIR "/slamnav-mapper", "--map-dir", (dir_ / "map").string()},
+                  node, "mapper",
+                  {SLAMNAV_BIN_DIR "/slamnav-mapper", "--map-dir", (dir_ / "map").string()},
                   SLAMNAV_BIN_DIR "/slamnav-sim", (dir_ / "drive.yaml").string(), url),
               0);
     return seen;
@@ -68,14 +77,16 @@ TEST_F(MapperService, FollowsTheTruthPublishesMapsAndResumesAfterARestart) {
   ASSERT_GT(first.poses.size(), 80u);
   ASSERT_FALSE(first.truth.empty());
   // The map frame is where the robot started.
-  const slamnav::Pose2 start(first.truth.front().x, first.truth.front().y, first.truth.front().theta);
+  const slamnav::Pose2 start(first.truth.front().x, first.truth.front().y,
+                             first.truth.front().theta);
   const auto& last = first.poses.back();
   const slamnav::ground_truth_t* truth_then = nullptr;
   for (const auto& g : first.truth) {
     if (g.utime <= last.utime) truth_then = &g;
   }
   ASSERT_NE(truth_then, nullptr);
-  const slamnav::Pose2 truth = start.inverse() * slamnav::Pose2(truth_then->x, truth_then->y, truth_then->theta);
+  const slamnav::Pose2 truth =
+      start.inverse() * slamnav::Pose2(truth_then->x, truth_then->y, truth_then->theta);
   EXPECT_NEAR(last.x, truth.x, 0.05);
   EXPECT_NEAR(last.y, truth.y, 0.05);
   EXPECT_EQ(last.status, int8_t{slamnav::pose_estimate_t::STATUS_OK});
@@ -87,14 +98,16 @@ TEST_F(MapperService, FollowsTheTruthPublishesMapsAndResumesAfterARestart) {
   const auto visual = slamnav::from_message(*first.visual);
   const auto pathing = slamnav::from_message(*first.pathing);
   EXPECT_GT(count(visual, slamnav::kCellOccupied), 300u);
-  EXPECT_GT(count(pathing, slamnav::kCellOccupied), 3 * count(visual, slamnav::kCellOccupied)) << "inflated by 30 cm";
+  EXPECT_GT(count(pathing, slamnav::kCellOccupied), 3 * count(visual, slamnav::kCellOccupied))
+      << "inflated by 30 cm";
   ASSERT_TRUE(std::filesystem::exists(dir_ / "map" / "map.cells")) << "saved at SIGTERM";
   ASSERT_TRUE(std::filesystem::exists(dir_ / "map" / "visual.png"));
 
   // A restarted mapper starts from the saved map: its first map already holds the first run's.
   const Observed second = run(url);
   ASSERT_TRUE(second.visual);
-  EXPECT_GE(count(slamnav::from_message(*second.visual), slamnav::kCellOccupied), count(visual, slamnav::kCellOccupied));
+  EXPECT_GE(count(slamnav::from_message(*second.visual), slamnav::kCellOccupied),
+            count(visual, slamnav::kCellOccupied));
 }
 
 }  // namespace

@@ -19,7 +19,9 @@ int value_at(const OccupancyMap& map, double x, double y) {
 }
 
 constexpr double kRes = 0.05;
-Eigen::Vector2d center(int col, int row) { return {(col + 0.5) * kRes, (row + 0.5) * kRes}; }
+Eigen::Vector2d center(int col, int row) {
+  return {(col + 0.5) * kRes, (row + 0.5) * kRes};
+}
 
 TEST(ScanMap, ACellIsAnObstacleAfterFiveHits) {
   ScanMap map{MapConfig{}};
@@ -40,15 +42,17 @@ TEST(ScanMap, ThePathingMapBlocksEveryCellWithinTheRobotRadius) {
   ScanMap map{MapConfig{}};  // robot_radius 0.30 m = 6 cells
   for (int i = 0; i < 5; ++i) map.integrate({-1.0, 0.025}, {center(0, 0)}, true);
   const OccupancyMap pathing = map.pathing_map(10);
-  const auto at = [&](int col, int row) { return value_at(pathing, center(col, row).x(), center(col, row).y()); };
+  const auto at = [&](int col, int row) {
+    return value_at(pathing, center(col, row).x(), center(col, row).y());
+  };
   EXPECT_EQ(at(0, 0), kCellOccupied);
-  EXPECT_EQ(at(-6, 0), kCellOccupied);   // 0.30 m
-  EXPECT_EQ(at(4, 4), kCellOccupied);    // 0.28 m
+  EXPECT_EQ(at(-6, 0), kCellOccupied);  // 0.30 m
+  EXPECT_EQ(at(4, 4), kCellOccupied);   // 0.28 m
   EXPECT_EQ(at(0, 6), kCellOccupied);
-  EXPECT_NE(at(-7, 0), kCellOccupied);   // 0.35 m
-  EXPECT_EQ(at(-7, 0), kCellFree);       // ... and seen free by the beam
-  EXPECT_NE(at(5, 4), kCellOccupied);    // 0.32 m
-  EXPECT_EQ(at(7, 0), kCellUnknown);     // behind the obstacle: never seen
+  EXPECT_NE(at(-7, 0), kCellOccupied);  // 0.35 m
+  EXPECT_EQ(at(-7, 0), kCellFree);      // ... and seen free by the beam
+  EXPECT_NE(at(5, 4), kCellOccupied);   // 0.32 m
+  EXPECT_EQ(at(7, 0), kCellUnknown);    // behind the obstacle: never seen
 }
 
 TEST(ScanMap, BeamsClearAnObstacleThatMovedAway) {
@@ -62,7 +66,8 @@ TEST(ScanMap, BeamsClearAnObstacleThatMovedAway) {
     mc.map = config;
     mc.initial_pose = {robot.x, robot.y, robot.theta};  // the map frame is the room's
     Mapper mapper(mc);
-    for (int i = 0; i < 10; ++i) mapper.on_scan(testing::scan_of(room, robot, 650, 0.0, 1, &person));
+    for (int i = 0; i < 10; ++i)
+      mapper.on_scan(testing::scan_of(room, robot, 650, 0.0, 1, &person));
     ASSERT_EQ(value_at(mapper.map().visual_map(), 0.125, 0.0), kCellOccupied);
     for (int i = 0; i < 20; ++i) mapper.on_scan(testing::scan_of(room, robot));
     const int visual = value_at(mapper.map().visual_map(), 0.125, 0.0);
@@ -88,11 +93,13 @@ TEST(ScanMap, BeamsMeetingAWallAtAGrazingAngleEraseItUnlessGrazedWallsAreKept) {
     std::vector<Eigen::Vector2d> wall;
     for (int col = 0; col < 420; ++col) wall.push_back(center(col, 30));
     for (int k = 0; k < 5; ++k) {
-      for (const auto& p : wall) map.integrate({p.x(), 0.0}, {p}, true);  // straight up to each cell
+      for (const auto& p : wall)
+        map.integrate({p.x(), 0.0}, {p}, true);  // straight up to each cell
     }
     const auto wall_cells = [&] {
       int n = 0;
-      for (int col = 200; col < 400; ++col) n += value_at(map.visual_map(), center(col, 30).x(), center(col, 30).y()) == kCellOccupied;
+      for (int col = 200; col < 400; ++col)
+        n += value_at(map.visual_map(), center(col, 30).x(), center(col, 30).y()) == kCellOccupied;
       return n;
     };
     ASSERT_EQ(wall_cells(), 200);
@@ -115,18 +122,21 @@ TEST(ScanMap, BeamsPassingAlongAWallsSurfaceLeaveItWhenGrazedWallsAreKept) {
     config.keep_grazed_walls = keep;
     ScanMap map{config};
     for (int k = 0; k < 5; ++k) {
-      for (int col = 0; col < 200; ++col) map.integrate({center(col, 30).x(), 0.0}, {center(col, 30)}, true);
+      for (int col = 0; col < 200; ++col)
+        map.integrate({center(col, 30).x(), 0.0}, {center(col, 30)}, true);
     }
     map.refresh_normals();
     std::vector<Eigen::Vector2d> far;
     for (int i = 0; i < 20; ++i) far.push_back({end_x, 1.8 + 0.05 * i});
     for (int k = 0; k < 20; ++k) map.integrate(sensor, far, false);
     int n = 0;
-    for (int col = 0; col < 200; ++col) n += value_at(map.visual_map(), center(col, 30).x(), center(col, 30).y()) == kCellOccupied;
+    for (int col = 0; col < 200; ++col)
+      n += value_at(map.visual_map(), center(col, 30).x(), center(col, 30).y()) == kCellOccupied;
     return n;
   };
   EXPECT_EQ(wall_cells_left(true, {0.0, 1.2}, 8.0), 200) << "the wall's cells stay walls";
-  EXPECT_LT(wall_cells_left(false, {0.0, 1.2}, 8.0), 190) << "without the option the beams erase them";
+  EXPECT_LT(wall_cells_left(false, {0.0, 1.2}, 8.0), 190)
+      << "without the option the beams erase them";
   // Beams across the surface (from (2, 0.3), 37-51 degrees) still clear what they cross.
   EXPECT_LT(wall_cells_left(true, {2.0, 0.3}, 4.0), 195) << "a steep beam clears the wall's cells";
 }
@@ -139,7 +149,8 @@ TEST(ScanMap, BeamsClippingAWallEndsCornerEraseItUnlessOnlyCellCoresAreCleared) 
     config.clear_cell_core = core;
     ScanMap map{config};
     for (int k = 0; k < 5; ++k) {
-      for (int col = 0; col <= 20; ++col) map.integrate({center(col, 30).x(), 0.0}, {center(col, 30)}, true);
+      for (int col = 0; col <= 20; ++col)
+        map.integrate({center(col, 30).x(), 0.0}, {center(col, 30)}, true);
     }
     const Eigen::Vector2d end_cell = center(20, 30);
     ASSERT_EQ(value_at(map.visual_map(), end_cell.x(), end_cell.y()), kCellOccupied);
@@ -150,7 +161,8 @@ TEST(ScanMap, BeamsClippingAWallEndsCornerEraseItUnlessOnlyCellCoresAreCleared) 
       for (const auto& p : beyond) {
         const Eigen::Vector2d corner(1.05, 1.55);
         const Eigen::Vector2d dir = (p - corner).normalized();
-        map.integrate(corner - dir * 1.5 - Eigen::Vector2d(0.003 + 0.005 * (k % 4), 0.0), {p}, false);
+        map.integrate(corner - dir * 1.5 - Eigen::Vector2d(0.003 + 0.005 * (k % 4), 0.0), {p},
+                      false);
       }
     }
     const int value = value_at(map.visual_map(), end_cell.x(), end_cell.y());
@@ -211,8 +223,10 @@ TEST(ScanMap, SparseMemoryGrowsWithTheArea) {
 
 class TempDir {
  public:
-  TempDir() : path_(std::filesystem::temp_directory_path() / ("slamnav-mapper-" + std::to_string(::getpid()) + "-" +
-                                                              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+  TempDir()
+      : path_(std::filesystem::temp_directory_path() /
+              ("slamnav-mapper-" + std::to_string(::getpid()) + "-" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
     std::filesystem::create_directories(path_);
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
@@ -229,7 +243,8 @@ TEST(ScanMap, SaveThenLoadGivesTheSameMap) {
   const auto world = sim::office_world();
   for (int i = 0; i < 5; ++i) {
     mapper.on_odometry(i * 100000, Pose2(0.05 * i, 0, 0));
-    LaserScan scan = testing::scan_of(world, world.start * Pose2(0.05 * i, 0, 0), 650, 0.005, static_cast<unsigned>(i));
+    LaserScan scan = testing::scan_of(world, world.start * Pose2(0.05 * i, 0, 0), 650, 0.005,
+                                      static_cast<unsigned>(i));
     scan.utime = i * 100000;
     mapper.on_scan(scan);
   }
@@ -285,8 +300,9 @@ namespace {
 
 TEST(Prefilter, VoxelGridThinsAndOutlierRemovalDropsIsolatedPoints) {
   std::vector<Eigen::Vector2d> points;
-  for (int i = 0; i < 100; ++i) points.emplace_back(1.0 + 0.005 * i, 0.0);  // 0.5 m of wall, 5 mm apart
-  points.emplace_back(3.0, 3.0);                                            // a lone return
+  for (int i = 0; i < 100; ++i)
+    points.emplace_back(1.0 + 0.005 * i, 0.0);  // 0.5 m of wall, 5 mm apart
+  points.emplace_back(3.0, 3.0);                // a lone return
   EXPECT_EQ(prefilter(points, PrefilterConfig{}).size(), points.size()) << "off by default";
   PrefilterConfig voxel;
   voxel.voxel = 0.05;

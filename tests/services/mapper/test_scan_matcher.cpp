@@ -56,13 +56,16 @@ TEST_P(MatcherTest, RecoversTheMotionBetweenTwoNoisyScans) {
   const ScanMap map = map_from(scan_of(world, first, 650, 0.008, 1), first, c);
   const Mapper m(c);
   auto matcher = make_matcher(c.match);
-  const auto result = matcher->match(map, m.scan_points(scan_of(world, second, 650, 0.008, 2)), second * Pose2(-0.1, 0.08, -0.04));
+  const auto result = matcher->match(map, m.scan_points(scan_of(world, second, 650, 0.008, 2)),
+                                     second * Pose2(-0.1, 0.08, -0.04));
   expect_near(result.pose, second, 0.02, 0.01);
 }
 
 // Real RPLIDAR C1 data: one unit's scan of a kitchenette matched against itself, moved.
 TEST_P(MatcherTest, RecoversAKnownOffsetOnARealScan) {
-  const auto data = eval::read_dataset(std::string(SLAMNAV_DATASETS) + "/rplidar-c1-static/kitchenette__scans_2025-09-04-16-43-09.json");
+  const auto data =
+      eval::read_dataset(std::string(SLAMNAV_DATASETS) +
+                         "/rplidar-c1-static/kitchenette__scans_2025-09-04-16-43-09.json");
   ASSERT_GT(data.scan_count(), 0u);
   const LaserScan* scan = nullptr;
   for (const auto& e : data.events) {
@@ -89,12 +92,15 @@ TEST_P(MatcherTest, AScanOfAnotherPlaceIsAPoorMatch) {
   const auto corridor = sim::corridor_world();
   const Mapper m(c);
   auto matcher = make_matcher(c.match);
-  const auto result = matcher->match(map, m.scan_points(scan_of(corridor, corridor.start)), office.start);
+  const auto result =
+      matcher->match(map, m.scan_points(scan_of(corridor, corridor.start)), office.start);
   EXPECT_LT(result.fit.quality, c.match.min_quality);
 }
 
 INSTANTIATE_TEST_SUITE_P(Matchers, MatcherTest, ::testing::Values("icp", "icp-pcl"),
-                         [](const auto& p) { return p.param == "icp" ? std::string("ours") : std::string("pcl"); });
+                         [](const auto& p) {
+                           return p.param == "icp" ? std::string("ours") : std::string("pcl");
+                         });
 
 TEST(Matcher, UnknownNameIsRefused) {
   MatchConfig c;
@@ -108,7 +114,8 @@ TEST(CorrelativeSearch, FindsAPoseFarOutsideTheIcpBasin) {
   MapperConfig c;
   const ScanMap map = map_from(scan_of(world, truth), truth, c);
   const Mapper m(c);
-  const Pose2 found = correlative_search(map, m.scan_points(scan_of(world, truth)), truth * Pose2(0.4, -0.35, 0.3), c.recovery);
+  const Pose2 found = correlative_search(map, m.scan_points(scan_of(world, truth)),
+                                         truth * Pose2(0.4, -0.35, 0.3), c.recovery);
   EXPECT_NEAR(found.x, truth.x, 0.06);
   EXPECT_NEAR(found.y, truth.y, 0.06);
   EXPECT_NEAR(wrap_angle(found.theta - truth.theta), 0.0, 0.03);

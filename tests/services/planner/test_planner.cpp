@@ -16,7 +16,9 @@ namespace {
 OccupancyMap empty_map(int w, int h, uint8_t fill = kCellFree) {
   return OccupancyMap(GridGeometry(0.05, {0.0, 0.0}, w, h), fill);
 }
-Eigen::Vector2d center(const OccupancyMap& m, int c, int r) { return m.geometry().cell_center({c, r}); }
+Eigen::Vector2d center(const OccupancyMap& m, int c, int r) {
+  return m.geometry().cell_center({c, r});
+}
 
 TEST(CostMap, MatchesFigureThreeSixForSevenBySeven) {
   // One blocked cell: ceil(7/2)^2 - d^2 = 16 - d^2 in its 7 x 7 window, 0 below zero and outside.
@@ -24,8 +26,9 @@ TEST(CostMap, MatchesFigureThreeSixForSevenBySeven) {
   map.at({5, 5}) = kCellOccupied;
   CostMap cost(7);
   cost.compute(map);
-  const int expected[7][7] = {{0, 3, 6, 7, 6, 3, 0},    {3, 8, 11, 12, 11, 8, 3}, {6, 11, 14, 15, 14, 11, 6},
-                              {7, 12, 15, 16, 15, 12, 7}, {6, 11, 14, 15, 14, 11, 6}, {3, 8, 11, 12, 11, 8, 3},
+  const int expected[7][7] = {{0, 3, 6, 7, 6, 3, 0},      {3, 8, 11, 12, 11, 8, 3},
+                              {6, 11, 14, 15, 14, 11, 6}, {7, 12, 15, 16, 15, 12, 7},
+                              {6, 11, 14, 15, 14, 11, 6}, {3, 8, 11, 12, 11, 8, 3},
                               {0, 3, 6, 7, 6, 3, 0}};
   for (int r = 0; r < 7; ++r) {
     for (int c = 0; c < 7; ++c) EXPECT_EQ(cost.at(2 + c, 2 + r), expected[r][c]) << c << "," << r;
@@ -73,7 +76,9 @@ double dijkstra(const PlanningGrid& grid, const Cell& s, const Cell& t) {
       for (int dc = -1; dc <= 1; ++dc) {
         const Cell n{c.col + dc, c.row + dr};
         if ((dr == 0 && dc == 0) || !g.contains(n) || !grid.passable(n)) continue;
-        if (dr != 0 && dc != 0 && (!grid.passable({c.col + dc, c.row}) || !grid.passable({c.col, c.row + dr}))) continue;
+        if (dr != 0 && dc != 0 &&
+            (!grid.passable({c.col + dc, c.row}) || !grid.passable({c.col, c.row + dr})))
+          continue;
         const double nd = dist + ((dr != 0 && dc != 0) ? 1.41421356 : 1.0);
         if (nd < d[g.index(n)]) {
           d[g.index(n)] = nd;
@@ -154,8 +159,10 @@ TEST(AStarPlus, PassesASeventyCentimetreDoorwayAndKeepsClearOfWalls) {
   for (int col = 0; col < 100; ++col) open.at({col, 10}) = kCellOccupied;
   PlanningGrid grid(c);
   grid.set_map(open);
-  const auto plain = make_planner("astar", c)->plan(grid, center(open, 5, 12), center(open, 95, 12));
-  const auto plus = make_planner("astar_plus", c)->plan(grid, center(open, 5, 12), center(open, 95, 12));
+  const auto plain =
+      make_planner("astar", c)->plan(grid, center(open, 5, 12), center(open, 95, 12));
+  const auto plus =
+      make_planner("astar_plus", c)->plan(grid, center(open, 5, 12), center(open, 95, 12));
   ASSERT_TRUE(plain.found && plus.found);
   auto min_row_midway = [](const PlanResult& r) {
     int m = 1000;
@@ -172,9 +179,12 @@ TEST(AStarPlus, PassesASeventyCentimetreDoorwayAndKeepsClearOfWalls) {
 OccupancyMap office_pathing_map() {
   const auto world = sim::office_world();
   const auto [lo, hi] = world.bounds();
-  OccupancyMap map(GridGeometry(0.05, lo, static_cast<int>((hi.x() - lo.x()) / 0.05), static_cast<int>((hi.y() - lo.y()) / 0.05)), kCellFree);
+  OccupancyMap map(GridGeometry(0.05, lo, static_cast<int>((hi.x() - lo.x()) / 0.05),
+                                static_cast<int>((hi.y() - lo.y()) / 0.05)),
+                   kCellFree);
   for (size_t i = 0; i < map.cells().size(); ++i) {
-    if (world.clearance(map.geometry().cell_center(map.geometry().cell_of_index(i))) <= 0.3) map[i] = kCellOccupied;
+    if (world.clearance(map.geometry().cell_center(map.geometry().cell_of_index(i))) <= 0.3)
+      map[i] = kCellOccupied;
   }
   return map;
 }
@@ -187,14 +197,18 @@ TEST(AStarPlus, TheCoarseGuideKeepsPathsNearTheOptimumWithFarFewerExpansions) {
   PlanningGrid exact_grid(exact_config), guided_grid(guided_config);
   exact_grid.set_map(map);
   guided_grid.set_map(map);
-  auto exact = make_planner("astar_plus", exact_config), guided = make_planner("astar_plus", guided_config);
+  auto exact = make_planner("astar_plus", exact_config),
+       guided = make_planner("astar_plus", guided_config);
   std::mt19937 rng(21);
   std::uniform_int_distribution<size_t> any(0, map.cells().size() - 1);
   size_t exact_expanded = 0, guided_expanded = 0;
   int compared = 0;
   while (compared < 10) {
-    const Cell a = map.geometry().cell_of_index(any(rng)), b = map.geometry().cell_of_index(any(rng));
-    if (map.at(a) != kCellFree || map.at(b) != kCellFree || std::hypot(a.col - b.col, a.row - b.row) < 200) continue;
+    const Cell a = map.geometry().cell_of_index(any(rng)),
+               b = map.geometry().cell_of_index(any(rng));
+    if (map.at(a) != kCellFree || map.at(b) != kCellFree ||
+        std::hypot(a.col - b.col, a.row - b.row) < 200)
+      continue;
     const auto from = map.geometry().cell_center(a), to = map.geometry().cell_center(b);
     const auto e = exact->plan(exact_grid, from, to), g = guided->plan(guided_grid, from, to);
     ASSERT_EQ(e.found, g.found);
@@ -215,7 +229,8 @@ bool path_is_clear(const PlanningGrid& grid, const std::vector<Eigen::Vector2d>&
     const double len = (path[k] - path[k - 1]).norm();
     const int steps = std::max(1, static_cast<int>(len / (0.25 * g.resolution())));
     for (int i = 0; i <= steps; ++i) {
-      const Cell c = g.world_to_cell(path[k - 1] + (path[k] - path[k - 1]) * (static_cast<double>(i) / steps));
+      const Cell c =
+          g.world_to_cell(path[k - 1] + (path[k] - path[k - 1]) * (static_cast<double>(i) / steps));
       if (k == 1 && i == 0) continue;  // the start may stand in the padding
       if (!grid.passable(c)) return false;
     }
@@ -238,8 +253,10 @@ TEST(PhiStar, FindsAnyAnglePathsShorterThanGridPaths) {
   EXPECT_EQ(open.path.size(), 2u);
   EXPECT_NEAR(open.length, (center(map, 5, 5) - center(map, 40, 25)).norm(), 1e-6);
   // Around the block: shorter than A*'s 8-connected path, and clear.
-  const auto phi = make_planner("phi_star", c)->plan(grid, center(map, 20, 60), center(map, 100, 70));
-  const auto astar = make_planner("astar", c)->plan(grid, center(map, 20, 60), center(map, 100, 70));
+  const auto phi =
+      make_planner("phi_star", c)->plan(grid, center(map, 20, 60), center(map, 100, 70));
+  const auto astar =
+      make_planner("astar", c)->plan(grid, center(map, 20, 60), center(map, 100, 70));
   ASSERT_TRUE(phi.found && astar.found);
   EXPECT_LT(phi.length, astar.length - 0.05);
   EXPECT_TRUE(path_is_clear(grid, phi.path));
@@ -352,7 +369,8 @@ TEST(Navigator, ACommandBeforeTheFirstMapPlansOnThePoseAfterIt) {
 }
 
 // The truth: a 3 x 2 m room; the robot sees 1.5 m around itself and drives 5 cm a step.
-void explore_small_closed_room(const std::string& strategy, const std::string& planner = "astar_plus") {
+void explore_small_closed_room(const std::string& strategy,
+                               const std::string& planner = "astar_plus") {
   SCOPED_TRACE(strategy + " " + planner);
   OccupancyMap truth = empty_map(80, 60, kCellUnknown);
   for (int r = 0; r < 60; ++r) {
@@ -377,7 +395,9 @@ void explore_small_closed_room(const std::string& strategy, const std::string& p
   std::vector<Eigen::Vector2d> path;
   for (int step = 0; step < 2000 && nav.status().stage != Stage::kDone; ++step) {
     for (size_t i = 0; i < seen.cells().size(); ++i) {
-      if ((seen.geometry().cell_center(seen.geometry().cell_of_index(i)) - robot.translation()).norm() < 1.5) seen[i] = truth[i];
+      if ((seen.geometry().cell_center(seen.geometry().cell_of_index(i)) - robot.translation())
+              .norm() < 1.5)
+        seen[i] = truth[i];
     }
     nav.on_map(seen);
     if (auto p = nav.on_pose(step * 100000, robot)) path = p->points;
@@ -403,11 +423,17 @@ void explore_small_closed_room(const std::string& strategy, const std::string& p
   }
 }
 
-TEST(Navigator, ExploresASmallClosedRoomByFrontiersAndReturnsToTheStart) { explore_small_closed_room("frontier"); }
+TEST(Navigator, ExploresASmallClosedRoomByFrontiersAndReturnsToTheStart) {
+  explore_small_closed_room("frontier");
+}
 
-TEST(Navigator, ExploresASmallClosedRoomByGoalsOutsideTheMapAndReturnsToTheStart) { explore_small_closed_room("outside"); }
+TEST(Navigator, ExploresASmallClosedRoomByGoalsOutsideTheMapAndReturnsToTheStart) {
+  explore_small_closed_room("outside");
+}
 
-TEST(Navigator, ExploresASmallClosedRoomWithPhiStarReplanningIncrementally) { explore_small_closed_room("frontier", "phi_star"); }
+TEST(Navigator, ExploresASmallClosedRoomWithPhiStarReplanningIncrementally) {
+  explore_small_closed_room("frontier", "phi_star");
+}
 
 }  // namespace
 }  // namespace slamnav::planner

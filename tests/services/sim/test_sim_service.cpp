@@ -23,20 +23,25 @@ TEST(SimService, ClosedLoopArcAtTenTimesSpeed) {
   std::vector<slamnav::ground_truth_t> truth;
   std::vector<int64_t> odometry, scans;
   slamnav::sim_clock_t clock{};
-  node.subscribe<slamnav::ground_truth_t>(slamnav::channels::kGroundTruth,
-                                          [&](const slamnav::ground_truth_t& g) { truth.push_back(g); });
-  node.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry,
-                                            [&](const slamnav::wheel_odometry_t& m) { odometry.push_back(m.utime); });
-  node.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan,
-                                        [&](const slamnav::laser_scan_t& s) { scans.push_back(s.utime); });
-  node.subscribe<slamnav::sim_clock_t>(slamnav::channels::kSimClock, [&](const slamnav::sim_clock_t& c) { clock = c; });
+  node.subscribe<slamnav::ground_truth_t>(
+      slamnav::channels::kGroundTruth,
+      [&](const slamnav::ground_truth_t& g) { truth.push_back(g); });
+  node.subscribe<slamnav::wheel_odometry_t>(
+      slamnav::channels::kWheelOdometry,
+      [&](const slamnav::wheel_odometry_t& m) { odometry.push_back(m.utime); });
+  node.subscribe<slamnav::laser_scan_t>(
+      slamnav::channels::kLidarScan,
+      [&](const slamnav::laser_scan_t& s) { scans.push_back(s.utime); });
+  node.subscribe<slamnav::sim_clock_t>(slamnav::channels::kSimClock,
+                                       [&](const slamnav::sim_clock_t& c) { clock = c; });
   // In the office's south-west room, where a 1 m circle (plus the 0.3 m footprint) clears
   // the desks and walls.
   char pattern[] = "/tmp/slamnav-sim-svc-XXXXXX";
   const std::string scenario = std::string(mkdtemp(pattern)) + "/arc.yaml";
   std::ofstream(scenario) << "world: office\nstart: [2.0, 5.0, 0.0]\n";
-  slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--direct", "--config", scenario, "--speed", "10", "--duration", "30",
-                                      "--lcm-url", url, "--log-level", "warn"});
+  slamnav::testing::ChildProcess sim({SLAMNAV_SIM_BIN, "--direct", "--config", scenario, "--speed",
+                                      "10", "--duration", "30", "--lcm-url", url, "--log-level",
+                                      "warn"});
   // Command (0.2, 0.2) whenever the simulator's clock moves: a closed loop on its time.
   int64_t last_tick = 0;
   const int64_t deadline = slamnav::monotonic_us() + 20'000'000;
@@ -57,7 +62,8 @@ TEST(SimService, ClosedLoopArcAtTenTimesSpeed) {
   EXPECT_EQ(truth.back().collisions, 0);
   // From 4 s to 11 s simulated, the truth follows a circle of radius v/omega = 1 m.
   const auto at = [&](int64_t t) {
-    for (const auto& g : truth) if (g.utime >= t) return g;
+    for (const auto& g : truth)
+      if (g.utime >= t) return g;
     return truth.back();
   };
   const auto a = at(4'000'000), b = at(11'000'000);

@@ -78,7 +78,8 @@ TEST(Simulation, SameSeedSameRunOtherSeedOtherNoise) {
   EXPECT_EQ(a.scans.back().ranges, b.scans.back().ranges);
   c.seed = 2;
   const auto d = go(c);
-  EXPECT_DOUBLE_EQ(d.truth.back().pose.x, a.truth.back().pose.x) << "noise is in the sensors, not the motion";
+  EXPECT_DOUBLE_EQ(d.truth.back().pose.x, a.truth.back().pose.x)
+      << "noise is in the sensors, not the motion";
   EXPECT_NE(d.scans.back().ranges, a.scans.back().ranges);
 }
 

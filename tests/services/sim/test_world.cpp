@@ -40,15 +40,18 @@ TEST(World, GlassIsSeenOnlyNearNormalIncidence) {
   w.box(0, 0, 10, 10);
   w.segments.push_back({{5, 0}, {5, 10}, true});
   EXPECT_NEAR(*w.cast({2, 5}, 0.0, 25.0), 3.0, 1e-9);
-  EXPECT_NEAR(*w.cast({2, 5}, 0.6, 25.0), (10.0 - 5.0) / std::sin(0.6), 1e-9) << "through the glass";
+  EXPECT_NEAR(*w.cast({2, 5}, 0.6, 25.0), (10.0 - 5.0) / std::sin(0.6), 1e-9)
+      << "through the glass";
 }
 
 TEST(World, BuiltInWorldsAreClosedAndTheirSpansTrue) {
   for (const std::string name : {"office", "small_room", "corridor", "semi_closed"}) {
     const World w = builtin_world(name);
     // Closed: rays from the start in every direction hit something within 50 m.
-    for (double a = -M_PI; a < M_PI; a += 0.01) ASSERT_TRUE(w.cast(w.start.translation(), a, 50.0)) << name << " " << a;
-    EXPECT_GT(w.clearance(w.start.translation()), 0.3) << name << ": the start has room for the robot";
+    for (double a = -M_PI; a < M_PI; a += 0.01)
+      ASSERT_TRUE(w.cast(w.start.translation(), a, 50.0)) << name << " " << a;
+    EXPECT_GT(w.clearance(w.start.translation()), 0.3)
+        << name << ": the start has room for the robot";
     for (const auto& s : w.spans) {
       const auto fwd = w.cast(s.point, s.direction, 100.0);
       const auto back = w.cast(s.point, s.direction + M_PI, 100.0);
@@ -80,7 +83,8 @@ TEST(World, ALidarOnAWallsLineInADoorwaySeesTheJambNotAlongTheWall) {
 
 TEST(World, AMapServerMapIsAWorldToo) {
   // A 6 x 4 m room drawn on a 5 cm grid, saved and loaded back as a world.
-  slamnav::OccupancyMap map(slamnav::GridGeometry(0.05, {-0.5, -0.5}, 140, 100), slamnav::kCellFree);
+  slamnav::OccupancyMap map(slamnav::GridGeometry(0.05, {-0.5, -0.5}, 140, 100),
+                            slamnav::kCellFree);
   for (size_t i = 0; i < map.cells().size(); ++i) {
     const Eigen::Vector2d p = map.geometry().cell_center(map.geometry().cell_of_index(i));
     if (p.x() < 0.0 || p.x() > 6.0 || p.y() < 0.0 || p.y() > 4.0) map[i] = slamnav::kCellOccupied;

@@ -9,7 +9,8 @@ namespace slamnav {
 
 // `write` fills the temporary path it is given: beside `path`, with the same extension (writers
 // such as cv::imwrite go by it). Errors name the file.
-void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string& tmp)>& write);
 void write_text_atomically(const std::string& path, const std::string& text);
 
 }  // namespace slamnav

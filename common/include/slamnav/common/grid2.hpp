@@ -34,7 +34,8 @@ class GridGeometry {
   }
   // Row-major index; the cell must be inside.
   size_t index(const Cell& cell) const {
-    return static_cast<size_t>(cell.row) * static_cast<size_t>(width_) + static_cast<size_t>(cell.col);
+    return static_cast<size_t>(cell.row) * static_cast<size_t>(width_) +
+           static_cast<size_t>(cell.col);
   }
   Cell cell_of_index(size_t index) const {
     return {static_cast<int>(index % static_cast<size_t>(width_)),

@@ -9,7 +9,7 @@
 namespace slamnav {
 
 struct LaserScan {
-  int64_t utime = 0;           // first sample (us)
+  int64_t utime = 0;  // first sample (us)
   std::string sensor;
   float scan_duration = 0.0f;  // s
   float range_min = 0.0f;      // m

@@ -28,7 +28,8 @@ void write_log_event(lcm::LogFile& log, const std::string& channel, int64_t utim
   event.channel = channel;
   event.datalen = static_cast<int32_t>(buffer.size());
   event.data = buffer.data();
-  if (log.writeEvent(&event) != 0) throw std::runtime_error(log_name + ": cannot write the LCM log");
+  if (log.writeEvent(&event) != 0)
+    throw std::runtime_error(log_name + ": cannot write the LCM log");
 }
 
 }  // namespace slamnav

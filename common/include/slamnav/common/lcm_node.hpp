@@ -35,15 +35,15 @@ class LcmNode {
 
   template <class Msg>
   void subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
-    add_raw_subscription(channel, [this, channel, handler = std::move(handler)](
-                                      const lcm::ReceiveBuffer* rbuf) {
-      Msg msg;
-      if (!decode_exact(rbuf->data, rbuf->data_size, msg)) {
-        report_decode_error(channel, Msg::getTypeName(), rbuf->data_size);
-        return;
-      }
-      handler(msg);
-    });
+    add_raw_subscription(
+        channel, [this, channel, handler = std::move(handler)](const lcm::ReceiveBuffer* rbuf) {
+          Msg msg;
+          if (!decode_exact(rbuf->data, rbuf->data_size, msg)) {
+            report_decode_error(channel, Msg::getTypeName(), rbuf->data_size);
+            return;
+          }
+          handler(msg);
+        });
   }
 
   // Member-function handler: node.subscribe("LIDAR_SCAN", this, &Mapper::on_scan).

@@ -7,6 +7,8 @@
 namespace slamnav {
 
 double percentile(std::vector<double> values, double p);
-inline double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
+inline double median(std::vector<double> values) {
+  return percentile(std::move(values), 0.5);
+}
 
 }  // namespace slamnav

@@ -13,8 +13,8 @@
 //       return node.run();
 //     });
 //   }
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <functional>
@@ -58,8 +58,7 @@ C start_service(const std::string& name, const ServiceOptions& options) {
     std::printf("%s\n", config::to_yaml(config).c_str());
     throw CleanExit{0};
   }
-  spdlog::info("config ({}):\n{}",
-               options.config_path.empty() ? "defaults" : options.config_path,
+  spdlog::info("config ({}):\n{}", options.config_path.empty() ? "defaults" : options.config_path,
                config::to_yaml(config));
   return config;
 }
