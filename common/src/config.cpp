@@ -10,10 +10,14 @@ Check<std::string> one_of(std::vector<std::string> allowed) {
     for (const auto& a : allowed) {
       if (v == a) return std::string{};
     }
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    return "must be one of: " + list;
+    return "must be one of: " + join(allowed);
   };
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
 }
 
 namespace detail {

@@ -53,6 +53,9 @@ struct MapConfig {
   }
 };
 
+// The scan matchers by name, as make_matcher builds them (point_to_line_icp.cpp).
+const std::vector<std::string>& matcher_names();
+
 struct MatchConfig {
   std::string matcher =
       "icp";  // "icp" (ours: point-to-line, grid-indexed) or "icp-pcl" (reference)
@@ -72,7 +75,7 @@ struct MatchConfig {
   int min_points = 30;            // fewer usable points: a poor match
   template <class V>
   void visit(V& v) {
-    v("matcher", matcher, config::one_of({"icp", "icp-pcl"}));
+    v("matcher", matcher, config::one_of(matcher_names()));
     v("max_iterations", max_iterations, config::in_range(1, 1000));
     v("max_correspondence", max_correspondence, config::in_range(0.01, 5.0));
     v("min_correspondence", min_correspondence, config::in_range(0.01, 5.0));

@@ -2,6 +2,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <stdexcept>
 
 #include "scan_matcher.hpp"
@@ -106,10 +108,36 @@ MatchResult PointToLineIcp::match(const ScanMap& map, const std::vector<Eigen::V
   return result;
 }
 
+namespace {
+
+using MatcherFactory = std::function<std::unique_ptr<ScanMatcher>(const MatchConfig&)>;
+
+const std::map<std::string, MatcherFactory>& matcher_factories() {
+  static const std::map<std::string, MatcherFactory> factories = {
+      {"icp", [](const MatchConfig& c) { return std::make_unique<PointToLineIcp>(c); }},
+      {"icp-pcl", make_pcl_icp},
+  };
+  return factories;
+}
+
+}  // namespace
+
+const std::vector<std::string>& matcher_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, factory] : matcher_factories()) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
 std::unique_ptr<ScanMatcher> make_matcher(const MatchConfig& config) {
-  if (config.matcher == "icp") return std::make_unique<PointToLineIcp>(config);
-  if (config.matcher == "icp-pcl") return make_pcl_icp(config);
-  throw std::invalid_argument("matcher '" + config.matcher + "' is not known (icp, icp-pcl)");
+  const auto it = matcher_factories().find(config.matcher);
+  if (it == matcher_factories().end()) {
+    throw std::invalid_argument("matcher '" + config.matcher + "' is not known (known matchers: " +
+                                config::join(matcher_names()) + ")");
+  }
+  return it->second(config);
 }
 
 }  // namespace slamnav::mapper

@@ -8,3 +8,4 @@ slamnav_add_executable(slamnav-planner main.cpp)
 target_link_libraries(slamnav-planner PRIVATE slamnav_planner)
 
 slamnav_add_executable(slamnav-nav nav_main.cpp)
+target_link_libraries(slamnav-nav PRIVATE slamnav_planner)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <queue>
 #include <stdexcept>
 
@@ -259,13 +261,38 @@ class AStar : public Planner {
 std::unique_ptr<Planner> make_rrt_star(const PlannerConfig& config);
 std::unique_ptr<Planner> make_phi_star(const PlannerConfig& config);
 
+namespace {
+
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerConfig&)>;
+
+const std::map<std::string, PlannerFactory>& planner_factories() {
+  static const std::map<std::string, PlannerFactory> factories = {
+      {"astar", [](const PlannerConfig& c) { return std::make_unique<AStar>(c, false); }},
+      {"astar_plus", [](const PlannerConfig& c) { return std::make_unique<AStar>(c, true); }},
+      {"rrt_star", make_rrt_star},
+      {"phi_star", make_phi_star},
+  };
+  return factories;
+}
+
+}  // namespace
+
+const std::vector<std::string>& planner_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, factory] : planner_factories()) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
 std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerConfig& config) {
-  if (name == "astar") return std::make_unique<AStar>(config, false);
-  if (name == "astar_plus") return std::make_unique<AStar>(config, true);
-  if (name == "rrt_star") return make_rrt_star(config);
-  if (name == "phi_star") return make_phi_star(config);
-  throw std::invalid_argument("planner '" + name +
-                              "' is not known (astar, astar_plus, rrt_star, phi_star)");
+  const auto it = planner_factories().find(name);
+  if (it == planner_factories().end()) {
+    throw std::invalid_argument("planner '" + name + "' is not known (known planners: " +
+                                config::join(planner_names()) + ")");
+  }
+  return it->second(config);
 }
 
 }  // namespace slamnav::planner

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "planner_config.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/process_stats.hpp"
@@ -45,9 +46,11 @@ int main(int argc, char** argv) {
     auto* explore =
         app.add_subcommand("explore", "explore the area until the map is complete, then return");
     explore
-        ->add_option("--strategy", strategy,
-                     "frontier or outside (default: the planner's navigator.exploration)")
-        ->check(CLI::IsMember({"frontier", "outside"}));
+        ->add_option(
+            "--strategy", strategy,
+            "one of: " + slamnav::config::join(slamnav::planner::exploration_strategy_names()) +
+                " (default: the planner's navigator.exploration)")
+        ->check(CLI::IsMember(slamnav::planner::exploration_strategy_names()));
     auto* go = app.add_subcommand("go", "drive to a goal in the map frame");
     go->add_option("goal", goal, "x y [theta]")->required()->expected(2, 3);
     auto* follow = app.add_subcommand("follow", "follow a fixed waypoint list");

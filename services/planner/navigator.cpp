@@ -53,11 +53,23 @@ void Navigator::set(Stage stage, const std::string& why) {
   status_.detail = why;
 }
 
+const std::map<std::string, std::string>& exploration_strategies() {
+  static const std::map<std::string, std::string> strategies = {
+      {"frontier", "nearest frontier first"},
+      {"outside", "a goal outside the known map"},
+  };
+  return strategies;
+}
+
+std::vector<std::string> exploration_strategy_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, what] : exploration_strategies()) names.push_back(name);
+  return names;
+}
+
 void Navigator::explore(int64_t utime, const std::string& strategy) {
-  if (strategy == "frontier" || strategy == "outside") config_.exploration = strategy;
-  begin(Stage::kExploring, utime,
-        config_.exploration == "frontier" ? "exploring: nearest frontier first"
-                                          : "exploring: a goal outside the known map");
+  if (exploration_strategies().count(strategy)) config_.exploration = strategy;
+  begin(Stage::kExploring, utime, "exploring: " + exploration_strategies().at(config_.exploration));
   start_.reset();
   given_up_.clear();
 }

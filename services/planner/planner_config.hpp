@@ -1,10 +1,19 @@
 #pragma once
 // Settings of the planner service (thesis 3.7); docs/planner.md explains each.
+#include <map>
 #include <string>
+#include <vector>
 
 #include "slamnav/common/config.hpp"
 
 namespace slamnav::planner {
+
+// The planners by name, as make_planner builds them (grid_planner.cpp): the config check, the
+// help text and the "not known" error all read this one list.
+const std::vector<std::string>& planner_names();
+// How exploring picks its goals, by name, each with what it does (navigator.cpp).
+const std::map<std::string, std::string>& exploration_strategies();
+std::vector<std::string> exploration_strategy_names();
 
 struct PlannerConfig {
   std::string planner = "astar_plus";  // astar, astar_plus, rrt_star, phi_star
@@ -29,7 +38,7 @@ struct PlannerConfig {
   int seed = 1;
   template <class V>
   void visit(V& v) {
-    v("planner", planner, config::one_of({"astar", "astar_plus", "rrt_star", "phi_star"}));
+    v("planner", planner, config::one_of(planner_names()));
     v("cost_size", cost_size, [](const int& n) {
       return n >= 3 && n % 2 == 1 ? std::string{} : std::string("must be odd and >= 3");
     });
@@ -61,7 +70,7 @@ struct NavigatorConfig {
   double stuck_distance = 0.2;  // m
   template <class V>
   void visit(V& v) {
-    v("exploration", exploration, config::one_of({"frontier", "outside"}));
+    v("exploration", exploration, config::one_of(exploration_strategy_names()));
     v("check_distance", check_distance, config::in_range(0.1, 100.0));
     v("goal_tolerance", goal_tolerance, config::in_range(0.01, 10.0));
     v("replan_period", replan_period, config::in_range(0.01, 60.0));

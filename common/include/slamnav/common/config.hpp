@@ -65,6 +65,8 @@ Check<T> in_range(T lo, T hi) {
   };
 }
 Check<std::string> one_of(std::vector<std::string> allowed);
+// "a, b, c": the known names of a registry in its messages and help texts.
+std::string join(const std::vector<std::string>& names);
 
 namespace detail {
 std::string mark_prefix(const std::string& file, const YAML::Node& node);
