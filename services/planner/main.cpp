@@ -117,10 +117,9 @@ class PlannerService {
     slamnav::path_t m{};
     m.utime = utime;
     m.planner = config_.planner.planner;
-    m.status = p.found
-                   ? slamnav::path_t::STATUS_OK
-                   : (p.points.empty() && p.planning_time == 0.0 ? slamnav::path_t::STATUS_CLEARED
-                                                                 : slamnav::path_t::STATUS_NO_PATH);
+    m.status = p.found     ? slamnav::path_t::STATUS_OK
+               : p.cleared ? slamnav::path_t::STATUS_CLEARED
+                           : slamnav::path_t::STATUS_NO_PATH;
     m.goal_x = p.goal.x();
     m.goal_y = p.goal.y();
     m.planning_time = static_cast<float>(p.planning_time);

@@ -27,6 +27,16 @@ const char* to_string(Stage s) {
   return "?";
 }
 
+namespace {
+
+PlannedPath cleared_path() {
+  PlannedPath p;
+  p.cleared = true;
+  return p;
+}
+
+}  // namespace
+
 Navigator::Navigator(const PlannerConfig& planner, const NavigatorConfig& config)
     : planner_config_(planner),
       config_(config),
@@ -110,7 +120,7 @@ std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) 
   new_command_ = false;
   auto out = check(utime);
   if (!out && was_new && status_.stage == Stage::kIdle)
-    return PlannedPath{};  // stop: clear the path
+    return cleared_path();  // stop: clear the path
   return out;
 }
 
@@ -145,7 +155,7 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
         set(Stage::kDone, "exploration complete and back at the start");
         path_.clear();
         goal_.reset();
-        return PlannedPath{};
+        return cleared_path();
       }
       if (path_ahead_blocked()) {
         ++status_.replans;
@@ -161,7 +171,7 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
         if (next_waypoint_ >= waypoints_.size()) {
           set(Stage::kFailed, "stuck short of the goal");
           path_.clear();
-          return PlannedPath{};
+          return cleared_path();
         }
         return plan_to(waypoints_[next_waypoint_]);
       }
@@ -174,7 +184,7 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
           set(Stage::kIdle, goal_ ? "goal reached" : "nothing to do");
           goal_.reset();
           path_.clear();
-          return PlannedPath{};
+          return cleared_path();
         }
         return plan_to(waypoints_[next_waypoint_]);
       }

@@ -33,6 +33,7 @@ struct PlannedPath {
   std::vector<Eigen::Vector2d> points;  // empty: stop
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   bool found = false;
+  bool cleared = false;        // a stop, not a failed plan: the robot is to hold with no path
   double planning_time = 0.0;  // s of CPU
   double length = 0.0;
 };

@@ -355,6 +355,23 @@ TEST_F(NavigatorDownACorridor, ChecksTheTwoMetresAheadOfTheRobotNotOfThePathsSta
   EXPECT_GT(again->points[1].y(), 1.0) << "round the wall's open end";
 }
 
+TEST_F(NavigatorDownACorridor, AStopClearsThePathAndAnUnreachableGoalFailsIt) {
+  const Pose2 robot(0.5, 1.0, 0.0);
+  nav.stop(1'000'000);
+  const auto stopped = nav.on_pose(1'100'000, robot);
+  ASSERT_TRUE(stopped);
+  EXPECT_TRUE(stopped->cleared);
+  EXPECT_FALSE(stopped->found);
+  // A goal walled in: a plan was made and found nothing, which is not a stop.
+  for (int r = 0; r < 40; ++r) map.at({150, r}) = kCellOccupied;
+  nav.on_map(map);
+  nav.go_to(2'000'000, {9.5, 1.0});
+  const auto failed = nav.on_pose(2'100'000, robot);
+  ASSERT_TRUE(failed);
+  EXPECT_FALSE(failed->found);
+  EXPECT_FALSE(failed->cleared);
+}
+
 TEST(Navigator, ACommandBeforeTheFirstMapPlansOnThePoseAfterIt) {
   PlannerConfig pc;
   NavigatorConfig nc;
