@@ -114,9 +114,7 @@ const std::map<std::string, MethodFactory>& offline_methods() {
 }
 
 std::string offline_method_names() {
-  std::string known;
-  for (const auto& [n, f] : offline_methods()) known += (known.empty() ? "" : ", ") + n;
-  return known;
+  return config::join(config::names_of(offline_methods()));
 }
 
 std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name,

@@ -1,8 +1,9 @@
 // Logs of robots with wheel encoders and a LIDAR, one line per scan:
 //  - SLAMbot (Dagu Rover 5 + RPLIDAR A1): left_ticks right_ticks t_ms, 360 ranges in mm, one
 //    per degree (clockwise, as the RPLIDAR measures), 0 = no return, valid 100-6000 mm.
-//    1000/3 ticks per wheel turn, 58.2 mm wheels, 190 mm tread separation. Its microcontroller
-//    sends 16-bit counters that wrap: ticks as signed, the millisecond clock as unsigned.
+//    1000/3 ticks per wheel turn, 58.2 mm wheels (turns: see kSlambotTurnTrack). Its
+//    microcontroller sends 16-bit counters that wrap: ticks as signed, the millisecond clock as
+//    unsigned.
 //  - BreezySLAM (Hokuyo URG-04LX): t_us, a field, left_ticks right_ticks, 20 more fields,
 //    then 682 ranges in mm over 240 degrees counter-clockwise, max 4000 mm (BreezySLAM's own
 //    reader drops the line's last field, so 683 values follow and the last is not a range).
@@ -134,8 +135,8 @@ bool far_apart(const SlambotRecord& a, const SlambotRecord& b) {
          std::abs(step16(a.t_ms, b.t_ms)) > 10'000;
 }
 
-// The logs hold single corrupt lines whose counters jump away and straight back (the 30 m log
-// twice): a line far from both neighbours while they are close to each other is skipped.
+// The logs hold single corrupt lines whose counters jump away and straight back (four in the
+// 30 m log): a line far from both neighbours while they are close to each other is skipped.
 std::vector<SlambotRecord> without_glitches(std::vector<SlambotRecord> records, Dataset& d) {
   std::vector<SlambotRecord> kept;
   for (size_t i = 0; i < records.size(); ++i) {

@@ -98,9 +98,8 @@ std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& 
                         std::abs(wrap_angle(step.theta)) <= config_.max_odometry_turn_rate * dt;
   if (!possible) {
     spdlog::warn(
-        "odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible (limits {} m/s, {} "
-        "rad/s): "
-        "matching from the last pose",
+        "odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible "
+        "(limits {} m/s, {} rad/s): matching from the last pose",
         distance, step.theta, static_cast<double>(dt_us) * 1e-6, config_.max_odometry_speed,
         config_.max_odometry_turn_rate);
     return std::nullopt;

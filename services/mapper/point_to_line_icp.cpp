@@ -123,11 +123,7 @@ const std::map<std::string, MatcherFactory>& matcher_factories() {
 }  // namespace
 
 const std::vector<std::string>& matcher_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& [name, factory] : matcher_factories()) n.push_back(name);
-    return n;
-  }();
+  static const std::vector<std::string> names = config::names_of(matcher_factories());
   return names;
 }
 

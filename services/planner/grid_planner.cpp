@@ -278,11 +278,7 @@ const std::map<std::string, PlannerFactory>& planner_factories() {
 }  // namespace
 
 const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& [name, factory] : planner_factories()) n.push_back(name);
-    return n;
-  }();
+  static const std::vector<std::string> names = config::names_of(planner_factories());
   return names;
 }
 

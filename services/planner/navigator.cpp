@@ -72,9 +72,7 @@ const std::map<std::string, std::string>& exploration_strategies() {
 }
 
 std::vector<std::string> exploration_strategy_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, what] : exploration_strategies()) names.push_back(name);
-  return names;
+  return config::names_of(exploration_strategies());
 }
 
 void Navigator::explore(int64_t utime, const std::string& strategy) {

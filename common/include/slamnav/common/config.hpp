@@ -67,6 +67,13 @@ Check<T> in_range(T lo, T hi) {
 Check<std::string> one_of(std::vector<std::string> allowed);
 // "a, b, c": the known names of a registry in its messages and help texts.
 std::string join(const std::vector<std::string>& names);
+// The names of a registry (a map keyed by name), in its order.
+template <class Registry>
+std::vector<std::string> names_of(const Registry& registry) {
+  std::vector<std::string> names;
+  for (const auto& entry : registry) names.push_back(entry.first);
+  return names;
+}
 
 namespace detail {
 std::string mark_prefix(const std::string& file, const YAML::Node& node);
