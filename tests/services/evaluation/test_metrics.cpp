@@ -138,6 +138,117 @@ TEST(Metrics, MakeRelationsIsSeededAndWindowed) {
   EXPECT_NE(c.back().t1 * 7 + c.back().t2, a.back().t1 * 7 + a.back().t2);
 }
 
+namespace {
+// Odometry then a scan every 0.1 s, driving `step` each time.
+Dataset drive(int n, const Pose2& step) {
+  Dataset d;
+  Pose2 p;
+  for (int i = 0; i < n; ++i) {
+    Event o;
+    o.kind = Event::Kind::kOdometry;
+    o.utime = i * 100'000LL;
+    o.odometry.pose = p;
+    d.events.push_back(o);
+    Event s;
+    s.kind = Event::Kind::kScan;
+    s.utime = o.utime + 1;
+    d.events.push_back(s);
+    p = p * step;
+  }
+  return d;
+}
+std::vector<Pose2> odometry_of(const Dataset& d) {
+  std::vector<Pose2> out;
+  for (const auto& e : d.events)
+    if (e.kind == Event::Kind::kOdometry) out.push_back(e.odometry.pose);
+  return out;
+}
+OdometryNoise realistic_only(double wheel_error, double base_error, double stalls) {
+  OdometryNoise n;
+  n.enabled = true;
+  n.profile = "realistic";
+  n.trans_per_m = n.trans_per_rad = n.rot_per_rad = n.rot_per_m = 0.0;
+  n.slips_per_m = 0.0;
+  n.wheel_radius_error = wheel_error;
+  n.wheelbase_error = base_error;
+  n.stalls_per_scan = stalls;
+  return n;
+}
+}  // namespace
+
+TEST(OdometryNoise, RealisticWithNoErrorsIsTheTrueMotion) {
+  const Dataset d = drive(300, Pose2(0.05, 0.0, 0.03));
+  Dataset a = d;
+  add_odometry_noise(a, realistic_only(0.0, 0.0, 0.0));
+  const auto truth = odometry_of(d), got = odometry_of(a);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    EXPECT_NEAR(got[i].x, truth[i].x, 1e-9) << i;
+    EXPECT_NEAR(got[i].theta, truth[i].theta, 1e-9) << i;
+  }
+}
+
+TEST(OdometryNoise, UnequalWheelsCurveAStraightDriveSteadily) {
+  const Dataset d = drive(401, Pose2(0.05, 0.0, 0.0));  // 20 m straight
+  Dataset a = d;
+  add_odometry_noise(a, realistic_only(0.01, 0.0, 0.0));
+  const auto got = odometry_of(a);
+  const double at_10m = got[200].theta, at_20m = got[400].theta;
+  EXPECT_GT(std::abs(at_20m), 1e-3) << "a radius difference bends the path";
+  EXPECT_NEAR(at_20m, 2.0 * at_10m, 1e-9) << "by the same angle every metre: a bias";
+}
+
+TEST(OdometryNoise, AWheelbaseErrorScalesEveryTurn) {
+  const Dataset d = drive(200, Pose2(0.0, 0.0, 0.05));  // turning on the spot, 10 rad
+  Dataset a = d;
+  add_odometry_noise(a, realistic_only(0.0, 0.05, 0.0));
+  const auto got = odometry_of(a);
+  const double ratio = between(got[0], got[1]).theta / 0.05;
+  EXPECT_GT(std::abs(ratio - 1.0), 1e-3);
+  for (size_t i = 2; i < got.size(); ++i)
+    EXPECT_NEAR(between(got[i - 1], got[i]).theta / 0.05, ratio, 1e-9) << i;
+}
+
+TEST(OdometryNoise, StallsHoldTheOdometryThenCatchUpWithTheWholeMotion) {
+  const Dataset d = drive(2000, Pose2(0.02, 0.0, 0.01));
+  Dataset a = d;
+  add_odometry_noise(a, realistic_only(0.0, 0.0, 0.05));
+  const auto truth = odometry_of(d), got = odometry_of(a);
+  int stalls = 0, longest = 0, run = 0;
+  for (size_t i = 1; i < got.size(); ++i) {
+    const bool held = got[i].x == got[i - 1].x && got[i].theta == got[i - 1].theta;
+    if (held) {
+      ++run;
+      continue;
+    }
+    if (run > 0) {
+      ++stalls;
+      EXPECT_NEAR(got[i].theta, truth[i].theta, 1e-9) << "the catch-up step holds the whole turn";
+    }
+    longest = std::max(longest, run);
+    run = 0;
+  }
+  EXPECT_GT(stalls, 20);
+  EXPECT_GE(longest, 2);
+  EXPECT_LE(longest, 5);
+}
+
+TEST(OdometryNoise, TheMildProfileIgnoresTheRealisticSettings) {
+  const Dataset d = drive(300, Pose2(0.05, 0.0, 0.03));
+  OdometryNoise mild;
+  mild.enabled = true;
+  OdometryNoise changed = mild;
+  changed.wheelbase_error = 0.3;
+  changed.stalls_per_scan = 0.5;
+  Dataset a = d, b = d;
+  add_odometry_noise(a, mild);
+  add_odometry_noise(b, changed);
+  EXPECT_DOUBLE_EQ(odometry_of(a).back().x, odometry_of(b).back().x);
+  changed.profile = "realistic";
+  Dataset c = d;
+  add_odometry_noise(c, changed);
+  EXPECT_NE(odometry_of(a).back().x, odometry_of(c).back().x);
+}
+
 TEST(OdometryNoise, SeededDriftThatGrowsWithDistance) {
   Dataset d;
   Pose2 p;
