@@ -1,5 +1,6 @@
 find_package(PCL REQUIRED COMPONENTS common registration kdtree search filters)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(Ceres REQUIRED)
 
 # The ICP mapper's algorithms (no LCM): the service, the offline runner and the benches link it.
 add_library(slamnav_mapper
@@ -10,12 +11,13 @@ add_library(slamnav_mapper
   correlative_search.cpp
   pcl_icp.cpp
   prefilter.cpp
+  graph_optimizer.cpp
   mapper.cpp)
 slamnav_set_warnings(slamnav_mapper)
 target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(slamnav_mapper SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(slamnav_mapper PUBLIC slamnav::core slamnav::map_io
-  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc)
+  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc Ceres::ceres)
 # GCC 12 reports -Warray-bounds inside Eigen's SSE code as PCL instantiates it (not our code).
 set_source_files_properties(pcl_icp.cpp prefilter.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds;-Wno-stringop-overread")
 
