@@ -12,6 +12,7 @@ add_library(slamnav_mapper
   pcl_icp.cpp
   prefilter.cpp
   graph_optimizer.cpp
+  loop_search.cpp
   mapper.cpp)
 slamnav_set_warnings(slamnav_mapper)
 target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -110,8 +110,12 @@ void expect_same_optimum(const std::string& file) {
 
 }  // namespace
 
-TEST(GraphOptimizer, IntelReachesTheGaussNewtonOptimum) { expect_same_optimum("intel.g2o.gz"); }
-TEST(GraphOptimizer, MitReachesTheGaussNewtonOptimum) { expect_same_optimum("MIT.g2o.gz"); }
+TEST(GraphOptimizer, IntelReachesTheGaussNewtonOptimum) {
+  expect_same_optimum("intel.g2o.gz");
+}
+TEST(GraphOptimizer, MitReachesTheGaussNewtonOptimum) {
+  expect_same_optimum("MIT.g2o.gz");
+}
 TEST(GraphOptimizer, ManhattanFromOdometryReachesTheGaussNewtonOptimum) {
   expect_same_optimum("manhattan.g2o.gz");
 }
