@@ -3,6 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "graph_mapper.hpp"
 #include "landmark_tracker.hpp"
 #include "mapper.hpp"
 
@@ -34,6 +35,37 @@ class MapperMethod : public OfflineMethod {
 
  private:
   mapper::Mapper mapper_;
+  Pose2 pose_;
+};
+
+// The graph mapper: the same front end, submaps, loop closure and a pose graph. Its trajectory
+// is every scan's pose after the last optimisation.
+class GraphMethod : public OfflineMethod {
+ public:
+  explicit GraphMethod(const mapper::MapperConfig& config) : mapper_(config) {}
+  void on_odometry(int64_t utime, const OdometryReading& odometry) override {
+    mapper_.on_odometry(utime, odometry.pose);
+  }
+  Pose2 on_scan(const LaserScan& scan) override { return pose_ = mapper_.on_scan(scan).pose; }
+  Pose2 on_landmarks(int64_t, const std::vector<LandmarkObservation>&) override { return pose_; }
+  std::optional<std::vector<Pose2>> finish() override {
+    mapper_.finish();
+    return mapper_.scan_poses();
+  }
+  void write_outputs(const std::string& dir) const override { mapper_.save(dir); }
+  std::map<std::string, long> counts() const override {
+    auto c = mapper::to_map(mapper_.counts());
+    const auto& g = mapper_.graph_counts();
+    c["submaps"] = g.submaps;
+    c["loop_searches"] = g.loop_searches;
+    c["loops_found"] = g.loops_found;
+    c["loops_dropped"] = g.loops_dropped;
+    c["optimisations"] = g.optimisations;
+    return c;
+  }
+
+ private:
+  mapper::GraphMapper mapper_;
   Pose2 pose_;
 };
 
@@ -106,6 +138,8 @@ const std::map<std::string, MethodFactory>& offline_methods() {
       {"odometry", [](const OfflineConfig&) { return std::make_unique<OdometryMethod>(); }},
       {"icp", mapper_with("icp")},
       {"icp-pcl", mapper_with("icp-pcl")},
+      {"graph",
+       [](const OfflineConfig& config) { return std::make_unique<GraphMethod>(config.mapper); }},
       {"fastslam1", landmarks_with("fastslam1")},
       {"fastslam2", landmarks_with("fastslam2")},
       {"simpleslam", landmarks_with("simpleslam")},

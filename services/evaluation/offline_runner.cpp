@@ -42,6 +42,12 @@ RunResult run_offline(const Dataset& dataset, OfflineMethod& method,
       next_progress += 2'000'000;
     }
   }
+  if (const auto corrected = method.finish()) {
+    if (corrected->size() != result.trajectory.size())
+      throw std::logic_error("the method corrected " + std::to_string(corrected->size()) +
+                             " poses of " + std::to_string(result.trajectory.size()));
+    for (size_t i = 0; i < corrected->size(); ++i) result.trajectory[i].pose = (*corrected)[i];
+  }
   result.wall_s = static_cast<double>(monotonic_us() - start) / 1e6;
   result.counts = method.counts();
   return result;

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ class OfflineMethod {
                              const std::vector<LandmarkObservation>& observations) = 0;
   // Writes method-specific outputs (map.png + map.yaml, landmarks.txt) into `dir`.
   virtual void write_outputs(const std::string& dir) const { (void)dir; }
+  // Called once after the last event. A method that corrects past poses (a graph re-optimised
+  // after a loop) returns every scan's pose as it finally stands; nullopt keeps the poses it
+  // returned scan by scan.
+  virtual std::optional<std::vector<Pose2>> finish() { return std::nullopt; }
   // How the run went, by name (the mapper: matched, recovered, poor, lost scans ...); empty
   // for methods that judge nothing.
   virtual std::map<std::string, long> counts() const { return {}; }

@@ -13,6 +13,7 @@ add_library(slamnav_mapper
   prefilter.cpp
   graph_optimizer.cpp
   loop_search.cpp
+  graph_mapper.cpp
   mapper.cpp)
 slamnav_set_warnings(slamnav_mapper)
 target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,8 +3,8 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Cholesky>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 

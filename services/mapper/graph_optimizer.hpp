@@ -22,7 +22,7 @@ struct GraphConstraint {
 
 struct PoseGraphOptions {
   int max_iterations = 50;
-  double huber_scale = 1.0;  // whitened residual norm (sigmas) where Huber turns linear
+  double huber_scale = 3.0;  // whitened residual norm (sigmas) where Huber turns linear
   int threads = 1;
   double outlier_chi2 = 16.27;  // chi-square, 3 dof, 99.9 %: a robust constraint beyond is dropped
   int outlier_rounds = 3;       // solve, drop, solve again at most this often

@@ -104,8 +104,8 @@ void SubmapSearchGrid::descend(const std::vector<Rotated>& rotated, const Candid
     for (int ox : {0, s}) {
       if (c.dx + ox > window_cells || c.dy + oy > window_cells) continue;
       Candidate child{c.rotation, c.dx + ox, c.dy + oy, c.level - 1, 0.0};
-      child.bound = bound(rotated[static_cast<size_t>(c.rotation)], child.dx, child.dy,
-                          child.level);
+      child.bound =
+          bound(rotated[static_cast<size_t>(c.rotation)], child.dx, child.dy, child.level);
       children.push_back(child);
     }
   }

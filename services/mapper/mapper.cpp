@@ -48,6 +48,11 @@ Mapper::Mapper(const MapperConfig& config, ScanMap map, const Pose2& map_from_od
       odometry_(config.odometry_buffer),
       map_from_odom_(map_from_odom) {}
 
+ScanMap Mapper::swap_map(ScanMap map) {
+  std::swap(map, map_);
+  return map;
+}
+
 void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
   odometry_.push(utime, odometry_pose);
 }
@@ -214,14 +219,18 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
   return u;
 }
 
-void Mapper::save(const std::string& dir) const {
+void save_map_folder(const std::string& dir, const ScanMap& map, const Pose2& map_from_odom) {
   std::filesystem::create_directories(dir);
-  map_.save_raw(dir + "/map.cells");
-  write_text_atomically(dir + "/map_from_odom.txt",
-                        std::to_string(map_from_odom_.x) + " " + std::to_string(map_from_odom_.y) +
-                            " " + std::to_string(map_from_odom_.theta) + "\n");
-  save_map(map_.visual_map(), dir + "/visual");
-  save_map(map_.pathing_map(), dir + "/pathing");
+  map.save_raw(dir + "/map.cells");
+  write_text_atomically(dir + "/map_from_odom.txt", std::to_string(map_from_odom.x) + " " +
+                                                        std::to_string(map_from_odom.y) + " " +
+                                                        std::to_string(map_from_odom.theta) + "\n");
+  save_map(map.visual_map(), dir + "/visual");
+  save_map(map.pathing_map(), dir + "/pathing");
+}
+
+void Mapper::save(const std::string& dir) const {
+  save_map_folder(dir, map_, map_from_odom_);
 }
 
 bool Mapper::has_saved_map(const std::string& dir) {

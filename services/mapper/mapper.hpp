@@ -55,6 +55,9 @@ class Mapper {
   ScanUpdate on_scan(const LaserScan& scan);
 
   const ScanMap& map() const { return map_; }
+  // Matches from now on against `map` (a submap in the same frame) and hands back the map it
+  // matched against until now; the pose and odometry state go on unchanged.
+  ScanMap swap_map(ScanMap map);
   const MapperConfig& config() const { return config_; }
   const TrackingCounts& counts() const { return counts_; }
   // map_T_odom after the last scan: where the odometry frame lies in the map.
@@ -90,5 +93,8 @@ class Mapper {
 };
 
 const char* to_string(TrackingStatus status);
+
+// Writes a map folder as Mapper::save describes it.
+void save_map_folder(const std::string& dir, const ScanMap& map, const Pose2& map_from_odom);
 
 }  // namespace slamnav::mapper

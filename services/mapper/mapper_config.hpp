@@ -123,11 +123,70 @@ struct PrefilterConfig {
   }
 };
 
+// The graph mapper (--method graph): submaps, loop closure, pose-graph optimisation
+// (docs/mapper.md, "Submaps and loop closure").
+struct GraphConfig {
+  int submap_scans = 40;  // scans inserted into each submap; the next one starts at half of it
+  int loop_every = 1;     // search every n-th scan for loops
+  double loop_search_radius = 10.0;  // m, finished submaps whose centre is nearer are searched
+  // The search window grows with the path driven since the last loop closure (or since the
+  // submap was finished, when that is shorter): min + per_m * path, at most max.
+  double loop_window_xy = 0.5;  // m, half-width at no path
+  double loop_window_xy_per_m = 0.05;
+  double loop_window_xy_max = 3.0;
+  double loop_window_theta = 0.15;  // rad
+  double loop_window_theta_per_m = 0.01;
+  double loop_window_theta_max = 0.6;
+  int loop_levels = 7;               // branch-and-bound grid levels (the coarsest 2^6 cells)
+  double loop_score_sigma = 0.05;    // m, the search grid's score falls off over this
+  int loop_points = 200;             // scan points the search scores
+  double loop_min_score = 0.6;       // mean point score a candidate needs
+  double loop_min_overlap = 0.6;     // inlier share of the scan after ICP refinement
+  double loop_max_refinement = 0.3;  // m, ICP moving the found pose further rejects it
+  // Constraint uncertainties (1 sigma): a scan matched into its submap, a scan that was not
+  // (the odometry prior stood), and a loop closure.
+  double match_sigma_xy = 0.02;     // m
+  double match_sigma_theta = 0.01;  // rad
+  double poor_sigma_xy = 0.3;
+  double poor_sigma_theta = 0.1;
+  double loop_sigma_xy = 0.05;
+  double loop_sigma_theta = 0.02;
+  double huber_scale = 3.0;  // sigmas: a loop constraint pulls linearly beyond (Huber)
+  int optimise_every = 10;   // scans between optimisations while new loops wait
+  template <class V>
+  void visit(V& v) {
+    v("submap_scans", submap_scans, config::in_range(2, 100000));
+    v("loop_every", loop_every, config::in_range(1, 100000));
+    v("loop_search_radius", loop_search_radius, config::in_range(0.0, 1000.0));
+    v("loop_window_xy", loop_window_xy, config::in_range(0.0, 100.0));
+    v("loop_window_xy_per_m", loop_window_xy_per_m, config::in_range(0.0, 10.0));
+    v("loop_window_xy_max", loop_window_xy_max, config::in_range(0.0, 100.0));
+    v("loop_window_theta", loop_window_theta, config::in_range(0.0, 3.2));
+    v("loop_window_theta_per_m", loop_window_theta_per_m, config::in_range(0.0, 1.0));
+    v("loop_window_theta_max", loop_window_theta_max, config::in_range(0.0, 3.2));
+    v("loop_levels", loop_levels, config::in_range(1, 12));
+    v("loop_score_sigma", loop_score_sigma, config::in_range(0.001, 1.0));
+    v("loop_points", loop_points, config::in_range(10, 100000));
+    v("loop_min_score", loop_min_score, config::in_range(0.0, 1.0));
+    v("loop_min_overlap", loop_min_overlap, config::in_range(0.0, 1.0));
+    v("loop_max_refinement", loop_max_refinement, config::in_range(0.0, 10.0));
+    v("match_sigma_xy", match_sigma_xy, config::in_range(1e-6, 100.0));
+    v("match_sigma_theta", match_sigma_theta, config::in_range(1e-6, 10.0));
+    v("poor_sigma_xy", poor_sigma_xy, config::in_range(1e-6, 100.0));
+    v("poor_sigma_theta", poor_sigma_theta, config::in_range(1e-6, 10.0));
+    v("loop_sigma_xy", loop_sigma_xy, config::in_range(1e-6, 100.0));
+    v("loop_sigma_theta", loop_sigma_theta, config::in_range(1e-6, 10.0));
+    v("huber_scale", huber_scale, config::in_range(0.01, 100.0));
+    v("optimise_every", optimise_every, config::in_range(1, 100000));
+  }
+};
+
 struct MapperConfig {
   MapConfig map;
   MatchConfig match;
   RecoveryConfig recovery;
   PrefilterConfig prefilter;
+  GraphConfig graph;             // the graph mapper only
   int lost_after = 5;            // poor matches in a row before the status is lost
   bool update_map = true;        // false: localise in a loaded map without changing it
   bool deskew = true;            // move each sample to the scan's start time with odometry
@@ -154,6 +213,7 @@ struct MapperConfig {
     v.section("match", match);
     v.section("recovery", recovery);
     v.section("prefilter", prefilter);
+    v.section("graph", graph);
     v("lost_after", lost_after, config::in_range(1, 10000));
     v("update_map", update_map);
     v("deskew", deskew);

@@ -126,12 +126,18 @@ TEST(GraphOptimizer, AConstraintToAMissingNodeIsAnError) {
 }
 
 namespace {
-// A square loop of 4 x 25 nodes 0.4 m apart, odometry with a heading bias, one true loop closure
-// at every corner revisit and `wrong` false ones between random nodes.
+// A square loop of 4 x 25 nodes 0.4 m apart, with the graph mapper's default uncertainties:
+// stiff scan-to-submap steps with a heading bias, as real odometry has, one true loop closure at
+// every fifth node of the last side and `wrong` false ones between random nodes.
 struct Ring {
   std::map<int, Pose2> truth, poses;
   std::vector<GraphConstraint> edges;
 };
+Eigen::Matrix3d information(double sigma_xy, double sigma_theta) {
+  return Eigen::Vector3d(1 / (sigma_xy * sigma_xy), 1 / (sigma_xy * sigma_xy),
+                         1 / (sigma_theta * sigma_theta))
+      .asDiagonal();
+}
 Ring ring(int wrong, bool robust) {
   Ring r;
   Pose2 p;
@@ -139,23 +145,22 @@ Ring ring(int wrong, bool robust) {
     r.truth[i] = p;
     p = p * Pose2(0.4, 0.0, (i + 1) % 25 == 0 ? M_PI / 2 : 0.0);
   }
-  Eigen::Matrix3d odometry_info = Eigen::Vector3d(100, 100, 400).asDiagonal();
   r.poses[0] = r.truth[0];
   for (int i = 0; i + 1 < 100; ++i) {
     Pose2 z = between(r.truth[i], r.truth[i + 1]);
-    z.theta += 0.01;  // a steady heading bias, as real wheels have
-    r.edges.push_back({i, i + 1, z, odometry_info, false});
+    z.theta += 0.004;
+    r.edges.push_back({i, i + 1, z, information(0.02, 0.01), false});
     r.poses[i + 1] = r.poses[i] * z;
   }
-  const Eigen::Matrix3d loop_info = Eigen::Vector3d(1e4, 1e4, 1e4).asDiagonal();
   for (int i = 75; i < 100; i += 5)
-    r.edges.push_back({i - 75 + 0, i, between(r.truth[i - 75], r.truth[i]), loop_info, robust});
+    r.edges.push_back(
+        {i - 75, i, between(r.truth[i - 75], r.truth[i]), information(0.05, 0.02), robust});
   std::mt19937 rng(3);
   std::uniform_int_distribution<int> node(0, 99);
   for (int k = 0; k < wrong; ++k) {
     const int a = node(rng), b = node(rng);
     if (a == b) continue;
-    r.edges.push_back({a, b, Pose2(0.3, -0.2, 0.5), loop_info, robust});
+    r.edges.push_back({a, b, Pose2(0.3, -0.2, 0.5), information(0.05, 0.02), robust});
   }
   return r;
 }

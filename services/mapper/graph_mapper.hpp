@@ -1,0 +1,93 @@
+#pragma once
+// The graph mapper: the ICP mapper as a front end that matches each scan into the current
+// submap, finished submaps searched for loop closures, and a pose graph that keeps the whole
+// map consistent (docs/mapper.md, "Submaps and loop closure"). Frames:
+//  - local: the front end's frame, which drifts; every submap's grid is drawn in it;
+//  - global: the optimised frame. A submap's pose P is its origin O (the local pose of the scan
+//    that started it) in the global frame, so P O^-1 takes its local points to global ones.
+// Graph nodes are the scans (ids 0, 1, ...) and the submaps (ids -1, -2, ...); constraints tie a
+// scan to each submap it was inserted into and, after a loop closure, to a finished submap.
+// Optimisation runs in the caller's thread at fixed points, so replay = offline.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "graph_optimizer.hpp"
+#include "loop_search.hpp"
+#include "mapper.hpp"
+
+namespace slamnav::mapper {
+
+struct GraphCounts {
+  long submaps = 0;
+  long loop_searches = 0;   // scan x finished submap searches run
+  long loops_found = 0;     // loop constraints added
+  long loops_dropped = 0;   // of those, dropped by the optimiser as outliers
+  long optimisations = 0;
+};
+
+class GraphMapper {
+ public:
+  explicit GraphMapper(const MapperConfig& config);
+
+  void on_odometry(int64_t utime, const Pose2& odometry_pose);
+  // The front end's update with the pose (and prior) in the global frame.
+  ScanUpdate on_scan(const LaserScan& scan);
+  // Solves the graph once more when loops found since the last solve wait.
+  void finish();
+
+  // Every scan's global pose, in the order the scans came.
+  std::vector<Pose2> scan_poses() const;
+  // The map of every matched scan at its optimised pose.
+  ScanMap render() const;
+  // map.cells, map_from_odom.txt and the visual and pathing maps of render(), as Mapper::save.
+  void save(const std::string& dir) const;
+
+  const TrackingCounts& counts() const { return front_.counts(); }
+  const GraphCounts& graph_counts() const { return graph_counts_; }
+  size_t submap_count() const { return submaps_.size(); }
+
+ private:
+  struct Node {
+    Pose2 local, global;
+    std::vector<Eigen::Vector2d> points;  // robot frame, as matched
+    Eigen::Vector2d sensor = Eigen::Vector2d::Zero();
+    bool inserted = false;
+  };
+  struct Submap {
+    Pose2 origin;  // local frame
+    Pose2 global;
+    int scans = 0;
+    double path_at_end = 0.0;  // m driven when it was finished
+    std::optional<ScanMap> map;  // finished submaps only (the live ones are being drawn)
+    std::unique_ptr<SubmapSearchGrid> grid;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // of its reference points, local frame
+    Pose2 local_to_global() const { return global * origin.inverse(); }
+  };
+
+  void start_submap(const Pose2& local, const Pose2& global);
+  void finish_matching_submap();
+  void add_node_constraints(int node, const ScanUpdate& update);
+  void search_loops(int node);
+  bool try_loop(int node, size_t submap);
+  void optimise();
+  GraphConstraint constraint(int submap, int node, const Pose2& node_in_submap, double sigma_xy,
+                             double sigma_theta, bool robust) const;
+  LoopSearchWindow window_for(const Submap& submap) const;
+
+  MapperConfig config_;
+  Mapper front_;
+  std::unique_ptr<ScanMatcher> refiner_;
+  std::optional<ScanMap> growing_;  // the newer live submap; the front end holds the older
+  size_t matching_ = 0;              // index of the submap the front end matches against
+  std::optional<size_t> growing_index_;
+  std::vector<Submap> submaps_;
+  std::vector<Node> nodes_;
+  std::vector<GraphConstraint> constraints_;
+  double path_ = 0.0, path_at_last_loop_ = 0.0;
+  int nodes_since_optimise_ = 0;
+  bool loops_waiting_ = false;
+  GraphCounts graph_counts_;
+};
+
+}  // namespace slamnav::mapper
