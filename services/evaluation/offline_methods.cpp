@@ -61,6 +61,7 @@ class GraphMethod : public OfflineMethod {
     c["loops_found"] = g.loops_found;
     c["loops_dropped"] = g.loops_dropped;
     c["optimisations"] = g.optimisations;
+    c["restarts"] = g.restarts;
     return c;
   }
 

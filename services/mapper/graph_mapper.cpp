@@ -1,5 +1,6 @@
 #include "graph_mapper.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -8,7 +9,9 @@
 namespace slamnav::mapper {
 namespace {
 
-int submap_id(size_t index) { return -1 - static_cast<int>(index); }
+int submap_id(size_t index) {
+  return -1 - static_cast<int>(index);
+}
 
 std::vector<Eigen::Vector2d> every_nth(const std::vector<Eigen::Vector2d>& points, int keep) {
   std::vector<Eigen::Vector2d> some;
@@ -30,19 +33,83 @@ Eigen::Vector2d centre_of(const ScanMap& map) {
 
 }  // namespace
 
+namespace {
+MapperConfig front_end(MapperConfig config) {
+  config.stall_aware_prior = true;
+  return config;
+}
+// A loop's translation information in the submap's frame, from the match's covariance (drawing
+// frame, rotated by `frame_theta` from the submap's): sigma_xy across the direction the scan
+// fixes best, and as much weaker along the other as the match is there. A corridor's length,
+// which the scan cannot tell, then pulls nothing.
+Eigen::Matrix2d along_what_the_scan_fixes(const Eigen::Matrix3d& covariance, double frame_theta,
+                                          double sigma_xy) {
+  const Eigen::Matrix2d r = Pose2(0, 0, frame_theta).rotation();
+  const Eigen::Matrix2d h = r.transpose() * covariance.inverse().topLeftCorner<2, 2>() * r;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (h + h.transpose()));
+  const Eigen::Vector2d l = eig.eigenvalues().cwiseMax(0.0);  // ascending
+  if (!(l(1) > 0.0)) return Eigen::Matrix2d::Zero();
+  const Eigen::Vector2d weak = eig.eigenvectors().col(0), strong = eig.eigenvectors().col(1);
+  return (strong * strong.transpose() + (l(0) / l(1)) * weak * weak.transpose()) /
+         (sigma_xy * sigma_xy);
+}
+
+}  // namespace
+
 GraphMapper::GraphMapper(const MapperConfig& config)
-    : config_(config), front_(config), refiner_(make_matcher(config.match)) {}
+    : config_(config), front_(front_end(config)), refiner_(make_matcher(config.match)) {}
 
 void GraphMapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
   front_.on_odometry(utime, odometry_pose);
 }
 
-void GraphMapper::start_submap(const Pose2& local, const Pose2& global) {
+void GraphMapper::start_submap(int id) {
+  const Node& node = nodes_[static_cast<size_t>(id)];
   Submap s;
-  s.origin = local;
-  s.global = global;
+  s.origin = node.local;
+  s.global = node.global;
+  s.first_scan = id;
+  s.path_at_start = path_;
+  s.map.emplace(config_.map);
+  live_.push_back(submaps_.size());
   submaps_.push_back(std::move(s));
   ++graph_counts_.submaps;
+}
+
+bool GraphMapper::full(const Submap& s, double share) const {
+  return s.scans >= share * config_.graph.submap_scans ||
+         path_ - s.path_at_start >= share * config_.graph.submap_length;
+}
+
+void GraphMapper::insert(int id) {
+  const Node& node = nodes_[static_cast<size_t>(id)];
+  if (live_.size() == 1 && full(submaps_[live_.front()], 0.5)) start_submap(id);
+  std::vector<Eigen::Vector2d> world;
+  transform_points(node.local, node.points, world);
+  for (size_t s : live_) {
+    submaps_[s].map->integrate(node.local.transform(node.sensor), world, true);
+    submaps_[s].scan_ids.push_back(id);
+    ++submaps_[s].scans;
+  }
+  // The front end matches against the last local_map_scans scans, redrawn now and then so that
+  // nothing older (and perhaps inconsistent) is in it.
+  window_.push_back(id);
+  if (static_cast<int>(window_.size()) > config_.graph.local_map_scans) window_.pop_front();
+  if (++inserted_since_redraw_ >= std::max(1, config_.graph.local_map_scans / 2)) {
+    front_.swap_map(draw({window_.begin(), window_.end()}, false));
+    inserted_since_redraw_ = 0;
+  }
+}
+
+void GraphMapper::restart_at(int id) {
+  while (!live_.empty()) finish_oldest_submap();
+  nodes_[static_cast<size_t>(id)].inserted = true;
+  start_submap(id);
+  window_.clear();
+  insert(id);
+  front_.swap_map(draw({id}, false));
+  inserted_since_redraw_ = 0;
+  ++graph_counts_.restarts;
 }
 
 ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
@@ -53,27 +120,24 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   node.points = front_.scan_points(scan);
   node.sensor = scan.sensor_pose.translation();
   node.inserted = update.map_updated;
-  if (submaps_.empty()) start_submap(node.local, node.local);
-  const Pose2 to_global = submaps_[matching_].local_to_global();
+  if (!nodes_.empty())
+    path_ += (node.local.translation() - nodes_.back().local.translation()).norm();
+  const Pose2 to_global = live_.empty() ? Pose2() : submaps_[live_.front()].local_to_global();
   node.global = to_global * node.local;
-  if (!nodes_.empty()) path_ += (node.local.translation() - nodes_.back().local.translation()).norm();
-  if (node.inserted) {
-    ++submaps_[matching_].scans;
-    if (!growing_index_ && submaps_[matching_].scans >= (config_.graph.submap_scans + 1) / 2) {
-      growing_.emplace(config_.map);
-      growing_index_ = submaps_.size();
-      start_submap(node.local, node.global);
-    }
-    if (growing_) {
-      std::vector<Eigen::Vector2d> world;
-      transform_points(node.local, node.points, world);
-      growing_->integrate(node.local.transform(node.sensor), world, true);
-      ++submaps_[*growing_index_].scans;
-    }
-  }
   nodes_.push_back(std::move(node));
-  add_node_constraints(id, update);
-  if (submaps_[matching_].scans >= config_.graph.submap_scans && growing_) finish_matching_submap();
+  if (submaps_.empty()) start_submap(id);
+  std::vector<size_t> into = {live_.front()};
+  // Lost: nothing near matches any more. Start afresh from this scan; loops tie it back later.
+  const bool lost = update.poor_in_a_row > 0 && update.poor_in_a_row % config_.lost_after == 0;
+  if (lost) {
+    restart_at(id);
+    into = live_;
+  } else if (nodes_.back().inserted) {
+    insert(id);
+    into = live_;
+  }
+  add_node_constraints(id, update, into);
+  if (live_.size() == 2 && full(submaps_[live_.front()], 1.0)) finish_oldest_submap();
   if (id % config_.graph.loop_every == 0) search_loops(id);
   ++nodes_since_optimise_;
   if (loops_waiting_ && nodes_since_optimise_ >= config_.graph.optimise_every) optimise();
@@ -95,39 +159,39 @@ GraphConstraint GraphMapper::constraint(int submap, int node, const Pose2& node_
   return c;
 }
 
-void GraphMapper::add_node_constraints(int id, const ScanUpdate& update) {
+void GraphMapper::add_node_constraints(int id, const ScanUpdate& update,
+                                       const std::vector<size_t>& into) {
   const auto& g = config_.graph;
   const Node& node = nodes_[static_cast<size_t>(id)];
   const double sxy = update.matched ? g.match_sigma_xy : g.poor_sigma_xy;
   const double sth = update.matched ? g.match_sigma_theta : g.poor_sigma_theta;
-  std::vector<size_t> into = {matching_};
-  if (node.inserted && growing_index_ && *growing_index_ != matching_)
-    into.push_back(*growing_index_);
   for (size_t s : into) {
     const Pose2 in_submap = between(submaps_[s].origin, node.local);
     constraints_.push_back(constraint(submap_id(s), id, in_submap, sxy, sth, false));
   }
 }
 
-void GraphMapper::finish_matching_submap() {
-  Submap& done = submaps_[matching_];
-  done.map = front_.swap_map(std::move(*growing_));
-  done.map->refresh_normals();
-  done.grid = std::make_unique<SubmapSearchGrid>(*done.map, config_.graph.loop_levels,
-                                                 config_.graph.loop_score_sigma);
+void GraphMapper::finish_oldest_submap() {
+  Submap& done = submaps_[live_.front()];
+  const auto& g = config_.graph;
+  std::vector<Eigen::Vector2d> scanned_from;
+  for (int id : done.scan_ids)
+    scanned_from.push_back(nodes_[static_cast<size_t>(id)].local.translation());
+  done.grid =
+      std::make_unique<SubmapSearchGrid>(*done.map, scanned_from, g.loop_grid_reach,
+                                         g.loop_grid_resolution, g.loop_levels, g.loop_score_sigma);
   done.centre = centre_of(*done.map);
+  done.map.reset();  // redrawn from its scans when a loop candidate needs checking
   done.path_at_end = path_;
-  growing_.reset();
-  matching_ = *growing_index_;
-  growing_index_.reset();
+  live_.erase(live_.begin());
 }
 
 LoopSearchWindow GraphMapper::window_for(const Submap& submap) const {
   const auto& g = config_.graph;
   const double driven = std::min(path_ - submap.path_at_end, path_ - path_at_last_loop_);
-  return {std::min(g.loop_window_xy + g.loop_window_xy_per_m * driven, g.loop_window_xy_max),
-          std::min(g.loop_window_theta + g.loop_window_theta_per_m * driven,
-                   g.loop_window_theta_max)};
+  return {
+      std::min(g.loop_window_xy + g.loop_window_xy_per_m * driven, g.loop_window_xy_max),
+      std::min(g.loop_window_theta + g.loop_window_theta_per_m * driven, g.loop_window_theta_max)};
 }
 
 void GraphMapper::search_loops(int id) {
@@ -136,12 +200,16 @@ void GraphMapper::search_loops(int id) {
   // Nearest submaps first; one loop per scan is enough to tie it in.
   std::vector<std::pair<double, size_t>> near;
   for (size_t s = 0; s < submaps_.size(); ++s) {
-    if (!submaps_[s].grid) continue;
+    // The submap finished last is tied to this scan through the chain of submaps already.
+    if (!submaps_[s].grid || path_ - submaps_[s].path_at_end < config_.graph.submap_length)
+      continue;
     const Eigen::Vector2d centre = submaps_[s].local_to_global().transform(submaps_[s].centre);
     const double d = (centre - node.global.translation()).norm();
     if (d <= config_.graph.loop_search_radius + window_for(submaps_[s]).xy) near.push_back({d, s});
   }
   std::sort(near.begin(), near.end());
+  if (near.size() > static_cast<size_t>(config_.graph.loop_candidates))
+    near.resize(static_cast<size_t>(config_.graph.loop_candidates));
   for (const auto& [d, s] : near) {
     if (try_loop(id, s)) break;
   }
@@ -157,20 +225,28 @@ bool GraphMapper::try_loop(int id, size_t s) {
   const auto found = submap.grid->search(every_nth(node.points, g.loop_points), guess,
                                          window_for(submap), g.loop_min_score);
   if (!found.found) return false;
-  const MatchResult refined = refiner_->match(*submap.map, node.points, found.pose);
-  const MatchQuality fit = evaluate_match(*submap.map, node.points, refined.pose,
-                                          config_.match.inlier_distance);
+  ScanMap drawn = draw(submap.scan_ids, false);
+  drawn.refresh_normals();
+  const MatchResult refined = refiner_->match(drawn, node.points, found.pose);
+  const MatchQuality fit =
+      evaluate_match(drawn, node.points, refined.pose, config_.match.inlier_distance);
   const double moved = (refined.pose.translation() - found.pose.translation()).norm();
   if (fit.covered < config_.match.min_points || fit.quality < config_.match.min_quality ||
       fit.overlap < g.loop_min_overlap || moved > g.loop_max_refinement)
     return false;
-  constraints_.push_back(constraint(submap_id(s), id, between(submap.origin, refined.pose),
-                                    g.loop_sigma_xy, g.loop_sigma_theta, true));
+  GraphConstraint loop = constraint(submap_id(s), id, between(submap.origin, refined.pose),
+                                    g.loop_sigma_xy, g.loop_sigma_theta, true);
+  loop.information.topLeftCorner<2, 2>() =
+      along_what_the_scan_fixes(refined.covariance, submap.origin.theta, g.loop_sigma_xy);
+  constraints_.push_back(loop);
   ++graph_counts_.loops_found;
   loops_waiting_ = true;
   path_at_last_loop_ = path_;
-  spdlog::debug("loop: scan {} in submap {} (score {:.2f}, overlap {:.2f})", id, s, found.score,
-                fit.overlap);
+  const Pose2 z = between(submap.origin, refined.pose);
+  spdlog::debug(
+      "loop: scan {} in submap {} from scan {} at {:.3f} {:.3f} {:.4f} (score {:.2f}, overlap "
+      "{:.2f})",
+      id, s, submap.first_scan, z.x, z.y, z.theta, found.score, fit.overlap);
   return true;
 }
 
@@ -207,19 +283,27 @@ std::vector<Pose2> GraphMapper::scan_poses() const {
   return out;
 }
 
-ScanMap GraphMapper::render() const {
+ScanMap GraphMapper::draw(const std::vector<int>& ids, bool global) const {
   ScanMap map(config_.map);
   std::vector<Eigen::Vector2d> world;
-  for (const auto& n : nodes_) {
-    if (!n.inserted) continue;
-    transform_points(n.global, n.points, world);
-    map.integrate(n.global.transform(n.sensor), world, true);
+  for (int id : ids) {
+    const Node& n = nodes_[static_cast<size_t>(id)];
+    const Pose2& pose = global ? n.global : n.local;
+    transform_points(pose, n.points, world);
+    map.integrate(pose.transform(n.sensor), world, true);
   }
   return map;
 }
 
+ScanMap GraphMapper::render() const {
+  std::vector<int> inserted;
+  for (size_t i = 0; i < nodes_.size(); ++i)
+    if (nodes_[i].inserted) inserted.push_back(static_cast<int>(i));
+  return draw(inserted, true);
+}
+
 void GraphMapper::save(const std::string& dir) const {
-  const Pose2 to_global = submaps_.empty() ? Pose2() : submaps_[matching_].local_to_global();
+  const Pose2 to_global = live_.empty() ? Pose2() : submaps_[live_.front()].local_to_global();
   save_map_folder(dir, render(), to_global * front_.map_from_odom());
 }
 

@@ -1,13 +1,15 @@
 #pragma once
-// The graph mapper: the ICP mapper as a front end that matches each scan into the current
-// submap, finished submaps searched for loop closures, and a pose graph that keeps the whole
-// map consistent (docs/mapper.md, "Submaps and loop closure"). Frames:
+// The graph mapper: the ICP mapper as a front end that matches each scan into a local map of the
+// last scans, small submaps that are searched for loop closures once finished, and a pose graph
+// that keeps the whole map consistent (docs/mapper.md, "Submaps and loop closure"). Frames:
 //  - local: the front end's frame, which drifts; every submap's grid is drawn in it;
 //  - global: the optimised frame. A submap's pose P is its origin O (the local pose of the scan
 //    that started it) in the global frame, so P O^-1 takes its local points to global ones.
 // Graph nodes are the scans (ids 0, 1, ...) and the submaps (ids -1, -2, ...); constraints tie a
 // scan to each submap it was inserted into and, after a loop closure, to a finished submap.
-// Optimisation runs in the caller's thread at fixed points, so replay = offline.
+// Optimisation runs in the caller's thread at fixed points, so replay = offline. The front end
+// always has stall_aware_prior on, as real odometry needs.
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -20,10 +22,11 @@ namespace slamnav::mapper {
 
 struct GraphCounts {
   long submaps = 0;
-  long loop_searches = 0;   // scan x finished submap searches run
-  long loops_found = 0;     // loop constraints added
-  long loops_dropped = 0;   // of those, dropped by the optimiser as outliers
+  long loop_searches = 0;  // scan x finished submap searches run
+  long loops_found = 0;    // loop constraints added
+  long loops_dropped = 0;  // of those, dropped by the optimiser as outliers
   long optimisations = 0;
+  long restarts = 0;  // the front end was lost and started a new submap
 };
 
 class GraphMapper {
@@ -57,30 +60,37 @@ class GraphMapper {
   struct Submap {
     Pose2 origin;  // local frame
     Pose2 global;
+    int first_scan = 0;  // the scan that started it (its origin)
     int scans = 0;
-    double path_at_end = 0.0;  // m driven when it was finished
-    std::optional<ScanMap> map;  // finished submaps only (the live ones are being drawn)
-    std::unique_ptr<SubmapSearchGrid> grid;
+    double path_at_start = 0.0, path_at_end = 0.0;     // m driven when it was started, finished
+    std::vector<int> scan_ids;                         // the scans inserted into it
+    std::optional<ScanMap> map;                        // drawn in the local frame, while live
+    std::unique_ptr<SubmapSearchGrid> grid;            // once finished
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // of its reference points, local frame
     Pose2 local_to_global() const { return global * origin.inverse(); }
   };
 
-  void start_submap(const Pose2& local, const Pose2& global);
-  void finish_matching_submap();
-  void add_node_constraints(int node, const ScanUpdate& update);
+  void start_submap(int node);
+  bool full(const Submap& submap, double share) const;
+  void insert(int node);
+  void restart_at(int node);
+  void finish_oldest_submap();
+  void add_node_constraints(int node, const ScanUpdate& update, const std::vector<size_t>& into);
   void search_loops(int node);
   bool try_loop(int node, size_t submap);
   void optimise();
   GraphConstraint constraint(int submap, int node, const Pose2& node_in_submap, double sigma_xy,
                              double sigma_theta, bool robust) const;
   LoopSearchWindow window_for(const Submap& submap) const;
+  // The given scans drawn at their global (or local) poses.
+  ScanMap draw(const std::vector<int>& nodes, bool global) const;
 
   MapperConfig config_;
   Mapper front_;
   std::unique_ptr<ScanMatcher> refiner_;
-  std::optional<ScanMap> growing_;  // the newer live submap; the front end holds the older
-  size_t matching_ = 0;              // index of the submap the front end matches against
-  std::optional<size_t> growing_index_;
+  std::vector<size_t> live_;  // the submaps scans go into, oldest first (at most two)
+  std::deque<int> window_;    // the scans of the front end's local map
+  int inserted_since_redraw_ = 0;
   std::vector<Submap> submaps_;
   std::vector<Node> nodes_;
   std::vector<GraphConstraint> constraints_;

@@ -6,20 +6,29 @@
 namespace slamnav::mapper {
 namespace {
 
-// Rotation step so that the farthest point moves by at most one cell (Hess et al. 2016, eq. 7).
+// Rotation step so that the farthest point moves by at most one cell (Hess et al. 2016, eq. 7),
+// counting points up to kStepReach only: farther ones (open halls) would make the steps, and
+// the search, many times finer for points that ICP then refines anyway.
+constexpr double kStepReach = 10.0;  // m
 double angular_step(const std::vector<Eigen::Vector2d>& points, double resolution) {
   double reach = resolution;
-  for (const auto& p : points) reach = std::max(reach, p.norm());
+  for (const auto& p : points) reach = std::max(reach, std::min(p.norm(), kStepReach));
   return std::acos(1.0 - resolution * resolution / (2.0 * reach * reach));
 }
 
 }  // namespace
 
-SubmapSearchGrid::SubmapSearchGrid(const ScanMap& map, int levels, double sigma)
-    : resolution_(map.resolution()) {
+SubmapSearchGrid::SubmapSearchGrid(const ScanMap& map, const std::vector<Eigen::Vector2d>& near,
+                                   double reach, double resolution, int levels, double sigma)
+    : resolution_(resolution) {
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  const double reach2 = reach * reach;
   for (const auto& r : map.reference()) {
     if (r.removed) continue;
+    const bool close = std::any_of(near.begin(), near.end(), [&](const Eigen::Vector2d& n) {
+      return (n - r.position).squaredNorm() <= reach2;
+    });
+    if (!close) continue;
     lo = lo.cwiseMin(r.position);
     hi = hi.cwiseMax(r.position);
   }
@@ -31,39 +40,39 @@ SubmapSearchGrid::SubmapSearchGrid(const ScanMap& map, int levels, double sigma)
   origin_ = lo - Eigen::Vector2d(margin + pad, margin + pad);
   cols_ = static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * margin + pad) / resolution_)) + 1;
   rows_ = static_cast<int>(std::ceil((hi.y() - lo.y() + 2 * margin + pad) / resolution_)) + 1;
-  std::vector<float> base(static_cast<size_t>(cols_) * rows_, 0.0f);
+  std::vector<uint8_t> base(static_cast<size_t>(cols_) * rows_, 0);
   for (int row = 0; row < rows_; ++row) {
     for (int col = 0; col < cols_; ++col) {
       const Eigen::Vector2d centre = origin_ + resolution_ * Eigen::Vector2d(col + 0.5, row + 0.5);
       if (const ReferencePoint* ref = map.nearest(centre)) {
         const double d2 = (ref->position - centre).squaredNorm();
         base[static_cast<size_t>(row) * cols_ + col] =
-            static_cast<float>(std::exp(-d2 / (2.0 * sigma * sigma)));
+            static_cast<uint8_t>(std::lround(255.0 * std::exp(-d2 / (2.0 * sigma * sigma))));
       }
     }
   }
   levels_.push_back(std::move(base));
   for (int h = 1; h < std::max(1, levels); ++h) {
     const int s = 1 << (h - 1);
-    std::vector<float> next(levels_.back().size());
+    std::vector<uint8_t> next(levels_.back().size());
     for (int row = 0; row < rows_; ++row) {
       for (int col = 0; col < cols_; ++col) {
         next[static_cast<size_t>(row) * cols_ + col] =
-            std::max({at(h - 1, col, row), at(h - 1, col + s, row), at(h - 1, col, row + s),
-                      at(h - 1, col + s, row + s)});
+            static_cast<uint8_t>(std::max({at(h - 1, col, row), at(h - 1, col + s, row),
+                                           at(h - 1, col, row + s), at(h - 1, col + s, row + s)}));
       }
     }
     levels_.push_back(std::move(next));
   }
 }
 
-float SubmapSearchGrid::at(int level, int col, int row) const {
-  if (col < 0 || row < 0 || col >= cols_ || row >= rows_) return 0.0f;
+int SubmapSearchGrid::at(int level, int col, int row) const {
+  if (col < 0 || row < 0 || col >= cols_ || row >= rows_) return 0;
   return levels_[static_cast<size_t>(level)][static_cast<size_t>(row) * cols_ + col];
 }
 
 size_t SubmapSearchGrid::memory_bytes() const {
-  return levels_.size() * static_cast<size_t>(cols_) * rows_ * sizeof(float);
+  return levels_.size() * static_cast<size_t>(cols_) * rows_;
 }
 
 std::vector<SubmapSearchGrid::Rotated> SubmapSearchGrid::rotations(
@@ -75,9 +84,11 @@ std::vector<SubmapSearchGrid::Rotated> SubmapSearchGrid::rotations(
   for (int k = -n; k <= n; ++k) {
     Rotated r;
     r.theta = wrap_angle(guess.theta + k * step);
-    const Pose2 at_guess(guess.x, guess.y, r.theta);
+    const Eigen::Matrix2d rotation = Pose2(0, 0, r.theta).rotation();
+    const Eigen::Vector2d t = guess.translation() - origin_;
+    r.cells.reserve(points.size());
     for (const auto& p : points) {
-      const Eigen::Vector2d c = (at_guess.transform(p) - origin_) / resolution_;
+      const Eigen::Vector2d c = (rotation * p + t) / resolution_;
       r.cells.emplace_back(static_cast<int>(std::floor(c.x())),
                            static_cast<int>(std::floor(c.y())));
     }
@@ -87,9 +98,10 @@ std::vector<SubmapSearchGrid::Rotated> SubmapSearchGrid::rotations(
 }
 
 double SubmapSearchGrid::bound(const Rotated& r, int dx, int dy, int level) const {
-  double sum = 0.0;
+  long sum = 0;
   for (const auto& c : r.cells) sum += at(level, c.x() + dx, c.y() + dy);
-  return r.cells.empty() ? 0.0 : sum / static_cast<double>(r.cells.size());
+  return r.cells.empty() ? 0.0
+                         : static_cast<double>(sum) / (255.0 * static_cast<double>(r.cells.size()));
 }
 
 void SubmapSearchGrid::descend(const std::vector<Rotated>& rotated, const Candidate& c,
@@ -171,12 +183,13 @@ LoopMatch SubmapSearchGrid::search_exhaustively(const std::vector<Eigen::Vector2
 
 double SubmapSearchGrid::score(const std::vector<Eigen::Vector2d>& points,
                                const Pose2& pose) const {
-  double sum = 0.0;
+  long sum = 0;
   for (const auto& p : points) {
     const Eigen::Vector2d c = (pose.transform(p) - origin_) / resolution_;
     sum += at(0, static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y())));
   }
-  return points.empty() ? 0.0 : sum / static_cast<double>(points.size());
+  return points.empty() ? 0.0
+                        : static_cast<double>(sum) / (255.0 * static_cast<double>(points.size()));
 }
 
 }  // namespace slamnav::mapper

@@ -10,6 +10,7 @@
 //    their bound cannot beat the best exact score found. The result is the exact maximum of the
 //    mean point score over the window's grid of translations and rotations.
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "scan_map.hpp"
@@ -30,8 +31,10 @@ struct LoopMatch {
 
 class SubmapSearchGrid {
  public:
-  // `levels`: the coarsest level is 2^(levels - 1) cells wide.
-  SubmapSearchGrid(const ScanMap& map, int levels, double sigma);
+  // The grid of `resolution` over the map's reference points within `reach` of any of `near`
+  // (the submap's scan positions); `levels`: the coarsest level is 2^(levels - 1) cells wide.
+  SubmapSearchGrid(const ScanMap& map, const std::vector<Eigen::Vector2d>& near, double reach,
+                   double resolution, int levels, double sigma);
 
   // The best pose for `points` (robot frame) within `window` of `guess`, when it scores at
   // least `min_score`.
@@ -56,14 +59,15 @@ class SubmapSearchGrid {
   std::vector<Rotated> rotations(const std::vector<Eigen::Vector2d>& points, const Pose2& guess,
                                  const LoopSearchWindow& window) const;
   double bound(const Rotated& r, int dx, int dy, int level) const;
-  float at(int level, int col, int row) const;
+  // The score of a cell, 0 .. 255 for 0 .. 1 (a byte per cell: a submap's levels are many).
+  int at(int level, int col, int row) const;
   void descend(const std::vector<Rotated>& rotated, const Candidate& c, int window_cells,
                Candidate& best) const;
 
   double resolution_;
   Eigen::Vector2d origin_;  // map-frame position of cell (0, 0)'s lower corner
   int cols_ = 0, rows_ = 0;
-  std::vector<std::vector<float>> levels_;
+  std::vector<std::vector<uint8_t>> levels_;
 };
 
 }  // namespace slamnav::mapper

@@ -93,9 +93,10 @@ Pose2 Mapper::motion_during(const LaserScan& scan) const {
   return a && b ? between(*a, *b) : Pose2();
 }
 
-std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& odometry) const {
-  const Pose2 step = between(*last_odometry_, odometry);
-  const int64_t dt_us = scan.utime - last_scan_utime_;
+std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& odometry,
+                                            const OdometryAnchor& from) const {
+  const Pose2 step = between(from.odometry, odometry);
+  const int64_t dt_us = scan.utime - from.utime;
   const double dt = std::max(static_cast<double>(dt_us) * 1e-6, config_.odometry_min_dt);
   const double distance = step.translation().norm();
   const bool possible = dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
@@ -109,7 +110,19 @@ std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& 
         config_.max_odometry_turn_rate);
     return std::nullopt;
   }
-  return *last_pose_ * step;
+  return from.pose * step;
+}
+
+std::optional<Mapper::OdometryAnchor> Mapper::prior_anchor(const Pose2& odometry) const {
+  if (!last_pose_ || !last_odometry_) return std::nullopt;
+  if (!config_.stall_aware_prior)
+    return OdometryAnchor{*last_pose_, *last_odometry_, last_scan_utime_};
+  if (!anchor_ || is_still(between(anchor_->odometry, odometry))) return std::nullopt;
+  return anchor_;
+}
+
+bool Mapper::is_still(const Pose2& step) {
+  return step.translation().norm() < 1e-9 && std::abs(step.theta) < 1e-9;
 }
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
@@ -119,10 +132,13 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   if (odometry && last_pose_ && !last_odometry_) map_from_odom_ = *last_pose_ * odometry->inverse();
   Pose2 prior;
   bool refused = false;
-  if (last_pose_ && last_odometry_ && odometry) {
-    const auto from_odometry = odometry_prior(scan, *odometry);
+  const auto anchor = odometry ? prior_anchor(*odometry) : std::nullopt;
+  if (anchor) {
+    const auto from_odometry = odometry_prior(scan, *odometry, *anchor);
     refused = !from_odometry;
     prior = from_odometry ? *from_odometry : *last_pose_;
+  } else if (odometry && last_pose_ && last_odometry_) {
+    prior = *last_pose_;  // stalled odometry says nothing of the motion since the last scan
   } else if (odometry) {
     // A new map with an initial pose: put the odometry frame where that pose says.
     if (map_.reference_size() == 0 && !config_.initial_pose.empty())
@@ -135,6 +151,7 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   }
   const auto points = scan_points(scan);
   ScanUpdate update = localise(points, prior, refused);
+  judge(update);
   update.utime = scan.utime;
   update.odometry_refused = refused;
   if (config_.update_map &&
@@ -147,6 +164,8 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   }
   last_pose_ = update.pose;
   last_scan_utime_ = scan.utime;
+  if (odometry && (!anchor_ || !is_still(between(anchor_->odometry, *odometry))))
+    anchor_ = OdometryAnchor{update.pose, *odometry, scan.utime};
   if (odometry) {
     last_odometry_ = *odometry;
     map_from_odom_ = update.pose * odometry->inverse();
@@ -206,17 +225,20 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
   if (ok) {
     u.pose = m.pose;
     u.matched = true;
-    poor_in_a_row_ = 0;
   } else {
-    ++poor_in_a_row_;  // the prior stands; the scan adds nothing to the map
     spdlog::debug("poor match: quality {:.2f} of {} covered points, jump {:.3f} m", m.fit.quality,
                   m.fit.covered, (m.pose.translation() - prior.translation()).norm());
   }
+  return u;
+}
+
+void Mapper::judge(ScanUpdate& u) {
+  // A poor match: the prior stands and the scan adds nothing to the map.
+  poor_in_a_row_ = u.matched ? 0 : poor_in_a_row_ + 1;
   u.poor_in_a_row = poor_in_a_row_;
   u.status = poor_in_a_row_ == 0                    ? TrackingStatus::kOk
              : poor_in_a_row_ >= config_.lost_after ? TrackingStatus::kLost
                                                     : TrackingStatus::kDegraded;
-  return u;
 }
 
 void save_map_folder(const std::string& dir, const ScanMap& map, const Pose2& map_from_odom) {

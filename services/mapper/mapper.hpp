@@ -76,9 +76,22 @@ class Mapper {
  private:
   // The robot's motion from the scan's first sample to its last, from odometry.
   Pose2 motion_during(const LaserScan& scan) const;
-  // The prior from the odometry step since the last scan; nullopt when that step is impossible.
-  std::optional<Pose2> odometry_prior(const LaserScan& scan, const Pose2& odometry) const;
+  // A scan's pose with the odometry there: what the next odometry step starts from.
+  struct OdometryAnchor {
+    Pose2 pose, odometry;
+    int64_t utime = 0;
+  };
+  // The prior from the odometry step since `from`; nullopt when that step is impossible.
+  std::optional<Pose2> odometry_prior(const LaserScan& scan, const Pose2& odometry,
+                                      const OdometryAnchor& from) const;
+  // The last scan; with stall_aware_prior the last scan at which the odometry moved, and
+  // nullopt while it stands still.
+  std::optional<OdometryAnchor> prior_anchor(const Pose2& odometry) const;
+  static bool is_still(const Pose2& odometry_step);
+  // Matches the scan from `prior` (and a wider search when that is poor); changes no state.
   ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior, bool widen);
+  // Counts poor matches in a row and sets the status.
+  void judge(ScanUpdate& update);
   void count(const ScanUpdate& update);
 
   MapperConfig config_;
@@ -87,6 +100,7 @@ class Mapper {
   OdometryBuffer odometry_;
   Pose2 map_from_odom_;
   std::optional<Pose2> last_pose_, last_odometry_;
+  std::optional<OdometryAnchor> anchor_;  // the last scan at which the odometry moved
   int64_t last_scan_utime_ = 0;
   int poor_in_a_row_ = 0;
   TrackingCounts counts_;

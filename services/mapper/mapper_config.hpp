@@ -126,9 +126,14 @@ struct PrefilterConfig {
 // The graph mapper (--method graph): submaps, loop closure, pose-graph optimisation
 // (docs/mapper.md, "Submaps and loop closure").
 struct GraphConfig {
-  int submap_scans = 40;  // scans inserted into each submap; the next one starts at half of it
-  int loop_every = 1;     // search every n-th scan for loops
+  // A submap is finished after this many scans or this much path, whichever comes first; the
+  // next one starts at half of either, so every scan is in two submaps.
+  int submap_scans = 40;
+  double submap_length = 10.0;       // m
+  int local_map_scans = 60;          // the front end matches against the last this many scans
+  int loop_every = 1;                // search every n-th scan for loops
   double loop_search_radius = 10.0;  // m, finished submaps whose centre is nearer are searched
+  int loop_candidates = 3;           // ... the nearest this many of them
   // The search window grows with the path driven since the last loop closure (or since the
   // submap was finished, when that is shorter): min + per_m * path, at most max.
   double loop_window_xy = 0.5;  // m, half-width at no path
@@ -137,12 +142,14 @@ struct GraphConfig {
   double loop_window_theta = 0.15;  // rad
   double loop_window_theta_per_m = 0.01;
   double loop_window_theta_max = 0.6;
-  int loop_levels = 7;               // branch-and-bound grid levels (the coarsest 2^6 cells)
-  double loop_score_sigma = 0.05;    // m, the search grid's score falls off over this
-  int loop_points = 200;             // scan points the search scores
-  double loop_min_score = 0.6;       // mean point score a candidate needs
-  double loop_min_overlap = 0.6;     // inlier share of the scan after ICP refinement
-  double loop_max_refinement = 0.3;  // m, ICP moving the found pose further rejects it
+  int loop_levels = 6;                // branch-and-bound grid levels (the coarsest 2^5 cells)
+  double loop_grid_resolution = 0.1;  // m, the search grid's cells (ICP refines to the map's)
+  double loop_grid_reach = 12.0;      // m, the grid holds the walls this near the submap's scans
+  double loop_score_sigma = 0.05;     // m, the search grid's score falls off over this
+  int loop_points = 200;              // scan points the search scores
+  double loop_min_score = 0.6;        // mean point score a candidate needs
+  double loop_min_overlap = 0.6;      // inlier share of the scan after ICP refinement
+  double loop_max_refinement = 0.3;   // m, ICP moving the found pose further rejects it
   // Constraint uncertainties (1 sigma): a scan matched into its submap, a scan that was not
   // (the odometry prior stood), and a loop closure.
   double match_sigma_xy = 0.02;     // m
@@ -156,8 +163,11 @@ struct GraphConfig {
   template <class V>
   void visit(V& v) {
     v("submap_scans", submap_scans, config::in_range(2, 100000));
+    v("submap_length", submap_length, config::in_range(0.1, 10000.0));
+    v("local_map_scans", local_map_scans, config::in_range(1, 100000));
     v("loop_every", loop_every, config::in_range(1, 100000));
     v("loop_search_radius", loop_search_radius, config::in_range(0.0, 1000.0));
+    v("loop_candidates", loop_candidates, config::in_range(1, 1000));
     v("loop_window_xy", loop_window_xy, config::in_range(0.0, 100.0));
     v("loop_window_xy_per_m", loop_window_xy_per_m, config::in_range(0.0, 10.0));
     v("loop_window_xy_max", loop_window_xy_max, config::in_range(0.0, 100.0));
@@ -165,6 +175,8 @@ struct GraphConfig {
     v("loop_window_theta_per_m", loop_window_theta_per_m, config::in_range(0.0, 1.0));
     v("loop_window_theta_max", loop_window_theta_max, config::in_range(0.0, 3.2));
     v("loop_levels", loop_levels, config::in_range(1, 12));
+    v("loop_grid_resolution", loop_grid_resolution, config::in_range(0.005, 2.0));
+    v("loop_grid_reach", loop_grid_reach, config::in_range(0.1, 1000.0));
     v("loop_score_sigma", loop_score_sigma, config::in_range(0.001, 1.0));
     v("loop_points", loop_points, config::in_range(10, 100000));
     v("loop_min_score", loop_min_score, config::in_range(0.0, 1.0));
@@ -200,6 +212,12 @@ struct MapperConfig {
   double max_odometry_turn_rate = 10.0;  // rad/s
   // Scans closer in time than this (repeated or jittery timestamps) are judged as this far apart.
   double odometry_min_dt = 0.2;  // s
+  // Odometry that stalls (stands still for a few scans while the robot moves) and then catches
+  // up (the whole motion in one step): while it stands, each scan is matched from the last
+  // pose; the catch-up step is then applied to the pose of the last scan at which the odometry
+  // moved, not to the last pose, which the matcher already moved. Off for the thesis's icp; the
+  // graph mapper's front end always has it on.
+  bool stall_aware_prior = false;
   // The robot's pose in the map frame at the first scan of a new map (e.g. a simulator's start,
   // so the map is in world coordinates); empty = the map frame is the odometry frame.
   std::vector<double> initial_pose = {};
@@ -223,6 +241,7 @@ struct MapperConfig {
     v("max_odometry_speed", max_odometry_speed, config::in_range(0.01, 1000.0));
     v("max_odometry_turn_rate", max_odometry_turn_rate, config::in_range(0.01, 1000.0));
     v("odometry_min_dt", odometry_min_dt, config::in_range(0.0, 10.0));
+    v("stall_aware_prior", stall_aware_prior);
     v("initial_pose", initial_pose, [](const std::vector<double>& p) {
       return p.empty() || p.size() == 3 ? std::string{}
                                         : std::string("must be [x, y, theta] or empty");

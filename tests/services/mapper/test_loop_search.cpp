@@ -27,7 +27,7 @@ struct Fixture {
 
 TEST(LoopSearch, FindsTheScanFarFromTheGuessAsTheExhaustiveSearchDoes) {
   Fixture f;
-  const SubmapSearchGrid grid(f.mapper.map(), 6, 0.05);
+  const SubmapSearchGrid grid(f.mapper.map(), {Eigen::Vector2d::Zero()}, 10.0, 0.05, 6, 0.05);
   const Pose2 truth(0.6, -0.4, -0.5);
   const auto points = f.points_at(truth);
   const Pose2 guess(truth.x + 0.62, truth.y - 0.43, truth.theta + 0.21);
@@ -44,7 +44,7 @@ TEST(LoopSearch, FindsTheScanFarFromTheGuessAsTheExhaustiveSearchDoes) {
 
 TEST(LoopSearch, ClaimsNothingOutsideTheWindowOrBelowTheMinimum) {
   Fixture f;
-  const SubmapSearchGrid grid(f.mapper.map(), 6, 0.05);
+  const SubmapSearchGrid grid(f.mapper.map(), {Eigen::Vector2d::Zero()}, 10.0, 0.05, 6, 0.05);
   const Pose2 truth(0.6, -0.4, -0.5);
   const auto points = f.points_at(truth);
   const auto far = grid.search(points, Pose2(truth.x + 0.9, truth.y, truth.theta), {0.3, 0.1}, 0.8);
@@ -58,7 +58,7 @@ TEST(LoopSearch, ClaimsNothingOutsideTheWindowOrBelowTheMinimum) {
 
 TEST(LoopSearch, NoPoseOfTheWindowBeatsTheReportedOne) {
   Fixture f;
-  const SubmapSearchGrid grid(f.mapper.map(), 6, 0.05);
+  const SubmapSearchGrid grid(f.mapper.map(), {Eigen::Vector2d::Zero()}, 10.0, 0.05, 6, 0.05);
   const auto points = f.points_at(Pose2(0.1, 0.1, 0.0));
   const auto best = grid.search(points, Pose2(0.2, 0.0, 0.05), {0.4, 0.15}, 0.0);
   for (double dx = -0.4; dx <= 0.4; dx += 0.1)

@@ -1,0 +1,134 @@
+// The graph mapper on a loop: odometry with a heading bias bends the front end's path, a loop
+// closure at the start straightens it; a stall of the odometry does not double a turn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "graph_mapper.hpp"
+#include "scan_fixtures.hpp"
+
+namespace slamnav::mapper {
+namespace {
+
+// A 2 m wide corridor round a 16 x 8 m block (a 52 m loop), with boxes along the walls so that
+// no stretch is a featureless corridor.
+sim::World ring_world() {
+  sim::World w;
+  w.name = "ring";
+  w.wall(-10, -6, 10, -6);
+  w.wall(10, -6, 10, 6);
+  w.wall(10, 6, -10, 6);
+  w.wall(-10, 6, -10, -6);
+  w.box(-8, -4, 8, 4);
+  for (double x = -7.0; x <= 7.0; x += 3.5) {
+    w.box(x, -6.0, x + 0.4, -5.7);
+    w.box(x + 1.0, 5.7, x + 1.3, 6.0);
+  }
+  for (double y = -3.0; y <= 3.0; y += 3.0) {
+    w.box(-10.0, y, -9.7, y + 0.5);
+    w.box(9.7, y + 1.0, 10.0, y + 1.4);
+  }
+  return w;
+}
+
+// Counter-clockwise round the ring's centre line, 0.25 m per scan, turning on the spot at the
+// corners by 15 degrees per scan, a little more than once round.
+std::vector<Pose2> ring_path() {
+  std::vector<Pose2> path;
+  const std::vector<Eigen::Vector2d> corners = {{-9, -5}, {9, -5}, {9, 5},
+                                                {-9, 5},  {-9, -5}, {9, -5}};
+  for (size_t c = 0; c + 1 < corners.size(); ++c) {
+    const Eigen::Vector2d a = corners[c], b = corners[c + 1];
+    const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
+    for (int k = 1; c > 0 && k < 6; ++k) path.emplace_back(a.x(), a.y(), heading - M_PI / 2 + k * M_PI / 12);
+    const int steps = static_cast<int>((b - a).norm() / 0.25);
+    for (int i = 0; i < steps; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
+      path.emplace_back(p.x(), p.y(), heading);
+    }
+  }
+  return path;
+}
+
+// Wheel odometry whose heading gains `bias` rad per metre driven; it stands still from scan
+// `stall_from` for `stall_scans` scans and then catches up in one step.
+std::vector<Pose2> odometry_of(const std::vector<Pose2>& truth, double bias, int stall_from = -1,
+                               int stall_scans = 0) {
+  std::vector<Pose2> odometry = {truth.front()};
+  for (size_t i = 1; i < truth.size(); ++i) {
+    Pose2 step = between(truth[i - 1], truth[i]);
+    step.theta += bias * step.translation().norm();
+    odometry.push_back(odometry.back() * step);
+  }
+  std::vector<Pose2> reported = odometry;
+  for (int k = 0; k < stall_scans; ++k) reported[static_cast<size_t>(stall_from + k)] = odometry[static_cast<size_t>(stall_from - 1)];
+  return reported;
+}
+
+double worst_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>& truth) {
+  double worst = 0.0;
+  const Pose2 align = truth.front() * estimate.front().inverse();
+  for (size_t i = 0; i < truth.size(); ++i)
+    worst = std::max(worst, ((align * estimate[i]).translation() - truth[i].translation()).norm());
+  return worst;
+}
+
+template <class M>
+std::vector<Pose2> run(M& mapper, const std::vector<Pose2>& truth,
+                       const std::vector<Pose2>& odometry) {
+  const auto world = ring_world();
+  std::vector<Pose2> poses;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const int64_t t = static_cast<int64_t>(i) * 200'000;
+    mapper.on_odometry(t, odometry[i]);
+    LaserScan scan = testing::scan_of(world, truth[i], 360, 0.01, static_cast<unsigned>(i));
+    scan.utime = t;
+    poses.push_back(mapper.on_scan(scan).pose);
+  }
+  return poses;
+}
+
+MapperConfig config() {
+  MapperConfig c;
+  c.graph.submap_length = 5.0;
+  return c;
+}
+
+TEST(GraphMapper, ALoopClosureStraightensWhatBiasedOdometryBent) {
+  const auto truth = ring_path();
+  const auto odometry = odometry_of(truth, 0.02);
+  GraphMapper graph(config());
+  run(graph, truth, odometry);
+  graph.finish();
+  EXPECT_GT(graph.graph_counts().loops_found, 0);
+  EXPECT_GT(graph.submap_count(), 5u);
+  const double graph_error = worst_error(graph.scan_poses(), truth);
+  EXPECT_LT(graph_error, 0.15);
+  EXPECT_GT(worst_error(odometry, truth), 10.0 * graph_error);
+}
+
+TEST(GraphMapper, AStalledOdometryDoesNotCountATurnTwice) {
+  const auto truth = ring_path();
+  // Stall through the first corner (scans 72 .. 77 turn on the spot by 90 degrees).
+  const auto odometry = odometry_of(truth, 0.0, 72, 5);
+  GraphMapper graph(config());
+  const auto poses = run(graph, truth, odometry);
+  for (size_t i = 68; i < 85; ++i)
+    EXPECT_LT(std::abs(wrap_angle(poses[i].theta - truth[i].theta)), 0.05) << "scan " << i;
+}
+
+TEST(GraphMapper, ReplayedTwiceGivesTheSamePoses) {
+  const auto truth = ring_path();
+  const auto odometry = odometry_of(truth, 0.02);
+  GraphMapper a(config()), b(config());
+  run(a, truth, odometry);
+  run(b, truth, odometry);
+  const auto pa = a.scan_poses(), pb = b.scan_poses();
+  for (size_t i = 0; i < pa.size(); ++i) {
+    ASSERT_EQ(pa[i].x, pb[i].x) << i;
+    ASSERT_EQ(pa[i].theta, pb[i].theta) << i;
+  }
+}
+
+}  // namespace
+}  // namespace slamnav::mapper
