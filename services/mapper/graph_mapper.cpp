@@ -70,7 +70,7 @@ void GraphMapper::start_submap(int id) {
   s.global = node.global;
   s.first_scan = id;
   s.path_at_start = path_;
-  s.map.emplace(config_.map);
+  s.map.emplace(submap_config());
   live_.push_back(submaps_.size());
   submaps_.push_back(std::move(s));
   ++graph_counts_.submaps;
@@ -96,7 +96,7 @@ void GraphMapper::insert(int id) {
   window_.push_back(id);
   if (static_cast<int>(window_.size()) > config_.graph.local_map_scans) window_.pop_front();
   if (++inserted_since_redraw_ >= std::max(1, config_.graph.local_map_scans / 2)) {
-    front_.swap_map(draw({window_.begin(), window_.end()}, false));
+    front_.swap_map(draw({window_.begin(), window_.end()}, false, config_.map));
     inserted_since_redraw_ = 0;
   }
 }
@@ -107,7 +107,7 @@ void GraphMapper::restart_at(int id) {
   start_submap(id);
   window_.clear();
   insert(id);
-  front_.swap_map(draw({id}, false));
+  front_.swap_map(draw({id}, false, config_.map));
   inserted_since_redraw_ = 0;
   ++graph_counts_.restarts;
 }
@@ -138,7 +138,10 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   }
   add_node_constraints(id, update, into);
   if (live_.size() == 2 && full(submaps_[live_.front()], 1.0)) finish_oldest_submap();
-  if (id % config_.graph.loop_every == 0) search_loops(id);
+  if (!last_searched_path_ || path_ - *last_searched_path_ >= config_.graph.loop_spacing) {
+    last_searched_path_ = path_;
+    search_loops(id);
+  }
   ++nodes_since_optimise_;
   if (loops_waiting_ && nodes_since_optimise_ >= config_.graph.optimise_every) optimise();
   update.pose = nodes_.back().global;
@@ -225,7 +228,7 @@ bool GraphMapper::try_loop(int id, size_t s) {
   const auto found = submap.grid->search(every_nth(node.points, g.loop_points), guess,
                                          window_for(submap), g.loop_min_score);
   if (!found.found) return false;
-  ScanMap drawn = draw(submap.scan_ids, false);
+  ScanMap drawn = draw(submap.scan_ids, false, submap_config());
   drawn.refresh_normals();
   const MatchResult refined = refiner_->match(drawn, node.points, found.pose);
   const MatchQuality fit =
@@ -283,8 +286,14 @@ std::vector<Pose2> GraphMapper::scan_poses() const {
   return out;
 }
 
-ScanMap GraphMapper::draw(const std::vector<int>& ids, bool global) const {
-  ScanMap map(config_.map);
+MapConfig GraphMapper::submap_config() const {
+  MapConfig c = config_.map;
+  c.ray_clearing = false;
+  return c;
+}
+
+ScanMap GraphMapper::draw(const std::vector<int>& ids, bool global, const MapConfig& how) const {
+  ScanMap map(how);
   std::vector<Eigen::Vector2d> world;
   for (int id : ids) {
     const Node& n = nodes_[static_cast<size_t>(id)];
@@ -299,7 +308,7 @@ ScanMap GraphMapper::render() const {
   std::vector<int> inserted;
   for (size_t i = 0; i < nodes_.size(); ++i)
     if (nodes_[i].inserted) inserted.push_back(static_cast<int>(i));
-  return draw(inserted, true);
+  return draw(inserted, true, config_.map);
 }
 
 void GraphMapper::save(const std::string& dir) const {

@@ -83,7 +83,9 @@ class GraphMapper {
                              double sigma_theta, bool robust) const;
   LoopSearchWindow window_for(const Submap& submap) const;
   // The given scans drawn at their global (or local) poses.
-  ScanMap draw(const std::vector<int>& nodes, bool global) const;
+  ScanMap draw(const std::vector<int>& nodes, bool global, const MapConfig& how) const;
+  // Submaps serve loop search and its ICP check only: walls, no ray clearing (it is what costs).
+  MapConfig submap_config() const;
 
   MapperConfig config_;
   Mapper front_;
@@ -95,6 +97,7 @@ class GraphMapper {
   std::vector<Node> nodes_;
   std::vector<GraphConstraint> constraints_;
   double path_ = 0.0, path_at_last_loop_ = 0.0;
+  std::optional<double> last_searched_path_;
   int nodes_since_optimise_ = 0;
   bool loops_waiting_ = false;
   GraphCounts graph_counts_;

@@ -131,7 +131,7 @@ struct GraphConfig {
   int submap_scans = 40;
   double submap_length = 10.0;       // m
   int local_map_scans = 60;          // the front end matches against the last this many scans
-  int loop_every = 1;                // search every n-th scan for loops
+  double loop_spacing = 0.5;         // m of path between scans searched for loops
   double loop_search_radius = 10.0;  // m, finished submaps whose centre is nearer are searched
   int loop_candidates = 3;           // ... the nearest this many of them
   // The search window grows with the path driven since the last loop closure (or since the
@@ -165,7 +165,7 @@ struct GraphConfig {
     v("submap_scans", submap_scans, config::in_range(2, 100000));
     v("submap_length", submap_length, config::in_range(0.1, 10000.0));
     v("local_map_scans", local_map_scans, config::in_range(1, 100000));
-    v("loop_every", loop_every, config::in_range(1, 100000));
+    v("loop_spacing", loop_spacing, config::in_range(0.0, 1000.0));
     v("loop_search_radius", loop_search_radius, config::in_range(0.0, 1000.0));
     v("loop_candidates", loop_candidates, config::in_range(1, 1000));
     v("loop_window_xy", loop_window_xy, config::in_range(0.0, 100.0));
