@@ -4,9 +4,11 @@
 // and peak memory are that run's alone.
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "bench_support.hpp"
@@ -259,6 +261,77 @@ std::string table(const std::vector<Row>& rows, const std::string& commit,
   return md;
 }
 
+// One slamnav-offline run of `method` on a log with the given noise config; its trajectory.
+std::optional<Trajectory> run_method(const Case& c, const std::string& method,
+                                     const fs::path& config, const fs::path& out) {
+  slamnav::testing::ChildProcess run({SLAMNAV_OFFLINE_BIN, "--method", method, "--input", c.input,
+                                      "--out", out.string(), "--config", config.string(),
+                                      "--log-level", "error"});
+  if (run.wait() != 0) {
+    std::fprintf(stderr, "bench_eval: %s on %s (%s) failed\n", method.c_str(), c.name.c_str(),
+                 config.c_str());
+    return std::nullopt;
+  }
+  return read_trajectory((out / "trajectory.txt").string());
+}
+
+// The semi-real logs with a working clock, run by odometry, icp and graph on both odometry
+// profiles with three seeds each: the ATE's mean and range over the seeds.
+std::string profile_table(const std::vector<Case>& cases, const fs::path& work) {
+  const std::vector<std::string> methods = {"odometry", "icp", "graph"};
+  const std::vector<std::string> profiles = {"mild", "realistic"};
+  const std::vector<int> seeds = {1, 2, 3};
+  std::map<std::pair<std::string, int>, fs::path> configs;
+  for (const auto& profile : profiles) {
+    for (int seed : seeds) {
+      OfflineConfig config;
+      config.odometry_noise.enabled = true;
+      config.odometry_noise.profile = profile;
+      config.odometry_noise.seed = seed;
+      const fs::path file = work / fmt::format("noise-{}-{}.yaml", profile, seed);
+      std::ofstream(file) << slamnav::config::to_yaml(config) << "\n";
+      configs[{profile, seed}] = file;
+    }
+  }
+  std::string md =
+      "\n## Both odometry profiles, three seeds each\n\n"
+      "ATE RMSE (m) on the semi-real logs with a working clock: mean over seeds 1-3 [smallest - "
+      "largest].\n*Mild*: the white noise above. *Realistic*: the same plus wheel radius and "
+      "wheelbase errors drawn once\nper run, slips and stalls (docs/evaluation.md).\n\n"
+      "| dataset | method | mild | realistic |\n|---|---|---|---|\n";
+  for (const auto& c : cases) {
+    if (c.kind != "semi-real") continue;
+    bool clock_broken = false;
+    const auto reference = reference_of(c, clock_broken);
+    if (!reference || clock_broken) continue;
+    for (const auto& method : methods) {
+      std::string row = "| " + c.name + " | " + method + " |";
+      for (const auto& profile : profiles) {
+        std::vector<double> ate;
+        for (int seed : seeds) {
+          const fs::path out = work / fmt::format("{}-{}-{}-{}", c.name, method, profile, seed);
+          if (const auto t = run_method(c, method, configs.at({profile, seed}), out))
+            ate.push_back(absolute_trajectory_error(*t, *reference).rmse_m);
+        }
+        if (ate.size() != seeds.size()) {
+          row += " failed |";
+          continue;
+        }
+        double mean = 0.0;
+        for (double a : ate) mean += a / static_cast<double>(ate.size());
+        slamnav::bench::report_figure(fmt::format("eval.{}.{}.{}.ate_m", c.name, method, profile),
+                                      mean, "m");
+        row += fmt::format(" {:.3f} [{:.3f} - {:.3f}] |", mean,
+                           *std::min_element(ate.begin(), ate.end()),
+                           *std::max_element(ate.begin(), ate.end()));
+      }
+      md += row + "\n";
+      std::printf("%s\n", row.c_str());
+    }
+  }
+  return md;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -335,7 +408,8 @@ int main(int argc, char** argv) {
       rows.push_back(std::move(row));
     }
   }
-  std::ofstream(docs / "benchmarks.md") << table(rows, commit, noise_yaml);
+  std::ofstream(docs / "benchmarks.md")
+      << table(rows, commit, noise_yaml) << profile_table(cases, work);
   std::printf("wrote %s (%zu runs)\n", (docs / "benchmarks.md").c_str(), rows.size());
   return 0;
 }

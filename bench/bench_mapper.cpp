@@ -2,7 +2,9 @@
 //  - simulated: 650-point scans of the office against a reference cloud of the whole office
 //    (mapped from a grid of true poses), guesses off by ~5 cm / 2 degrees;
 //  - real: Intel Research Lab scans (carmen-corrected) against a map built at the corrected poses;
-//  - the whole per-scan update (match + map update with ray clearing) along a simulated drive.
+//  - the whole per-scan update (match + map update with ray clearing) along a simulated drive;
+//  - the graph mapper's two heavy steps: one loop search of a scan against one submap (Intel,
+//    the widest window the graph mapper uses) and one solve of a 1000-node pose graph (intel.g2o).
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
@@ -10,8 +12,11 @@
 #include <random>
 
 #include "bench_support.hpp"
+#include "graph_optimizer.hpp"
 #include "ideal_scan.hpp"
+#include "loop_search.hpp"
 #include "mapper.hpp"
+#include "pose_graph.hpp"
 #include "readers.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "world.hpp"
@@ -188,6 +193,78 @@ void scan_total(std::mt19937& rng) {
   bench::report_figure("mapper.scan_total_ms_median", median(ms), "ms");
 }
 
+// Intel's first 40 scans as one submap at the corrected poses; each of them searched for again
+// from a guess off by up to the window's half-width.
+void loop_search(const std::string& datasets, std::mt19937& rng) {
+  const auto data = eval::read_dataset(datasets + "/carmen-corrected/intel-corrected.log.gz");
+  MapperConfig c;
+  c.map.ray_clearing = false;
+  mapper::Mapper helper(c);
+  ScanMap map(c.map);
+  std::vector<Query> queries;
+  std::vector<Eigen::Vector2d> scanned_from;
+  Pose2 pose;
+  for (const auto& e : data.events) {
+    if (e.kind == eval::Event::Kind::kOdometry) pose = e.odometry.pose;
+    if (e.kind != eval::Event::Kind::kScan) continue;
+    auto points = helper.scan_points(e.scan);
+    std::vector<Eigen::Vector2d> w;
+    transform_points(pose, points, w);
+    map.integrate(pose.translation(), w, true);
+    scanned_from.push_back(pose.translation());
+    queries.push_back({std::move(points), pose, pose});
+    if (queries.size() == 40) break;
+  }
+  const auto& g = c.graph;
+  const int64_t b0 = monotonic_us();
+  const mapper::SubmapSearchGrid grid(map, scanned_from, g.loop_grid_reach, g.loop_grid_resolution,
+                                      g.loop_levels, g.loop_score_sigma);
+  const double build_ms = static_cast<double>(monotonic_us() - b0) / 1e3;
+  const mapper::LoopSearchWindow window{g.loop_window_xy_max, g.loop_window_theta_max};
+  std::uniform_real_distribution<double> off(-0.8, 0.8);
+  std::vector<double> ms;
+  int found = 0;
+  for (const auto& q : queries) {
+    const Pose2 guess(q.truth.x + off(rng) * window.xy, q.truth.y + off(rng) * window.xy,
+                      q.truth.theta + off(rng) * window.theta);
+    std::vector<Eigen::Vector2d> some;
+    for (size_t i = 0; i < q.points.size(); i += std::max<size_t>(1, q.points.size() / 200))
+      some.push_back(q.points[i]);
+    const int64_t t0 = monotonic_us();
+    const auto m = grid.search(some, guess, window, g.loop_min_score);
+    ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
+    if (m.found && (m.pose.translation() - q.truth.translation()).norm() < 0.15) ++found;
+  }
+  std::printf(
+      "\nloop search (Intel, 40-scan submap, window +-%.1f m +-%.2f rad): grid %.1f ms, %.1f MB; "
+      "search median %.2f ms, p95 %.2f ms; %d of %zu found within 0.15 m\n",
+      window.xy, window.theta, build_ms, static_cast<double>(grid.memory_bytes()) / 1e6, median(ms),
+      percentile(ms, 0.95), found, queries.size());
+  bench::report_figure("mapper.loop_search_ms", median(ms), "ms");
+  bench::report_figure("mapper.loop_search_found_pct", 100.0 * found / queries.size(), "%");
+  bench::report_figure("mapper.submap_grid_ms", build_ms, "ms");
+}
+
+// intel.g2o's first 1000 nodes and the constraints among them, from the file's initial guess.
+void graph_optimise(const std::string& datasets) {
+  const auto g = eval::read_g2o(datasets + "/posegraph-2d/intel.g2o.gz");
+  std::map<int, Pose2> poses;
+  for (const auto& [id, p] : g.vertices)
+    if (id < 1000) poses[id] = p;
+  std::vector<mapper::GraphConstraint> edges;
+  for (const auto& e : g.edges)
+    if (e.from < 1000 && e.to < 1000) edges.push_back({e.from, e.to, e.measurement, e.information});
+  const int64_t t0 = monotonic_us();
+  const auto solution = mapper::optimise_pose_graph(poses, edges, 0);
+  const double ms = static_cast<double>(monotonic_us() - t0) / 1e3;
+  std::printf(
+      "pose graph (intel.g2o, %zu nodes, %zu constraints): %.1f ms, %d iterations, cost %.1f -> "
+      "%.1f\n",
+      poses.size(), edges.size(), ms, solution.iterations, solution.initial_cost,
+      solution.final_cost);
+  bench::report_figure("mapper.graph_optimise_ms", ms, "ms");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -198,5 +275,7 @@ int main(int argc, char** argv) {
   simulated(rng);
   real(datasets, rng);
   scan_total(rng);
+  loop_search(datasets, rng);
+  graph_optimise(datasets);
   return 0;
 }

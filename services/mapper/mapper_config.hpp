@@ -132,16 +132,16 @@ struct GraphConfig {
   double submap_length = 10.0;       // m
   int local_map_scans = 60;          // the front end matches against the last this many scans
   double loop_spacing = 0.5;         // m of path between scans searched for loops
-  double loop_search_radius = 10.0;  // m, finished submaps whose centre is nearer are searched
+  double loop_search_radius = 15.0;  // m, finished submaps whose centre is nearer are searched
   int loop_candidates = 3;           // ... the nearest this many of them
   // The search window grows with the path driven since the last loop closure (or since the
   // submap was finished, when that is shorter): min + per_m * path, at most max.
   double loop_window_xy = 0.5;  // m, half-width at no path
   double loop_window_xy_per_m = 0.05;
-  double loop_window_xy_max = 3.0;
+  double loop_window_xy_max = 6.0;
   double loop_window_theta = 0.15;  // rad
   double loop_window_theta_per_m = 0.01;
-  double loop_window_theta_max = 0.6;
+  double loop_window_theta_max = 1.0;
   int loop_levels = 6;                // branch-and-bound grid levels (the coarsest 2^5 cells)
   double loop_grid_resolution = 0.1;  // m, the search grid's cells (ICP refines to the map's)
   double loop_grid_reach = 12.0;      // m, the grid holds the walls this near the submap's scans

@@ -35,12 +35,13 @@ sim::World ring_world() {
 // corners by 15 degrees per scan, a little more than once round.
 std::vector<Pose2> ring_path() {
   std::vector<Pose2> path;
-  const std::vector<Eigen::Vector2d> corners = {{-9, -5}, {9, -5}, {9, 5},
+  const std::vector<Eigen::Vector2d> corners = {{-9, -5}, {9, -5},  {9, 5},
                                                 {-9, 5},  {-9, -5}, {9, -5}};
   for (size_t c = 0; c + 1 < corners.size(); ++c) {
     const Eigen::Vector2d a = corners[c], b = corners[c + 1];
     const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
-    for (int k = 1; c > 0 && k < 6; ++k) path.emplace_back(a.x(), a.y(), heading - M_PI / 2 + k * M_PI / 12);
+    for (int k = 1; c > 0 && k < 6; ++k)
+      path.emplace_back(a.x(), a.y(), heading - M_PI / 2 + k * M_PI / 12);
     const int steps = static_cast<int>((b - a).norm() / 0.25);
     for (int i = 0; i < steps; ++i) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
@@ -61,7 +62,8 @@ std::vector<Pose2> odometry_of(const std::vector<Pose2>& truth, double bias, int
     odometry.push_back(odometry.back() * step);
   }
   std::vector<Pose2> reported = odometry;
-  for (int k = 0; k < stall_scans; ++k) reported[static_cast<size_t>(stall_from + k)] = odometry[static_cast<size_t>(stall_from - 1)];
+  for (int k = 0; k < stall_scans; ++k)
+    reported[static_cast<size_t>(stall_from + k)] = odometry[static_cast<size_t>(stall_from - 1)];
   return reported;
 }
 
