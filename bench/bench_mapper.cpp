@@ -251,9 +251,9 @@ void graph_optimise(const std::string& datasets) {
   std::map<int, Pose2> poses;
   for (const auto& [id, p] : g.vertices)
     if (id < 1000) poses[id] = p;
-  std::vector<mapper::GraphConstraint> edges;
+  std::vector<GraphConstraint> edges;
   for (const auto& e : g.edges)
-    if (e.from < 1000 && e.to < 1000) edges.push_back({e.from, e.to, e.measurement, e.information});
+    if (e.from < 1000 && e.to < 1000) edges.push_back(e);
   const int64_t t0 = monotonic_us();
   const auto solution = mapper::optimise_pose_graph(poses, edges, 0);
   const double ms = static_cast<double>(monotonic_us() - t0) / 1e3;

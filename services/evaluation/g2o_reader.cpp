@@ -36,7 +36,7 @@ PoseGraph read_g2o(const std::string& path) {
                       "EDGE_SE2 needs i j dx dy dtheta and 6 information values");
         continue;
       }
-      PoseGraphEdge e;
+      GraphConstraint e;
       e.from = static_cast<int>(from);
       e.to = static_cast<int>(to);
       e.measurement = {v[0], v[1], v[2]};

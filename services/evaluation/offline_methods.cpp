@@ -21,10 +21,11 @@ class OdometryMethod : public OfflineMethod {
   Pose2 pose_;
 };
 
-// The ICP mapper service's library, fed from the log.
-class MapperMethod : public OfflineMethod {
+// A mapper library fed from the log: odometry in, a pose per scan out, its map saved.
+template <class M>
+class ScanMapperMethod : public OfflineMethod {
  public:
-  explicit MapperMethod(const mapper::MapperConfig& config) : mapper_(config) {}
+  explicit ScanMapperMethod(const mapper::MapperConfig& config) : mapper_(config) {}
   void on_odometry(int64_t utime, const OdometryReading& odometry) override {
     mapper_.on_odometry(utime, odometry.pose);
   }
@@ -33,28 +34,25 @@ class MapperMethod : public OfflineMethod {
   void write_outputs(const std::string& dir) const override { mapper_.save(dir); }
   std::map<std::string, long> counts() const override { return mapper::to_map(mapper_.counts()); }
 
- private:
-  mapper::Mapper mapper_;
+ protected:
+  M mapper_;
   Pose2 pose_;
 };
 
+// The ICP mapper service's library.
+using MapperMethod = ScanMapperMethod<mapper::Mapper>;
+
 // The graph mapper: the same front end, submaps, loop closure and a pose graph. Its trajectory
 // is every scan's pose after the last optimisation.
-class GraphMethod : public OfflineMethod {
+class GraphMethod : public ScanMapperMethod<mapper::GraphMapper> {
  public:
-  explicit GraphMethod(const mapper::MapperConfig& config) : mapper_(config) {}
-  void on_odometry(int64_t utime, const OdometryReading& odometry) override {
-    mapper_.on_odometry(utime, odometry.pose);
-  }
-  Pose2 on_scan(const LaserScan& scan) override { return pose_ = mapper_.on_scan(scan).pose; }
-  Pose2 on_landmarks(int64_t, const std::vector<LandmarkObservation>&) override { return pose_; }
+  using ScanMapperMethod::ScanMapperMethod;
   std::optional<std::vector<Pose2>> finish() override {
     mapper_.finish();
     return mapper_.scan_poses();
   }
-  void write_outputs(const std::string& dir) const override { mapper_.save(dir); }
   std::map<std::string, long> counts() const override {
-    auto c = mapper::to_map(mapper_.counts());
+    auto c = ScanMapperMethod::counts();
     const auto& g = mapper_.graph_counts();
     c["submaps"] = g.submaps;
     c["loop_searches"] = g.loop_searches;
@@ -64,10 +62,6 @@ class GraphMethod : public OfflineMethod {
     c["restarts"] = g.restarts;
     return c;
   }
-
- private:
-  mapper::GraphMapper mapper_;
-  Pose2 pose_;
 };
 
 // The landmark service's library: corners from scans, or a log's own landmark observations.

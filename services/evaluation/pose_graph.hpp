@@ -7,19 +7,13 @@
 #include <vector>
 
 #include "dataset.hpp"
+#include "slamnav/common/pose_graph.hpp"
 
 namespace slamnav::eval {
 
-struct PoseGraphEdge {
-  int from = 0;
-  int to = 0;
-  Pose2 measurement;  // pose of `to` in the frame of `from`
-  Eigen::Matrix3d information = Eigen::Matrix3d::Identity();
-};
-
 struct PoseGraph {
   std::map<int, Pose2> vertices;  // may be empty (M3500 ships edges only)
-  std::vector<PoseGraphEdge> edges;
+  std::vector<GraphConstraint> edges;
   ReadReport report;
 };
 

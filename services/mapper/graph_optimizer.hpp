@@ -9,16 +9,9 @@
 #include <vector>
 
 #include "slamnav/common/pose2.hpp"
+#include "slamnav/common/pose_graph.hpp"
 
 namespace slamnav::mapper {
-
-struct GraphConstraint {
-  int from = 0;
-  int to = 0;
-  Pose2 measurement;  // pose of `to` in the frame of `from`
-  Eigen::Matrix3d information = Eigen::Matrix3d::Identity();
-  bool robust = false;  // Huber loss (loop closures); plain least squares otherwise
-};
 
 struct PoseGraphOptions {
   int max_iterations = 50;

@@ -14,12 +14,6 @@ using namespace slamnav::mapper;
 
 namespace {
 
-std::vector<GraphConstraint> constraints_of(const eval::PoseGraph& g) {
-  std::vector<GraphConstraint> out;
-  for (const auto& e : g.edges) out.push_back({e.from, e.to, e.measurement, e.information, false});
-  return out;
-}
-
 // Graphs shipped without vertices (M3500): chain the odometry edges i -> i + 1 from the origin.
 std::map<int, Pose2> initial_poses(const eval::PoseGraph& g) {
   if (!g.vertices.empty()) return g.vertices;
@@ -96,7 +90,7 @@ double gauss_newton(std::map<int, Pose2> poses, const std::vector<GraphConstrain
 
 void expect_same_optimum(const std::string& file) {
   const auto g = eval::read_g2o(std::string(SLAMNAV_DATASETS) + "/posegraph-2d/" + file);
-  const auto edges = constraints_of(g);
+  const auto& edges = g.edges;
   auto poses = initial_poses(g);
   ASSERT_EQ(poses.size(), g.vertices.empty() ? poses.size() : g.vertices.size());
   const double reference = gauss_newton(poses, edges, poses.begin()->first);
