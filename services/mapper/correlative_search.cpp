@@ -1,14 +1,13 @@
 #include <cmath>
 
+#include "prefilter.hpp"
 #include "scan_matcher.hpp"
 
 namespace slamnav::mapper {
 
 Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
                          const Pose2& guess, const RecoveryConfig& config) {
-  std::vector<Eigen::Vector2d> subset;
-  const size_t stride = std::max<size_t>(1, points.size() / static_cast<size_t>(config.points));
-  for (size_t i = 0; i < points.size(); i += stride) subset.push_back(points[i]);
+  const std::vector<Eigen::Vector2d> subset = evenly_thinned(points, config.points);
   const double sigma2 = 2.0 * map.resolution() * map.resolution();
   const int nxy = static_cast<int>(std::floor(config.window_xy / config.step_xy));
   const int nth = static_cast<int>(std::floor(config.window_theta / config.step_theta));

@@ -1,5 +1,7 @@
 #include "graph_mapper.hpp"
 
+#include "prefilter.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -13,13 +15,6 @@ int submap_id(size_t index) {
   return -1 - static_cast<int>(index);
 }
 
-std::vector<Eigen::Vector2d> every_nth(const std::vector<Eigen::Vector2d>& points, int keep) {
-  std::vector<Eigen::Vector2d> some;
-  const size_t stride = std::max<size_t>(1, points.size() / static_cast<size_t>(keep));
-  for (size_t i = 0; i < points.size(); i += stride) some.push_back(points[i]);
-  return some;
-}
-
 Eigen::Vector2d centre_of(const ScanMap& map) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   size_t n = 0;
@@ -31,9 +26,6 @@ Eigen::Vector2d centre_of(const ScanMap& map) {
   return n ? Eigen::Vector2d(sum / static_cast<double>(n)) : sum;
 }
 
-}  // namespace
-
-namespace {
 MapperConfig front_end(MapperConfig config) {
   config.stall_aware_prior = true;
   return config;
@@ -77,7 +69,7 @@ void GraphMapper::start_submap(int id) {
 }
 
 bool GraphMapper::full(const Submap& s, double share) const {
-  return s.scans >= share * config_.graph.submap_scans ||
+  return static_cast<double>(s.scan_ids.size()) >= share * config_.graph.submap_scans ||
          path_ - s.path_at_start >= share * config_.graph.submap_length;
 }
 
@@ -89,7 +81,6 @@ void GraphMapper::insert(int id) {
   for (size_t s : live_) {
     submaps_[s].map->integrate(node.local.transform(node.sensor), world, true);
     submaps_[s].scan_ids.push_back(id);
-    ++submaps_[s].scans;
   }
   // The front end matches against the last local_map_scans scans, redrawn now and then so that
   // nothing older (and perhaps inconsistent) is in it.
@@ -122,7 +113,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   node.inserted = update.map_updated;
   if (!nodes_.empty())
     path_ += (node.local.translation() - nodes_.back().local.translation()).norm();
-  const Pose2 to_global = live_.empty() ? Pose2() : submaps_[live_.front()].local_to_global();
+  const Pose2 to_global = local_to_global();
   node.global = to_global * node.local;
   nodes_.push_back(std::move(node));
   if (submaps_.empty()) start_submap(id);
@@ -151,15 +142,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
 
 GraphConstraint GraphMapper::constraint(int submap, int node, const Pose2& node_in_submap,
                                         double sigma_xy, double sigma_theta, bool robust) const {
-  GraphConstraint c;
-  c.from = submap;
-  c.to = node;
-  c.measurement = node_in_submap;
-  c.information = Eigen::Vector3d(1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_xy * sigma_xy),
-                                  1.0 / (sigma_theta * sigma_theta))
-                      .asDiagonal();
-  c.robust = robust;
-  return c;
+  return {submap, node, node_in_submap, information_of(sigma_xy, sigma_theta), robust};
 }
 
 void GraphMapper::add_node_constraints(int id, const ScanUpdate& update,
@@ -220,16 +203,15 @@ void GraphMapper::search_loops(int id) {
 
 bool GraphMapper::try_loop(int id, size_t s) {
   const auto& g = config_.graph;
-  Node& node = nodes_[static_cast<size_t>(id)];
-  Submap& submap = submaps_[s];
+  const Node& node = nodes_[static_cast<size_t>(id)];
+  const Submap& submap = submaps_[s];
   ++graph_counts_.loop_searches;
   // The scan's pose in the submap's drawing (local) frame, from the current global estimate.
   const Pose2 guess = submap.local_to_global().inverse() * node.global;
-  const auto found = submap.grid->search(every_nth(node.points, g.loop_points), guess,
+  const auto found = submap.grid->search(evenly_thinned(node.points, g.loop_points), guess,
                                          window_for(submap), g.loop_min_score);
   if (!found.found) return false;
-  ScanMap drawn = draw(submap.scan_ids, false, submap_config());
-  drawn.refresh_normals();
+  const ScanMap& drawn = finished_walls(s);
   const MatchResult refined = refiner_->match(drawn, node.points, found.pose);
   const MatchQuality fit =
       evaluate_match(drawn, node.points, refined.pose, config_.match.inlier_distance);
@@ -237,15 +219,14 @@ bool GraphMapper::try_loop(int id, size_t s) {
   if (fit.covered < config_.match.min_points || fit.quality < config_.match.min_quality ||
       fit.overlap < g.loop_min_overlap || moved > g.loop_max_refinement)
     return false;
-  GraphConstraint loop = constraint(submap_id(s), id, between(submap.origin, refined.pose),
-                                    g.loop_sigma_xy, g.loop_sigma_theta, true);
+  const Pose2 z = between(submap.origin, refined.pose);
+  GraphConstraint loop = constraint(submap_id(s), id, z, g.loop_sigma_xy, g.loop_sigma_theta, true);
   loop.information.topLeftCorner<2, 2>() =
       along_what_the_scan_fixes(refined.covariance, submap.origin.theta, g.loop_sigma_xy);
   constraints_.push_back(loop);
   ++graph_counts_.loops_found;
   loops_waiting_ = true;
   path_at_last_loop_ = path_;
-  const Pose2 z = between(submap.origin, refined.pose);
   spdlog::debug(
       "loop: scan {} in submap {} from scan {} at {:.3f} {:.3f} {:.4f} (score {:.2f}, overlap "
       "{:.2f})",
@@ -286,6 +267,14 @@ std::vector<Pose2> GraphMapper::scan_poses() const {
   return out;
 }
 
+const ScanMap& GraphMapper::finished_walls(size_t s) {
+  if (!walls_ || walls_->first != s) {
+    walls_.emplace(s, draw(submaps_[s].scan_ids, false, submap_config()));
+    walls_->second.refresh_normals();
+  }
+  return walls_->second;
+}
+
 MapConfig GraphMapper::submap_config() const {
   MapConfig c = config_.map;
   c.ray_clearing = false;
@@ -312,8 +301,11 @@ ScanMap GraphMapper::render() const {
 }
 
 void GraphMapper::save(const std::string& dir) const {
-  const Pose2 to_global = live_.empty() ? Pose2() : submaps_[live_.front()].local_to_global();
-  save_map_folder(dir, render(), to_global * front_.map_from_odom());
+  save_map_folder(dir, render(), local_to_global() * front_.map_from_odom());
+}
+
+Pose2 GraphMapper::local_to_global() const {
+  return live_.empty() ? Pose2() : submaps_[live_.front()].local_to_global();
 }
 
 }  // namespace slamnav::mapper

@@ -12,6 +12,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "graph_optimizer.hpp"
@@ -60,8 +61,7 @@ class GraphMapper {
   struct Submap {
     Pose2 origin;  // local frame
     Pose2 global;
-    int first_scan = 0;  // the scan that started it (its origin)
-    int scans = 0;
+    int first_scan = 0;                                // the scan that started it (its origin)
     double path_at_start = 0.0, path_at_end = 0.0;     // m driven when it was started, finished
     std::vector<int> scan_ids;                         // the scans inserted into it
     std::optional<ScanMap> map;                        // drawn in the local frame, while live
@@ -86,6 +86,11 @@ class GraphMapper {
   ScanMap draw(const std::vector<int>& nodes, bool global, const MapConfig& how) const;
   // Submaps serve loop search and its ICP check only: walls, no ray clearing (it is what costs).
   MapConfig submap_config() const;
+  // Finished submap s's walls redrawn for a loop's ICP check; the last one drawn is kept, as
+  // consecutive scans mostly close loops into the same submap (finished submaps do not change).
+  const ScanMap& finished_walls(size_t s);
+  // Takes the front end's local frame to the global one (that of the oldest live submap).
+  Pose2 local_to_global() const;
 
   MapperConfig config_;
   Mapper front_;
@@ -93,6 +98,7 @@ class GraphMapper {
   std::vector<size_t> live_;  // the submaps scans go into, oldest first (at most two)
   std::deque<int> window_;    // the scans of the front end's local map
   int inserted_since_redraw_ = 0;
+  std::optional<std::pair<size_t, ScanMap>> walls_;  // finished_walls' last drawing
   std::vector<Submap> submaps_;
   std::vector<Node> nodes_;
   std::vector<GraphConstraint> constraints_;

@@ -113,16 +113,18 @@ std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& 
   return from.pose * step;
 }
 
-std::optional<Mapper::OdometryAnchor> Mapper::prior_anchor(const Pose2& odometry) const {
+std::optional<Mapper::OdometryAnchor> Mapper::prior_anchor(bool odometry_moved) const {
   if (!last_pose_ || !last_odometry_) return std::nullopt;
   if (!config_.stall_aware_prior)
     return OdometryAnchor{*last_pose_, *last_odometry_, last_scan_utime_};
-  if (!anchor_ || is_still(between(anchor_->odometry, odometry))) return std::nullopt;
+  if (!anchor_ || !odometry_moved) return std::nullopt;
   return anchor_;
 }
 
-bool Mapper::is_still(const Pose2& step) {
-  return step.translation().norm() < 1e-9 && std::abs(step.theta) < 1e-9;
+bool Mapper::moved_since_anchor(const Pose2& odometry) const {
+  if (!anchor_) return true;
+  const Pose2 step = between(anchor_->odometry, odometry);
+  return !(step.translation().norm() < 1e-9 && std::abs(step.theta) < 1e-9);
 }
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
@@ -132,7 +134,8 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   if (odometry && last_pose_ && !last_odometry_) map_from_odom_ = *last_pose_ * odometry->inverse();
   Pose2 prior;
   bool refused = false;
-  const auto anchor = odometry ? prior_anchor(*odometry) : std::nullopt;
+  const bool odometry_moved = odometry && moved_since_anchor(*odometry);
+  const auto anchor = odometry ? prior_anchor(odometry_moved) : std::nullopt;
   if (anchor) {
     const auto from_odometry = odometry_prior(scan, *odometry, *anchor);
     refused = !from_odometry;
@@ -164,8 +167,7 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   }
   last_pose_ = update.pose;
   last_scan_utime_ = scan.utime;
-  if (odometry && (!anchor_ || !is_still(between(anchor_->odometry, *odometry))))
-    anchor_ = OdometryAnchor{update.pose, *odometry, scan.utime};
+  if (odometry_moved) anchor_ = OdometryAnchor{update.pose, *odometry, scan.utime};
   if (odometry) {
     last_odometry_ = *odometry;
     map_from_odom_ = update.pose * odometry->inverse();

@@ -86,8 +86,9 @@ class Mapper {
                                       const OdometryAnchor& from) const;
   // The last scan; with stall_aware_prior the last scan at which the odometry moved, and
   // nullopt while it stands still.
-  std::optional<OdometryAnchor> prior_anchor(const Pose2& odometry) const;
-  static bool is_still(const Pose2& odometry_step);
+  std::optional<OdometryAnchor> prior_anchor(bool odometry_moved) const;
+  // The odometry differs from the anchor's (true when there is no anchor yet).
+  bool moved_since_anchor(const Pose2& odometry) const;
   // Matches the scan from `prior` (and a wider search when that is poor); changes no state.
   ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior, bool widen);
   // Counts poor matches in a row and sets the status.

@@ -1,5 +1,7 @@
 #include "prefilter.hpp"
 
+#include <algorithm>
+
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
@@ -36,6 +38,13 @@ std::vector<Eigen::Vector2d> prefilter(const std::vector<Eigen::Vector2d>& point
   result.reserve(cloud->size());
   for (const auto& p : *cloud) result.emplace_back(p.x, p.y);
   return result;
+}
+
+std::vector<Eigen::Vector2d> evenly_thinned(const std::vector<Eigen::Vector2d>& points, int keep) {
+  std::vector<Eigen::Vector2d> some;
+  const size_t stride = std::max<size_t>(1, points.size() / static_cast<size_t>(keep));
+  for (size_t i = 0; i < points.size(); i += stride) some.push_back(points[i]);
+  return some;
 }
 
 }  // namespace slamnav::mapper

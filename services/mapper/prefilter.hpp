@@ -13,4 +13,7 @@ namespace slamnav::mapper {
 std::vector<Eigen::Vector2d> prefilter(const std::vector<Eigen::Vector2d>& points,
                                        const PrefilterConfig& config);
 
+// About `keep` points spread evenly over the scan (every n-th), for searches that score a subset.
+std::vector<Eigen::Vector2d> evenly_thinned(const std::vector<Eigen::Vector2d>& points, int keep);
+
 }  // namespace slamnav::mapper

@@ -28,4 +28,25 @@ inline sim::World test_room() {
   return w;
 }
 
+// A 2 m wide corridor round a 16 x 8 m block (a 52 m loop), with boxes along the walls so that
+// no stretch is a featureless corridor.
+inline sim::World ring_world() {
+  sim::World w;
+  w.name = "ring";
+  w.wall(-10, -6, 10, -6);
+  w.wall(10, -6, 10, 6);
+  w.wall(10, 6, -10, 6);
+  w.wall(-10, 6, -10, -6);
+  w.box(-8, -4, 8, 4);
+  for (double x = -7.0; x <= 7.0; x += 3.5) {
+    w.box(x, -6.0, x + 0.4, -5.7);
+    w.box(x + 1.0, 5.7, x + 1.3, 6.0);
+  }
+  for (double y = -3.0; y <= 3.0; y += 3.0) {
+    w.box(-10.0, y, -9.7, y + 0.5);
+    w.box(9.7, y + 1.0, 10.0, y + 1.4);
+  }
+  return w;
+}
+
 }  // namespace slamnav::testing

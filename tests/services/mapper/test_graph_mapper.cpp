@@ -10,27 +10,6 @@
 namespace slamnav::mapper {
 namespace {
 
-// A 2 m wide corridor round a 16 x 8 m block (a 52 m loop), with boxes along the walls so that
-// no stretch is a featureless corridor.
-sim::World ring_world() {
-  sim::World w;
-  w.name = "ring";
-  w.wall(-10, -6, 10, -6);
-  w.wall(10, -6, 10, 6);
-  w.wall(10, 6, -10, 6);
-  w.wall(-10, 6, -10, -6);
-  w.box(-8, -4, 8, 4);
-  for (double x = -7.0; x <= 7.0; x += 3.5) {
-    w.box(x, -6.0, x + 0.4, -5.7);
-    w.box(x + 1.0, 5.7, x + 1.3, 6.0);
-  }
-  for (double y = -3.0; y <= 3.0; y += 3.0) {
-    w.box(-10.0, y, -9.7, y + 0.5);
-    w.box(9.7, y + 1.0, 10.0, y + 1.4);
-  }
-  return w;
-}
-
 // Counter-clockwise round the ring's centre line, 0.25 m per scan, turning on the spot at the
 // corners by 15 degrees per scan, a little more than once round.
 std::vector<Pose2> ring_path() {
@@ -78,7 +57,7 @@ double worst_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>&
 template <class M>
 std::vector<Pose2> run(M& mapper, const std::vector<Pose2>& truth,
                        const std::vector<Pose2>& odometry) {
-  const auto world = ring_world();
+  const auto world = testing::ring_world();
   std::vector<Pose2> poses;
   for (size_t i = 0; i < truth.size(); ++i) {
     const int64_t t = static_cast<int64_t>(i) * 200'000;

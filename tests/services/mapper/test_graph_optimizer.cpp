@@ -127,11 +127,6 @@ struct Ring {
   std::map<int, Pose2> truth, poses;
   std::vector<GraphConstraint> edges;
 };
-Eigen::Matrix3d information(double sigma_xy, double sigma_theta) {
-  return Eigen::Vector3d(1 / (sigma_xy * sigma_xy), 1 / (sigma_xy * sigma_xy),
-                         1 / (sigma_theta * sigma_theta))
-      .asDiagonal();
-}
 Ring ring(int wrong, bool robust) {
   Ring r;
   Pose2 p;
@@ -143,18 +138,18 @@ Ring ring(int wrong, bool robust) {
   for (int i = 0; i + 1 < 100; ++i) {
     Pose2 z = between(r.truth[i], r.truth[i + 1]);
     z.theta += 0.004;
-    r.edges.push_back({i, i + 1, z, information(0.02, 0.01), false});
+    r.edges.push_back({i, i + 1, z, information_of(0.02, 0.01), false});
     r.poses[i + 1] = r.poses[i] * z;
   }
   for (int i = 75; i < 100; i += 5)
     r.edges.push_back(
-        {i - 75, i, between(r.truth[i - 75], r.truth[i]), information(0.05, 0.02), robust});
+        {i - 75, i, between(r.truth[i - 75], r.truth[i]), information_of(0.05, 0.02), robust});
   std::mt19937 rng(3);
   std::uniform_int_distribution<int> node(0, 99);
   for (int k = 0; k < wrong; ++k) {
     const int a = node(rng), b = node(rng);
     if (a == b) continue;
-    r.edges.push_back({a, b, Pose2(0.3, -0.2, 0.5), information(0.05, 0.02), robust});
+    r.edges.push_back({a, b, Pose2(0.3, -0.2, 0.5), information_of(0.05, 0.02), robust});
   }
   return r;
 }

@@ -15,4 +15,10 @@ struct GraphConstraint {
   bool robust = false;  // a robust loss (loop closures); plain least squares otherwise
 };
 
+// The information of independent errors of sigma_xy in x and y and sigma_theta in heading.
+inline Eigen::Matrix3d information_of(double sigma_xy, double sigma_theta) {
+  const double xy = 1.0 / (sigma_xy * sigma_xy);
+  return Eigen::Vector3d(xy, xy, 1.0 / (sigma_theta * sigma_theta)).asDiagonal();
+}
+
 }  // namespace slamnav
