@@ -53,13 +53,7 @@ class GraphMethod : public ScanMapperMethod<mapper::GraphMapper> {
   }
   std::map<std::string, long> counts() const override {
     auto c = ScanMapperMethod::counts();
-    const auto& g = mapper_.graph_counts();
-    c["submaps"] = g.submaps;
-    c["loop_searches"] = g.loop_searches;
-    c["loops_found"] = g.loops_found;
-    c["loops_dropped"] = g.loops_dropped;
-    c["optimisations"] = g.optimisations;
-    c["restarts"] = g.restarts;
+    c.merge(mapper::to_map(mapper_.graph_counts()));
     return c;
   }
 };

@@ -112,4 +112,12 @@ void DenseCellStore::for_each(const std::function<void(const Cell&, const MapCel
   }
 }
 
+std::unique_ptr<CellStore> SparseCellStore::clone() const {
+  auto copy = std::make_unique<SparseCellStore>(block_cells_);
+  copy->bounds_ = bounds_;
+  for (const auto& [key, block] : blocks_)
+    copy->blocks_.emplace(key, std::make_unique<Block>(*block));
+  return copy;
+}
+
 }  // namespace slamnav::mapper

@@ -40,6 +40,7 @@ class CellStore {
   // Cells ever written.
   const CellBounds& bounds() const { return bounds_; }
   virtual size_t memory_bytes() const = 0;
+  virtual std::unique_ptr<CellStore> clone() const = 0;
 
  protected:
   CellBounds bounds_;
@@ -52,6 +53,7 @@ class SparseCellStore : public CellStore {
   MapCell* get(const Cell& c) override;
   void for_each(const std::function<void(const Cell&, const MapCell&)>& f) const override;
   size_t memory_bytes() const override;
+  std::unique_ptr<CellStore> clone() const override;
   size_t block_count() const { return blocks_.size(); }
 
  private:
@@ -74,6 +76,9 @@ class DenseCellStore : public CellStore {
   MapCell* get(const Cell& c) override;
   void for_each(const std::function<void(const Cell&, const MapCell&)>& f) const override;
   size_t memory_bytes() const override { return cells_.size() * sizeof(MapCell) + touched_.size(); }
+  std::unique_ptr<CellStore> clone() const override {
+    return std::make_unique<DenseCellStore>(*this);
+  }
 
  private:
   bool inside(const Cell& c) const {

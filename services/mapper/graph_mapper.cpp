@@ -26,6 +26,41 @@ Eigen::Vector2d centre_of(const ScanMap& map) {
   return n ? Eigen::Vector2d(sum / static_cast<double>(n)) : sum;
 }
 
+struct ScanToDraw {
+  int node = 0;
+  Pose2 pose;
+  Eigen::Vector2d sensor;
+  ScanPoints points;
+  double reach = 0.0;
+};
+
+void draw_scan(ScanMap& map, const Pose2& pose, const Eigen::Vector2d& sensor,
+               const std::vector<Eigen::Vector2d>& points) {
+  std::vector<Eigen::Vector2d> world;
+  transform_points(pose, points, world);
+  map.integrate(pose.transform(sensor), world, true);
+}
+
+// How far a scan's points move from `a` to `b`, at most: the translation, and the turn at the
+// farthest point.
+double moved_by(const Pose2& a, const Pose2& b, double reach) {
+  return (b.translation() - a.translation()).norm() +
+         std::abs(wrap_angle(b.theta - a.theta)) * reach;
+}
+
+// The drawn scans at their solved poses, when one of them moved further than `tolerance`.
+std::optional<ScanMap> redrawn_if_moved(const std::vector<ScanToDraw>& drawn,
+                                        const std::map<int, Pose2>& solved, double tolerance,
+                                        const ScanMap& base) {
+  const bool moved = std::any_of(drawn.begin(), drawn.end(), [&](const ScanToDraw& d) {
+    return moved_by(d.pose, solved.at(d.node), d.reach) > tolerance;
+  });
+  if (!moved) return std::nullopt;
+  ScanMap map = base;
+  for (const auto& d : drawn) draw_scan(map, solved.at(d.node), d.sensor, *d.points);
+  return map;
+}
+
 MapperConfig front_end(MapperConfig config) {
   config.stall_aware_prior = true;
   return config;
@@ -48,8 +83,30 @@ Eigen::Matrix2d along_what_the_scan_fixes(const Eigen::Matrix3d& covariance, dou
 
 }  // namespace
 
-GraphMapper::GraphMapper(const MapperConfig& config)
-    : config_(config), front_(front_end(config)), refiner_(make_matcher(config.match)) {}
+std::map<std::string, long> to_map(const GraphCounts& c) {
+  return {{"submaps", c.submaps},
+          {"loop_searches", c.loop_searches},
+          {"loops_found", c.loops_found},
+          {"loops_dropped", c.loops_dropped},
+          {"optimisations", c.optimisations},
+          {"restarts", c.restarts},
+          {"redraws", c.redraws}};
+}
+
+GraphMapper::GraphMapper(const MapperConfig& config, LiveMap live)
+    : GraphMapper(config, SavedMap{ScanMap(config.map), Pose2()}, live) {}
+
+GraphMapper::GraphMapper(const MapperConfig& config, SavedMap saved, LiveMap live)
+    : config_(config),
+      base_(std::make_shared<const ScanMap>(saved.map)),
+      front_(front_end(config), std::move(saved.map), saved.map_from_odom),
+      refiner_(make_matcher(config.match)) {
+  if (live == LiveMap::kOn) live_map_.emplace(*base_);
+}
+
+GraphMapper GraphMapper::load(const std::string& dir, const MapperConfig& config, LiveMap live) {
+  return GraphMapper(config, load_map_folder(dir, config.map), live);
+}
 
 void GraphMapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
   front_.on_odometry(utime, odometry_pose);
@@ -77,7 +134,7 @@ void GraphMapper::insert(int id) {
   const Node& node = nodes_[static_cast<size_t>(id)];
   if (live_.size() == 1 && full(submaps_[live_.front()], 0.5)) start_submap(id);
   std::vector<Eigen::Vector2d> world;
-  transform_points(node.local, node.points, world);
+  transform_points(node.local, *node.points, world);
   for (size_t s : live_) {
     submaps_[s].map->integrate(node.local.transform(node.sensor), world, true);
     submaps_[s].scan_ids.push_back(id);
@@ -108,7 +165,9 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   const int id = static_cast<int>(nodes_.size());
   Node node;
   node.local = update.pose;
-  node.points = front_.scan_points(scan);
+  auto points = std::make_shared<std::vector<Eigen::Vector2d>>(front_.scan_points(scan));
+  for (const auto& p : *points) node.reach = std::max(node.reach, p.norm());
+  node.points = std::move(points);
   node.sensor = scan.sensor_pose.translation();
   node.inserted = update.map_updated;
   if (!nodes_.empty())
@@ -127,6 +186,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
     insert(id);
     into = live_;
   }
+  if (nodes_.back().inserted) draw_live(id);
   add_node_constraints(id, update, into);
   if (live_.size() == 2 && full(submaps_[live_.front()], 1.0)) finish_oldest_submap();
   if (!last_searched_path_ || path_ - *last_searched_path_ >= config_.graph.loop_spacing) {
@@ -134,7 +194,9 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
     search_loops(id);
   }
   ++nodes_since_optimise_;
-  if (loops_waiting_ && nodes_since_optimise_ >= config_.graph.optimise_every) optimise();
+  if (solving_ && id - solving_->at_node >= config_.graph.optimise_lag) apply_solve();
+  if (!solving_ && loops_waiting_ && nodes_since_optimise_ >= config_.graph.optimise_every)
+    start_solve();
   update.pose = nodes_.back().global;
   update.prior = to_global * update.prior;
   return update;
@@ -182,7 +244,7 @@ LoopSearchWindow GraphMapper::window_for(const Submap& submap) const {
 
 void GraphMapper::search_loops(int id) {
   const Node& node = nodes_[static_cast<size_t>(id)];
-  if (static_cast<int>(node.points.size()) < config_.match.min_points) return;
+  if (static_cast<int>(node.points->size()) < config_.match.min_points) return;
   // Nearest submaps first; one loop per scan is enough to tie it in.
   std::vector<std::pair<double, size_t>> near;
   for (size_t s = 0; s < submaps_.size(); ++s) {
@@ -208,13 +270,13 @@ bool GraphMapper::try_loop(int id, size_t s) {
   ++graph_counts_.loop_searches;
   // The scan's pose in the submap's drawing (local) frame, from the current global estimate.
   const Pose2 guess = submap.local_to_global().inverse() * node.global;
-  const auto found = submap.grid->search(evenly_thinned(node.points, g.loop_points), guess,
+  const auto found = submap.grid->search(evenly_thinned(*node.points, g.loop_points), guess,
                                          window_for(submap), g.loop_min_score);
   if (!found.found) return false;
   const ScanMap& drawn = finished_walls(s);
-  const MatchResult refined = refiner_->match(drawn, node.points, found.pose);
+  const MatchResult refined = refiner_->match(drawn, *node.points, found.pose);
   const MatchQuality fit =
-      evaluate_match(drawn, node.points, refined.pose, config_.match.inlier_distance);
+      evaluate_match(drawn, *node.points, refined.pose, config_.match.inlier_distance);
   const double moved = (refined.pose.translation() - found.pose.translation()).norm();
   if (fit.covered < config_.match.min_points || fit.quality < config_.match.min_quality ||
       fit.overlap < g.loop_min_overlap || moved > g.loop_max_refinement)
@@ -234,14 +296,44 @@ bool GraphMapper::try_loop(int id, size_t s) {
   return true;
 }
 
-void GraphMapper::optimise() {
+void GraphMapper::start_solve() {
   std::map<int, Pose2> poses;
   for (size_t s = 0; s < submaps_.size(); ++s) poses[submap_id(s)] = submaps_[s].global;
   for (size_t n = 0; n < nodes_.size(); ++n) poses[static_cast<int>(n)] = nodes_[n].global;
   PoseGraphOptions options;
   options.huber_scale = config_.graph.huber_scale;
-  const auto solution = optimise_pose_graph(poses, constraints_, submap_id(0), options);
-  // Dropped loops stay out of later solves too.
+  Solve solve;
+  solve.at_node = static_cast<int>(nodes_.size()) - 1;
+  solve.submaps = submaps_.size();
+  solve.constraints = constraints_.size();
+  std::vector<ScanToDraw> drawn;
+  for (size_t n = 0; n < nodes_.size(); ++n) {
+    const Node& node = nodes_[n];
+    if (node.drawn)
+      drawn.push_back({static_cast<int>(n), *node.drawn, node.sensor, node.points, node.reach});
+  }
+  solve.result = std::async(
+      std::launch::async,
+      [poses = std::move(poses), options, constraints = constraints_, drawn = std::move(drawn),
+       tolerance = config_.graph.redraw_tolerance, base = base_]() mutable {
+        SolveResult r;
+        r.solution = optimise_pose_graph(poses, constraints, submap_id(0), options);
+        r.redrawn = redrawn_if_moved(drawn, poses, tolerance, *base);
+        r.poses = std::move(poses);
+        return r;
+      });
+  solving_ = std::move(solve);
+  loops_waiting_ = false;
+  nodes_since_optimise_ = 0;
+}
+
+void GraphMapper::apply_solve() {
+  Solve solve = std::move(*solving_);
+  solving_.reset();
+  SolveResult result = solve.result.get();
+  const auto& poses = result.poses;
+  const auto& solution = result.solution;
+  // Dropped loops stay out of later solves too; constraints added since are kept.
   std::vector<bool> drop(constraints_.size(), false);
   for (size_t i : solution.rejected) drop[i] = true;
   std::vector<GraphConstraint> kept;
@@ -249,15 +341,36 @@ void GraphMapper::optimise() {
     if (!drop[i]) kept.push_back(constraints_[i]);
   constraints_ = std::move(kept);
   graph_counts_.loops_dropped += static_cast<long>(solution.rejected.size());
-  for (size_t s = 0; s < submaps_.size(); ++s) submaps_[s].global = poses.at(submap_id(s));
-  for (size_t n = 0; n < nodes_.size(); ++n) nodes_[n].global = poses.at(static_cast<int>(n));
+  const size_t last = static_cast<size_t>(solve.at_node);
+  const Pose2 correction = poses.at(solve.at_node) * nodes_[last].global.inverse();
+  for (size_t s = 0; s < submaps_.size(); ++s) {
+    submaps_[s].global =
+        s < solve.submaps ? poses.at(submap_id(s)) : correction * submaps_[s].global;
+  }
+  for (size_t n = 0; n < nodes_.size(); ++n) {
+    nodes_[n].global = n <= last ? poses.at(static_cast<int>(n)) : correction * nodes_[n].global;
+  }
   ++graph_counts_.optimisations;
-  loops_waiting_ = false;
-  nodes_since_optimise_ = 0;
+  if (result.redrawn) {
+    // The solve redrew the scans drawn when it started; those drawn since go on top.
+    live_map_ = std::move(result.redrawn);
+    for (size_t n = 0; n < nodes_.size(); ++n) {
+      if (!nodes_[n].drawn) continue;
+      if (n <= last)
+        nodes_[n].drawn = nodes_[n].global;
+      else
+        draw_live(static_cast<int>(n));
+    }
+    ++graph_counts_.redraws;
+  }
 }
 
 void GraphMapper::finish() {
-  if (loops_waiting_) optimise();
+  if (solving_) apply_solve();
+  if (loops_waiting_) {
+    start_solve();
+    apply_solve();
+  }
 }
 
 std::vector<Pose2> GraphMapper::scan_poses() const {
@@ -283,25 +396,37 @@ MapConfig GraphMapper::submap_config() const {
 
 ScanMap GraphMapper::draw(const std::vector<int>& ids, bool global, const MapConfig& how) const {
   ScanMap map(how);
-  std::vector<Eigen::Vector2d> world;
   for (int id : ids) {
     const Node& n = nodes_[static_cast<size_t>(id)];
-    const Pose2& pose = global ? n.global : n.local;
-    transform_points(pose, n.points, world);
-    map.integrate(pose.transform(n.sensor), world, true);
+    draw_scan(map, global ? n.global : n.local, n.sensor, *n.points);
   }
   return map;
 }
 
+void GraphMapper::draw_live(int id) {
+  if (!live_map_) return;
+  Node& n = nodes_[static_cast<size_t>(id)];
+  draw_scan(*live_map_, n.global, n.sensor, *n.points);
+  n.drawn = n.global;
+}
+
+const ScanMap& GraphMapper::map() const {
+  return live_map_ ? *live_map_ : front_.map();
+}
+
 ScanMap GraphMapper::render() const {
-  std::vector<int> inserted;
-  for (size_t i = 0; i < nodes_.size(); ++i)
-    if (nodes_[i].inserted) inserted.push_back(static_cast<int>(i));
-  return draw(inserted, true, config_.map);
+  ScanMap map = *base_;
+  for (const auto& n : nodes_)
+    if (n.inserted) draw_scan(map, n.global, n.sensor, *n.points);
+  return map;
 }
 
 void GraphMapper::save(const std::string& dir) const {
-  save_map_folder(dir, render(), local_to_global() * front_.map_from_odom());
+  const Pose2 map_from_odom = local_to_global() * front_.map_from_odom();
+  if (live_map_)
+    save_map_folder(dir, *live_map_, map_from_odom);
+  else
+    save_map_folder(dir, render(), map_from_odom);
 }
 
 Pose2 GraphMapper::local_to_global() const {

@@ -7,9 +7,13 @@
 //    that started it) in the global frame, so P O^-1 takes its local points to global ones.
 // Graph nodes are the scans (ids 0, 1, ...) and the submaps (ids -1, -2, ...); constraints tie a
 // scan to each submap it was inserted into and, after a loop closure, to a finished submap.
-// Optimisation runs in the caller's thread at fixed points, so replay = offline. The front end
-// always has stall_aware_prior on, as real odometry needs.
+// Optimisation runs in a background thread: a solve started at scan k is applied at scan
+// k + optimise_lag (waiting for it only if it is not done by then), so results depend on the
+// scans alone and a replay equals the offline run at any speed. The front end always has
+// stall_aware_prior on, as real odometry needs.
 #include <deque>
+#include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -21,6 +25,16 @@
 
 namespace slamnav::mapper {
 
+using ScanPoints = std::shared_ptr<const std::vector<Eigen::Vector2d>>;
+
+// A background solve's outcome: every node's pose, and the live map redrawn at them when a
+// drawn scan moved too far.
+struct SolveResult {
+  std::map<int, Pose2> poses;
+  GraphSolution solution;
+  std::optional<ScanMap> redrawn;
+};
+
 struct GraphCounts {
   long submaps = 0;
   long loop_searches = 0;  // scan x finished submap searches run
@@ -28,23 +42,41 @@ struct GraphCounts {
   long loops_dropped = 0;  // of those, dropped by the optimiser as outliers
   long optimisations = 0;
   long restarts = 0;  // the front end was lost and started a new submap
+  long redraws = 0;   // the live map was redrawn after a solve
 };
+
+// Whether the mapper keeps a map of every matched scan at its optimised pose up to date as it
+// goes (the service publishes it), or draws it only when asked (offline runs, once at the end).
+enum class LiveMap { kOff, kOn };
+
+// By name, as stats.json and SERVICE_STATUS give them.
+std::map<std::string, long> to_map(const GraphCounts& counts);
 
 class GraphMapper {
  public:
-  explicit GraphMapper(const MapperConfig& config);
+  explicit GraphMapper(const MapperConfig& config, LiveMap live = LiveMap::kOff);
+  // Goes on from a saved map: the front end starts in it, and the live map and render() draw
+  // the new scans on top of it; it is not a submap, so no loop closes into it.
+  GraphMapper(const MapperConfig& config, SavedMap saved, LiveMap live);
+  // As Mapper::load, for the saved map in `dir`.
+  static GraphMapper load(const std::string& dir, const MapperConfig& config, LiveMap live);
 
   void on_odometry(int64_t utime, const Pose2& odometry_pose);
   // The front end's update with the pose (and prior) in the global frame.
   ScanUpdate on_scan(const LaserScan& scan);
-  // Solves the graph once more when loops found since the last solve wait.
+  // Applies the solve in flight, and solves once more when loops found since then wait.
   void finish();
 
   // Every scan's global pose, in the order the scans came.
   std::vector<Pose2> scan_poses() const;
   // The map of every matched scan at its optimised pose.
   ScanMap render() const;
-  // map.cells, map_from_odom.txt and the visual and pathing maps of render(), as Mapper::save.
+  // With LiveMap::kOn: the map of every matched scan, drawn where it was when inserted and
+  // redrawn after a solve that moved a drawn scan by more than graph.redraw_tolerance (applied
+  // with the solve); the front end's local map otherwise.
+  const ScanMap& map() const;
+  // map.cells, map_from_odom.txt and the visual and pathing maps, as Mapper::save: of the live
+  // map with LiveMap::kOn, of render() otherwise.
   void save(const std::string& dir) const;
 
   const TrackingCounts& counts() const { return front_.counts(); }
@@ -54,9 +86,11 @@ class GraphMapper {
  private:
   struct Node {
     Pose2 local, global;
-    std::vector<Eigen::Vector2d> points;  // robot frame, as matched
+    ScanPoints points;   // robot frame, as matched
+    double reach = 0.0;  // m, the farthest point from the robot
     Eigen::Vector2d sensor = Eigen::Vector2d::Zero();
     bool inserted = false;
+    std::optional<Pose2> drawn;  // where it is in the live map
   };
   struct Submap {
     Pose2 origin;  // local frame
@@ -78,12 +112,18 @@ class GraphMapper {
   void add_node_constraints(int node, const ScanUpdate& update, const std::vector<size_t>& into);
   void search_loops(int node);
   bool try_loop(int node, size_t submap);
-  void optimise();
+  // A solve of the graph as it is now, in the background.
+  void start_solve();
+  // The solve's poses for the nodes and submaps it covered, its correction of the newest one
+  // it covered for those that came since, and its outliers dropped.
+  void apply_solve();
   GraphConstraint constraint(int submap, int node, const Pose2& node_in_submap, double sigma_xy,
                              double sigma_theta, bool robust) const;
   LoopSearchWindow window_for(const Submap& submap) const;
   // The given scans drawn at their global (or local) poses.
   ScanMap draw(const std::vector<int>& nodes, bool global, const MapConfig& how) const;
+  // Into the live map at its global pose.
+  void draw_live(int node);
   // Submaps serve loop search and its ICP check only: walls, no ray clearing (it is what costs).
   MapConfig submap_config() const;
   // Finished submap s's walls redrawn for a loop's ICP check; the last one drawn is kept, as
@@ -93,6 +133,8 @@ class GraphMapper {
   Pose2 local_to_global() const;
 
   MapperConfig config_;
+  std::shared_ptr<const ScanMap> base_;  // a resumed run's saved map; empty otherwise
+  std::optional<ScanMap> live_map_;
   Mapper front_;
   std::unique_ptr<ScanMatcher> refiner_;
   std::vector<size_t> live_;  // the submaps scans go into, oldest first (at most two)
@@ -104,6 +146,13 @@ class GraphMapper {
   std::vector<GraphConstraint> constraints_;
   double path_ = 0.0, path_at_last_loop_ = 0.0;
   std::optional<double> last_searched_path_;
+  struct Solve {
+    int at_node = 0;  // the newest node it covers
+    size_t submaps = 0, constraints = 0;
+    // From std::async: destroying it waits for the solve to end.
+    std::future<SolveResult> result;
+  };
+  std::optional<Solve> solving_;
   int nodes_since_optimise_ = 0;
   bool loops_waiting_ = false;
   GraphCounts graph_counts_;

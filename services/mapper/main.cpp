@@ -1,8 +1,10 @@
 // slamnav-mapper: LIDAR_SCAN + WHEEL_ODOMETRY -> POSE_ESTIMATE on every scan, MAP_VISUAL and
-// MAP_PATHING every publish_period of scan time, and the map saved into map_dir.
+// MAP_PATHING every publish_period of scan time, and the map saved into map_dir. The config's
+// method picks the library: the icp Mapper or the GraphMapper (with its live map).
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "graph_mapper.hpp"
 #include "mapper.hpp"
 #include "mapper_service_config.hpp"
 #include "slamnav/common/channels.hpp"
@@ -17,20 +19,41 @@
 
 namespace {
 
+using slamnav::mapper::GraphMapper;
+using slamnav::mapper::LiveMap;
 using slamnav::mapper::Mapper;
 using slamnav::mapper::MapperServiceConfig;
 using slamnav::mapper::TrackingStatus;
 
-Mapper make_mapper(const MapperServiceConfig& config) {
+bool resumes(const MapperServiceConfig& config) {
+  if (!config.resume || config.map_dir.empty() || !Mapper::has_saved_map(config.map_dir))
+    return false;
+  spdlog::info("resuming from the map saved in {}", config.map_dir);
+  return true;
+}
+
+Mapper make_icp_mapper(const MapperServiceConfig& config) {
   if (!config.load_map.empty()) {
     spdlog::info("localising in the map in {}", config.load_map);
     return Mapper::load(config.load_map, config.mapper);
   }
-  if (config.resume && !config.map_dir.empty() && Mapper::has_saved_map(config.map_dir)) {
-    spdlog::info("resuming from the map saved in {}", config.map_dir);
-    return Mapper::load(config.map_dir, config.mapper);
-  }
+  if (resumes(config)) return Mapper::load(config.map_dir, config.mapper);
   return Mapper(config.mapper);
+}
+
+GraphMapper make_graph_mapper(const MapperServiceConfig& config) {
+  if (resumes(config)) return GraphMapper::load(config.map_dir, config.mapper, LiveMap::kOn);
+  return GraphMapper(config.mapper, LiveMap::kOn);
+}
+
+std::string counts_of(const Mapper& mapper) {
+  return slamnav::mapper::to_string(mapper.counts());
+}
+
+std::string counts_of(const GraphMapper& mapper) {
+  auto counts = slamnav::mapper::to_map(mapper.counts());
+  counts.merge(slamnav::mapper::to_map(mapper.graph_counts()));
+  return slamnav::mapper::to_string(counts);
 }
 
 int8_t to_service_state(TrackingStatus s) {
@@ -57,10 +80,12 @@ int8_t to_message_status(TrackingStatus s) {
   return slamnav::pose_estimate_t::STATUS_LOST;
 }
 
+template <class M>
 class MapperService {
  public:
-  MapperService(const MapperServiceConfig& config, slamnav::LcmNode& node)
-      : config_(config), mapper_(make_mapper(config)), node_(node) {
+  MapperService(const MapperServiceConfig& config, M mapper, std::string source,
+                slamnav::LcmNode& node)
+      : config_(config), mapper_(std::move(mapper)), source_(std::move(source)), node_(node) {
     node_.subscribe<slamnav::wheel_odometry_t>(
         slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
           mapper_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
@@ -92,11 +117,10 @@ class MapperService {
       if (last_save_ != 0) save();
       last_save_ = scan.utime;
     }
-    node_.set_detail(fmt::format("{} q={:.2f} {:.2f} ms ref={} mem={:.1f} MB {}",
-                                 slamnav::mapper::to_string(update.status), update.fit.quality, ms,
-                                 mapper_.map().reference_size(),
-                                 static_cast<double>(mapper_.map().memory_bytes()) / 1e6,
-                                 slamnav::mapper::to_string(mapper_.counts())));
+    node_.set_detail(fmt::format(
+        "{} q={:.2f} {:.2f} ms ref={} mem={:.1f} MB {}", slamnav::mapper::to_string(update.status),
+        update.fit.quality, ms, mapper_.map().reference_size(),
+        static_cast<double>(mapper_.map().memory_bytes()) / 1e6, counts_of(mapper_)));
   }
 
   void publish_pose(const slamnav::mapper::ScanUpdate& u) {
@@ -108,7 +132,7 @@ class MapperService {
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) p.covariance[r * 3 + c] = u.covariance(r, c);
     }
-    p.source = config_.mapper.match.matcher;
+    p.source = source_;
     p.status = to_message_status(u.status);
     p.match_quality = static_cast<float>(u.fit.quality);
     node_.publish(slamnav::channels::kPoseEstimate, p);
@@ -132,7 +156,8 @@ class MapperService {
   }
 
   MapperServiceConfig config_;
-  Mapper mapper_;
+  M mapper_;
+  std::string source_;  // POSE_ESTIMATE's source
   slamnav::LcmNode& node_;
   int64_t last_publish_ = INT64_MIN / 2;
   int64_t last_save_ = 0;
@@ -162,7 +187,13 @@ int main(int argc, char** argv) {
     if (!initial_pose.empty()) config.mapper.initial_pose = initial_pose;
     slamnav::LcmNode node("mapper", slamnav::resolve_lcm_url(options.lcm_url));
     slamnav::LcmNode::install_signal_handlers();
-    MapperService service(config, node);
+    // A map to localise in is matched by icp whatever the method: that adds nothing to a graph.
+    if (config.method == "graph" && config.load_map.empty()) {
+      MapperService<GraphMapper> service(config, make_graph_mapper(config), "graph", node);
+      return node.run();
+    }
+    MapperService<Mapper> service(config, make_icp_mapper(config), config.mapper.match.matcher,
+                                  node);
     return node.run();
   });
 }

@@ -32,11 +32,15 @@ std::map<std::string, long> to_map(const TrackingCounts& c) {
           {"odometry_refused", c.odometry_refused}};
 }
 
-std::string to_string(const TrackingCounts& c) {
+std::string to_string(const std::map<std::string, long>& counts) {
   std::string out;
-  for (const auto& [name, n] : to_map(c))
+  for (const auto& [name, n] : counts)
     out += (out.empty() ? "" : " ") + name + "=" + std::to_string(n);
   return out;
+}
+
+std::string to_string(const TrackingCounts& c) {
+  return to_string(to_map(c));
 }
 
 Mapper::Mapper(const MapperConfig& config) : Mapper(config, ScanMap(config.map), Pose2()) {}
@@ -262,15 +266,20 @@ bool Mapper::has_saved_map(const std::string& dir) {
          std::filesystem::exists(dir + "/map_from_odom.txt");
 }
 
-Mapper Mapper::load(const std::string& dir, const MapperConfig& config) {
-  ScanMap map = ScanMap::load_raw(dir + "/map.cells", config.map);
+SavedMap load_map_folder(const std::string& dir, const MapConfig& config) {
+  ScanMap map = ScanMap::load_raw(dir + "/map.cells", config);
   const std::string pose_file = dir + "/map_from_odom.txt";
   std::ifstream in(pose_file);
   Pose2 map_from_odom;
   if (!(in >> map_from_odom.x >> map_from_odom.y >> map_from_odom.theta)) {
     throw std::runtime_error(pose_file + ": expected three numbers: x y theta");
   }
-  return Mapper(config, std::move(map), map_from_odom);
+  return {std::move(map), map_from_odom};
+}
+
+Mapper Mapper::load(const std::string& dir, const MapperConfig& config) {
+  SavedMap saved = load_map_folder(dir, config.map);
+  return Mapper(config, std::move(saved.map), saved.map_from_odom);
 }
 
 }  // namespace slamnav::mapper

@@ -44,6 +44,8 @@ struct TrackingCounts {
 std::map<std::string, long> to_map(const TrackingCounts& counts);
 // "matched=... recovered=... poor=... lost=... odometry_refused=..."
 std::string to_string(const TrackingCounts& counts);
+// "name=count ..." in name order.
+std::string to_string(const std::map<std::string, long>& counts);
 
 class Mapper {
  public:
@@ -111,5 +113,12 @@ const char* to_string(TrackingStatus status);
 
 // Writes a map folder as Mapper::save describes it.
 void save_map_folder(const std::string& dir, const ScanMap& map, const Pose2& map_from_odom);
+
+struct SavedMap {
+  ScanMap map;
+  Pose2 map_from_odom;
+};
+// Reads what save_map_folder wrote; throws std::runtime_error naming the file that is wrong.
+SavedMap load_map_folder(const std::string& dir, const MapConfig& config);
 
 }  // namespace slamnav::mapper

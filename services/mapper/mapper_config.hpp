@@ -160,6 +160,12 @@ struct GraphConfig {
   double loop_sigma_theta = 0.02;
   double huber_scale = 3.0;  // sigmas: a loop constraint pulls linearly beyond (Huber)
   int optimise_every = 10;   // scans between optimisations while new loops wait
+  // Scans after its start at which a solve's result is applied (waiting for it if need be): the
+  // time the background thread has, counted in scans so that results do not depend on speed.
+  int optimise_lag = 10;
+  // m: the live map (the service's) is redrawn after a solve that moved a drawn scan's points by
+  // more than this; smaller corrections leave it as drawn. Half a cell of the default map.
+  double redraw_tolerance = 0.025;
   template <class V>
   void visit(V& v) {
     v("submap_scans", submap_scans, config::in_range(2, 100000));
@@ -190,6 +196,8 @@ struct GraphConfig {
     v("loop_sigma_theta", loop_sigma_theta, config::in_range(1e-6, 10.0));
     v("huber_scale", huber_scale, config::in_range(0.01, 100.0));
     v("optimise_every", optimise_every, config::in_range(1, 100000));
+    v("optimise_lag", optimise_lag, config::in_range(1, 100000));
+    v("redraw_tolerance", redraw_tolerance, config::in_range(0.0, 100.0));
   }
 };
 

@@ -7,6 +7,9 @@
 namespace slamnav::mapper {
 
 struct MapperServiceConfig {
+  // "icp": the thesis's mapper, one growing map; "graph": submaps, loop closure and a pose
+  // graph (docs/mapper.md). Both localise with icp in a map given by load_map.
+  std::string method = "icp";
   double publish_period = 1.0;  // s of scan time between MAP_VISUAL / MAP_PATHING messages
   int publish_margin = 10;      // cells of unknown around the published window
   std::string map_dir;          // where the map is saved ("" = never); a restart resumes from it
@@ -16,6 +19,7 @@ struct MapperServiceConfig {
   MapperConfig mapper;
   template <class V>
   void visit(V& v) {
+    v("method", method, config::one_of({"icp", "graph"}));
     v("publish_period", publish_period, config::in_range(0.05, 3600.0));
     v("publish_margin", publish_margin, config::in_range(0, 1000));
     v("map_dir", map_dir);

@@ -20,6 +20,21 @@ ScanMap::ScanMap(const MapConfig& config)
   }
 }
 
+ScanMap::ScanMap(const ScanMap& other)
+    : config_(other.config_),
+      store_(other.store_->clone()),
+      reference_(other.reference_),
+      dirty_normals_(other.dirty_normals_),
+      removed_count_(other.removed_count_),
+      reference_version_(other.reference_version_),
+      nearest_reach_cells_(other.nearest_reach_cells_),
+      normal_reach_cells_(other.normal_reach_cells_) {}
+
+ScanMap& ScanMap::operator=(const ScanMap& other) {
+  if (this != &other) *this = ScanMap(other);
+  return *this;
+}
+
 Cell ScanMap::cell_of(const Eigen::Vector2d& p) const {
   return {static_cast<int>(std::floor(p.x() / config_.resolution)),
           static_cast<int>(std::floor(p.y() / config_.resolution))};

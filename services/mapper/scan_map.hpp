@@ -25,6 +25,10 @@ struct ReferencePoint {
 class ScanMap {
  public:
   explicit ScanMap(const MapConfig& config);
+  ScanMap(const ScanMap& other);
+  ScanMap& operator=(const ScanMap& other);
+  ScanMap(ScanMap&&) = default;
+  ScanMap& operator=(ScanMap&&) = default;
 
   const MapConfig& config() const { return config_; }
   double resolution() const { return config_.resolution; }

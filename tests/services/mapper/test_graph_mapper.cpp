@@ -2,7 +2,10 @@
 // closure at the start straightens it; a stall of the odometry does not double a turn.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 
 #include "graph_mapper.hpp"
 #include "scan_fixtures.hpp"
@@ -54,12 +57,13 @@ double worst_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>&
   return worst;
 }
 
+// Feeds scans [from, to) of the path (all by default).
 template <class M>
 std::vector<Pose2> run(M& mapper, const std::vector<Pose2>& truth,
-                       const std::vector<Pose2>& odometry) {
+                       const std::vector<Pose2>& odometry, size_t from = 0, size_t to = SIZE_MAX) {
   const auto world = testing::ring_world();
   std::vector<Pose2> poses;
-  for (size_t i = 0; i < truth.size(); ++i) {
+  for (size_t i = from; i < std::min(to, truth.size()); ++i) {
     const int64_t t = static_cast<int64_t>(i) * 200'000;
     mapper.on_odometry(t, odometry[i]);
     LaserScan scan = testing::scan_of(world, truth[i], 360, 0.01, static_cast<unsigned>(i));
@@ -109,6 +113,65 @@ TEST(GraphMapper, ReplayedTwiceGivesTheSamePoses) {
     ASSERT_EQ(pa[i].x, pb[i].x) << i;
     ASSERT_EQ(pa[i].theta, pb[i].theta) << i;
   }
+}
+
+// Incremental = full recompute: with no tolerance every solve redraws the live map, so at any
+// scan it is every matched scan at its current pose, as render() draws them all anew (a solve
+// still in flight included: scans since the last one applied are drawn where they are now).
+TEST(GraphMapper, ALiveMapRedrawnAfterEverySolveIsTheFullRender) {
+  const auto truth = ring_path();
+  MapperConfig c = config();
+  c.graph.redraw_tolerance = 0.0;
+  GraphMapper graph(c, LiveMap::kOn);
+  run(graph, truth, odometry_of(truth, 0.02));
+  ASSERT_GT(graph.graph_counts().optimisations, 1);
+  EXPECT_EQ(graph.graph_counts().redraws, graph.graph_counts().optimisations);
+  const auto live = graph.map().visual_map(), full = graph.render().visual_map();
+  ASSERT_EQ(live.geometry().width(), full.geometry().width());
+  ASSERT_EQ(live.geometry().height(), full.geometry().height());
+  EXPECT_EQ(live.cells(), full.cells());
+}
+
+TEST(GraphMapper, CorrectionsWithinTheToleranceLeaveTheLiveMapAsDrawn) {
+  const auto truth = ring_path();
+  MapperConfig c = config();
+  c.graph.redraw_tolerance = 100.0;
+  GraphMapper graph(c, LiveMap::kOn);
+  run(graph, truth, odometry_of(truth, 0.02));
+  graph.finish();
+  EXPECT_GT(graph.graph_counts().optimisations, 0);
+  EXPECT_EQ(graph.graph_counts().redraws, 0);
+  EXPECT_GT(graph.map().reference_size(), 0u);
+}
+
+// A restarted mapper goes on in the saved map: the odometry it is given puts the robot 10 cm aside
+// and 3 degrees off, and its first scan is already matched back into the saved walls.
+TEST(GraphMapper, AResumedMapperLocalisesInTheSavedMap) {
+  const auto truth = ring_path();
+  const auto odometry = odometry_of(truth, 0.0);
+  const size_t half = truth.size() / 2;
+  GraphMapper first(config(), LiveMap::kOn);
+  const auto before = run(first, truth, odometry, 0, half);
+  // Where the saved map stands relative to the truth: the drift of the first run.
+  const double drift = (before.back().translation() - truth[half - 1].translation()).norm();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("slamnav-graph-resume-" + std::to_string(::getpid()));
+  first.save(dir.string());
+  GraphMapper resumed = GraphMapper::load(dir.string(), config(), LiveMap::kOn);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(resumed.map().reference_size(), first.map().reference_size());
+  const Pose2 off = truth[half] * Pose2(0.0, 0.1, 0.05) * truth[half].inverse();
+  std::vector<Pose2> stale;
+  for (const auto& o : odometry) stale.push_back(off * o);
+  const auto poses = run(resumed, truth, stale, half, half + 20);
+  ASSERT_LT(drift, 0.05);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Pose2& t = truth[half + i];
+    EXPECT_LT((poses[i].translation() - t.translation()).norm(), drift + 0.01)
+        << "scan " << half + i;
+    EXPECT_LT(std::abs(wrap_angle(poses[i].theta - t.theta)), 0.01) << "scan " << half + i;
+  }
+  EXPECT_GT(resumed.render().reference_size(), first.map().reference_size());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// slamnav-mapper as a process fed by the simulator over LCM: its pose follows the truth, it
-// publishes both maps, saves on SIGTERM, and a restarted mapper resumes from the saved map.
+// slamnav-mapper as a process fed by the simulator over LCM, with either method: its pose
+// follows the truth, it publishes both maps, saves on SIGTERM, and a restarted mapper resumes
+// from the saved map.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -44,7 +45,9 @@ class MapperService : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   // Runs the simulator to its end at 4x with a mapper beside it; returns what was heard.
-  Observed run(const std::string& url) {
+  Observed run(const std::string& url, const std::string& method) {
+    const auto config = dir_ / "mapper.yaml";
+    std::ofstream(config) << "method: " << method << "\n";
     slamnav::LcmNode node("tester", url);
     Observed seen;
     node.subscribe<slamnav::ground_truth_t>(slamnav::channels::kGroundTruth,
@@ -62,18 +65,24 @@ class MapperService : public ::testing::Test {
         });
     EXPECT_EQ(slamnav::testing::run_service_under_sim(
                   node, "mapper",
-                  {SLAMNAV_BIN_DIR "/slamnav-mapper", "--map-dir", (dir_ / "map").string()},
+                  {SLAMNAV_BIN_DIR "/slamnav-mapper", "--config", config.string(), "--map-dir",
+                   (dir_ / "map").string()},
                   SLAMNAV_BIN_DIR "/slamnav-sim", (dir_ / "drive.yaml").string(), url),
               0);
     return seen;
   }
 
+  // Leaves the first run's observations in `first`.
+  void expect_follows_the_truth_publishes_maps_and_resumes(const std::string& method,
+                                                           Observed& first);
+
   std::filesystem::path dir_;
 };
 
-TEST_F(MapperService, FollowsTheTruthPublishesMapsAndResumesAfterARestart) {
+void MapperService::expect_follows_the_truth_publishes_maps_and_resumes(const std::string& method,
+                                                                        Observed& first) {
   const std::string url = slamnav::testing::loopback_lcm_url();
-  const Observed first = run(url);
+  first = run(url, method);
   ASSERT_GT(first.poses.size(), 80u);
   ASSERT_FALSE(first.truth.empty());
   // The map frame is where the robot started.
@@ -90,6 +99,7 @@ TEST_F(MapperService, FollowsTheTruthPublishesMapsAndResumesAfterARestart) {
   EXPECT_NEAR(last.x, truth.x, 0.05);
   EXPECT_NEAR(last.y, truth.y, 0.05);
   EXPECT_EQ(last.status, int8_t{slamnav::pose_estimate_t::STATUS_OK});
+  EXPECT_EQ(last.source, method == "graph" ? "graph" : "icp");
   ASSERT_TRUE(first.status) << "no SERVICE_STATUS from the mapper";
   EXPECT_EQ(first.status->state, int8_t{slamnav::service_status_t::STATE_OK});
   EXPECT_NE(first.status->detail.find("scans_matched="), std::string::npos) << first.status->detail;
@@ -104,10 +114,22 @@ TEST_F(MapperService, FollowsTheTruthPublishesMapsAndResumesAfterARestart) {
   ASSERT_TRUE(std::filesystem::exists(dir_ / "map" / "visual.png"));
 
   // A restarted mapper starts from the saved map: its first map already holds the first run's.
-  const Observed second = run(url);
+  const Observed second = run(url, method);
   ASSERT_TRUE(second.visual);
   EXPECT_GE(count(slamnav::from_message(*second.visual), slamnav::kCellOccupied),
             count(visual, slamnav::kCellOccupied));
+}
+
+TEST_F(MapperService, IcpFollowsTheTruthPublishesMapsAndResumesAfterARestart) {
+  Observed first;
+  expect_follows_the_truth_publishes_maps_and_resumes("icp", first);
+}
+
+TEST_F(MapperService, GraphFollowsTheTruthPublishesMapsAndResumesAfterARestart) {
+  Observed first;
+  expect_follows_the_truth_publishes_maps_and_resumes("graph", first);
+  ASSERT_TRUE(first.status);
+  EXPECT_NE(first.status->detail.find("submaps="), std::string::npos) << first.status->detail;
 }
 
 }  // namespace
