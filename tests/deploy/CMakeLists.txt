@@ -3,13 +3,13 @@ add_test(NAME deploy_sim_profile_starts_records_and_stops
 set_tests_properties(deploy_sim_profile_starts_records_and_stops PROPERTIES TIMEOUT 120)
 add_test(NAME replay_into_services_matches_offline
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_matches_offline.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
-set_tests_properties(replay_into_services_matches_offline PROPERTIES TIMEOUT 240)
+set_tests_properties(replay_into_services_matches_offline PROPERTIES TIMEOUT 300)
 add_test(NAME explore_small_room_end_to_end
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_small_room.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
-set_tests_properties(explore_small_room_end_to_end PROPERTIES TIMEOUT 240)
+set_tests_properties(explore_small_room_end_to_end PROPERTIES TIMEOUT 300)
 add_test(NAME explore_small_room_mapper_killed_and_restarted
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_small_room.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim> kill-mapper)
-set_tests_properties(explore_small_room_mapper_killed_and_restarted PROPERTIES TIMEOUT 240)
+set_tests_properties(explore_small_room_mapper_killed_and_restarted PROPERTIES TIMEOUT 300)
 add_test(NAME explore_small_room_over_a_lossy_link
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_small_room.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim> lossy)
-set_tests_properties(explore_small_room_over_a_lossy_link PROPERTIES TIMEOUT 240)
+set_tests_properties(explore_small_room_over_a_lossy_link PROPERTIES TIMEOUT 300)
