@@ -115,15 +115,21 @@ TEST(GraphMapper, ReplayedTwiceGivesTheSamePoses) {
   }
 }
 
+// Once round the ring on biased odometry, with a live map redrawn beyond `redraw_tolerance`.
+GraphMapper live_ring_run(double redraw_tolerance) {
+  const auto truth = ring_path();
+  MapperConfig c = config();
+  c.graph.redraw_tolerance = redraw_tolerance;
+  GraphMapper graph(c, LiveMap::kOn);
+  run(graph, truth, odometry_of(truth, 0.02));
+  return graph;
+}
+
 // Incremental = full recompute: with no tolerance every solve redraws the live map, so at any
 // scan it is every matched scan at its current pose, as render() draws them all anew (a solve
 // still in flight included: scans since the last one applied are drawn where they are now).
 TEST(GraphMapper, ALiveMapRedrawnAfterEverySolveIsTheFullRender) {
-  const auto truth = ring_path();
-  MapperConfig c = config();
-  c.graph.redraw_tolerance = 0.0;
-  GraphMapper graph(c, LiveMap::kOn);
-  run(graph, truth, odometry_of(truth, 0.02));
+  const GraphMapper graph = live_ring_run(0.0);
   ASSERT_GT(graph.graph_counts().optimisations, 1);
   EXPECT_EQ(graph.graph_counts().redraws, graph.graph_counts().optimisations);
   const auto live = graph.map().visual_map(), full = graph.render().visual_map();
@@ -133,11 +139,7 @@ TEST(GraphMapper, ALiveMapRedrawnAfterEverySolveIsTheFullRender) {
 }
 
 TEST(GraphMapper, CorrectionsWithinTheToleranceLeaveTheLiveMapAsDrawn) {
-  const auto truth = ring_path();
-  MapperConfig c = config();
-  c.graph.redraw_tolerance = 100.0;
-  GraphMapper graph(c, LiveMap::kOn);
-  run(graph, truth, odometry_of(truth, 0.02));
+  GraphMapper graph = live_ring_run(100.0);
   graph.finish();
   EXPECT_GT(graph.graph_counts().optimisations, 0);
   EXPECT_EQ(graph.graph_counts().redraws, 0);
