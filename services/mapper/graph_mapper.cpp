@@ -48,19 +48,6 @@ double moved_by(const Pose2& a, const Pose2& b, double reach) {
          std::abs(wrap_angle(b.theta - a.theta)) * reach;
 }
 
-// The drawn scans at their solved poses, when one of them moved further than `tolerance`.
-std::optional<ScanMap> redrawn_if_moved(const std::vector<ScanToDraw>& drawn,
-                                        const std::map<int, Pose2>& solved, double tolerance,
-                                        const ScanMap& base) {
-  const bool moved = std::any_of(drawn.begin(), drawn.end(), [&](const ScanToDraw& d) {
-    return moved_by(d.pose, solved.at(d.node), d.reach) > tolerance;
-  });
-  if (!moved) return std::nullopt;
-  ScanMap map = base;
-  for (const auto& d : drawn) draw_scan(map, solved.at(d.node), d.sensor, *d.points);
-  return map;
-}
-
 MapperConfig front_end(MapperConfig config) {
   config.stall_aware_prior = true;
   return config;
@@ -194,6 +181,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
     search_loops(id);
   }
   ++nodes_since_optimise_;
+  if (redrawing_ && id >= redrawing_->apply_at) apply_redraw();
   if (solving_ && id - solving_->at_node >= config_.graph.optimise_lag) apply_solve();
   if (!solving_ && loops_waiting_ && nodes_since_optimise_ >= config_.graph.optimise_every)
     start_solve();
@@ -287,7 +275,11 @@ bool GraphMapper::try_loop(int id, size_t s) {
       along_what_the_scan_fixes(refined.covariance, submap.origin.theta, g.loop_sigma_xy);
   constraints_.push_back(loop);
   ++graph_counts_.loops_found;
-  loops_waiting_ = true;
+  // A loop the current poses already agree with changes little; it waits for the next solve.
+  const double chi2 =
+      constraint_residual(loop, submap.global, nodes_[static_cast<size_t>(id)].global)
+          .squaredNorm();
+  if (chi2 >= g.loop_solve_chi2) loops_waiting_ = true;
   path_at_last_loop_ = path_;
   spdlog::debug(
       "loop: scan {} in submap {} from scan {} at {:.3f} {:.3f} {:.4f} (score {:.2f}, overlap "
@@ -306,22 +298,13 @@ void GraphMapper::start_solve() {
   solve.at_node = static_cast<int>(nodes_.size()) - 1;
   solve.submaps = submaps_.size();
   solve.constraints = constraints_.size();
-  std::vector<ScanToDraw> drawn;
-  for (size_t n = 0; n < nodes_.size(); ++n) {
-    const Node& node = nodes_[n];
-    if (node.drawn)
-      drawn.push_back({static_cast<int>(n), *node.drawn, node.sensor, node.points, node.reach});
-  }
-  solve.result = std::async(
-      std::launch::async,
-      [poses = std::move(poses), options, constraints = constraints_, drawn = std::move(drawn),
-       tolerance = config_.graph.redraw_tolerance, base = base_]() mutable {
-        SolveResult r;
-        r.solution = optimise_pose_graph(poses, constraints, submap_id(0), options);
-        r.redrawn = redrawn_if_moved(drawn, poses, tolerance, *base);
-        r.poses = std::move(poses);
-        return r;
-      });
+  solve.result = std::async(std::launch::async, [poses = std::move(poses), options,
+                                                 constraints = constraints_]() mutable {
+    SolveResult r;
+    r.solution = optimise_pose_graph(poses, constraints, submap_id(0), options);
+    r.poses = std::move(poses);
+    return r;
+  });
   solving_ = std::move(solve);
   loops_waiting_ = false;
   nodes_since_optimise_ = 0;
@@ -351,18 +334,45 @@ void GraphMapper::apply_solve() {
     nodes_[n].global = n <= last ? poses.at(static_cast<int>(n)) : correction * nodes_[n].global;
   }
   ++graph_counts_.optimisations;
-  if (result.redrawn) {
-    // The solve redrew the scans drawn when it started; those drawn since go on top.
-    live_map_ = std::move(result.redrawn);
-    for (size_t n = 0; n < nodes_.size(); ++n) {
-      if (!nodes_[n].drawn) continue;
-      if (n <= last)
-        nodes_[n].drawn = nodes_[n].global;
-      else
-        draw_live(static_cast<int>(n));
-    }
-    ++graph_counts_.redraws;
+  if (live_map_ && !redrawing_ && live_map_moved()) start_redraw();
+}
+
+bool GraphMapper::live_map_moved() const {
+  return std::any_of(nodes_.begin(), nodes_.end(), [&](const Node& n) {
+    return n.drawn && moved_by(*n.drawn, n.global, n.reach) > config_.graph.redraw_tolerance;
+  });
+}
+
+void GraphMapper::start_redraw() {
+  Redraw redraw;
+  std::vector<ScanToDraw> scans;
+  for (size_t n = 0; n < nodes_.size(); ++n) {
+    const Node& node = nodes_[n];
+    if (!node.drawn) continue;
+    scans.push_back({static_cast<int>(n), node.global, node.sensor, node.points, node.reach});
+    redraw.poses.emplace_back(static_cast<int>(n), node.global);
   }
+  redraw.at_node = static_cast<int>(nodes_.size()) - 1;
+  redraw.apply_at =
+      redraw.at_node + std::max(1, static_cast<int>(std::ceil(static_cast<double>(scans.size()) /
+                                                              config_.graph.redraw_rate)));
+  redraw.map = std::async(std::launch::async, [scans = std::move(scans), base = base_] {
+    ScanMap map = *base;
+    for (const auto& d : scans) draw_scan(map, d.pose, d.sensor, *d.points);
+    return map;
+  });
+  redrawing_ = std::move(redraw);
+}
+
+void GraphMapper::apply_redraw() {
+  Redraw redraw = std::move(*redrawing_);
+  redrawing_.reset();
+  live_map_ = redraw.map.get();
+  // The scans drawn since it started go on top, where they are now.
+  for (const auto& [n, pose] : redraw.poses) nodes_[static_cast<size_t>(n)].drawn = pose;
+  for (size_t n = static_cast<size_t>(redraw.at_node) + 1; n < nodes_.size(); ++n)
+    if (nodes_[n].drawn) draw_live(static_cast<int>(n));
+  ++graph_counts_.redraws;
 }
 
 void GraphMapper::finish() {
@@ -370,6 +380,11 @@ void GraphMapper::finish() {
   if (loops_waiting_) {
     start_solve();
     apply_solve();
+  }
+  if (redrawing_) apply_redraw();
+  if (live_map_ && live_map_moved()) {
+    start_redraw();
+    apply_redraw();
   }
 }
 

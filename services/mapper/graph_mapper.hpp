@@ -27,12 +27,10 @@ namespace slamnav::mapper {
 
 using ScanPoints = std::shared_ptr<const std::vector<Eigen::Vector2d>>;
 
-// A background solve's outcome: every node's pose, and the live map redrawn at them when a
-// drawn scan moved too far.
+// A background solve's outcome: every node's pose.
 struct SolveResult {
   std::map<int, Pose2> poses;
   GraphSolution solution;
-  std::optional<ScanMap> redrawn;
 };
 
 struct GraphCounts {
@@ -64,7 +62,8 @@ class GraphMapper {
   void on_odometry(int64_t utime, const Pose2& odometry_pose);
   // The front end's update with the pose (and prior) in the global frame.
   ScanUpdate on_scan(const LaserScan& scan);
-  // Applies the solve in flight, and solves once more when loops found since then wait.
+  // Applies the solve in flight, solves once more when loops found since then wait, and brings
+  // the live map up to date: afterwards map() is render() when nothing moved within tolerance.
   void finish();
 
   // Every scan's global pose, in the order the scans came.
@@ -72,8 +71,9 @@ class GraphMapper {
   // The map of every matched scan at its optimised pose.
   ScanMap render() const;
   // With LiveMap::kOn: the map of every matched scan, drawn where it was when inserted and
-  // redrawn after a solve that moved a drawn scan by more than graph.redraw_tolerance (applied
-  // with the solve); the front end's local map otherwise.
+  // redrawn in the background after a solve that moved a drawn scan by more than
+  // graph.redraw_tolerance (applied a number of scans later set by graph.redraw_rate); the
+  // front end's local map otherwise.
   const ScanMap& map() const;
   // map.cells, map_from_odom.txt and the visual and pathing maps, as Mapper::save: of the live
   // map with LiveMap::kOn, of render() otherwise.
@@ -117,6 +117,11 @@ class GraphMapper {
   // The solve's poses for the nodes and submaps it covered, its correction of the newest one
   // it covered for those that came since, and its outliers dropped.
   void apply_solve();
+  // A drawn scan's points lie further than redraw_tolerance from where they are now.
+  bool live_map_moved() const;
+  // The live map drawn anew at the current poses, in the background.
+  void start_redraw();
+  void apply_redraw();
   GraphConstraint constraint(int submap, int node, const Pose2& node_in_submap, double sigma_xy,
                              double sigma_theta, bool robust) const;
   LoopSearchWindow window_for(const Submap& submap) const;
@@ -153,6 +158,13 @@ class GraphMapper {
     std::future<SolveResult> result;
   };
   std::optional<Solve> solving_;
+  struct Redraw {
+    int at_node = 0;                           // the newest node drawn
+    int apply_at = 0;                          // the scan at which it is applied
+    std::vector<std::pair<int, Pose2>> poses;  // where it drew each scan
+    std::future<ScanMap> map;  // from std::async: destroying it waits for the drawing
+  };
+  std::optional<Redraw> redrawing_;
   int nodes_since_optimise_ = 0;
   bool loops_waiting_ = false;
   GraphCounts graph_counts_;

@@ -164,8 +164,16 @@ struct GraphConfig {
   // time the background thread has, counted in scans so that results do not depend on speed.
   int optimise_lag = 10;
   // m: the live map (the service's) is redrawn after a solve that moved a drawn scan's points by
-  // more than this; smaller corrections leave it as drawn. Half a cell of the default map.
-  double redraw_tolerance = 0.025;
+  // more than this; smaller corrections leave it as drawn. Two cells of the default map.
+  double redraw_tolerance = 0.1;
+  // A redraw of n scans, in the background, is applied n / redraw_rate scans after it started
+  // (the time it has, counted in scans, so results do not depend on speed): the background
+  // thread must draw redraw_rate scans in the time one scan takes to come.
+  double redraw_rate = 5.0;
+  // A loop whose squared whitened residual at the current poses is below this (its expected
+  // value, 3 dof, when the map already agrees with it) is kept for later solves but calls for
+  // none of its own.
+  double loop_solve_chi2 = 3.0;
   template <class V>
   void visit(V& v) {
     v("submap_scans", submap_scans, config::in_range(2, 100000));
@@ -198,6 +206,8 @@ struct GraphConfig {
     v("optimise_every", optimise_every, config::in_range(1, 100000));
     v("optimise_lag", optimise_lag, config::in_range(1, 100000));
     v("redraw_tolerance", redraw_tolerance, config::in_range(0.0, 100.0));
+    v("redraw_rate", redraw_rate, config::in_range(0.01, 1e6));
+    v("loop_solve_chi2", loop_solve_chi2, config::in_range(0.0, 1e6));
   }
 };
 

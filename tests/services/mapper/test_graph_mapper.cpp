@@ -79,13 +79,18 @@ MapperConfig config() {
   return c;
 }
 
+// The ring's front end follows the truth closely enough that its loops agree with it (below
+// loop_solve_chi2): here every loop is solved.
 TEST(GraphMapper, ALoopClosureStraightensWhatBiasedOdometryBent) {
   const auto truth = ring_path();
   const auto odometry = odometry_of(truth, 0.02);
-  GraphMapper graph(config());
+  MapperConfig c = config();
+  c.graph.loop_solve_chi2 = 0.0;
+  GraphMapper graph(c);
   run(graph, truth, odometry);
   graph.finish();
   EXPECT_GT(graph.graph_counts().loops_found, 0);
+  EXPECT_GT(graph.graph_counts().optimisations, 0);
   EXPECT_GT(graph.submap_count(), 5u);
   const double graph_error = worst_error(graph.scan_poses(), truth);
   EXPECT_LT(graph_error, 0.15);
@@ -115,23 +120,26 @@ TEST(GraphMapper, ReplayedTwiceGivesTheSamePoses) {
   }
 }
 
-// Once round the ring on biased odometry, with a live map redrawn beyond `redraw_tolerance`.
+// Once round the ring on biased odometry, with a live map redrawn beyond `redraw_tolerance`,
+// and a solve for every loop (the ring's loops agree with the front end's poses).
 GraphMapper live_ring_run(double redraw_tolerance) {
   const auto truth = ring_path();
   MapperConfig c = config();
   c.graph.redraw_tolerance = redraw_tolerance;
+  c.graph.loop_solve_chi2 = 0.0;
   GraphMapper graph(c, LiveMap::kOn);
   run(graph, truth, odometry_of(truth, 0.02));
   return graph;
 }
 
-// Incremental = full recompute: with no tolerance every solve redraws the live map, so at any
-// scan it is every matched scan at its current pose, as render() draws them all anew (a solve
-// still in flight included: scans since the last one applied are drawn where they are now).
-TEST(GraphMapper, ALiveMapRedrawnAfterEverySolveIsTheFullRender) {
-  const GraphMapper graph = live_ring_run(0.0);
-  ASSERT_GT(graph.graph_counts().optimisations, 1);
-  EXPECT_EQ(graph.graph_counts().redraws, graph.graph_counts().optimisations);
+// Incremental = full recompute: with no tolerance the live map is redrawn in the background
+// after solves (applied scans later, with the scans drawn since on top), and once finished it
+// is every matched scan at its final pose, as render() draws them all anew.
+TEST(GraphMapper, AFinishedLiveMapWithNoToleranceIsTheFullRender) {
+  GraphMapper graph = live_ring_run(0.0);
+  const long redraws_while_running = graph.graph_counts().redraws;
+  graph.finish();
+  EXPECT_GT(redraws_while_running, 0);
   const auto live = graph.map().visual_map(), full = graph.render().visual_map();
   ASSERT_EQ(live.geometry().width(), full.geometry().width());
   ASSERT_EQ(live.geometry().height(), full.geometry().height());
