@@ -27,11 +27,9 @@ Eigen::Vector2d centre_of(const ScanMap& map) {
 }
 
 struct ScanToDraw {
-  int node = 0;
   Pose2 pose;
   Eigen::Vector2d sensor;
   ScanPoints points;
-  double reach = 0.0;
 };
 
 void draw_scan(ScanMap& map, const Pose2& pose, const Eigen::Vector2d& sensor,
@@ -297,7 +295,6 @@ void GraphMapper::start_solve() {
   Solve solve;
   solve.at_node = static_cast<int>(nodes_.size()) - 1;
   solve.submaps = submaps_.size();
-  solve.constraints = constraints_.size();
   solve.result = std::async(std::launch::async, [poses = std::move(poses), options,
                                                  constraints = constraints_]() mutable {
     SolveResult r;
@@ -349,7 +346,7 @@ void GraphMapper::start_redraw() {
   for (size_t n = 0; n < nodes_.size(); ++n) {
     const Node& node = nodes_[n];
     if (!node.drawn) continue;
-    scans.push_back({static_cast<int>(n), node.global, node.sensor, node.points, node.reach});
+    scans.push_back({node.global, node.sensor, node.points});
     redraw.poses.emplace_back(static_cast<int>(n), node.global);
   }
   redraw.at_node = static_cast<int>(nodes_.size()) - 1;

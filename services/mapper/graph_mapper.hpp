@@ -152,8 +152,8 @@ class GraphMapper {
   double path_ = 0.0, path_at_last_loop_ = 0.0;
   std::optional<double> last_searched_path_;
   struct Solve {
-    int at_node = 0;  // the newest node it covers
-    size_t submaps = 0, constraints = 0;
+    int at_node = 0;     // the newest node it covers
+    size_t submaps = 0;  // the submaps it covers
     // From std::async: destroying it waits for the solve to end.
     std::future<SolveResult> result;
   };
