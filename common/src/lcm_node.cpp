@@ -28,6 +28,8 @@ void handle_stop_signal(int) {
 constexpr int64_t kStatusPeriodUs = 1000000;
 // Longest wait in one select: bounds how late a stop request or timer is noticed.
 constexpr int kMaxWaitMs = 50;
+// Messages handled after the first in one wake-up at most (a flood must not starve devices).
+constexpr int kMaxDrainedMessages = 256;
 
 std::string host_name() {
   char buf[256] = {0};
@@ -211,7 +213,13 @@ void LcmNode::wait_and_dispatch(int wait_ms) {
     return;
   }
   if (ready == 0) return;
-  if (FD_ISSET(lcm_fd, &readable) && lcm_.handle() != 0) report_error("LCM receive failed");
+  if (FD_ISSET(lcm_fd, &readable)) {
+    if (lcm_.handle() != 0) report_error("LCM receive failed");
+    // Everything already waiting too, before the devices are read: after this process waited
+    // for a CPU, a device read must be stamped by the newest SIM_CLOCK, not one queued behind it.
+    for (int i = 0; i < kMaxDrainedMessages && lcm_.handleTimeout(0) > 0; ++i) {
+    }
+  }
   // Copy: a handler may unwatch (a device that disconnected).
   const auto watches = fd_watches_;
   for (const auto& w : watches) {

@@ -13,6 +13,7 @@
 #include "odometry.hpp"
 #include "odometry_message.hpp"
 #include "render.hpp"
+#include "sim_pace.hpp"
 #include "simulation.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_codec.hpp"
@@ -20,6 +21,7 @@
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/ground_truth_t.hpp"
+#include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/sim_clock_t.hpp"
 #include "slamnav/velocity_command_t.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
@@ -36,6 +38,8 @@ constexpr int64_t kTruthPeriodUs = 20'000;  // GROUND_TRUTH at 50 Hz simulated
 
 struct Options {
   double speed = 1.0;     // 0 = as fast as the machine goes (needs a duration)
+  double max_lead = 0.0;  // s of simulated time ahead of the newest POSE_ESTIMATE; 0 = no lockstep
+  double max_lag = 0.0;   // s of simulated time a scheduling wait may span; 0 = no bound
   std::string log;        // also write every published message to this LCM log
   double duration = 0.0;  // simulated seconds; 0 = until stopped
   std::string out;
@@ -52,7 +56,13 @@ class SimService {
         node_(node),
         options_(options),
         odometry_(options.base.wheelbase),
-        script_(simulation.config().command_steps()) {
+        script_(simulation.config().command_steps()),
+        pace_(pace_config(options)) {
+    if (options_.max_lead > 0.0) {
+      node_.subscribe<pose_estimate_t>(channels::kPoseEstimate, [this](const pose_estimate_t& p) {
+        pace_.on_stack_time(p.utime - kEpochUs, monotonic_us());
+      });
+    }
     if (!options_.log.empty()) {
       log_ = std::make_unique<lcm::LogFile>(options_.log, "w");
       if (!log_->good()) throw std::runtime_error(options_.log + ": cannot create the LCM log");
@@ -74,16 +84,16 @@ class SimService {
     }
   }
 
-  // Advances the simulation to where the wall clock (times the speed) says it should be.
+  // Advances the simulation as far as its pace allows at monotonic wall time `wall_us`.
   // Returns false when the scenario's duration is over.
-  bool advance(int64_t wall_elapsed_us) {
+  bool advance(int64_t wall_us) {
+    if (first_wall_us_ < 0) first_wall_us_ = wall_us;
+    last_wall_us_ = wall_us;
     const int64_t end =
         options_.duration > 0.0 ? static_cast<int64_t>(options_.duration * 1e6) : INT64_MAX;
     // Unpaced: a chunk of 0.1 s per call, so commands and signals are still handled.
     const auto target =
-        options_.speed > 0.0
-            ? static_cast<int64_t>(static_cast<double>(wall_elapsed_us) * options_.speed)
-            : sim_.utime() + 100'000;
+        options_.speed > 0.0 ? pace_.target(wall_us, sim_.utime()) : sim_.utime() + 100'000;
     while (sim_.utime() < std::min(target, end)) {
       out_ = {};
       if (devices_) {
@@ -112,11 +122,34 @@ class SimService {
     eval::write_spans(options_.out + "/spans.txt", sim_.world().spans);
     std::ofstream(options_.out + "/sim.json")
         << "{\"world\": \"" << sim_.world().name << "\", \"duration_s\": " << sim_.utime() * 1e-6
-        << ", \"collisions\": " << sim_.collisions() << "}\n";
+        << ", \"collisions\": " << sim_.collisions()
+        << ", \"real_time_factor\": " << real_time_factor()
+        << ", \"held_for_the_stack_s\": " << pace_.held_wall_us() * 1e-6
+        << ", \"time_not_caught_up_s\": " << pace_.dropped_sim_us() * 1e-6
+        << ", \"stack_silences\": " << pace_.silences() << "}\n";
+    if (pace_.held_wall_us() > 0 || pace_.dropped_sim_us() > 0) {
+      spdlog::info(
+          "{:.1f}x real time on average; waited {:.1f} s (wall) for the stack; {:.1f} s of "
+          "simulated time not caught up",
+          real_time_factor(), pace_.held_wall_us() * 1e-6, pace_.dropped_sim_us() * 1e-6);
+    }
     spdlog::info("wrote {}/world.png, ground_truth.txt, spans.txt", options_.out);
   }
 
  private:
+  double real_time_factor() const {
+    const int64_t wall = last_wall_us_ - first_wall_us_;
+    return wall > 0 ? static_cast<double>(sim_.utime()) / static_cast<double>(wall) : 0.0;
+  }
+
+  static sim::PaceConfig pace_config(const Options& options) {
+    sim::PaceConfig c;
+    c.speed = options.speed > 0.0 ? options.speed : 1.0;
+    c.max_lead_us = static_cast<int64_t>(options.max_lead * 1e6);
+    c.max_lag_us = static_cast<int64_t>(options.max_lag * 1e6);
+    return c;
+  }
+
   int64_t physics_step_us() const { return static_cast<int64_t>(1e6 / sim_.config().physics_rate); }
 
   // The scripted (v, omega) at the current time; (0, 0) after the script.
@@ -174,7 +207,7 @@ class SimService {
       if (s.utime >= next_clock_us_) {
         sim_clock_t c{};
         c.utime = kEpochUs + s.utime;
-        c.speed = options_.speed;
+        c.speed = options_.speed > 0.0 ? pace_.speed_now() : 0.0;
         emit(channels::kSimClock, c);
         next_clock_us_ += kClockPeriodUs;
       }
@@ -206,6 +239,8 @@ class SimService {
   std::unique_ptr<sim::EmulatedDevices> devices_;
   std::unique_ptr<lcm::LogFile> log_;
   int64_t next_script_us_ = 0;
+  sim::SimPace pace_;
+  int64_t first_wall_us_ = -1, last_wall_us_ = -1;
 };
 
 }  // namespace
@@ -220,6 +255,14 @@ int main(int argc, char** argv) {
     app.add_option("--speed", options.speed,
                    "simulated seconds per wall-clock second (default 1; 0 = as fast as possible, "
                    "with --duration)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--max-lead", options.max_lead,
+                   "lockstep: simulated seconds the simulation may run ahead of the newest "
+                   "POSE_ESTIMATE (0, the default: follow the wall clock alone)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--max-lag", options.max_lag,
+                   "simulated seconds a wait of this machine's scheduler may span: the speed is "
+                   "lowered on a busy machine to keep it (0, the default: no bound)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--log", options.log, "also write every published message to this LCM log");
     app.add_option("--duration", options.duration,
@@ -261,8 +304,7 @@ int main(int argc, char** argv) {
     LcmNode::install_signal_handlers();
     SimService sim_service(simulation, node, options);
     node.set_state(service_status_t::STATE_OK);
-    const int64_t start = monotonic_us();
-    while (node.spin_once(1) && sim_service.advance(monotonic_us() - start)) {
+    while (node.spin_once(1) && sim_service.advance(monotonic_us())) {
     }
     sim_service.finish();
     return 0;
