@@ -7,6 +7,7 @@ reply_timeout: 0.05
 rate: 50
 reconnect_period: 1
 max_missed_reads: 10
+max_wheel_speed: 5
 left_axis: 0
 right_axis: 1
 left_direction: 1
@@ -15,6 +16,7 @@ left_circumference: 0.501
 right_circumference: 0.496
 wheelbase: 0.52
 odrive_watchdog: 0.5
+axis_check_period: 0.5
 stop_when_lost: true
 limits:
   max_speed: 0.2

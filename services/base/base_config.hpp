@@ -15,6 +15,9 @@ struct BaseConfig {
   double rate = 50.0;  // Hz of encoder reads and odometry (>= 50)
   double reconnect_period = 1.0;  // s between attempts while the ODrive is missing
   int max_missed_reads = 10;      // consecutive failed reads before reconnecting
+  // m/s no wheel reaches: an encoder reading implying more is an answer taken for another's
+  // (a late reply to a timed-out request; the ASCII protocol has no request ids).
+  double max_wheel_speed = 5.0;
   // Wheels: hoverboard hub motors, 90 hall states per revolution.
   int left_axis = 0;
   int right_axis = 1;
@@ -39,6 +42,7 @@ struct BaseConfig {
     v("rate", rate, config::in_range(50.0, 1000.0));
     v("reconnect_period", reconnect_period, config::in_range(0.05, 60.0));
     v("max_missed_reads", max_missed_reads, config::in_range(1, 1000));
+    v("max_wheel_speed", max_wheel_speed, config::in_range(0.1, 100.0));
     v("left_axis", left_axis, config::in_range(0, 1));
     v("right_axis", right_axis, config::in_range(0, 1));
     v("left_direction", left_direction, direction());

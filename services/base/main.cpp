@@ -74,10 +74,10 @@ class BaseService {
       const auto out = limiter_.step(now);
       device_.drive(out.v, out.omega);
       const auto stats = device_.stats();
-      node_.set_detail(
-          fmt::format("v={:.3f} omega={:.3f} {} timeouts={} bad_lines={}", out.v, out.omega,
-                      out.stop_reason.empty() ? "driving" : "stopped: " + out.stop_reason,
-                      stats.timeouts, stats.bad_lines));
+      node_.set_detail(fmt::format(
+          "v={:.3f} omega={:.3f} {} timeouts={} bad_lines={} implausible={}", out.v, out.omega,
+          out.stop_reason.empty() ? "driving" : "stopped: " + out.stop_reason, stats.timeouts,
+          stats.bad_lines, device_.implausible_reads()));
     } catch (const slamnav::SerialError& e) {
       lose(e.what());
     }

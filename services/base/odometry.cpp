@@ -1,5 +1,7 @@
 #include "odometry.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -35,6 +37,25 @@ void DiffDriveOdometry::update(double left_m, double right_m, double left_mps, d
   state_.v = (left_mps + right_mps) / 2.0;
   state_.omega = (right_mps - left_mps) / wheelbase_;
   state_.utime = utime;
+}
+
+WheelJumpFilter::Verdict WheelJumpFilter::check(double left_m, double right_m, int64_t utime) {
+  const auto take = [&](Verdict v) {
+    has_last_ = true;
+    last_left_ = left_m;
+    last_right_ = right_m;
+    last_utime_ = utime;
+    in_a_row_ = 0;
+    return v;
+  };
+  if (!has_last_) return take(Verdict::kTaken);
+  const double dt = std::max(0.0, static_cast<double>(utime - last_utime_) * 1e-6);
+  const double reach = max_speed_ * dt + 0.05;  // + encoder quantisation and stamp jitter
+  if (std::abs(left_m - last_left_) <= reach && std::abs(right_m - last_right_) <= reach)
+    return take(Verdict::kTaken);
+  ++rejected_;
+  if (++in_a_row_ < persist_) return Verdict::kRejected;
+  return take(Verdict::kRestarted);
 }
 
 }  // namespace slamnav::base

@@ -40,4 +40,29 @@ class DiffDriveOdometry {
   OdometryState state_;
 };
 
+// Encoder readings that no wheel could produce. A reply taken for another's (a late answer to a
+// timed-out request: the ODrive ASCII protocol has no request ids, and "f 1" answered with axis
+// 0's counts swaps the wheels) shows as a wheel faster than max_speed since the last reading
+// taken: rejected. A jump that stays, `persist` readings in a row, is the encoders having
+// restarted: accepted, and the caller continues odometry from the new counts.
+class WheelJumpFilter {
+ public:
+  enum class Verdict { kTaken, kRejected, kRestarted };
+  WheelJumpFilter(double max_speed_mps, int persist = 3)
+      : max_speed_(max_speed_mps), persist_(persist) {}
+  Verdict check(double left_m, double right_m, int64_t utime);
+  // The next reading is taken as it is (after a reconnect).
+  void reset() { has_last_ = false; }
+  uint64_t rejected() const { return rejected_; }
+
+ private:
+  double max_speed_;
+  int persist_;
+  bool has_last_ = false;
+  double last_left_ = 0.0, last_right_ = 0.0;
+  int64_t last_utime_ = 0;
+  int in_a_row_ = 0;
+  uint64_t rejected_ = 0;
+};
+
 }  // namespace slamnav::base

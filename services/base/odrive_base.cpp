@@ -12,7 +12,7 @@ constexpr int kIdle = 1;               // AXIS_STATE_IDLE
 }  // namespace
 
 OdriveBase::OdriveBase(BaseConfig config)
-    : config_(std::move(config)), odometry_(config_.wheelbase) {}
+    : config_(std::move(config)), odometry_(config_.wheelbase), jumps_(config_.max_wheel_speed) {}
 
 void OdriveBase::connect() {
   disconnect();
@@ -84,6 +84,19 @@ std::optional<OdometryState> OdriveBase::read_odometry(int64_t utime) {
       wheel_distance(left->position_turns, config_.left_direction, config_.left_circumference);
   const double right_m =
       wheel_distance(right->position_turns, config_.right_direction, config_.right_circumference);
+  if (rebase_) jumps_.reset();
+  switch (jumps_.check(left_m, right_m, utime)) {
+    case WheelJumpFilter::Verdict::kTaken:
+      break;
+    case WheelJumpFilter::Verdict::kRejected:
+      client_->resync();
+      return std::nullopt;
+    case WheelJumpFilter::Verdict::kRestarted:
+      spdlog::warn("{}: the encoder counts jumped and stayed there: odometry continues from them",
+                   config_.device);
+      rebase_ = true;
+      break;
+  }
   if (rebase_) {
     odometry_.continue_from(left_m, right_m);
     rebase_ = false;

@@ -35,6 +35,8 @@ class OdriveBase {
   std::vector<std::string> recover_axes();
 
   int missed_reads() const { return missed_reads_; }
+  // Readings dropped for a wheel faster than max_wheel_speed (replies out of step).
+  uint64_t implausible_reads() const { return jumps_.rejected(); }
   odrive::ClientStats stats() const { return client_ ? client_->stats() : odrive::ClientStats{}; }
 
  private:
@@ -48,6 +50,7 @@ class OdriveBase {
   DiffDriveOdometry odometry_;
   int missed_reads_ = 0;
   bool rebase_ = true;  // after a (re)connect the encoder counts may have restarted
+  WheelJumpFilter jumps_;
 };
 
 }  // namespace slamnav::base

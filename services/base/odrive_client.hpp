@@ -37,6 +37,10 @@ class OdriveClient {
   void set_velocity(int axis, double turns_s);                     // "v <axis> <vel> 0"
   void write(const std::string& property, const std::string& value);
 
+  // The replies may be out of step with the requests: the next request first discards
+  // whatever arrives within one reply timeout.
+  void resync() { stale_possible_ = true; }
+
   const ClientStats& stats() const { return stats_; }
 
  private:

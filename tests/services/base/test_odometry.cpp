@@ -4,6 +4,8 @@
 
 #include "odometry.hpp"
 
+using slamnav::base::WheelJumpFilter;
+
 using slamnav::base::DiffDriveOdometry;
 
 namespace {
@@ -68,4 +70,37 @@ TEST(DiffDriveOdometry, ContinueFromKeepsThePoseAcrossAnEncoderRestart) {
   odo.continue_from(0.0, 0.0);  // the ODrive rebooted: counts start again at zero
   odo.update(0.1, 0.1, 0.2, 0.2, t + 20000);
   EXPECT_NEAR(odo.state().pose.x, x + 0.1, 1e-9);
+}
+
+TEST(WheelJumpFilter, RejectsASwappedReplyAndTakesTheNextTrueOne) {
+  using V = WheelJumpFilter::Verdict;
+  WheelJumpFilter filter(5.0);
+  // 50 Hz readings of a robot 40 m down the road: left +40 m, right +40 m.
+  EXPECT_EQ(filter.check(40.0, 40.0, 0), V::kTaken);
+  EXPECT_EQ(filter.check(40.004, 40.004, 20'000), V::kTaken);
+  // "f 1" answered with axis 0's counts: the right wheel reads -40 m (mirrored mounting).
+  EXPECT_EQ(filter.check(40.008, -40.008, 40'000), V::kRejected);
+  EXPECT_EQ(filter.check(40.012, 40.012, 60'000), V::kTaken);
+  EXPECT_EQ(filter.rejected(), 1u);
+}
+
+TEST(WheelJumpFilter, AJumpThatStaysIsAnEncoderRestart) {
+  using V = WheelJumpFilter::Verdict;
+  WheelJumpFilter filter(5.0, 3);
+  EXPECT_EQ(filter.check(12.0, 12.0, 0), V::kTaken);
+  EXPECT_EQ(filter.check(0.0, 0.0, 20'000), V::kRejected);
+  EXPECT_EQ(filter.check(0.001, 0.001, 40'000), V::kRejected);
+  EXPECT_EQ(filter.check(0.002, 0.002, 60'000), V::kRestarted);
+  EXPECT_EQ(filter.check(0.003, 0.003, 80'000), V::kTaken);  // from the new counts on
+}
+
+TEST(WheelJumpFilter, FastButPossibleMotionAndLongGapsAreTaken) {
+  using V = WheelJumpFilter::Verdict;
+  WheelJumpFilter filter(5.0);
+  EXPECT_EQ(filter.check(0.0, 0.0, 0), V::kTaken);
+  EXPECT_EQ(filter.check(0.09, -0.09, 20'000), V::kTaken);  // 4.5 m/s each way: a hard spin
+  EXPECT_EQ(filter.check(3.0, 3.0, 1'020'000), V::kTaken);  // a second without readings
+  filter.reset();
+  EXPECT_EQ(filter.check(100.0, 100.0, 1'040'000), V::kTaken);  // after a reconnect: anything
+  EXPECT_EQ(filter.rejected(), 0u);
 }
