@@ -94,6 +94,7 @@ class SimService {
     // Unpaced: a chunk of 0.1 s per call, so commands and signals are still handled.
     const auto target =
         options_.speed > 0.0 ? pace_.target(wall_us, sim_.utime()) : sim_.utime() + 100'000;
+    announce_pause(options_.speed > 0.0 && pace_.holding());
     while (sim_.utime() < std::min(target, end)) {
       out_ = {};
       if (devices_) {
@@ -137,6 +138,18 @@ class SimService {
   }
 
  private:
+  // Held for the stack: one SIM_CLOCK tick of speed 0, so no node's clock runs on past the
+  // simulation's time meanwhile.
+  void announce_pause(bool holding) {
+    if (holding && !paused_) {
+      sim_clock_t c{};
+      c.utime = kEpochUs + sim_.utime();
+      c.speed = 0.0;
+      emit(channels::kSimClock, c);
+    }
+    paused_ = holding;
+  }
+
   double real_time_factor() const {
     const int64_t wall = last_wall_us_ - first_wall_us_;
     return wall > 0 ? static_cast<double>(sim_.utime()) / static_cast<double>(wall) : 0.0;
@@ -241,6 +254,7 @@ class SimService {
   int64_t next_script_us_ = 0;
   sim::SimPace pace_;
   int64_t first_wall_us_ = -1, last_wall_us_ = -1;
+  bool paused_ = false;
 };
 
 }  // namespace

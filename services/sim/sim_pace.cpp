@@ -42,6 +42,7 @@ int64_t SimPace::target(int64_t wall_us, int64_t sim_us) {
     carry_us_ -= static_cast<double>(step);
   }
   int64_t target = sim_us + step;
+  holding_ = false;
   if (config_.max_lead_us <= 0 || stack_sim_us_ < 0) return target;
   const int64_t limit = stack_sim_us_ + config_.max_lead_us;
   if (target <= limit) return target;
@@ -51,6 +52,7 @@ int64_t SimPace::target(int64_t wall_us, int64_t sim_us) {
     return target;
   }
   held_wall_us_ += wall_step;
+  holding_ = true;
   carry_us_ = 0.0;  // time waited is not made up afterwards
   return std::max(sim_us, limit);
 }

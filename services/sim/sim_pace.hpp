@@ -34,6 +34,8 @@ class SimPace {
   // The stack reached simulated time `sim_us` (a pose estimate's utime, simulation clock).
   void on_stack_time(int64_t sim_us, int64_t wall_us);
 
+  // The last target() was held back for the stack (simulated time stands still).
+  bool holding() const { return holding_; }
   // Simulated seconds per wall second now (the speed, or less on a busy machine).
   double speed_now() const { return speed_now_; }
   // Wall time spent waiting for the stack, and simulated time given up to no catching up.
@@ -49,11 +51,12 @@ class SimPace {
   int64_t last_wall_us_ = -1;
   double carry_us_ = 0.0;
   double longest_wait_us_ = 0.0;  // between two calls, fading over lag_memory
-  double speed_now_ = 1.0;  // the fraction of a microsecond not yet advanced
+  double speed_now_ = 1.0;        // the fraction of a microsecond not yet advanced
   int64_t stack_sim_us_ = -1, stack_wall_us_ = 0;
   int64_t held_wall_us_ = 0, dropped_sim_us_ = 0;
   int silences_ = 0;
   bool silent_ = false;
+  bool holding_ = false;
 };
 
 }  // namespace slamnav::sim

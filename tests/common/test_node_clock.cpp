@@ -34,3 +34,15 @@ TEST(NodeClock, NeverGoesBackwards) {
   clock.on_sim_clock(1'000'000, 1.0);  // a reordered tick
   EXPECT_GE(clock.now_utime(), first);
 }
+
+TEST(NodeClock, APausedSimulationStopsTheClockAtItsTick) {
+  slamnav::NodeClock clock;
+  clock.on_sim_clock(5'000'000, 0.0);
+  const int64_t later = slamnav::monotonic_us() + 2'000;
+  while (slamnav::monotonic_us() < later) {
+  }
+  EXPECT_EQ(clock.now_utime(), 5'000'000);
+  EXPECT_EQ(clock.wall_us_until(5'500'000), slamnav::NodeClock::kPausedWaitUs);
+  clock.on_sim_clock(5'010'000, 10.0);  // running again
+  EXPECT_GE(clock.now_utime(), 5'010'000);
+}

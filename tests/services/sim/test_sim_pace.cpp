@@ -53,11 +53,13 @@ TEST(SimPace, WaitsForAStackThatFallsBehindAndDoesNotMakeTheTimeUp) {
   pace.on_stack_time(0, 0);
   int64_t wall = 0;
   for (int i = 0; i < 200; ++i) sim = pace.target(wall += 1'000, sim);  // 0.2 s wall: 2 s wanted
-  EXPECT_EQ(sim, 500'000);  // held at the lead
+  EXPECT_EQ(sim, 500'000);                                              // held at the lead
+  EXPECT_TRUE(pace.holding());
   EXPECT_GT(pace.held_wall_us(), 100'000);
   pace.on_stack_time(400'000, wall);  // the stack caught up to 0.4 s
   sim = pace.target(wall += 1'000, sim);
   EXPECT_EQ(sim, 510'000);  // one step on, not the 1.5 s waited
+  EXPECT_FALSE(pace.holding());
   for (int i = 0; i < 100; ++i) sim = pace.target(wall += 1'000, sim);
   EXPECT_EQ(sim, 900'000);
   EXPECT_EQ(pace.silences(), 0);

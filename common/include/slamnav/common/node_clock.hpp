@@ -12,8 +12,9 @@ class NodeClock {
   int64_t now_utime() const;
 
   // Feed a sim_clock_t. From then on the clock follows the simulation, extrapolating between
-  // ticks at `speed` but never more than kMaxExtrapolationUs past the last tick (a paused
-  // simulator must not see time run on).
+  // ticks at `speed` but never more than kMaxExtrapolationUs past the last tick (a stalled
+  // simulator must not see time run on). Speed 0: the simulation is paused (held for the
+  // stack, or running unpaced): the clock stays at the tick's time.
   void on_sim_clock(int64_t sim_utime, double speed);
 
   bool simulated() const { return simulated_; }
@@ -23,6 +24,8 @@ class NodeClock {
   int64_t wall_us_until(int64_t utime) const;
 
   static constexpr int64_t kMaxExtrapolationUs = 100000;
+  // Wall time to wait for a timer while the simulation is paused (a tick ends the wait anyway).
+  static constexpr int64_t kPausedWaitUs = 10000;
 
  private:
   bool simulated_ = false;
