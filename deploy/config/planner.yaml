@@ -28,3 +28,14 @@ navigator:
   max_failures: 3
   stuck_after: 15
   stuck_distance: 0.2
+  given_up_radius: 0.5
+  viewpoints:
+    sensor_range: 8
+    rays: 180
+    spacing: 0.5
+    reach: 4
+    clearance: 0.1
+    min_gain: 1
+    distance_decay: 0.5
+    hysteresis: 0.5
+    reselect_period: 3

@@ -87,10 +87,10 @@ class PlannerService {
         navigator_.stop(t);
         break;
       case C::COMMAND_EXPLORE:
-        if (!c.strategy.empty() && c.strategy != "frontier" && c.strategy != "outside") {
-          node_.report_error(fmt::format(
-              "NAVIGATION_COMMAND: unknown exploration strategy '{}' (frontier, outside)",
-              c.strategy));
+        if (!c.strategy.empty() && !slamnav::planner::exploration_strategies().count(c.strategy)) {
+          node_.report_error(
+              fmt::format("NAVIGATION_COMMAND: unknown exploration strategy '{}' ({})", c.strategy,
+                          slamnav::config::join(slamnav::planner::exploration_strategy_names())));
           return;
         }
         navigator_.explore(t, c.strategy);

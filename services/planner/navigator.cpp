@@ -1,9 +1,12 @@
 #include "navigator.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 
 #include "frontiers.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "viewpoints.hpp"
 
 namespace slamnav::planner {
 
@@ -66,6 +69,7 @@ void Navigator::set(Stage stage, const std::string& why) {
 const std::map<std::string, std::string>& exploration_strategies() {
   static const std::map<std::string, std::string> strategies = {
       {"frontier", "nearest frontier first"},
+      {"gain", "the viewpoint revealing the most unknown per metre of path"},
       {"outside", "a goal outside the known map"},
   };
   return strategies;
@@ -79,7 +83,8 @@ void Navigator::explore(int64_t utime, const std::string& strategy) {
   if (exploration_strategies().count(strategy)) config_.exploration = strategy;
   begin(Stage::kExploring, utime, "exploring: " + exploration_strategies().at(config_.exploration));
   start_.reset();
-  given_up_.clear();
+  excluded_goals_.clear();
+  viewpoint_.reset();
 }
 void Navigator::go_to(int64_t utime, const Eigen::Vector2d& goal) {
   begin(Stage::kDriving, utime, "driving to the goal");
@@ -130,10 +135,13 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
   switch (status_.stage) {
     case Stage::kExploring: {
       if (goal_ && no_progress) {  // give this frontier up, take the next
-        given_up_.push_back(grid_.map().geometry().world_to_cell(*goal_));
+        excluded_goals_.push_back(grid_.map().geometry().world_to_cell(*goal_));
         status_.detail = "gave up a frontier the robot could not reach";
         return next_exploration_goal();
       }
+      // A reached viewpoint is not chosen again, even if part of what it was to see stayed
+      // unknown (cells between the LIDAR's rays far away).
+      if (at_goal && viewpoint_) excluded_goals_.push_back(*viewpoint_);
       // The target got seen (no longer a frontier, or no longer outside the grown map), or
       // reached, or the way there is blocked: the next one.
       const bool target_gone =
@@ -142,7 +150,7 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
         if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
         return next_exploration_goal();
       }
-      return std::nullopt;
+      return better_viewpoint(utime);
     }
     case Stage::kReturning:
       if (no_progress && !at_goal) {
@@ -199,16 +207,66 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
 
 bool Navigator::still_a_target(const Cell& goal) const {
   if (config_.exploration == "frontier") return is_frontier(grid_.map(), goal);
+  if (config_.exploration == "gain")
+    return visible_unknown_area(grid_.map(), goal, config_.viewpoints) >=
+           config_.viewpoints.min_gain;
   const GridGeometry& g = grid_.map().geometry();
   const bool on_edge =
       goal.col <= 0 || goal.row <= 0 || goal.col >= g.width() - 1 || goal.row >= g.height() - 1;
   return on_edge && grid_.passable(goal);
 }
 
+int Navigator::excluded_radius_cells() const {
+  return static_cast<int>(
+      std::lround(config_.given_up_radius / grid_.map().geometry().resolution()));
+}
+
+// Every reselect_period: a viewpoint scoring (1 + hysteresis) times the current goal's score
+// replaces it (the map grew, and the goal is worth less than when it was chosen).
+std::optional<PlannedPath> Navigator::better_viewpoint(int64_t utime) {
+  if (config_.exploration != "gain" || !viewpoint_ ||
+      utime - last_choice_utime_ < static_cast<int64_t>(config_.viewpoints.reselect_period * 1e6))
+    return std::nullopt;
+  last_choice_utime_ = utime;
+  const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
+  const auto choice = choose_viewpoint(grid_, robot, config_.viewpoints, excluded_goals_,
+                                       excluded_radius_cells(), viewpoint_);
+  if (!choice.best || choice.best->cell == *viewpoint_) return std::nullopt;
+  if (choice.current &&
+      choice.best->score <= (1.0 + config_.viewpoints.hysteresis) * choice.current->score)
+    return std::nullopt;
+  return plan_to_viewpoint(*choice.best, utime);
+}
+
+std::optional<PlannedPath> Navigator::plan_to_viewpoint(const Viewpoint& v, int64_t utime) {
+  const Eigen::Vector2d at = grid_.map().geometry().cell_center(v.cell);
+  spdlog::debug("viewpoint ({:.2f}, {:.2f}): {:.1f} m² of unknown {:.1f} m away, score {:.3f}",
+                at.x(), at.y(), v.gain, v.path, v.score);
+  auto planned = plan_to(at);
+  if (!planned || !planned->found) return planned;
+  viewpoint_ = v.cell;
+  last_choice_utime_ = utime;
+  return planned;
+}
+
 std::optional<PlannedPath> Navigator::next_exploration_goal() {
   const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
+  if (config_.exploration == "gain") {
+    viewpoint_.reset();
+    // A viewpoint the planner finds no path to is excluded and the next one tried.
+    for (int attempt = 0; attempt < config_.max_failures; ++attempt) {
+      const auto choice = choose_viewpoint(grid_, robot, config_.viewpoints, excluded_goals_,
+                                           excluded_radius_cells());
+      if (!choice.best) break;
+      auto planned = plan_to_viewpoint(*choice.best, pose_utime_);
+      if (planned && planned->found) return planned;
+      excluded_goals_.push_back(choice.best->cell);
+    }
+    set(Stage::kReturning, "no viewpoint reveals enough: returning to the start");
+    return plan_to(start_.value_or(pose_->translation()));
+  }
   if (config_.exploration == "outside") {
-    if (const auto out = nearest_way_out(grid_, robot, given_up_)) {
+    if (const auto out = nearest_way_out(grid_, robot, excluded_goals_)) {
       auto planned = plan_to(grid_.map().geometry().cell_center(*out));
       if (planned && planned->found) return planned;
     }
@@ -217,9 +275,10 @@ std::optional<PlannedPath> Navigator::next_exploration_goal() {
   }
   const double cell_area =
       grid_.map().geometry().resolution() * grid_.map().geometry().resolution();
-  const auto frontier = nearest_frontier(
-      grid_, robot, static_cast<int>(config_.frontier_min_size),
-      static_cast<int>(std::ceil(config_.frontier_min_unknown_area / cell_area)), given_up_);
+  const auto frontier =
+      nearest_frontier(grid_, robot, static_cast<int>(config_.frontier_min_size),
+                       static_cast<int>(std::ceil(config_.frontier_min_unknown_area / cell_area)),
+                       excluded_goals_, excluded_radius_cells());
   if (frontier) {
     auto planned = plan_to(grid_.map().geometry().cell_center(*frontier));
     if (planned && planned->found) return planned;

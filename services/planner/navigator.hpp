@@ -11,6 +11,7 @@
 #include "grid_planner.hpp"
 #include "planner_config.hpp"
 #include "slamnav/common/pose2.hpp"
+#include "viewpoints.hpp"
 
 namespace slamnav::planner {
 
@@ -59,6 +60,9 @@ class Navigator {
   std::optional<PlannedPath> check(int64_t utime);
   std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal);
   std::optional<PlannedPath> next_exploration_goal();
+  std::optional<PlannedPath> better_viewpoint(int64_t utime);
+  std::optional<PlannedPath> plan_to_viewpoint(const Viewpoint& v, int64_t utime);
+  int excluded_radius_cells() const;
   bool still_a_target(const Cell& goal) const;
   bool path_ahead_blocked() const;
   bool stuck(int64_t utime);
@@ -83,7 +87,11 @@ class Navigator {
   // No progress: where the robot last moved stuck_distance from, and when.
   Eigen::Vector2d progress_point_ = Eigen::Vector2d::Zero();
   int64_t progress_utime_ = 0;
-  std::vector<Cell> given_up_;  // exploration goals the robot could not reach
+  // Exploration goals the robot could not reach, and viewpoints it reached: none is chosen
+  // within given_up_radius of them again.
+  std::vector<Cell> excluded_goals_;
+  std::optional<Cell> viewpoint_;  // the "gain" strategy's current goal
+  int64_t last_choice_utime_ = INT64_MIN;
 };
 
 }  // namespace slamnav::planner

@@ -56,9 +56,39 @@ struct PlannerConfig {
   }
 };
 
+// The "gain" exploration's viewpoints (viewpoints.hpp, docs/planner.md).
+struct ViewpointConfig {
+  double sensor_range = 8.0;  // m of the LIDAR counted for a viewpoint's gain
+  int rays = 180;
+  double spacing = 0.5;    // m between candidate viewpoints (a lattice)
+  double reach = 4.0;      // m from a frontier a candidate may stand
+  double clearance = 0.1;  // m of free pathing cells around a candidate (beyond the padding)
+  double min_gain = 1.0;   // m² of unknown a viewpoint must reveal: less is a closed shadow
+  // 1/m: a viewpoint's gain is discounted by exp(-distance_decay * path), so what is left near
+  // the robot is finished before a larger gain across the building (NBVP, Bircher et al. 2016).
+  double distance_decay = 0.5;
+  // A goal is kept until another scores (1 + hysteresis) times more, compared every
+  // reselect_period s of pose time.
+  double hysteresis = 0.5;
+  double reselect_period = 3.0;
+  template <class V>
+  void visit(V& v) {
+    v("sensor_range", sensor_range, config::in_range(0.5, 100.0));
+    v("rays", rays, config::in_range(8, 100000));
+    v("spacing", spacing, config::in_range(0.01, 10.0));
+    v("reach", reach, config::in_range(0.1, 100.0));
+    v("clearance", clearance, config::in_range(0.0, 5.0));
+    v("min_gain", min_gain, config::in_range(0.0, 1e6));
+    v("distance_decay", distance_decay, config::in_range(0.0, 100.0));
+    v("hysteresis", hysteresis, config::in_range(0.0, 100.0));
+    v("reselect_period", reselect_period, config::in_range(0.1, 3600.0));
+  }
+};
+
 struct NavigatorConfig {
-  // How exploring picks its goals: "frontier" (nearest frontier; also maps semi-closed inner
-  // spaces) or "outside" (the thesis's: a goal outside the known map, until none is reachable).
+  // How exploring picks its goals: "gain" (the viewpoint revealing the most unknown per metre
+  // of path), "frontier" (nearest frontier; also maps semi-closed inner spaces) or "outside"
+  // (the thesis's: a goal outside the known map, until none is reachable).
   std::string exploration = "frontier";
   double check_distance = 2.0;             // m of the path ahead checked against each new map
   double goal_tolerance = 0.15;            // m, a goal this close is reached
@@ -67,7 +97,9 @@ struct NavigatorConfig {
   double frontier_min_unknown_area = 0.0;  // m² of unknown a frontier must face (0: any)
   int max_failures = 3;       // a goal unreachable this many plans in a row is reported failed
   double stuck_after = 15.0;  // s of pose time without stuck_distance of progress: give the goal up
-  double stuck_distance = 0.2;  // m
+  double stuck_distance = 0.2;   // m
+  double given_up_radius = 0.5;  // m around an exploration goal given up where none is chosen again
+  ViewpointConfig viewpoints;
   template <class V>
   void visit(V& v) {
     v("exploration", exploration, config::one_of(exploration_strategy_names()));
@@ -79,6 +111,8 @@ struct NavigatorConfig {
     v("max_failures", max_failures, config::in_range(1, 1000));
     v("stuck_after", stuck_after, config::in_range(1.0, 3600.0));
     v("stuck_distance", stuck_distance, config::in_range(0.01, 10.0));
+    v("given_up_radius", given_up_radius, config::in_range(0.0, 100.0));
+    v.section("viewpoints", viewpoints);
   }
 };
 

@@ -1,2 +1,2 @@
-slamnav_add_gtest(test_planner test_planner.cpp)
+slamnav_add_gtest(test_planner test_planner.cpp test_viewpoints.cpp)
 target_link_libraries(test_planner PRIVATE slamnav_planner slamnav_sim)

@@ -403,6 +403,7 @@ void explore_small_closed_room(const std::string& strategy,
   OccupancyMap seen = empty_map(80, 60, kCellUnknown);
   NavigatorConfig config;
   config.exploration = strategy;
+  config.viewpoints.sensor_range = 1.5;  // the gain counts what this sensor sees
   PlannerConfig planner_config;
   planner_config.planner = planner;
   Navigator nav(planner_config, config);
@@ -442,6 +443,10 @@ void explore_small_closed_room(const std::string& strategy,
 
 TEST(Navigator, ExploresASmallClosedRoomByFrontiersAndReturnsToTheStart) {
   explore_small_closed_room("frontier");
+}
+
+TEST(Navigator, ExploresASmallClosedRoomByViewpointGainAndReturnsToTheStart) {
+  explore_small_closed_room("gain");
 }
 
 TEST(Navigator, ExploresASmallClosedRoomByGoalsOutsideTheMapAndReturnsToTheStart) {
