@@ -14,9 +14,9 @@ namespace slamnav::planner {
 
 struct Viewpoint {
   Cell cell;
-  double gain = 0.0;    // m² of unknown it sees
-  double path = 0.0;    // m through known free space from the robot
-  double score = 0.0;   // gain * exp(-distance_decay * path)
+  double gain = 0.0;   // m² of unknown it sees
+  double path = 0.0;   // m through known free space from the robot
+  double score = 0.0;  // gain * exp(-distance_decay * path)
 };
 
 // m² of unknown a sensor at `from` sees within sensor_range: `rays` rays, each stopped by an

@@ -110,18 +110,23 @@ struct TwoRooms {
     fill_box(map, 0, 78, 120, 80, kCellOccupied);
     fill_box(map, 0, 0, 2, 80, kCellOccupied);
     fill_box(map, 120, 0, 122, 80, kCellOccupied);
-    fill_box(map, 120, 30, 122, 50, kCellFree);  // the door
-    fill_box(map, 40, 60, 46, 66, kCellUnknown);  // the pocket (0.09 m²)
+    fill_box(map, 120, 30, 122, 50, kCellFree);    // the door
+    fill_box(map, 40, 60, 46, 66, kCellUnknown);   // the pocket (0.09 m²)
     fill_box(map, 60, 10, 62, 70, kCellOccupied);  // the partition
+  }
+  // The planners' view of the map as it is now (no padding allowance).
+  PlanningGrid grid() const {
+    PlannerConfig pc;
+    pc.robot_radius = 0.0;
+    PlanningGrid g(pc);
+    g.set_map(map);
+    return g;
   }
 };
 
 TEST(ChooseViewpoint, LooksThroughTheDoorNotIntoTheSmallPocket) {
   TwoRooms rooms;
-  PlannerConfig pc;
-  pc.robot_radius = 0.0;
-  PlanningGrid grid(pc);
-  grid.set_map(rooms.map);
+  const PlanningGrid grid = rooms.grid();
   ViewpointConfig config;
   const auto choice = choose_viewpoint(grid, rooms.robot, config);
   ASSERT_TRUE(choice.best);
@@ -135,10 +140,7 @@ TEST(ChooseViewpoint, LooksThroughTheDoorNotIntoTheSmallPocket) {
 TEST(ChooseViewpoint, ShadowsNoViewpointSeesEnoughOfAreClosed) {
   TwoRooms rooms;
   fill_box(rooms.map, 120, 30, 122, 50, kCellOccupied);  // the door shut: only the pocket left
-  PlannerConfig pc;
-  pc.robot_radius = 0.0;
-  PlanningGrid grid(pc);
-  grid.set_map(rooms.map);
+  const PlanningGrid grid = rooms.grid();
   ViewpointConfig config;
   EXPECT_FALSE(choose_viewpoint(grid, rooms.robot, config).best);
   config.min_gain = 0.05;  // 0.09 m² is now worth a look
@@ -151,10 +153,7 @@ TEST(ChooseViewpoint, ShadowsNoViewpointSeesEnoughOfAreClosed) {
 
 TEST(ChooseViewpoint, GoalsGivenUpAreNotChosenAgainAndTheCurrentGoalIsScored) {
   TwoRooms rooms;
-  PlannerConfig pc;
-  pc.robot_radius = 0.0;
-  PlanningGrid grid(pc);
-  grid.set_map(rooms.map);
+  const PlanningGrid grid = rooms.grid();
   ViewpointConfig config;
   const auto first = choose_viewpoint(grid, rooms.robot, config);
   ASSERT_TRUE(first.best);
