@@ -11,42 +11,37 @@ constexpr double kRightDirection = -1.0;
 constexpr int64_t kHistoryUs = 1'000'000;
 }  // namespace
 
-WorldRangeSource::WorldRangeSource(const World& world, const SimConfig& config, int64_t epoch_us,
-                                   uint32_t seed)
-    : world_(world),
-      lidar_(config.lidar),
-      person_(config.person),
-      epoch_us_(epoch_us),
-      rng_(seed) {}
+WorldRangeSource::WorldRangeSource(const World& world, const SimConfig& config, uint32_t seed)
+    : world_(world), lidar_(config.lidar), person_(config.person), rng_(seed) {}
 
-void WorldRangeSource::record(int64_t utime, const Pose2& sensor_pose) {
+void WorldRangeSource::record(int64_t utime, const Pose2& sensor_pose, double person_walked) {
   std::lock_guard<std::mutex> lock(mutex_);
-  history_.emplace_back(utime, sensor_pose);
-  while (!history_.empty() && history_.front().first < utime - kHistoryUs) history_.pop_front();
+  history_.push_back({utime, sensor_pose, person_walked});
+  while (!history_.empty() && history_.front().utime < utime - kHistoryUs) history_.pop_front();
 }
 
-Pose2 WorldRangeSource::pose_at(int64_t utime) {
+WorldRangeSource::Sample WorldRangeSource::sample_at(int64_t utime) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (history_.empty()) return {};
-  if (utime <= history_.front().first) return history_.front().second;
+  if (history_.empty()) return {utime, {}, 0.0};
+  if (utime <= history_.front().utime) return history_.front();
   for (size_t i = 1; i < history_.size(); ++i) {
-    if (history_[i].first >= utime) {
-      const auto& [t0, p0] = history_[i - 1];
-      const auto& [t1, p1] = history_[i];
-      return interpolate(
-          p0, p1,
-          static_cast<double>(utime - t0) / static_cast<double>(std::max<int64_t>(1, t1 - t0)));
+    if (history_[i].utime >= utime) {
+      const Sample& a = history_[i - 1];
+      const Sample& b = history_[i];
+      const double f = static_cast<double>(utime - a.utime) /
+                       static_cast<double>(std::max<int64_t>(1, b.utime - a.utime));
+      return {utime, interpolate(a.sensor, b.sensor, f),
+              a.person_walked + f * (b.person_walked - a.person_walked)};
     }
   }
-  return history_.back().second;
+  return history_.back();
 }
 
 double WorldRangeSource::range(double angle_rad, int64_t utime) {
-  const Pose2 sensor = pose_at(utime);
-  // The person's position depends on time alone: no state shared with the sim thread.
-  const auto person = person_at(person_, utime - epoch_us_);
-  const auto hit = world_.cast(sensor.translation(),
-                               sensor.theta + angle_rad + lidar_.angle_jitter * gauss_(rng_),
+  const Sample at = sample_at(utime);
+  const auto person = person_after(person_, at.person_walked);
+  const auto hit = world_.cast(at.sensor.translation(),
+                               at.sensor.theta + angle_rad + lidar_.angle_jitter * gauss_(rng_),
                                lidar_.range_max, person ? &*person : nullptr);
   if (!hit || uniform_(rng_) < lidar_.dropout) return 0.0;
   return *hit + lidar_.range_noise * gauss_(rng_);
@@ -56,7 +51,7 @@ EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& path
     : sim_(simulation),
       epoch_us_(epoch_us),
       now_us_(epoch_us + simulation.utime()),
-      source_(simulation.world(), simulation.config(), epoch_us,
+      source_(simulation.world(), simulation.config(),
               static_cast<uint32_t>(simulation.config().seed) + 17) {
   const auto clock = [this] { return now_us_.load(); };
   emulators::RplidarEmulatorConfig lidar;
@@ -85,7 +80,7 @@ void EmulatedDevices::before_step() {
 
 void EmulatedDevices::after_step() {
   now_us_ = epoch_us_ + sim_.utime();
-  source_.record(now_us_, sim_.sensor_pose());
+  source_.record(now_us_, sim_.sensor_pose(), sim_.person_walked());
 }
 
 }  // namespace slamnav::sim

@@ -18,22 +18,26 @@ namespace slamnav::sim {
 // What the emulated LIDAR sees: the world from the sensor's pose at the sample's time.
 class WorldRangeSource : public emulators::RangeSource {
  public:
-  // `epoch_us`: the emulator clock's time at simulation time zero.
-  WorldRangeSource(const World& world, const SimConfig& config, int64_t epoch_us, uint32_t seed);
-  // Called by the simulation after each physics step (sim thread).
-  void record(int64_t utime, const Pose2& sensor_pose);
+  WorldRangeSource(const World& world, const SimConfig& config, uint32_t seed);
+  // Called by the simulation after each physics step (sim thread): the sensor's pose and how
+  // far the walking person has walked.
+  void record(int64_t utime, const Pose2& sensor_pose, double person_walked);
   // Called by the emulator thread.
   double range(double angle_rad, int64_t utime) override;
 
  private:
-  Pose2 pose_at(int64_t utime);
+  struct Sample {
+    int64_t utime;
+    Pose2 sensor;
+    double person_walked;
+  };
+  Sample sample_at(int64_t utime);
 
   const World& world_;
   LidarConfig lidar_;
   PersonConfig person_;
-  int64_t epoch_us_;
   std::mutex mutex_;
-  std::deque<std::pair<int64_t, Pose2>> history_;  // the last second of sensor poses
+  std::deque<Sample> history_;  // the last second
   std::mt19937 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};

@@ -80,12 +80,15 @@ struct CableConfig {
 };
 
 // A person walking back and forth along a path (a moving obstacle the LIDAR sees as a
-// circle). Their position is a function of simulated time alone.
+// circle). With yield_distance 0 their position is a function of simulated time alone; else
+// they stop while the robot is within yield_distance ahead of them (they wait for it to pass,
+// as people in a corridor do) and walk on when it has.
 struct PersonConfig {
   bool enabled = false;
   std::vector<double> path = {};  // x1, y1, x2, y2, ... (m), at least two points
   double speed = 1.0;             // m/s
   double radius = 0.2;            // m
+  double yield_distance = 0.0;    // m between their edge and the robot's; 0 = never stop
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
@@ -96,6 +99,7 @@ struct PersonConfig {
     });
     v("speed", speed, config::in_range(0.0, 5.0));
     v("radius", radius, config::in_range(0.01, 2.0));
+    v("yield_distance", yield_distance, config::in_range(0.0, 10.0));
   }
 };
 

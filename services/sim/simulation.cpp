@@ -94,6 +94,20 @@ void Simulation::cross_cable(const Pose2& before, const Pose2& after) {
   }
 }
 
+// The person walks on unless the robot stands within yield_distance ahead of them.
+void Simulation::walk_person(double dt) {
+  const PersonConfig& p = config_.person;
+  Eigen::Vector2d heading;
+  const auto at = person_after(p, person_walked_, &heading);
+  if (!at) return;
+  if (p.yield_distance > 0.0) {
+    const Eigen::Vector2d to_robot = pose_.translation() - at->centre;
+    const double gap = to_robot.norm() - at->radius - config_.robot.radius;
+    if (gap < p.yield_distance && to_robot.dot(heading) > 0.0) return;
+  }
+  person_walked_ += p.speed * dt;
+}
+
 void Simulation::physics_step(double dt, StepOutput& out) {
   const int64_t t0 = utime_;
   const int64_t t1 = utime_ + physics_dt_us_;
@@ -107,7 +121,9 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   const double dr = slip(right_speed_ * dt, right_ground_loss_);
   const Pose2 before = pose_;
   Pose2 after = drive_wheels(pose_, dl, dr, config_.robot.wheelbase);
-  const auto person = person_at(config_.person, t1);
+  person_walked_before_ = person_walked_;
+  walk_person(dt);
+  const auto person = person_after(config_.person, person_walked_);
   const Circle* moving = person ? &*person : nullptr;
   const double clearance_after = world_.clearance(after.translation(), moving);
   const bool touching = clearance_after < config_.robot.radius;
@@ -168,7 +184,8 @@ void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, in
     const double f = static_cast<double>(t - t0) / static_cast<double>(t1 - t0);
     const Pose2 sensor = interpolate(from, to, f) * mount_;
     const double jitter = l.angle_jitter * gauss_(rng_);
-    const auto person = person_at(config_.person, t);
+    const auto person = person_after(
+        config_.person, person_walked_before_ + f * (person_walked_ - person_walked_before_));
     const auto hit = world_.cast(sensor.translation(), sensor.theta + angle + jitter, l.range_max,
                                  person ? &*person : nullptr);
     const bool dropped = uniform_(rng_) < l.dropout;

@@ -53,12 +53,15 @@ class Simulation {
   const SimConfig& config() const { return config_; }
   // The sensor's pose at a time within the last physics step (for the LIDAR emulator).
   Pose2 sensor_pose() const { return pose_ * mount_; }
+  // Metres the walking person has walked along their path (PersonConfig).
+  double person_walked() const { return person_walked_; }
 
  private:
   void physics_step(double dt, StepOutput& out);
   void move_wheels(double dt);
   void sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1, StepOutput& out);
   void cross_cable(const Pose2& before, const Pose2& after);
+  void walk_person(double dt);
 
   World world_;
   SimConfig config_;
@@ -67,6 +70,7 @@ class Simulation {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   Pose2 mount_;
   int64_t utime_ = 0;
+  double person_walked_ = 0.0, person_walked_before_ = 0.0;  // m, now and at the step's start
   int64_t physics_dt_us_;
   int64_t next_encoder_us_ = 0;
   int64_t encoder_period_us_;

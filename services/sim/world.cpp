@@ -293,7 +293,9 @@ World load_world(const std::string& name_or_path) {
   return builtin_world(name_or_path);
 }
 
-std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
+std::optional<Circle> person_after(const PersonConfig& person, double walked,
+                                   Eigen::Vector2d* heading) {
+  if (heading) *heading = Eigen::Vector2d::Zero();
   if (!person.enabled || person.path.size() < 4) return std::nullopt;
   std::vector<Eigen::Vector2d> points;
   for (size_t i = 0; i + 1 < person.path.size(); i += 2)
@@ -302,17 +304,24 @@ std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
   for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
   if (length <= 0.0) return Circle{points.front(), person.radius};
   // Back and forth: the distance walked folded into [0, length].
-  double s = std::fmod(person.speed * static_cast<double>(utime) * 1e-6, 2.0 * length);
-  if (s > length) s = 2.0 * length - s;
+  double s = std::fmod(walked, 2.0 * length);
+  const bool returning = s > length;
+  if (returning) s = 2.0 * length - s;
   for (size_t i = 1; i < points.size(); ++i) {
     const double leg = (points[i] - points[i - 1]).norm();
     if (s <= leg || i + 1 == points.size()) {
       const double f = leg > 0.0 ? std::min(1.0, s / leg) : 0.0;
+      if (heading && leg > 0.0)
+        *heading = (returning ? -1.0 : 1.0) * (points[i] - points[i - 1]) / leg;
       return Circle{points[i - 1] + f * (points[i] - points[i - 1]), person.radius};
     }
     s -= leg;
   }
   return Circle{points.back(), person.radius};
+}
+
+std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
+  return person_after(person, person.speed * static_cast<double>(utime) * 1e-6);
 }
 
 const char* builtin_world_names() {

@@ -75,8 +75,13 @@ World map_world(const std::string& yaml_path);
 // A built-in name, or a path ending in .yaml.
 World load_world(const std::string& name_or_path);
 
-// Where the walking person is at simulated time `utime` (us since the simulation started).
+// Where the walking person is at simulated time `utime` (us since the simulation started),
+// walking without stopping.
 std::optional<Circle> person_at(const PersonConfig& person, int64_t utime);
+// Where the person is after walking `walked` metres along their back-and-forth path, and the
+// direction they walk in there (unit; zero on a path of no length).
+std::optional<Circle> person_after(const PersonConfig& person, double walked,
+                                   Eigen::Vector2d* heading = nullptr);
 const char* builtin_world_names();
 
 }  // namespace slamnav::sim

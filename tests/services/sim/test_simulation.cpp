@@ -196,6 +196,35 @@ TEST(Simulation, AWalkingPersonIsSeenWhereTheyAreAtEachScan) {
   EXPECT_NEAR(person_at(c.person, 3'000'000)->centre.y(), 3.5, 1e-9);
 }
 
+TEST(Simulation, AYieldingPersonWaitsForTheRobotAheadAndWalksOnWhenItHasGone) {
+  SimConfig c = quiet();
+  c.start = {1.0, 2.0, M_PI / 2};  // facing north, in the person's way
+  c.person.enabled = true;
+  c.person.path = {5.0, 2.0, 0.5, 2.0};  // west along y = 2, through the robot
+  c.person.speed = 1.0;
+  c.person.yield_distance = 0.5;
+  const World w = small_room_world();
+  Simulation s(w, c);
+  StepOutput out;
+  for (int i = 0; i < 2000; ++i) s.step(5000, out);  // 10 s standing still
+  const auto waiting = person_after(c.person, s.person_walked());
+  ASSERT_TRUE(waiting);
+  const double gap =
+      (waiting->centre - s.pose().translation()).norm() - waiting->radius - c.robot.radius;
+  EXPECT_NEAR(gap, 0.5, 0.01) << "stopped half a metre short";
+  EXPECT_EQ(s.collisions(), 0);
+  for (int i = 0; i < 4000 && s.pose().y < 3.2; ++i) {  // north, out of the way
+    s.set_command(0.2, 0.0);
+    s.step(5000, out);
+  }
+  s.set_command(0.0, 0.0);
+  ASSERT_GE(s.pose().y, 3.2);
+  const double walked = s.person_walked();
+  for (int i = 0; i < 200; ++i) s.step(5000, out);
+  EXPECT_NEAR(s.person_walked() - walked, 1.0, 0.01) << "walking on at 1 m/s";
+  EXPECT_EQ(s.collisions(), 0);
+}
+
 TEST(Simulation, TheRobotNeverExceedsItsMaximumSpeed) {
   SimConfig c = quiet();
   c.start = {0, 0, 0};
