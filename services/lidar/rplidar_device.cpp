@@ -184,6 +184,7 @@ void RplidarDevice::start_scan(const ScanMode& mode) {
   ac.min_quality = config_.min_quality;
   ac.sensor = config_.sensor;
   ac.mount = {config_.mount_x, config_.mount_y, config_.mount_theta};
+  ac.us_per_sample = mode.us_per_sample;
   assembler_ = std::make_unique<rplidar::ScanAssembler>(ac);
   mode_ = mode;
 }

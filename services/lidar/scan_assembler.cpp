@@ -1,5 +1,6 @@
 #include "scan_assembler.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamnav::rplidar {
@@ -31,10 +32,16 @@ void ScanAssembler::finish_revolution(int64_t utime, std::vector<LaserScan>& don
 
 void ScanAssembler::add(const std::vector<Measurement>& measurements, int64_t utime,
                         std::vector<LaserScan>& done) {
-  for (const Measurement& m : measurements) {
+  const auto n = static_cast<int64_t>(measurements.size());
+  for (int64_t i = 0; i < n; ++i) {
+    const Measurement& m = measurements[static_cast<size_t>(i)];
+    const int64_t t = std::max(
+        last_sample_utime_, utime - static_cast<int64_t>(std::llround(
+                                        static_cast<double>(n - 1 - i) * config_.us_per_sample)));
+    last_sample_utime_ = t;
     if (m.start) {
-      if (started_) finish_revolution(utime, done);
-      begin_revolution(utime);
+      if (started_) finish_revolution(t, done);
+      begin_revolution(t);
     }
     if (!started_) continue;
     const float range = m.distance_mm * 1e-3f;

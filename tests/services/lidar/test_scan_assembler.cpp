@@ -37,6 +37,37 @@ TEST(ScanAssembler, OneScanPerRevolutionAfterTheFirstStart) {
   EXPECT_FLOAT_EQ(done[0].ranges[0], 1.0f);
 }
 
+// A reader that was late (the host busy) gets two revolutions and the start of a third in one
+// read: each keeps its own time, back-dated from the read at the sample period.
+TEST(ScanAssembler, RevolutionsReadTogetherKeepTheirOwnTimes) {
+  AssemblerConfig config;
+  config.us_per_sample = 1000.0;  // 100 samples: 0.1 s a revolution
+  const auto late_read = [] {
+    std::vector<Measurement> m = revolution(100, 2000);
+    const auto third = revolution(100, 3000);
+    m.insert(m.end(), third.begin(), third.end());
+    m.push_back(revolution(100, 4000).front());
+    return m;  // 201 samples
+  }();
+  ScanAssembler assembler(config);
+  std::vector<slamnav::LaserScan> done;
+  assembler.add(revolution(100, 1000), 100'000, done);  // read as its last sample came
+  assembler.add(late_read, 301'000, done);              // 0.2 s late
+  ASSERT_EQ(done.size(), 3u);
+  EXPECT_EQ(done[0].utime, 1'000);
+  EXPECT_EQ(done[1].utime, 101'000);
+  EXPECT_EQ(done[2].utime, 201'000);
+  for (const auto& scan : done) EXPECT_NEAR(scan.scan_duration, 0.1f, 1e-6f);
+  // Without the period (a device that did not say) both late ones get the read's time.
+  ScanAssembler flat(AssemblerConfig{});
+  std::vector<slamnav::LaserScan> flat_done;
+  flat.add(revolution(100, 1000), 100'000, flat_done);
+  flat.add(late_read, 301'000, flat_done);
+  ASSERT_EQ(flat_done.size(), 3u);
+  EXPECT_EQ(flat_done[1].utime, 301'000);
+  EXPECT_EQ(flat_done[2].utime, 301'000);
+}
+
 TEST(ScanAssembler, DropsInvalidReturnsAndDecimates) {
   AssemblerConfig config;
   config.decimation = 4;
