@@ -9,6 +9,7 @@
 #include "grid_planner.hpp"
 #include "scan_map.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "viewpoints.hpp"
 #include "world.hpp"
 
 namespace {
@@ -159,6 +160,36 @@ int main() {
         "%zu expanded, %.2f m)\n",
         replan, again.expanded, again.length, scratch, fresh.expanded, fresh.length);
     slamnav::bench::report_figure("planner.phi_star_replan_ms", replan, "ms");
+  }
+  // The "gain" exploration's choice on a half-explored office: the two north-east rooms unseen,
+  // the robot at the corridor's west end.
+  {
+    OccupancyMap half = pathing;
+    const GridGeometry& g = half.geometry();
+    for (int r = 0; r < g.height(); ++r) {
+      for (int c = 0; c < g.width(); ++c) {
+        const Eigen::Vector2d p = g.cell_center({c, r});
+        if (p.x() > 15.2 && p.y() > 16.7) half.at({c, r}) = kCellUnknown;
+      }
+    }
+    planner::PlanningGrid grid(config);
+    grid.set_map(half);
+    const Cell robot = g.world_to_cell({2.0, 15.0});
+    const planner::ViewpointConfig vc;
+    planner::ViewpointChoice pruned, all;
+    const double ms = time_ms([&] { pruned = planner::choose_viewpoint(grid, robot, vc); }, 3);
+    const double every = time_ms(
+        [&] {
+          all = planner::choose_viewpoint(grid, robot, vc, {}, 10, std::nullopt,
+                                          planner::ViewpointSearch::kExhaustive);
+        },
+        1);
+    std::printf(
+        "gain viewpoint choice: %.1f ms over %d candidates (casting every one: %.1f ms), best "
+        "%.1f m² %.1f m away\n",
+        ms, pruned.candidates, every, pruned.best ? pruned.best->gain : 0.0,
+        pruned.best ? pruned.best->path : 0.0);
+    slamnav::bench::report_figure("planner.viewpoint_choice_ms", ms, "ms");
   }
   return 0;
 }

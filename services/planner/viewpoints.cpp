@@ -1,5 +1,6 @@
 #include "viewpoints.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <deque>
@@ -124,6 +125,36 @@ bool clear_around(const OccupancyMap& map, const Cell& c, int radius) {
   return true;
 }
 
+// Unknown space (unknown_space cells) in boxes of the map in O(1): a summed-area table.
+class UnknownCounts {
+ public:
+  explicit UnknownCounts(const OccupancyMap& map)
+      : width_(map.geometry().width() + 1),
+        sums_(static_cast<size_t>(width_) * (map.geometry().height() + 1), 0) {
+    const GridGeometry& g = map.geometry();
+    for (int r = 0; r < g.height(); ++r) {
+      for (int c = 0; c < g.width(); ++c) {
+        const int here = map.at({c, r}) == kCellUnknown && unknown_space(map, {c, r});
+        at(c + 1, r + 1) = here + at(c, r + 1) + at(c + 1, r) - at(c, r);
+      }
+    }
+  }
+  // Cells within `radius` cells (a square) of `centre`, clipped to the map.
+  int around(const Cell& centre, int radius) const {
+    const int w = width_ - 1, h = static_cast<int>(sums_.size() / width_) - 1;
+    const int c0 = std::max(0, centre.col - radius), c1 = std::min(w, centre.col + radius + 1);
+    const int r0 = std::max(0, centre.row - radius), r1 = std::min(h, centre.row + radius + 1);
+    if (c0 >= c1 || r0 >= r1) return 0;
+    return get(c1, r1) - get(c0, r1) - get(c1, r0) + get(c0, r0);
+  }
+
+ private:
+  int& at(int c, int r) { return sums_[static_cast<size_t>(r) * width_ + c]; }
+  int get(int c, int r) const { return sums_[static_cast<size_t>(r) * width_ + c]; }
+  int width_;
+  std::vector<int> sums_;
+};
+
 Viewpoint scored(const OccupancyMap& map, const ViewpointConfig& config, const Cell& c,
                  double path) {
   Viewpoint v;
@@ -138,7 +169,8 @@ Viewpoint scored(const OccupancyMap& map, const ViewpointConfig& config, const C
 
 ViewpointChoice choose_viewpoint(const PlanningGrid& grid, const Cell& robot,
                                  const ViewpointConfig& config, const std::vector<Cell>& excluded,
-                                 int excluded_radius, const std::optional<Cell>& current) {
+                                 int excluded_radius, const std::optional<Cell>& current,
+                                 ViewpointSearch search) {
   const OccupancyMap& map = grid.map();
   const GridGeometry& g = map.geometry();
   ViewpointChoice out;
@@ -156,6 +188,12 @@ ViewpointChoice choose_viewpoint(const PlanningGrid& grid, const Cell& robot,
     }
     return false;
   };
+  // The ray-cast is the cost: candidates are cast in the order of an upper bound on their
+  // score (the unknown space in the box around them, with a margin for the polar weights) and
+  // the search stops when no bound left beats the best score cast.
+  const UnknownCounts unknown(map);
+  const int range_cells = static_cast<int>(std::ceil(config.sensor_range / res));
+  std::vector<std::pair<double, Cell>> bounded;
   for (int r = 0; r < g.height(); r += step) {
     for (int c = 0; c < g.width(); c += step) {
       const Cell cell{c, r};
@@ -164,9 +202,17 @@ ViewpointChoice choose_viewpoint(const PlanningGrid& grid, const Cell& robot,
           given_up(cell))
         continue;
       ++out.candidates;
-      const Viewpoint v = scored(map, config, cell, dist[i]);
-      if (v.gain >= config.min_gain && (!out.best || v.score > out.best->score)) out.best = v;
+      const double bound = 1.5 * unknown.around(cell, range_cells) * res * res + 0.5;
+      if (search == ViewpointSearch::kPruned && bound < config.min_gain) continue;
+      bounded.emplace_back(bound * std::exp(-config.distance_decay * dist[i]), cell);
     }
+  }
+  std::sort(bounded.begin(), bounded.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [bound, cell] : bounded) {
+    if (search == ViewpointSearch::kPruned && out.best && bound <= out.best->score) break;
+    const Viewpoint v = scored(map, config, cell, dist[g.index(cell)]);
+    if (v.gain >= config.min_gain && (!out.best || v.score > out.best->score)) out.best = v;
   }
   if (current && g.contains(*current) && std::isfinite(dist[g.index(*current)]))
     out.current = scored(map, config, *current, dist[g.index(*current)]);

@@ -37,11 +37,16 @@ struct ViewpointChoice {
   int candidates = 0;
 };
 
+// kPruned casts candidates in the order of a bound on their score and stops when none left can
+// win; kExhaustive casts every one (the oracle the pruned search is tested against).
+enum class ViewpointSearch { kPruned, kExhaustive };
+
 // The best-scoring viewpoint with at least min_gain, none within `excluded_radius` cells of an
 // `excluded` cell (goals given up); and `current`, if given and reachable, scored the same way.
 ViewpointChoice choose_viewpoint(const PlanningGrid& grid, const Cell& robot,
                                  const ViewpointConfig& config,
                                  const std::vector<Cell>& excluded = {}, int excluded_radius = 10,
-                                 const std::optional<Cell>& current = std::nullopt);
+                                 const std::optional<Cell>& current = std::nullopt,
+                                 ViewpointSearch search = ViewpointSearch::kPruned);
 
 }  // namespace slamnav::planner

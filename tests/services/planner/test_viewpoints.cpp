@@ -167,5 +167,37 @@ TEST(ChooseViewpoint, GoalsGivenUpAreNotChosenAgainAndTheCurrentGoalIsScored) {
   EXPECT_DOUBLE_EQ(second.current->score, first.best->score);
 }
 
+// Oracle: the pruned search finds the viewpoint the exhaustive one does, on random maps of
+// known rooms with unknown patches of every size.
+TEST(ChooseViewpoint, ThePrunedSearchChoosesWhatCastingEveryCandidateChooses) {
+  std::mt19937 rng(11);
+  int pruned_found = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    OccupancyMap m = filled(240, 160, kCellFree);
+    std::uniform_int_distribution<int> col(0, 239), row(0, 159), size(2, 40), kind(0, 2);
+    for (int i = 0; i < 25; ++i) {
+      const int c = col(rng), r = row(rng), w = size(rng), h = size(rng);
+      fill_box(m, c, r, std::min(240, c + w), std::min(160, r + h),
+               kind(rng) == 0 ? kCellOccupied : kCellUnknown);
+    }
+    const Cell robot{col(rng), row(rng)};
+    fill_box(m, std::max(0, robot.col - 3), std::max(0, robot.row - 3),
+             std::min(240, robot.col + 4), std::min(160, robot.row + 4), kCellFree);
+    PlannerConfig pc;
+    pc.robot_radius = 0.0;
+    PlanningGrid grid(pc);
+    grid.set_map(m);
+    ViewpointConfig config;
+    const auto pruned = choose_viewpoint(grid, robot, config);
+    const auto all =
+        choose_viewpoint(grid, robot, config, {}, 10, std::nullopt, ViewpointSearch::kExhaustive);
+    ASSERT_EQ(pruned.best.has_value(), all.best.has_value()) << "trial " << trial;
+    if (!all.best) continue;
+    ++pruned_found;
+    EXPECT_DOUBLE_EQ(pruned.best->score, all.best->score) << "trial " << trial;
+  }
+  EXPECT_GT(pruned_found, 6);
+}
+
 }  // namespace
 }  // namespace slamnav::planner
