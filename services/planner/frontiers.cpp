@@ -16,6 +16,13 @@ bool is_frontier(const OccupancyMap& map, const Cell& c) {
   return false;
 }
 
+bool near_excluded(const Cell& c, const std::vector<Cell>& excluded, int radius) {
+  for (const Cell& e : excluded) {
+    if (std::abs(e.col - c.col) <= radius && std::abs(e.row - c.row) <= radius) return true;
+  }
+  return false;
+}
+
 namespace {
 // Cells of the frontier through `seed` (8-connected), up to `enough`.
 int frontier_size(const OccupancyMap& map, const Cell& seed, int enough,
@@ -69,13 +76,6 @@ int unknown_area_beyond(const OccupancyMap& map, const Cell& c, int enough,
 std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot, int min_size,
                                      int min_unknown_area, const std::vector<Cell>& excluded,
                                      int excluded_radius) {
-  const auto given_up = [&](const Cell& c) {
-    for (const Cell& e : excluded) {
-      if (std::abs(e.col - c.col) <= excluded_radius && std::abs(e.row - c.row) <= excluded_radius)
-        return true;
-    }
-    return false;
-  };
   const OccupancyMap& map = grid.map();
   const GridGeometry& g = map.geometry();
   if (!g.contains(robot)) return std::nullopt;
@@ -86,7 +86,8 @@ std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot
   while (!queue.empty()) {
     const Cell c = queue.front();
     queue.pop_front();
-    if (is_frontier(map, c) && !marked[g.index(c)] && !given_up(c) &&
+    if (is_frontier(map, c) && !marked[g.index(c)] &&
+        !near_excluded(c, excluded, excluded_radius) &&
         frontier_size(map, c, min_size, marked) >= min_size &&
         unknown_area_beyond(map, c, min_unknown_area, pocket) >= min_unknown_area) {
       return c;
@@ -104,16 +105,14 @@ std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot
 }
 
 std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot,
-                                    const std::vector<Cell>& excluded) {
+                                    const std::vector<Cell>& excluded, int excluded_radius) {
   const GridGeometry& g = grid.map().geometry();
   if (!g.contains(robot)) return std::nullopt;
   std::optional<Cell> best;
   double best_d = INFINITY;
   const auto consider = [&](const Cell& c) {
     if (!grid.passable(c) || !grid.connected(robot, c)) return;
-    for (const Cell& e : excluded) {
-      if (std::abs(e.col - c.col) <= 10 && std::abs(e.row - c.row) <= 10) return;
-    }
+    if (near_excluded(c, excluded, excluded_radius)) return;
     const double d = std::hypot(c.col - robot.col, c.row - robot.row);
     if (d < best_d) {
       best_d = d;

@@ -18,11 +18,14 @@ std::optional<Cell> nearest_frontier(const PlanningGrid& grid, const Cell& robot
                                      const std::vector<Cell>& excluded = {},
                                      int excluded_radius = 10);
 bool is_frontier(const OccupancyMap& map, const Cell& c);
+// Whether `c` lies within `radius` cells (a square) of one of `excluded` (goals given up).
+bool near_excluded(const Cell& c, const std::vector<Cell>& excluded, int radius);
 
 // The thesis's strategy: a goal outside the known map. The nearest cell on the map's edge that
 // the robot can reach (through free or unknown cells); nullopt when none is: the area is closed.
-// Edge cells within 10 cells of an `excluded` cell (goals given up) are skipped.
+// Edge cells within `excluded_radius` cells of an `excluded` cell (goals given up) are skipped.
 std::optional<Cell> nearest_way_out(const PlanningGrid& grid, const Cell& robot,
-                                    const std::vector<Cell>& excluded = {});
+                                    const std::vector<Cell>& excluded = {},
+                                    int excluded_radius = 10);
 
 }  // namespace slamnav::planner

@@ -69,7 +69,7 @@ void Navigator::set(Stage stage, const std::string& why) {
 const std::map<std::string, std::string>& exploration_strategies() {
   static const std::map<std::string, std::string> strategies = {
       {"frontier", "nearest frontier first"},
-      {"gain", "the viewpoint revealing the most unknown per metre of path"},
+      {"gain", "the viewpoint revealing the most unknown, discounted by its path"},
       {"outside", "a goal outside the known map"},
   };
   return strategies;
@@ -266,7 +266,7 @@ std::optional<PlannedPath> Navigator::next_exploration_goal() {
     return plan_to(start_.value_or(pose_->translation()));
   }
   if (config_.exploration == "outside") {
-    if (const auto out = nearest_way_out(grid_, robot, excluded_goals_)) {
+    if (const auto out = nearest_way_out(grid_, robot, excluded_goals_, excluded_radius_cells())) {
       auto planned = plan_to(grid_.map().geometry().cell_center(*out));
       if (planned && planned->found) return planned;
     }

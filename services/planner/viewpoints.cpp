@@ -181,13 +181,6 @@ ViewpointChoice choose_viewpoint(const PlanningGrid& grid, const Cell& robot,
   const auto near = frontier_proximity(map, reach);
   const int step = std::max(1, static_cast<int>(std::lround(config.spacing / res)));
   const int clearance = static_cast<int>(std::ceil(config.clearance / res));
-  const auto given_up = [&](const Cell& c) {
-    for (const Cell& e : excluded) {
-      if (std::abs(e.col - c.col) <= excluded_radius && std::abs(e.row - c.row) <= excluded_radius)
-        return true;
-    }
-    return false;
-  };
   // The ray-cast is the cost: candidates are cast in the order of an upper bound on their
   // score (the unknown space in the box around them, with a margin for the polar weights) and
   // the search stops when no bound left beats the best score cast.
@@ -199,7 +192,7 @@ ViewpointChoice choose_viewpoint(const PlanningGrid& grid, const Cell& robot,
       const Cell cell{c, r};
       const size_t i = g.index(cell);
       if (near[i] > reach || !std::isfinite(dist[i]) || !clear_around(map, cell, clearance) ||
-          given_up(cell))
+          near_excluded(cell, excluded, excluded_radius))
         continue;
       ++out.candidates;
       const double bound = 1.5 * unknown.around(cell, range_cells) * res * res + 0.5;
