@@ -20,6 +20,14 @@ foreach(service lidar base status sim mapper landmarks planner controller)
            COMMAND slamnav-${service} --check-config --config ${PROJECT_SOURCE_DIR}/deploy/config/${service}.yaml)
 endforeach()
 
+# Every shipped scenario loads with the simulator.
+file(GLOB scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/scenarios/*.yaml)
+foreach(scenario ${scenarios})
+  get_filename_component(scenario_name ${scenario} NAME_WE)
+  add_test(NAME scenario_${scenario_name}_loads
+           COMMAND slamnav-sim --check-config --config ${scenario})
+endforeach()
+
 # Every program explains itself: --help lists its options (and a subcommand's), and a
 # mistyped option is one line naming the program and the option, exit 2.
 # Each case is "program[:subcommand]=option,option,...".

@@ -37,4 +37,13 @@ person:
   path: []
   speed: 1
   radius: 0.2
+  yield_distance: 0
+odometry_errors:
+  enabled: false
+  circumference_error: 0.005
+  wheelbase_error: 0.02
+  slips_per_m: 0.02
+  slip_distance: 0.03
+  stalls_per_s: 0.02
+  stall_max: 0.5
 commands: []

@@ -169,22 +169,29 @@ OdriveEmulator::Axis* OdriveEmulator::axis_from_property(const std::string& name
   return &axes_[static_cast<size_t>(index)];
 }
 
+std::pair<double, double> OdriveEmulator::feedback(Axis& a) {
+  if (!faults_.stale_feedback) {
+    a.reported_position =
+        std::floor(a.position * config_.states_per_turn) / config_.states_per_turn;
+    a.reported_velocity = a.velocity;
+  }
+  return {a.reported_position, a.reported_velocity};
+}
+
 std::optional<std::string> OdriveEmulator::read_property(const std::string& name) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (name == "vbus_voltage") return fmt::format("{:.3f}", config_.vbus_voltage);
   std::string rest;
   Axis* a = axis_from_property(name, rest);
   if (!a) return std::nullopt;
-  const double quantised =
-      std::floor(a->position * config_.states_per_turn) / config_.states_per_turn;
   if (rest == "current_state") return std::to_string(a->state);
   if (rest == "error") return std::to_string(a->error);
   if (rest == "config.enable_watchdog") return a->watchdog_enabled ? "1" : "0";
   if (rest == "config.watchdog_timeout") return fmt::format("{:.3f}", a->watchdog_timeout);
   if (rest == "controller.config.control_mode") return std::to_string(a->control_mode);
   if (rest == "controller.input_vel") return fmt::format("{:.6f}", a->target);
-  if (rest == "encoder.pos_estimate") return fmt::format("{:.6f}", quantised);
-  if (rest == "encoder.vel_estimate") return fmt::format("{:.6f}", a->velocity);
+  if (rest == "encoder.pos_estimate") return fmt::format("{:.6f}", feedback(*a).first);
+  if (rest == "encoder.vel_estimate") return fmt::format("{:.6f}", feedback(*a).second);
   return std::nullopt;
 }
 
@@ -230,10 +237,8 @@ std::optional<std::string> OdriveEmulator::execute(const std::vector<std::string
     const int axis = axis_arg();
     if (axis < 0) return "invalid motor";
     std::lock_guard<std::mutex> lock(mutex_);
-    const Axis& a = axes_[static_cast<size_t>(axis)];
-    const double quantised =
-        std::floor(a.position * config_.states_per_turn) / config_.states_per_turn;
-    return fmt::format("{:.6f} {:.6f}", quantised, a.velocity);
+    const auto [position, velocity] = feedback(axes_[static_cast<size_t>(axis)]);
+    return fmt::format("{:.6f} {:.6f}", position, velocity);
   }
   if (c == "v") {
     const int axis = axis_arg();

@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "pseudo_terminal.hpp"
@@ -31,6 +32,9 @@ struct OdriveFaults {
   double drop_probability = 0.0;     // per reply: one of its bytes lost
   double reply_delay_s = 0.0;
   bool mute = false;  // answers nothing, ignores commands
+  // The encoder feedback freezes: position and velocity replies repeat what was reported
+  // last before the fault, as a stalled odometry stream does; cleared, they catch up at once.
+  bool stale_feedback = false;
 };
 
 struct VelocityCommandRecord {
@@ -78,6 +82,8 @@ class OdriveEmulator {
     double watchdog_timeout = 0.0;
     int64_t last_feed_us = 0;
     int control_mode = 2;
+    double reported_position = 0.0;  // quantised, as last reported
+    double reported_velocity = 0.0;
   };
 
   void run();
@@ -87,6 +93,8 @@ class OdriveEmulator {
   std::optional<std::string> read_property(const std::string& name);
   bool write_property(const std::string& name, double value, int64_t now_us);
   Axis* axis_from_property(const std::string& name, std::string& rest);
+  // The axis's quantised position and velocity as the next reply reports them (mutex_ held).
+  std::pair<double, double> feedback(Axis& a);
   void respond(const std::string& text, bool with_checksum);
   void send(std::string bytes);
   OdriveFaults faults() const;

@@ -72,7 +72,7 @@ EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& path
 }
 
 void EmulatedDevices::before_step() {
-  const auto& r = sim_.config().robot;
+  const auto& r = sim_.true_robot();
   sim_.set_wheel_speeds(
       odrive_->velocity_turns_s(kLeftAxis) * r.left_circumference,
       odrive_->velocity_turns_s(kRightAxis) * kRightDirection * r.right_circumference);
@@ -81,6 +81,12 @@ void EmulatedDevices::before_step() {
 void EmulatedDevices::after_step() {
   now_us_ = epoch_us_ + sim_.utime();
   source_.record(now_us_, sim_.sensor_pose(), sim_.person_walked());
+  if (sim_.feedback_stalled() != feedback_stalled_) {
+    feedback_stalled_ = sim_.feedback_stalled();
+    emulators::OdriveFaults faults;
+    faults.stale_feedback = feedback_stalled_;
+    odrive_->set_faults(faults);
+  }
 }
 
 }  // namespace slamnav::sim

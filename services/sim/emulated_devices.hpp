@@ -63,6 +63,7 @@ class EmulatedDevices {
   WorldRangeSource source_;
   std::unique_ptr<emulators::RplidarEmulator> lidar_;
   std::unique_ptr<emulators::OdriveEmulator> odrive_;
+  bool feedback_stalled_ = false;
 };
 
 }  // namespace slamnav::sim

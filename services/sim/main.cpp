@@ -127,7 +127,11 @@ class SimService {
         << ", \"real_time_factor\": " << real_time_factor()
         << ", \"held_for_the_stack_s\": " << pace_.held_wall_us() * 1e-6
         << ", \"time_not_caught_up_s\": " << pace_.dropped_sim_us() * 1e-6
-        << ", \"stack_silences\": " << pace_.silences() << "}\n";
+        << ", \"stack_silences\": " << pace_.silences() << ", \"wheel_slips\": " << sim_.slips()
+        << ", \"odometry_stalls\": " << sim_.stalls()
+        << ", \"true_wheelbase_m\": " << sim_.true_robot().wheelbase
+        << ", \"true_circumferences_m\": [" << sim_.true_robot().left_circumference << ", "
+        << sim_.true_robot().right_circumference << "]}\n";
     if (pace_.held_wall_us() > 0 || pace_.dropped_sim_us() > 0) {
       spdlog::info(
           "{:.1f}x real time on average; waited {:.1f} s (wall) for the stack; {:.1f} s of "

@@ -9,8 +9,8 @@
 namespace slamnav::sim {
 
 struct RobotConfig {
-  double wheelbase = 0.52;            // m, true
-  double left_circumference = 0.501;  // m, true (the thesis measured 501 / 496 mm)
+  double wheelbase = 0.52;            // m, true unless odometry_errors draws it
+  double left_circumference = 0.501;  // m, as wheelbase (the thesis measured 501 / 496 mm)
   double right_circumference = 0.496;
   double radius = 0.30;              // footprint: 60 cm wide
   double max_speed = 0.2;            // m/s (direct mode; with emulators the base service clamps)
@@ -103,6 +103,31 @@ struct PersonConfig {
   }
 };
 
+// What makes real wheel odometry drift where encoder noise alone does not (docs/simulator.md):
+// the robot's true wheels and wheelbase differ from `robot`'s nominal values (which the base
+// is configured with), drawn once per run from the seed, as UMBmark measures on uncalibrated
+// differential drives; a wheel slips now and then; the encoder feedback stalls for a moment
+// and then catches up in one step, as real odometry streams do.
+struct OdometryErrorsConfig {
+  bool enabled = false;
+  double circumference_error = 0.005;  // sigma of each wheel's relative error
+  double wheelbase_error = 0.02;       // sigma of the wheelbase's relative error
+  double slips_per_m = 0.02;           // expected slips per metre a wheel travels
+  double slip_distance = 0.03;         // m, sigma of the ground a slipping wheel loses
+  double stalls_per_s = 0.02;          // expected stalls of the encoder feedback per second
+  double stall_max = 0.5;              // s, a stall lasts 0.1 s .. this
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled);
+    v("circumference_error", circumference_error, config::in_range(0.0, 0.2));
+    v("wheelbase_error", wheelbase_error, config::in_range(0.0, 0.5));
+    v("slips_per_m", slips_per_m, config::in_range(0.0, 10.0));
+    v("slip_distance", slip_distance, config::in_range(0.0, 1.0));
+    v("stalls_per_s", stalls_per_s, config::in_range(0.0, 10.0));
+    v("stall_max", stall_max, config::in_range(0.1, 10.0));
+  }
+};
+
 // Open-loop driving for scenarios: each step holds (v, omega) for `duration` seconds.
 struct CommandStep {
   double duration = 0.0;
@@ -121,6 +146,7 @@ struct SimConfig {
   LidarConfig lidar;
   CableConfig cable;
   PersonConfig person;
+  OdometryErrorsConfig odometry_errors;
   std::vector<double> commands = {};  // flat list of (duration, v, omega) steps, open loop
   template <class V>
   void visit(V& v) {
@@ -137,6 +163,7 @@ struct SimConfig {
     v.section("lidar", lidar);
     v.section("cable", cable);
     v.section("person", person);
+    v.section("odometry_errors", odometry_errors);
     v("commands", commands, [](const std::vector<double>& c) {
       return c.size() % 3 == 0 ? std::string{}
                                : std::string("must be a list of (duration, v, omega) triples");

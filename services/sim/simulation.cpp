@@ -24,6 +24,18 @@ double approach(double current, double target, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);
 }
 
+// Draws the robot's true geometry around the nominal one (odometry_errors), once per run.
+RobotConfig draw_true_robot(const SimConfig& config, std::mt19937& rng) {
+  RobotConfig robot = config.robot;
+  const OdometryErrorsConfig& e = config.odometry_errors;
+  if (!e.enabled) return robot;
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  robot.left_circumference *= 1.0 + e.circumference_error * gauss(rng);
+  robot.right_circumference *= 1.0 + e.circumference_error * gauss(rng);
+  robot.wheelbase *= 1.0 + e.wheelbase_error * gauss(rng);
+  return robot;
+}
+
 }  // namespace
 
 std::vector<CommandStep> SimConfig::command_steps() const {
@@ -37,6 +49,7 @@ Simulation::Simulation(World world, SimConfig config)
     : world_(std::move(world)),
       config_(std::move(config)),
       rng_(static_cast<uint32_t>(config_.seed)),
+      robot_(draw_true_robot(config_, rng_)),
       mount_(config_.lidar.mount_x, config_.lidar.mount_y, config_.lidar.mount_theta),
       physics_dt_us_(static_cast<int64_t>(std::llround(1e6 / config_.physics_rate))),
       encoder_period_us_(static_cast<int64_t>(std::llround(1e6 / config_.odometry_rate))) {
@@ -66,32 +79,57 @@ void Simulation::step(int64_t dt_us, StepOutput& out) {
     physics_step(static_cast<double>(physics_dt_us_) * 1e-6, out);
 }
 
+// The motors turn at the rates the nominal geometry asks for; the true wheels turn that into
+// ground speed.
 void Simulation::move_wheels(double dt) {
   if (external_wheels_) return;
-  const double b = config_.robot.wheelbase;
-  const double step = config_.robot.max_accel * dt;
-  left_speed_ = approach(left_speed_, cmd_v_ - cmd_omega_ * b / 2.0, step);
-  right_speed_ = approach(right_speed_, cmd_v_ + cmd_omega_ * b / 2.0, step);
+  const RobotConfig& nominal = config_.robot;
+  const double b = nominal.wheelbase;
+  const double step = nominal.max_accel * dt;
+  const double left_scale = robot_.left_circumference / nominal.left_circumference;
+  const double right_scale = robot_.right_circumference / nominal.right_circumference;
+  left_speed_ = approach(left_speed_, (cmd_v_ - cmd_omega_ * b / 2.0) * left_scale, step);
+  right_speed_ = approach(right_speed_, (cmd_v_ + cmd_omega_ * b / 2.0) * right_scale, step);
+}
+
+// A slipping wheel turns `metres` further than the ground it covers.
+void Simulation::slip_wheel(bool left, double metres) {
+  if (external_wheels_)
+    (left ? left_ground_loss_ : right_ground_loss_) += metres;
+  else
+    (left ? left_travel_ : right_travel_) +=
+        std::copysign(metres, left ? left_speed_ : right_speed_);
+}
+
+void Simulation::slip_at_random(double dl, double dr) {
+  const OdometryErrorsConfig& e = config_.odometry_errors;
+  if (!e.enabled || e.slips_per_m <= 0.0) return;
+  for (const auto& [left, d] : {std::pair{true, dl}, std::pair{false, dr}}) {
+    if (uniform_(rng_) >= e.slips_per_m * std::abs(d)) continue;
+    slip_wheel(left, std::abs(e.slip_distance * gauss_(rng_)));
+    ++slips_;
+  }
+}
+
+void Simulation::stall_at_random() {
+  const OdometryErrorsConfig& e = config_.odometry_errors;
+  if (!e.enabled || feedback_stalled()) return;
+  if (uniform_(rng_) >= e.stalls_per_s / config_.odometry_rate) return;
+  const double seconds = 0.1 + uniform_(rng_) * (e.stall_max - 0.1);
+  stalled_until_us_ = utime_ + static_cast<int64_t>(seconds * 1e6);
+  ++stalls_;
 }
 
 void Simulation::cross_cable(const Pose2& before, const Pose2& after) {
   if (!config_.cable.enabled) return;
   const Eigen::Vector2d a(config_.cable.from[0], config_.cable.from[1]);
   const Eigen::Vector2d c(config_.cable.to[0], config_.cable.to[1]);
-  const double half = config_.robot.wheelbase / 2.0;
+  const double half = robot_.wheelbase / 2.0;
   // A wheel crossing the cable spins a little without moving the robot.
-  if (segments_cross(before.transform({0, half}), after.transform({0, half}), a, c)) {
-    if (external_wheels_)
-      left_ground_loss_ += config_.cable.slip;
-    else
-      left_travel_ += std::copysign(config_.cable.slip, left_speed_);
-  }
-  if (segments_cross(before.transform({0, -half}), after.transform({0, -half}), a, c)) {
-    if (external_wheels_)
-      right_ground_loss_ += config_.cable.slip;
-    else
-      right_travel_ += std::copysign(config_.cable.slip, right_speed_);
-  }
+  if (segments_cross(before.transform({0, half}), after.transform({0, half}), a, c))
+    slip_wheel(true, config_.cable.slip);
+  if (segments_cross(before.transform({0, -half}), after.transform({0, -half}), a, c))
+    slip_wheel(false, config_.cable.slip);
 }
 
 // The person walks on unless the robot stands within yield_distance ahead of them.
@@ -120,7 +158,7 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   const double dl = slip(left_speed_ * dt, left_ground_loss_);
   const double dr = slip(right_speed_ * dt, right_ground_loss_);
   const Pose2 before = pose_;
-  Pose2 after = drive_wheels(pose_, dl, dr, config_.robot.wheelbase);
+  Pose2 after = drive_wheels(pose_, dl, dr, robot_.wheelbase);
   person_walked_before_ = person_walked_;
   walk_person(dt);
   const auto person = person_after(config_.person, person_walked_);
@@ -134,6 +172,7 @@ void Simulation::physics_step(double dt, StepOutput& out) {
     after = Pose2(before.x, before.y, after.theta);
   } else {
     cross_cable(before, after);
+    slip_at_random(dl, dr);
   }
   // One contact is one collision: it ends only 1 cm clear, so sliding along a wall counts once.
   in_collision_ = touching || (in_collision_ && clearance_after < config_.robot.radius + 0.01);
@@ -146,18 +185,25 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   while (next_encoder_us_ <= utime_) {
     left_travel_ += config_.robot.encoder_noise * gauss_(rng_);
     right_travel_ += config_.robot.encoder_noise * gauss_(rng_);
-    const double states = config_.robot.encoder_states_per_turn;
-    EncoderReading r;
-    r.utime = next_encoder_us_;
-    r.left_turns = std::floor(left_travel_ / config_.robot.left_circumference * states) / states;
-    r.right_turns = std::floor(right_travel_ / config_.robot.right_circumference * states) / states;
-    r.left_velocity = left_speed_ / config_.robot.left_circumference;
-    r.right_velocity = right_speed_ / config_.robot.right_circumference;
-    out.encoders.push_back(r);
+    stall_at_random();
+    if (!feedback_stalled()) last_reading_ = encoder_reading(next_encoder_us_);
+    last_reading_.utime = next_encoder_us_;
+    out.encoders.push_back(last_reading_);
     next_encoder_us_ += encoder_period_us_;
   }
   out.truth.push_back({utime_, pose_, (left_speed_ + right_speed_) / 2.0,
-                       (right_speed_ - left_speed_) / config_.robot.wheelbase, in_collision_});
+                       (right_speed_ - left_speed_) / robot_.wheelbase, in_collision_});
+}
+
+EncoderReading Simulation::encoder_reading(int64_t utime) const {
+  const double states = robot_.encoder_states_per_turn;
+  EncoderReading r;
+  r.utime = utime;
+  r.left_turns = std::floor(left_travel_ / robot_.left_circumference * states) / states;
+  r.right_turns = std::floor(right_travel_ / robot_.right_circumference * states) / states;
+  r.left_velocity = left_speed_ / robot_.left_circumference;
+  r.right_velocity = right_speed_ / robot_.right_circumference;
+  return r;
 }
 
 void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1,

@@ -51,6 +51,12 @@ class Simulation {
   bool in_collision() const { return in_collision_; }
   const World& world() const { return world_; }
   const SimConfig& config() const { return config_; }
+  // The robot as it really is: config().robot unless odometry_errors drew it otherwise.
+  const RobotConfig& true_robot() const { return robot_; }
+  // The encoder feedback is stalled (odometry_errors): readings repeat the last one.
+  bool feedback_stalled() const { return utime_ < stalled_until_us_; }
+  int slips() const { return slips_; }
+  int stalls() const { return stalls_; }
   // The sensor's pose at a time within the last physics step (for the LIDAR emulator).
   Pose2 sensor_pose() const { return pose_ * mount_; }
   // Metres the walking person has walked along their path (PersonConfig).
@@ -61,11 +67,16 @@ class Simulation {
   void move_wheels(double dt);
   void sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1, StepOutput& out);
   void cross_cable(const Pose2& before, const Pose2& after);
+  void slip_wheel(bool left, double metres);
+  void slip_at_random(double dl, double dr);
+  void stall_at_random();
+  EncoderReading encoder_reading(int64_t utime) const;
   void walk_person(double dt);
 
   World world_;
   SimConfig config_;
   std::mt19937 rng_;
+  RobotConfig robot_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   Pose2 mount_;
@@ -86,6 +97,9 @@ class Simulation {
   LaserScan scan_;
   bool in_collision_ = false;
   int collisions_ = 0;
+  int64_t stalled_until_us_ = 0;
+  EncoderReading last_reading_;
+  int slips_ = 0, stalls_ = 0;
 };
 
 }  // namespace slamnav::sim

@@ -260,6 +260,37 @@ World semi_closed_world() {
   return w;
 }
 
+World loop_world() {
+  World w;
+  w.name = "loop";
+  w.box(0, 0, 26, 18);  // outer wall
+  // The inner block: two rooms, the west one entered from the south corridor, the east one
+  // from the north corridor, so no shortcut crosses the ring.
+  w.wall_with_doors(3, 3, 23, 3, {7}, 1.0);
+  w.wall_with_doors(3, 15, 23, 15, {19}, 1.0);
+  w.wall(3, 3, 3, 15);
+  w.wall(23, 3, 23, 15);
+  w.wall(13, 3, 13, 15);
+  w.box(6.0, 8.0, 7.6, 8.8);  // desks
+  w.box(17.0, 10.0, 18.6, 10.8);
+  // Shelves along the outer wall and pillars, so no stretch of the ring is a bare corridor.
+  w.box(5.0, 0.0, 7.0, 0.4);
+  w.box(16.0, 0.0, 17.5, 0.4);
+  w.box(25.6, 6.0, 26.0, 8.0);
+  w.box(8.0, 17.6, 10.0, 18.0);
+  w.box(18.0, 17.6, 19.0, 18.0);
+  w.box(0.0, 10.0, 0.4, 12.0);
+  w.circles.push_back({{11.0, 2.7}, 0.15});
+  w.circles.push_back({{14.0, 15.3}, 0.15});
+  w.circles.push_back({{23.3, 12.0}, 0.15});
+  w.start = {1.5, 6.0, M_PI / 2};
+  w.spans = {{"south_length", {12.0, 1.5}, 0.0, 26.0},
+             {"west_length", {1.5, 6.0}, M_PI / 2, 18.0},
+             {"north_width", {12.0, 16.5}, M_PI / 2, 3.0},
+             {"east_width", {24.5, 9.0}, 0.0, 3.0}};
+  return w;
+}
+
 World map_world(const std::string& yaml_path) {
   World w;
   w.name = yaml_path;
@@ -325,7 +356,7 @@ std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
 }
 
 const char* builtin_world_names() {
-  return "office, small_room, corridor, semi_closed";
+  return "office, small_room, corridor, semi_closed, loop";
 }
 
 World builtin_world(const std::string& name) {
@@ -333,6 +364,7 @@ World builtin_world(const std::string& name) {
   if (name == "small_room") return small_room_world();
   if (name == "corridor") return corridor_world();
   if (name == "semi_closed") return semi_closed_world();
+  if (name == "loop") return loop_world();
   throw std::invalid_argument("world '" + name +
                               "' is not built in (built-in worlds: " + builtin_world_names() + ")");
 }

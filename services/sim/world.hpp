@@ -66,7 +66,10 @@ World small_room_world();
 World corridor_world();
 // (d) a room with inner semi-closed spaces (the thesis's "incomplete map" case).
 World semi_closed_world();
-// By name: "office", "small_room", "corridor", "semi_closed". Throws listing the names.
+// (e) a ring corridor 3 m wide around two rooms: a 76 m loop (on its centre line) that only
+// a map which closes its loops draws as one closed ring.
+World loop_world();
+// By name: "office", "small_room", "corridor", "semi_closed", "loop". Throws listing the names.
 World builtin_world(const std::string& name);
 // A world from a map_server map (image + YAML); unknown cells count as walls, since the
 // robot must not drive where the map says nothing. Starts at the first free cell with room

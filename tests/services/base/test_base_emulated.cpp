@@ -140,6 +140,32 @@ TEST_F(BaseEmulated, SlowRepliesAreNotMistakenForLaterAnswers) {
   EXPECT_GT(base.stats().timeouts, 4u);
 }
 
+TEST_F(BaseEmulated, StaleFeedbackHoldsTheOdometryThenItCatchesUpInOneStep) {
+  OdriveEmulator odrive(link);
+  OdriveBase base(config);
+  base.connect();
+  odrive.set_external_velocity(0, 1.0);
+  const auto moving = read_until(base, [](const auto& s) { return s.left_distance > 0.1; });
+  ASSERT_TRUE(moving);
+  slamnav::emulators::OdriveFaults stale;
+  stale.stale_feedback = true;
+  odrive.set_faults(stale);
+  const double frozen_at = odrive.position_turns(0);
+  const auto held = read_until(base, [&](const auto&) {
+    return odrive.position_turns(0) > frozen_at + 0.1;  // the wheel turns on meanwhile
+  });
+  ASSERT_TRUE(held);
+  EXPECT_LT(held->left_distance, (frozen_at + 0.01) * config.left_circumference);
+  odrive.set_faults({});
+  odrive.set_external_velocity(0, 0.0);
+  const auto caught_up = read_until(base, [&](const auto& s) {
+    return s.left_distance > (frozen_at + 0.09) * config.left_circumference;
+  });
+  ASSERT_TRUE(caught_up);
+  EXPECT_NEAR(caught_up->left_distance, odrive.position_turns(0) * config.left_circumference,
+              0.012);
+}
+
 TEST_F(BaseEmulated, UnplugThrowsAndReplugReconnectsWithoutAJump) {
   OdriveEmulator odrive(link);
   OdriveBase base(config);

@@ -234,3 +234,113 @@ TEST(Simulation, TheRobotNeverExceedsItsMaximumSpeed) {
   for (const auto& t : out.truth) ASSERT_LE(t.v, 0.2 + 1e-12);
   EXPECT_NEAR(out.truth.back().v, 0.2, 1e-12);
 }
+
+namespace {
+
+// odometry_errors on, with each of its errors off until a test turns it on.
+SimConfig with_odometry_errors() {
+  SimConfig c = quiet();
+  c.start = {0, 0, 0};
+  c.odometry_errors.enabled = true;
+  c.odometry_errors.circumference_error = 0.0;
+  c.odometry_errors.wheelbase_error = 0.0;
+  c.odometry_errors.slips_per_m = 0.0;
+  c.odometry_errors.stalls_per_s = 0.0;
+  return c;
+}
+
+// Ground each wheel covered, from the true body motion.
+std::pair<double, double> wheel_ground(const StepOutput& out, double wheelbase, double dt) {
+  double left = 0.0, right = 0.0;
+  for (const auto& t : out.truth) {
+    left += (t.v - t.omega * wheelbase / 2.0) * dt;
+    right += (t.v + t.omega * wheelbase / 2.0) * dt;
+  }
+  return {left, right};
+}
+
+}  // namespace
+
+TEST(Simulation, OdometryErrorsDrawTheTrueGeometryOncePerSeed) {
+  SimConfig c = quiet();
+  c.odometry_errors.enabled = true;
+  const Simulation a(open_space(), c);
+  const Simulation b(open_space(), c);
+  EXPECT_EQ(a.true_robot().wheelbase, b.true_robot().wheelbase);
+  EXPECT_NE(a.true_robot().wheelbase, c.robot.wheelbase);
+  EXPECT_NE(a.true_robot().left_circumference, c.robot.left_circumference);
+  c.seed = 2;
+  const Simulation other(open_space(), c);
+  EXPECT_NE(other.true_robot().left_circumference, a.true_robot().left_circumference);
+  c.odometry_errors.enabled = false;
+  const Simulation nominal(open_space(), c);
+  EXPECT_EQ(nominal.true_robot().wheelbase, c.robot.wheelbase);
+  EXPECT_EQ(nominal.true_robot().right_circumference, c.robot.right_circumference);
+}
+
+TEST(Simulation, AWrongCircumferenceScalesWhatTheEncoderCountsMeanOnTheGround) {
+  SimConfig c = with_odometry_errors();
+  c.odometry_errors.circumference_error = 0.02;
+  c.odometry_errors.wheelbase_error = 0.05;
+  Simulation s(open_space(), c);
+  s.set_command(0.2, 0.1);
+  const auto out = run(s, 20.0);
+  const auto [left, right] = wheel_ground(out, s.true_robot().wheelbase, 1.0 / c.physics_rate);
+  // What the base computes from the counts with the nominal circumferences.
+  const double left_odometry = out.encoders.back().left_turns * c.robot.left_circumference;
+  const double right_odometry = out.encoders.back().right_turns * c.robot.right_circumference;
+  EXPECT_NEAR(left_odometry / left, c.robot.left_circumference / s.true_robot().left_circumference,
+              2e-3);
+  EXPECT_NEAR(right_odometry / right,
+              c.robot.right_circumference / s.true_robot().right_circumference, 2e-3);
+}
+
+TEST(Simulation, ASlippingWheelCountsGroundItDidNotCover) {
+  SimConfig c = with_odometry_errors();
+  c.odometry_errors.slips_per_m = 2.0;
+  c.odometry_errors.slip_distance = 0.02;
+  Simulation s(open_space(), c);
+  s.set_command(0.2, 0.0);
+  const auto out = run(s, 20.0);
+  const auto [left, right] = wheel_ground(out, s.true_robot().wheelbase, 1.0 / c.physics_rate);
+  const double counted = out.encoders.back().left_turns * c.robot.left_circumference +
+                         out.encoders.back().right_turns * c.robot.right_circumference;
+  EXPECT_GT(s.slips(), 2);
+  EXPECT_GT(counted - (left + right), 0.02) << s.slips() << " slips";
+}
+
+TEST(Simulation, AStalledEncoderRepeatsItsReadingThenCatchesUpInOneStep) {
+  SimConfig c = with_odometry_errors();
+  c.odometry_errors.stalls_per_s = 1.0;
+  c.odometry_errors.stall_max = 0.5;
+  Simulation s(open_space(), c);
+  s.set_command(0.2, 0.0);
+  StepOutput out = run(s, 20.0);
+  while (s.feedback_stalled()) s.step(5000, out);  // end on fresh feedback
+  ASSERT_GT(s.stalls(), 3);
+  const auto& e = out.encoders;
+  // Ground the left wheel covered between two times, from the truth (the wheels go straight).
+  const auto ground = [&](int64_t from, int64_t to) {
+    double m = 0.0;
+    for (const auto& t : out.truth)
+      if (t.utime > from && t.utime <= to) m += t.v / c.physics_rate;
+    return m;
+  };
+  int stalled_runs = 0;
+  for (size_t i = 1; i < e.size(); ++i) {
+    if (e[i].left_turns != e[i - 1].left_turns) continue;
+    size_t end = i;
+    while (end < e.size() && e[end].left_turns == e[i - 1].left_turns) ++end;
+    if (end - i < 4) continue;  // hall-state quantisation repeats a count now and then
+    ASSERT_LT(end, e.size());
+    const double jump = (e[end].left_turns - e[i - 1].left_turns) * c.robot.left_circumference;
+    EXPECT_NEAR(jump, ground(e[i - 1].utime, e[end].utime), 0.006) << "at reading " << i;
+    ++stalled_runs;
+    i = end;
+  }
+  // Back-to-back stalls read as one.
+  EXPECT_LE(stalled_runs, s.stalls());
+  EXPECT_GE(stalled_runs, s.stalls() / 2);
+  const auto [left, right] = wheel_ground(out, s.true_robot().wheelbase, 1.0 / c.physics_rate);
+  EXPECT_NEAR(e.back().left_turns * c.robot.left_circumference, left, 0.006) << "caught up";
+}

@@ -45,7 +45,7 @@ TEST(World, GlassIsSeenOnlyNearNormalIncidence) {
 }
 
 TEST(World, BuiltInWorldsAreClosedAndTheirSpansTrue) {
-  for (const std::string name : {"office", "small_room", "corridor", "semi_closed"}) {
+  for (const std::string name : {"office", "small_room", "corridor", "semi_closed", "loop"}) {
     const World w = builtin_world(name);
     // Closed: rays from the start in every direction hit something within 50 m.
     for (double a = -M_PI; a < M_PI; a += 0.01)
@@ -60,6 +60,24 @@ TEST(World, BuiltInWorldsAreClosedAndTheirSpansTrue) {
     }
   }
   EXPECT_THROW(builtin_world("castle"), std::invalid_argument);
+}
+
+TEST(World, TheLoopWorldHasADrivableRingOfOver60Metres) {
+  const World w = loop_world();
+  // The ring's centre line: a rectangle 1.5 m in from the outer wall.
+  const std::vector<Eigen::Vector2d> corners = {{1.5, 1.5}, {24.5, 1.5}, {24.5, 16.5}, {1.5, 16.5}};
+  double length = 0.0;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const Eigen::Vector2d a = corners[i];
+    const Eigen::Vector2d b = corners[(i + 1) % corners.size()];
+    length += (b - a).norm();
+    for (double f = 0.0; f <= 1.0; f += 0.01)
+      ASSERT_GT(w.clearance(a + f * (b - a)), 0.3)
+          << "room for the robot at " << (a + f * (b - a)).transpose();
+  }
+  EXPECT_GE(length, 60.0);
+  // No shortcut through the inner block: from the west corridor, east is the inner wall.
+  EXPECT_NEAR(*w.cast({1.5, 9.0}, 0.0, 50.0), 1.5, 1e-9);
 }
 
 TEST(World, OfficeDoorsLetTheRobotThrough) {
