@@ -94,24 +94,29 @@ Pose2 Mapper::motion_during(const LaserScan& scan) const {
   const int64_t from = end <= newest->first ? scan.utime : scan.utime - duration_us;
   const auto a = odometry_.at(from);
   const auto b = odometry_.at(from + duration_us);
-  return a && b ? between(*a, *b) : Pose2();
+  if (!a || !b) return Pose2();
+  const Pose2 motion = between(*a, *b);
+  return possible_step(motion, duration_us) ? motion : Pose2();
+}
+
+bool Mapper::possible_step(const Pose2& step, int64_t dt_us) const {
+  const double dt = std::max(static_cast<double>(dt_us) * 1e-6, config_.odometry_min_dt);
+  const double distance = step.translation().norm();
+  return dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
+         distance <= config_.max_odometry_speed * dt &&
+         std::abs(wrap_angle(step.theta)) <= config_.max_odometry_turn_rate * dt;
 }
 
 std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& odometry,
                                             const OdometryAnchor& from) const {
   const Pose2 step = between(from.odometry, odometry);
   const int64_t dt_us = scan.utime - from.utime;
-  const double dt = std::max(static_cast<double>(dt_us) * 1e-6, config_.odometry_min_dt);
-  const double distance = step.translation().norm();
-  const bool possible = dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
-                        distance <= config_.max_odometry_speed * dt &&
-                        std::abs(wrap_angle(step.theta)) <= config_.max_odometry_turn_rate * dt;
-  if (!possible) {
+  if (!possible_step(step, dt_us)) {
     spdlog::warn(
         "odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible "
         "(limits {} m/s, {} rad/s): matching from the last pose",
-        distance, step.theta, static_cast<double>(dt_us) * 1e-6, config_.max_odometry_speed,
-        config_.max_odometry_turn_rate);
+        step.translation().norm(), step.theta, static_cast<double>(dt_us) * 1e-6,
+        config_.max_odometry_speed, config_.max_odometry_turn_rate);
     return std::nullopt;
   }
   return from.pose * step;

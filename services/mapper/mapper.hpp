@@ -76,8 +76,12 @@ class Mapper {
   std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan) const;
 
  private:
-  // The robot's motion from the scan's first sample to its last, from odometry.
+  // The robot's motion from the scan's first sample to its last, from odometry; none when the
+  // odometry's step there is impossible.
   Pose2 motion_during(const LaserScan& scan) const;
+  // Whether an odometry step over dt_us is one the robot can make (max_odometry_speed and
+  // max_odometry_turn_rate over at least odometry_min_dt).
+  bool possible_step(const Pose2& step, int64_t dt_us) const;
   // A scan's pose with the odometry there: what the next odometry step starts from.
   struct OdometryAnchor {
     Pose2 pose, odometry;

@@ -35,9 +35,19 @@ ScanMap& ScanMap::operator=(const ScanMap& other) {
   return *this;
 }
 
+// Coordinates beyond kFarthestCell cells (27 000 km at 5 cm) are clamped there: no map reaches
+// that far, and the cast of a larger (or NaN) value to int would be undefined.
 Cell ScanMap::cell_of(const Eigen::Vector2d& p) const {
-  return {static_cast<int>(std::floor(p.x() / config_.resolution)),
-          static_cast<int>(std::floor(p.y() / config_.resolution))};
+  const auto index = [&](double v) {
+    const double c = std::floor(v / config_.resolution);
+    if (!(std::abs(c) <= kFarthestCell)) return c < 0.0 ? -kFarthestCell : kFarthestCell;
+    return static_cast<int>(c);
+  };
+  return {index(p.x()), index(p.y())};
+}
+
+bool ScanMap::clamped(const Cell& c) {
+  return std::abs(c.col) == kFarthestCell || std::abs(c.row) == kFarthestCell;
 }
 
 Eigen::Vector2d ScanMap::center_of(const Cell& c) const {
@@ -47,11 +57,13 @@ Eigen::Vector2d ScanMap::center_of(const Cell& c) const {
 void ScanMap::integrate(const Eigen::Vector2d& sensor_origin,
                         const std::vector<Eigen::Vector2d>& points, bool add_reference) {
   const Cell origin = cell_of(sensor_origin);
+  if (clamped(origin)) return;
   const auto hit = static_cast<float>(config_.log_odds_hit);
   const auto most = static_cast<float>(config_.log_odds_max);
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d& p = points[i];
     const Cell end = cell_of(p);
+    if (clamped(end)) continue;
     if (config_.ray_clearing) {
       clear_along(sensor_origin, p, origin, end,
                   config_.keep_grazed_walls ? grazing_reach(sensor_origin, points, i) : 0.0);

@@ -32,7 +32,10 @@ class ScanMap {
 
   const MapConfig& config() const { return config_; }
   double resolution() const { return config_.resolution; }
+  static constexpr int kFarthestCell = 1 << 29;  // cell_of clamps to +-this
   Cell cell_of(const Eigen::Vector2d& p) const;
+  // A cell cell_of clamped to (nothing is mapped there: integrate skips it).
+  static bool clamped(const Cell& c);
   Eigen::Vector2d center_of(const Cell& c) const;
 
   // Adds one scan seen from `sensor_origin`: beam ends count as hits; with ray clearing the

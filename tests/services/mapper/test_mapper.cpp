@@ -218,5 +218,21 @@ TEST(Mapper, DeskewingUndoesTheMotionDuringARevolution) {
   EXPECT_NEAR(points.back().x(), 1.0 + 0.2 * 9 / 10, 1e-9);
 }
 
+// One odometry reading far out (a hostile or broken sender) among good ones: neither the prior
+// nor the deskewing may take it (it crashed the mapper, indexing cells 1e10 away).
+TEST(Mapper, OneOdometryReadingFarOutIsNeitherPriorNorDeskew) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  for (int i = 0; i < 10; ++i) {
+    const int64_t t = i * 100000;
+    mapper.on_odometry(t, i == 5 ? Pose2(1e9, -1e9, 0.0) : Pose2());
+    auto scan = stamped(testing::scan_of(office, office.start, 650, 0.008, i), t);
+    scan.scan_duration = 0.1f;
+    const auto u = mapper.on_scan(scan);
+    EXPECT_LT(u.pose.translation().norm(), 0.02) << "scan " << i;
+  }
+}
+
 }  // namespace
 }  // namespace slamnav::mapper

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "mapper.hpp"
 #include "prefilter.hpp"
@@ -210,6 +211,18 @@ TEST(ScanMap, ADenseWindowDropsWhatLiesOutside) {
   ScanMap map(c);
   map.integrate({0.0, 0.0}, {{0.5, 0.0}, {5.0, 0.0}}, true);
   EXPECT_EQ(map.reference_size(), 1u);
+}
+
+TEST(ScanMap, PointsBeyondAnyMapAreLeftOutNotIndexed) {
+  ScanMap map{MapConfig{}};
+  const double far = 1e12, nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(map.cell_of({far, -far}).col, ScanMap::kFarthestCell);
+  EXPECT_EQ(map.cell_of({far, -far}).row, -ScanMap::kFarthestCell);
+  EXPECT_EQ(map.cell_of({nan, 0.0}).col, ScanMap::kFarthestCell);
+  map.integrate({0.0, 0.0}, {{far, 0.0}, {0.0, -far}, {nan, 1.0}, {1.0, 0.0}}, true);
+  EXPECT_EQ(map.reference_size(), 1u) << "only the point 1 m ahead";
+  map.integrate({far, far}, {{1.0, 0.0}}, true);
+  EXPECT_EQ(map.reference_size(), 1u) << "a sensor beyond any map maps nothing";
 }
 
 TEST(ScanMap, SparseMemoryGrowsWithTheArea) {
