@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "mapper.hpp"
 #include "scan_fixtures.hpp"
@@ -231,6 +232,32 @@ TEST(Mapper, OneOdometryReadingFarOutIsNeitherPriorNorDeskew) {
     scan.scan_duration = 0.1f;
     const auto u = mapper.on_scan(scan);
     EXPECT_LT(u.pose.translation().norm(), 0.02) << "scan " << i;
+  }
+}
+
+// A burst of NaN odometry: matched from the last pose meanwhile, and back on the odometry once
+// good readings resume (it made every later pose NaN, LOST for good).
+TEST(Mapper, ABurstOfNanOdometryPassesAndGoodOdometryIsTakenAgain) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Pose2 truth = office.start;
+  Pose2 odometry;
+  for (int i = 0; i < 30; ++i) {
+    const int64_t t = i * 100000;
+    const bool bad = i >= 5 && i < 12;
+    mapper.on_odometry(t, bad ? Pose2(nan, nan, nan) : odometry);
+    auto scan = stamped(testing::scan_of(office, truth, 650, 0.008, i), t);
+    scan.scan_duration = 0.1f;  // deskewed from the odometry too
+    const auto u = mapper.on_scan(scan);
+    const Pose2 in_map = office.start.inverse() * truth;
+    ASSERT_TRUE(std::isfinite(u.pose.x) && std::isfinite(u.pose.theta)) << "scan " << i;
+    EXPECT_LT((u.pose.translation() - in_map.translation()).norm(), 0.03) << "scan " << i;
+    EXPECT_EQ(u.status, TrackingStatus::kOk) << "scan " << i;
+    if (i >= 14) EXPECT_FALSE(u.odometry_refused) << "scan " << i;
+    truth = truth * Pose2(0.03, 0.0, 0.02);
+    odometry = odometry * Pose2(0.03, 0.0, 0.02);
   }
 }
 
