@@ -29,6 +29,7 @@ navigator:
   stuck_after: 15
   stuck_distance: 0.2
   given_up_radius: 0.5
+  closed_after: 10
   viewpoints:
     sensor_range: 8
     rays: 180

@@ -56,6 +56,7 @@ void Navigator::begin(Stage stage, int64_t utime, const std::string& why) {
   path_.clear();
   goal_.reset();
   failures_ = 0;
+  no_target_since_.reset();
   new_command_ = true;
   last_check_ = INT64_MIN;
   set(stage, why);
@@ -259,19 +260,17 @@ std::optional<PlannedPath> Navigator::next_exploration_goal() {
                                            excluded_radius_cells());
       if (!choice.best) break;
       auto planned = plan_to_viewpoint(*choice.best, pose_utime_);
-      if (planned && planned->found) return planned;
+      if (planned && planned->found) return exploration_target_found(std::move(planned));
       excluded_goals_.push_back(choice.best->cell);
     }
-    set(Stage::kReturning, "no viewpoint reveals enough: returning to the start");
-    return plan_to(start_.value_or(pose_->translation()));
+    return no_exploration_target("no viewpoint reveals enough");
   }
   if (config_.exploration == "outside") {
     if (const auto out = nearest_way_out(grid_, robot, excluded_goals_, excluded_radius_cells())) {
       auto planned = plan_to(grid_.map().geometry().cell_center(*out));
-      if (planned && planned->found) return planned;
+      if (planned && planned->found) return exploration_target_found(std::move(planned));
     }
-    set(Stage::kReturning, "no way out of the known map: returning to the start");
-    return plan_to(start_.value_or(pose_->translation()));
+    return no_exploration_target("no way out of the known map");
   }
   const double cell_area =
       grid_.map().geometry().resolution() * grid_.map().geometry().resolution();
@@ -281,10 +280,29 @@ std::optional<PlannedPath> Navigator::next_exploration_goal() {
                        excluded_goals_, excluded_radius_cells());
   if (frontier) {
     auto planned = plan_to(grid_.map().geometry().cell_center(*frontier));
-    if (planned && planned->found) return planned;
+    if (planned && planned->found) return exploration_target_found(std::move(planned));
   }
-  // No reachable frontier: the area is closed. Go back to the start.
-  set(Stage::kReturning, "no frontier left: returning to the start");
+  return no_exploration_target("no frontier left");
+}
+
+std::optional<PlannedPath> Navigator::exploration_target_found(std::optional<PlannedPath> planned) {
+  no_target_since_.reset();
+  return planned;
+}
+
+std::optional<PlannedPath> Navigator::no_exploration_target(const std::string& why) {
+  if (!no_target_since_) no_target_since_ = pose_utime_;
+  if (static_cast<double>(pose_utime_ - *no_target_since_) * 1e-6 < config_.closed_after) {
+    status_.detail = why + " reachable now: holding before calling the area explored";
+    goal_.reset();
+    viewpoint_.reset();
+    failures_ = 0;
+    if (path_.empty()) return std::nullopt;
+    path_.clear();
+    return cleared_path();
+  }
+  no_target_since_.reset();
+  set(Stage::kReturning, why + ": returning to the start");
   return plan_to(start_.value_or(pose_->translation()));
 }
 

@@ -60,6 +60,9 @@ class Navigator {
   std::optional<PlannedPath> check(int64_t utime);
   std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal);
   std::optional<PlannedPath> next_exploration_goal();
+  std::optional<PlannedPath> exploration_target_found(std::optional<PlannedPath> planned);
+  // No exploration target is reachable: hold until closed_after has passed so, then return.
+  std::optional<PlannedPath> no_exploration_target(const std::string& why);
   std::optional<PlannedPath> better_viewpoint(int64_t utime);
   std::optional<PlannedPath> plan_to_viewpoint(const Viewpoint& v, int64_t utime);
   int excluded_radius_cells() const;
@@ -90,7 +93,8 @@ class Navigator {
   // Exploration goals the robot could not reach, and viewpoints it reached: none is chosen
   // within given_up_radius of them again.
   std::vector<Cell> excluded_goals_;
-  std::optional<Cell> viewpoint_;  // the "gain" strategy's current goal
+  std::optional<Cell> viewpoint_;           // the "gain" strategy's current goal
+  std::optional<int64_t> no_target_since_;  // pose time since when no target was reachable
   int64_t last_choice_utime_ = INT64_MIN;
 };
 

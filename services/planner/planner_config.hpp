@@ -99,6 +99,9 @@ struct NavigatorConfig {
   double stuck_after = 15.0;  // s of pose time without stuck_distance of progress: give the goal up
   double stuck_distance = 0.2;   // m
   double given_up_radius = 0.5;  // m around an exploration goal given up where none is chosen again
+  // s with no exploration target reachable before the area counts as explored: a person in a
+  // doorway or the corridor hides what lies behind them only for a moment.
+  double closed_after = 10.0;
   ViewpointConfig viewpoints;
   template <class V>
   void visit(V& v) {
@@ -112,6 +115,7 @@ struct NavigatorConfig {
     v("stuck_after", stuck_after, config::in_range(1.0, 3600.0));
     v("stuck_distance", stuck_distance, config::in_range(0.01, 10.0));
     v("given_up_radius", given_up_radius, config::in_range(0.0, 100.0));
+    v("closed_after", closed_after, config::in_range(0.0, 3600.0));
     v.section("viewpoints", viewpoints);
   }
 };

@@ -2,6 +2,8 @@
 // 2 m replanning rule and exploration of a closed room.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <queue>
 #include <random>
 
@@ -455,6 +457,65 @@ TEST(Navigator, ExploresASmallClosedRoomByGoalsOutsideTheMapAndReturnsToTheStart
 
 TEST(Navigator, ExploresASmallClosedRoomWithPhiStarReplanningIncrementally) {
   explore_small_closed_room("frontier", "phi_star");
+}
+
+// A known 2.5 x 1.6 m room whose only way on is a 0.5 m door at x = 2.5 into the unknown; with
+// `person`, someone stands in the door.
+OccupancyMap room_with_a_door(bool person) {
+  OccupancyMap map = empty_map(100, 40, kCellUnknown);
+  for (int r = 0; r < 40; ++r) {
+    for (int c = 0; c < 100; ++c) {
+      const Eigen::Vector2d p = center(map, c, r);
+      const bool in_door = p.x() > 2.45 && p.x() < 2.75 && p.y() > 0.75 && p.y() < 1.25;
+      const bool inside = p.x() > 0.3 && p.x() < 2.45 && p.y() > 0.3 && p.y() < 1.7;
+      const bool wall = !inside && p.x() > 0.2 && p.x() < 2.55 && p.y() > 0.2 && p.y() < 1.8;
+      if (inside) map.at({c, r}) = kCellFree;
+      if (wall) map.at({c, r}) = kCellOccupied;
+      if (in_door) map.at({c, r}) = person ? kCellOccupied : kCellFree;
+    }
+  }
+  return map;
+}
+
+TEST(Navigator, APersonInTheOnlyDoorwayDoesNotEndTheExploration) {
+  for (const std::string strategy : {"frontier", "gain", "outside"}) {
+    SCOPED_TRACE(strategy);
+    NavigatorConfig config;
+    config.exploration = strategy;
+    config.viewpoints.sensor_range = 1.5;
+    Navigator nav(PlannerConfig{}, config);
+    const Pose2 robot(1.0, 1.0, 0.0);
+    nav.explore(0);
+    nav.on_map(room_with_a_door(true));
+    int64_t t = 0;
+    for (; t < 6'000'000; t += 500'000) {
+      nav.on_pose(t, robot);
+      ASSERT_EQ(nav.status().stage, Stage::kExploring) << "at " << t * 1e-6 << " s";
+    }
+    EXPECT_NE(nav.status().detail.find("holding"), std::string::npos) << nav.status().detail;
+    nav.on_map(room_with_a_door(false));  // they walked on
+    const auto path = nav.on_pose(t, robot);
+    ASSERT_TRUE(path && path->found) << nav.status().detail;
+    EXPECT_TRUE(std::any_of(path->points.begin(), path->points.end(), [](const Eigen::Vector2d& p) {
+      return p.x() > 2.45;
+    })) << "through the door";
+    EXPECT_EQ(nav.status().stage, Stage::kExploring);
+  }
+}
+
+TEST(Navigator, AWayOnBlockedForLongerThanClosedAfterEndsTheExploration) {
+  NavigatorConfig config;
+  config.closed_after = 4.0;
+  Navigator nav(PlannerConfig{}, config);
+  const Pose2 robot(1.0, 1.0, 0.0);
+  nav.explore(0);
+  nav.on_map(room_with_a_door(true));
+  for (int64_t t = 0; t <= 3'500'000; t += 500'000) {
+    nav.on_pose(t, robot);
+    EXPECT_EQ(nav.status().stage, Stage::kExploring) << "at " << t * 1e-6 << " s";
+  }
+  nav.on_pose(4'000'000, robot);
+  EXPECT_EQ(nav.status().stage, Stage::kReturning) << nav.status().detail;
 }
 
 }  // namespace
