@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -16,6 +17,8 @@ namespace {
 
 constexpr char kMagic[] = "SLAMNAV-SCANMAP 1\n";
 constexpr char kEnd[] = "END\n";
+constexpr uint64_t kCellBytes = 2 * sizeof(int32_t) + sizeof(uint16_t) + sizeof(float);
+constexpr uint64_t kPointBytes = 2 * sizeof(double);
 
 template <class T>
 void put(std::ofstream& out, const T& v) {
@@ -83,6 +86,18 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
   }
   const auto cell_count = r.get<uint64_t>("the header");
   const auto point_count = r.get<uint64_t>("the header");
+  // The counts must fit the file before anything is allocated for them: a damaged header
+  // (or a damaged file) is refused, not read until it runs out.
+  const auto body =
+      static_cast<uint64_t>(std::filesystem::file_size(path)) - static_cast<uint64_t>(r.in.tellg());
+  const uint64_t end_bytes = std::strlen(kEnd);
+  if (cell_count > body / kCellBytes || point_count > body / kPointBytes ||
+      cell_count * kCellBytes + point_count * kPointBytes + end_bytes != body) {
+    throw std::runtime_error(path + ": its header counts " + std::to_string(cell_count) +
+                             " cells and " + std::to_string(point_count) +
+                             " points, which do not fit its " + std::to_string(body) +
+                             " bytes (truncated or damaged)");
+  }
   ScanMap map(config);
   for (uint64_t i = 0; i < cell_count; ++i) {
     const Cell c{r.get<int32_t>("a cell"), r.get<int32_t>("a cell")};
@@ -90,6 +105,10 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
     const auto log_odds = r.get<float>("a cell");
     if (!std::isfinite(log_odds))
       throw std::runtime_error(path + ": cell " + std::to_string(i) + " has non-finite evidence");
+    if (std::abs(int64_t{c.col}) >= kFarthestCell || std::abs(int64_t{c.row}) >= kFarthestCell)
+      throw std::runtime_error(path + ": cell " + std::to_string(i) + " at (" +
+                               std::to_string(c.col) + ", " + std::to_string(c.row) +
+                               ") lies beyond any map");
     if (MapCell* m = map.store_->get(c)) {
       m->hits = hits;
       m->log_odds = log_odds;
@@ -100,6 +119,9 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
     if (!p.allFinite())
       throw std::runtime_error(path + ": reference point " + std::to_string(i) + " is not finite");
     const Cell c = map.cell_of(p);
+    if (clamped(c))
+      throw std::runtime_error(path + ": reference point " + std::to_string(i) +
+                               " lies beyond any map");
     if (MapCell* m = map.store_->get(c)) map.add_reference_point(c, *m, p);
   }
   r.expect(kEnd, "truncated (no end marker)");

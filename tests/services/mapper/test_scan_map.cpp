@@ -305,6 +305,56 @@ TEST(ScanMap, ATruncatedMapFileIsAClearError) {
   EXPECT_THROW(ScanMap::load_raw(path, MapConfig{}), std::runtime_error);
 }
 
+// A map file as save_raw writes it, from its parts: cells (col, row) and reference points.
+void write_map_file(const std::string& path, uint64_t cells_declared,
+                    const std::vector<std::pair<int32_t, int32_t>>& cells,
+                    const std::vector<Eigen::Vector2d>& points) {
+  std::ofstream out(path, std::ios::binary);
+  out << "SLAMNAV-SCANMAP 1\n";
+  const double resolution = 0.05;
+  const uint64_t point_count = points.size();
+  out.write(reinterpret_cast<const char*>(&resolution), sizeof resolution);
+  out.write(reinterpret_cast<const char*>(&cells_declared), sizeof cells_declared);
+  out.write(reinterpret_cast<const char*>(&point_count), sizeof point_count);
+  for (const auto& [col, row] : cells) {
+    const uint16_t hits = 5;
+    const float log_odds = 1.0f;
+    out.write(reinterpret_cast<const char*>(&col), sizeof col);
+    out.write(reinterpret_cast<const char*>(&row), sizeof row);
+    out.write(reinterpret_cast<const char*>(&hits), sizeof hits);
+    out.write(reinterpret_cast<const char*>(&log_odds), sizeof log_odds);
+  }
+  for (const auto& p : points) {
+    out.write(reinterpret_cast<const char*>(&p.x()), sizeof(double));
+    out.write(reinterpret_cast<const char*>(&p.y()), sizeof(double));
+  }
+  out << "END\n";
+}
+
+// Crafted files that crashed --load-map or grew the mapper to gigabytes are refused, naming
+// the file and what is wrong; an intact one of the same shape loads.
+TEST(ScanMap, AMapFileWhoseCountsOrPlacesNoMapHasIsRefused) {
+  TempDir dir;
+  const std::string path = dir.str() + "/map.cells";
+  const auto refused = [&](const std::string& why) {
+    try {
+      ScanMap::load_raw(path, MapConfig{});
+      ADD_FAILURE() << "loaded: " << why;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  write_map_file(path, 1, {{20, 0}}, {{1.0, 0.0}});
+  EXPECT_EQ(ScanMap::load_raw(path, MapConfig{}).reference_size(), 1u);
+  write_map_file(path, 1'000'000'000, {{20, 0}}, {{1.0, 0.0}});
+  refused("do not fit");
+  write_map_file(path, 1, {{INT32_MAX - 1, 0}}, {{1.0, 0.0}});
+  refused("beyond any map");
+  write_map_file(path, 1, {{20, 0}}, {{1e300, 0.0}});
+  refused("beyond any map");
+}
+
 }  // namespace
 }  // namespace slamnav::mapper
 
