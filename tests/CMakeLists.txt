@@ -41,6 +41,13 @@ set(help_cases
   "log=convert,poses" "nav=explore,go,follow,stop,wait"
   "eval:relations=--trajectory,--relations,--json" "eval:rpe=--distances" "log:convert=--input,--format"
   "nav:explore=--strategy" "nav:wait=--timeout" "base-calibrate:spin=--turns")
+# A bad value is refused as a bad option is.
+add_test(NAME bad_value_eval_rpe_negative_distance
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/check_bad_option.sh $<TARGET_FILE:slamnav-eval>
+                 rpe --trajectory t.txt --reference r.txt --distances 1,-5)
+add_test(NAME bad_value_eval_rpe_nan_distance
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/check_bad_option.sh $<TARGET_FILE:slamnav-eval>
+                 rpe --trajectory t.txt --reference r.txt --distances nan)
 foreach(case ${help_cases})
   string(REPLACE "=" ";" parts "${case}")
   list(GET parts 0 command)

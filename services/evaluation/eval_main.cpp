@@ -6,6 +6,7 @@
 // slamnav-eval compare --trajectory T --reference R [--tolerance 1e-6]
 #include <spdlog/spdlog.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -95,7 +96,16 @@ int main(int argc, char** argv) {
     auto* rpe = app.add_subcommand("rpe", "relative pose error over fixed path lengths");
     rpe->add_option("--trajectory", trajectory)->required();
     rpe->add_option("--reference", reference)->required();
-    rpe->add_option("--distances", distances)->delimiter(',');
+    rpe->add_option("--distances", distances, "path lengths (m, each > 0)")
+        ->delimiter(',')
+        ->check(CLI::Validator(
+            [](const std::string& text) {
+              double d = 0.0;
+              return CLI::detail::lexical_cast(text, d) && d > 0.0 && std::isfinite(d)
+                         ? std::string{}
+                         : "'" + text + "' is not a path length (m, > 0)";
+            },
+            "LENGTH>0"));
     rpe->add_flag("--json", json);
     auto* make = app.add_subcommand("make-relations", "relations from a reference trajectory");
     make->add_option("--reference", reference)->required();
