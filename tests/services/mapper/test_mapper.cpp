@@ -255,7 +255,9 @@ TEST(Mapper, ABurstOfNanOdometryPassesAndGoodOdometryIsTakenAgain) {
     ASSERT_TRUE(std::isfinite(u.pose.x) && std::isfinite(u.pose.theta)) << "scan " << i;
     EXPECT_LT((u.pose.translation() - in_map.translation()).norm(), 0.03) << "scan " << i;
     EXPECT_EQ(u.status, TrackingStatus::kOk) << "scan " << i;
-    if (i >= 14) EXPECT_FALSE(u.odometry_refused) << "scan " << i;
+    if (i >= 14) {
+      EXPECT_FALSE(u.odometry_refused) << "scan " << i;
+    }
     truth = truth * Pose2(0.03, 0.0, 0.02);
     odometry = odometry * Pose2(0.03, 0.0, 0.02);
   }
