@@ -61,7 +61,7 @@ class Navigator {
   std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal);
   std::optional<PlannedPath> next_exploration_goal();
   std::optional<PlannedPath> exploration_target_found(std::optional<PlannedPath> planned);
-  // No exploration target is reachable: hold until closed_after has passed so, then return.
+  // No exploration target is reachable: hold until none has been for closed_after, then return.
   std::optional<PlannedPath> no_exploration_target(const std::string& why);
   std::optional<PlannedPath> better_viewpoint(int64_t utime);
   std::optional<PlannedPath> plan_to_viewpoint(const Viewpoint& v, int64_t utime);
