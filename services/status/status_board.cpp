@@ -14,6 +14,19 @@ void StatusConfig::visit(V& v) {
 template void StatusConfig::visit(config::Loader&);
 template void StatusConfig::visit(config::Dumper&);
 
+std::string printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (byte < 0x20 || byte == 0x7f)
+      out += fmt::format("\\x{:02x}", byte);
+    else
+      out += ch;
+  }
+  return out;
+}
+
 const char* state_name(int8_t state) {
   switch (state) {
     case service_status_t::STATE_STARTING:
@@ -53,9 +66,10 @@ std::vector<std::string> StatusBoard::render(int64_t now_monotonic_us) const {
     // A recovered service's last error is history: show what it is doing instead.
     const bool ok = s.state == service_status_t::STATE_OK && !is_silent(row, now_monotonic_us);
     const std::string& note = ok || s.last_error.empty() ? s.detail : s.last_error;
-    lines.push_back(fmt::format(
-        "{:<14} {:<12} {:>7} {:<9} {:>9.3f} {:>9.3f} {:>6.1f} {:>8.1f} {:>6}  {}", s.name, s.host,
-        s.pid, state, s.loop_ms_mean, s.loop_ms_max, s.cpu_pct, s.rss_mb, s.error_count, note));
+    lines.push_back(
+        fmt::format("{:<14} {:<12} {:>7} {:<9} {:>9.3f} {:>9.3f} {:>6.1f} {:>8.1f} {:>6}  {}",
+                    printable(s.name), printable(s.host), s.pid, state, s.loop_ms_mean,
+                    s.loop_ms_max, s.cpu_pct, s.rss_mb, s.error_count, printable(note)));
   }
   return lines;
 }

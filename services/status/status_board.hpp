@@ -37,6 +37,9 @@ class StatusBoard {
   std::map<std::pair<std::string, std::string>, BoardRow> rows_;  // (host, name)
 };
 
+// The text with control bytes (below 0x20, and 0x7f) written as \xNN: a name or message from
+// the network must not move the cursor or rewrite the terminal it is printed on.
+std::string printable(const std::string& text);
 const char* state_name(int8_t state);
 
 }  // namespace slamnav::status

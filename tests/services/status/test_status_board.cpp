@@ -54,3 +54,20 @@ TEST(StatusConfig, RejectsNonPositivePeriods) {
   EXPECT_THROW(slamnav::config::load_string<StatusConfig>("print_period: 0"),
                slamnav::config::ConfigError);
 }
+
+TEST(StatusBoard, ControlBytesFromTheNetworkArePrintedEscaped) {
+  StatusBoard board(StatusConfig{});
+  auto s = status_of("map\x1b[2Jper", "pi\r", service_status_t::STATE_OK);
+  s.detail =
+      "ok\n\x07"
+      "done\x7f";
+  board.update(s, 0);
+  const std::string line = board.render(1)[1];
+  for (const char ch : line) {
+    const auto byte = static_cast<unsigned char>(ch);
+    EXPECT_TRUE(byte >= 0x20 && byte != 0x7f) << "byte " << static_cast<int>(byte);
+  }
+  EXPECT_NE(line.find("map\\x1b[2Jper"), std::string::npos) << line;
+  EXPECT_NE(line.find("ok\\x0a\\x07done\\x7f"), std::string::npos) << line;
+  EXPECT_EQ(slamnav::status::printable("plain text, 5 m/s"), "plain text, 5 m/s");
+}
