@@ -46,8 +46,8 @@ Cell ScanMap::cell_of(const Eigen::Vector2d& p) const {
   return {index(p.x()), index(p.y())};
 }
 
-bool ScanMap::clamped(const Cell& c) {
-  return std::abs(c.col) == kFarthestCell || std::abs(c.row) == kFarthestCell;
+bool ScanMap::beyond_any_map(const Cell& c) {
+  return std::abs(int64_t{c.col}) >= kFarthestCell || std::abs(int64_t{c.row}) >= kFarthestCell;
 }
 
 Eigen::Vector2d ScanMap::center_of(const Cell& c) const {
@@ -57,13 +57,13 @@ Eigen::Vector2d ScanMap::center_of(const Cell& c) const {
 void ScanMap::integrate(const Eigen::Vector2d& sensor_origin,
                         const std::vector<Eigen::Vector2d>& points, bool add_reference) {
   const Cell origin = cell_of(sensor_origin);
-  if (clamped(origin)) return;
+  if (beyond_any_map(origin)) return;
   const auto hit = static_cast<float>(config_.log_odds_hit);
   const auto most = static_cast<float>(config_.log_odds_max);
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d& p = points[i];
     const Cell end = cell_of(p);
-    if (clamped(end)) continue;
+    if (beyond_any_map(end)) continue;
     if (config_.ray_clearing) {
       clear_along(sensor_origin, p, origin, end,
                   config_.keep_grazed_walls ? grazing_reach(sensor_origin, points, i) : 0.0);

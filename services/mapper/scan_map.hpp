@@ -34,8 +34,9 @@ class ScanMap {
   double resolution() const { return config_.resolution; }
   static constexpr int kFarthestCell = 1 << 29;  // cell_of clamps to +-this
   Cell cell_of(const Eigen::Vector2d& p) const;
-  // A cell cell_of clamped to (nothing is mapped there: integrate skips it).
-  static bool clamped(const Cell& c);
+  // A cell at or beyond the clamp of cell_of (nothing is mapped there: integrate skips it, a
+  // map file holding one is refused).
+  static bool beyond_any_map(const Cell& c);
   Eigen::Vector2d center_of(const Cell& c) const;
 
   // Adds one scan seen from `sensor_origin`: beam ends count as hits; with ray clearing the

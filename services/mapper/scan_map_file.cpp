@@ -105,7 +105,7 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
     const auto log_odds = r.get<float>("a cell");
     if (!std::isfinite(log_odds))
       throw std::runtime_error(path + ": cell " + std::to_string(i) + " has non-finite evidence");
-    if (std::abs(int64_t{c.col}) >= kFarthestCell || std::abs(int64_t{c.row}) >= kFarthestCell)
+    if (beyond_any_map(c))
       throw std::runtime_error(path + ": cell " + std::to_string(i) + " at (" +
                                std::to_string(c.col) + ", " + std::to_string(c.row) +
                                ") lies beyond any map");
@@ -119,7 +119,7 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
     if (!p.allFinite())
       throw std::runtime_error(path + ": reference point " + std::to_string(i) + " is not finite");
     const Cell c = map.cell_of(p);
-    if (clamped(c))
+    if (beyond_any_map(c))
       throw std::runtime_error(path + ": reference point " + std::to_string(i) +
                                " lies beyond any map");
     if (MapCell* m = map.store_->get(c)) map.add_reference_point(c, *m, p);
