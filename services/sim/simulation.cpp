@@ -186,7 +186,7 @@ void Simulation::physics_step(double dt, StepOutput& out) {
     left_travel_ += config_.robot.encoder_noise * gauss_(rng_);
     right_travel_ += config_.robot.encoder_noise * gauss_(rng_);
     stall_at_random();
-    if (!feedback_stalled()) last_reading_ = encoder_reading(next_encoder_us_);
+    if (!feedback_stalled()) last_reading_ = encoder_reading();
     last_reading_.utime = next_encoder_us_;
     out.encoders.push_back(last_reading_);
     next_encoder_us_ += encoder_period_us_;
@@ -195,10 +195,9 @@ void Simulation::physics_step(double dt, StepOutput& out) {
                        (right_speed_ - left_speed_) / robot_.wheelbase, in_collision_});
 }
 
-EncoderReading Simulation::encoder_reading(int64_t utime) const {
+EncoderReading Simulation::encoder_reading() const {
   const double states = robot_.encoder_states_per_turn;
   EncoderReading r;
-  r.utime = utime;
   r.left_turns = std::floor(left_travel_ / robot_.left_circumference * states) / states;
   r.right_turns = std::floor(right_travel_ / robot_.right_circumference * states) / states;
   r.left_velocity = left_speed_ / robot_.left_circumference;

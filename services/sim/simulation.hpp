@@ -70,7 +70,8 @@ class Simulation {
   void slip_wheel(bool left, double metres);
   void slip_at_random(double dl, double dr);
   void stall_at_random();
-  EncoderReading encoder_reading(int64_t utime) const;
+  // What the encoders count now (unstamped).
+  EncoderReading encoder_reading() const;
   void walk_person(double dt);
 
   World world_;
