@@ -2,7 +2,6 @@
 add_library(slamnav_landmarks
   corner_extractor.cpp
   landmark_slam.cpp
-  resampling.cpp
   fastslam.cpp
   simple_slam.cpp)
 slamnav_set_warnings(slamnav_landmarks)

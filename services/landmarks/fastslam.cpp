@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "resampling.hpp"
+#include "slamnav/common/resampling.hpp"
 
 namespace slamnav::landmarks {
 namespace {

@@ -8,8 +8,8 @@
 #include "corner_extractor.hpp"
 #include "fastslam.hpp"
 #include "ideal_scan.hpp"
-#include "resampling.hpp"
 #include "simple_slam.hpp"
+#include "slamnav/common/resampling.hpp"
 #include "world.hpp"
 
 namespace slamnav::landmarks {

@@ -1,10 +1,11 @@
 #pragma once
-// Particle resampling: which particles survive, by index, given normalised weights.
+// Particle resampling: which particles survive, by index, given normalised weights. The
+// landmark FastSLAM and the GMapping filter share it.
 #include <random>
 #include <string>
 #include <vector>
 
-namespace slamnav::landmarks {
+namespace slamnav {
 
 // The thesis's Algorithm 3: N independent draws from the weights.
 std::vector<size_t> resample_multinomial(const std::vector<double>& weights, std::mt19937& rng);
@@ -13,4 +14,4 @@ std::vector<size_t> resample_low_variance(const std::vector<double>& weights, st
 // N_eff = 1 / sum(w^2) of normalised weights.
 double effective_sample_size(const std::vector<double>& weights);
 
-}  // namespace slamnav::landmarks
+}  // namespace slamnav

@@ -1,8 +1,8 @@
-#include "resampling.hpp"
+#include "slamnav/common/resampling.hpp"
 
 #include <algorithm>
 
-namespace slamnav::landmarks {
+namespace slamnav {
 
 std::vector<size_t> resample_multinomial(const std::vector<double>& weights, std::mt19937& rng) {
   std::vector<double> cumulative(weights.size());
@@ -40,4 +40,4 @@ double effective_sample_size(const std::vector<double>& weights) {
   return s > 0.0 ? 1.0 / s : 0.0;
 }
 
-}  // namespace slamnav::landmarks
+}  // namespace slamnav
