@@ -43,10 +43,6 @@ struct GraphCounts {
   long redraws = 0;   // the live map was redrawn after a solve
 };
 
-// Whether the mapper keeps a map of every matched scan at its optimised pose up to date as it
-// goes (the service publishes it), or draws it only when asked (offline runs, once at the end).
-enum class LiveMap { kOff, kOn };
-
 // By name, as stats.json and SERVICE_STATUS give them.
 std::map<std::string, long> to_map(const GraphCounts& counts);
 

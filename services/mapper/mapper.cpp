@@ -61,16 +61,41 @@ void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
   odometry_.push(utime, odometry_pose);
 }
 
-std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
+bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config) {
+  const double dt = std::max(static_cast<double>(dt_us) * 1e-6, config.odometry_min_dt);
+  const double distance = step.translation().norm();
+  return dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
+         distance <= config.max_odometry_speed * dt &&
+         std::abs(wrap_angle(step.theta)) <= config.max_odometry_turn_rate * dt;
+}
+
+Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
+                    const MapperConfig& config) {
+  const auto newest = odometry.newest();
+  if (!newest || scan.scan_duration <= 0.0f) return Pose2();
+  const auto duration_us = static_cast<int64_t>(static_cast<double>(scan.scan_duration) * 1e6);
+  const int64_t end = scan.utime + duration_us;
+  // A log read in order (one odometry reading per scan) has no odometry after the scan's start:
+  // take the motion over the same span before it (constant velocity).
+  const int64_t from = end <= newest->first ? scan.utime : scan.utime - duration_us;
+  const auto a = odometry.at(from);
+  const auto b = odometry.at(from + duration_us);
+  if (!a || !b) return Pose2();
+  const Pose2 motion = between(*a, *b);
+  return possible_odometry_step(motion, duration_us, config) ? motion : Pose2();
+}
+
+std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan, const OdometryBuffer& odometry,
+                                         const MapperConfig& config) {
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan.size());
   const auto n = scan.size();
-  const Pose2 motion = config_.deskew ? motion_during(scan) : Pose2();
+  const Pose2 motion = config.deskew ? motion_during(scan, odometry, config) : Pose2();
   const bool moving = std::abs(motion.x) + std::abs(motion.y) + std::abs(motion.theta) > 1e-9;
   for (size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || !std::isfinite(scan.angles[i]) || r < config_.range_min ||
-        r > config_.range_max)
+    if (!std::isfinite(r) || !std::isfinite(scan.angles[i]) || r < config.range_min ||
+        r > config.range_max)
       continue;
     if (scan.range_max > 0.0f && r >= scan.range_max) continue;  // "no return" readings
     const Eigen::Vector2d in_sensor{r * std::cos(scan.angles[i]), r * std::sin(scan.angles[i])};
@@ -81,37 +106,18 @@ std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
               .transform(p);
     points.push_back(p);
   }
-  return prefilter(points, config_.prefilter);
+  return prefilter(points, config.prefilter);
 }
 
-Pose2 Mapper::motion_during(const LaserScan& scan) const {
-  const auto newest = odometry_.newest();
-  if (!newest || scan.scan_duration <= 0.0f) return Pose2();
-  const auto duration_us = static_cast<int64_t>(static_cast<double>(scan.scan_duration) * 1e6);
-  const int64_t end = scan.utime + duration_us;
-  // A log read in order (one odometry reading per scan) has no odometry after the scan's start:
-  // take the motion over the same span before it (constant velocity).
-  const int64_t from = end <= newest->first ? scan.utime : scan.utime - duration_us;
-  const auto a = odometry_.at(from);
-  const auto b = odometry_.at(from + duration_us);
-  if (!a || !b) return Pose2();
-  const Pose2 motion = between(*a, *b);
-  return possible_step(motion, duration_us) ? motion : Pose2();
-}
-
-bool Mapper::possible_step(const Pose2& step, int64_t dt_us) const {
-  const double dt = std::max(static_cast<double>(dt_us) * 1e-6, config_.odometry_min_dt);
-  const double distance = step.translation().norm();
-  return dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
-         distance <= config_.max_odometry_speed * dt &&
-         std::abs(wrap_angle(step.theta)) <= config_.max_odometry_turn_rate * dt;
+std::vector<Eigen::Vector2d> Mapper::scan_points(const LaserScan& scan) const {
+  return mapper::scan_points(scan, odometry_, config_);
 }
 
 std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& odometry,
                                             const OdometryAnchor& from) const {
   const Pose2 step = between(from.odometry, odometry);
   const int64_t dt_us = scan.utime - from.utime;
-  if (!possible_step(step, dt_us)) {
+  if (!possible_odometry_step(step, dt_us, config_)) {
     spdlog::warn(
         "odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible "
         "(limits {} m/s, {} rad/s): matching from the last pose",

@@ -47,6 +47,22 @@ std::string to_string(const TrackingCounts& counts);
 // "name=count ..." in name order.
 std::string to_string(const std::map<std::string, long>& counts);
 
+// Whether an odometry step over dt_us is one the robot can make (max_odometry_speed and
+// max_odometry_turn_rate over at least odometry_min_dt).
+bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config);
+// The robot's motion from the scan's first sample to its last, from odometry; none when the
+// odometry's step there is impossible.
+Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
+                    const MapperConfig& config);
+// The scan as points in the robot frame at the scan's start: range-filtered, deskewed with the
+// odometry, prefiltered. Every mapper prepares its scans so.
+std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan, const OdometryBuffer& odometry,
+                                         const MapperConfig& config);
+
+// Whether a mapper keeps its map up to date as it goes (the service publishes it), or draws it
+// only when asked (offline runs, once at the end).
+enum class LiveMap { kOff, kOn };
+
 class Mapper {
  public:
   explicit Mapper(const MapperConfig& config);
@@ -76,12 +92,6 @@ class Mapper {
   std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan) const;
 
  private:
-  // The robot's motion from the scan's first sample to its last, from odometry; none when the
-  // odometry's step there is impossible.
-  Pose2 motion_during(const LaserScan& scan) const;
-  // Whether an odometry step over dt_us is one the robot can make (max_odometry_speed and
-  // max_odometry_turn_rate over at least odometry_min_dt).
-  bool possible_step(const Pose2& step, int64_t dt_us) const;
   // A scan's pose with the odometry there: what the next odometry step starts from.
   struct OdometryAnchor {
     Pose2 pose, odometry;

@@ -112,10 +112,6 @@ double ScanMap::grazing_reach(const Eigen::Vector2d& origin,
 // wall surface the beam runs nearly along.
 void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from,
                           const Cell& to, double keep) {
-  int x = from.col, y = from.row;
-  const int dx = std::abs(to.col - x), dy = -std::abs(to.row - y);
-  const int sx = x < to.col ? 1 : -1, sy = y < to.row ? 1 : -1;
-  int err = dx + dy;
   const double keep_cells2 = keep * keep / (config_.resolution * config_.resolution);
   const Eigen::Vector2d ab = b - a;
   const double ab_norm = ab.norm();
@@ -123,25 +119,17 @@ void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, co
   const bool all_cells = config_.clear_cell_core >= 0.5 || ab_norm < 1e-9;
   const Eigen::Vector2d direction =
       ab_norm < 1e-9 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(ab / ab_norm);
-  while (x != to.col || y != to.row) {
-    const double ex = to.col - x, ey = to.row - y;
-    if (ex * ex + ey * ey <= keep_cells2) break;  // the rest of the beam runs along its surface
-    const Eigen::Vector2d centre = center_of({x, y}) - a;
+  walk_line(from, to, [&](const Cell& cell) {
+    const double ex = to.col - cell.col, ey = to.row - cell.row;
+    if (ex * ex + ey * ey <= keep_cells2) return false;  // the rest runs along its surface
+    const Eigen::Vector2d centre = center_of(cell) - a;
     const bool crossed =
         all_cells || std::abs(ab.x() * centre.y() - ab.y() * centre.x()) / ab_norm <= core;
-    MapCell* c = crossed ? store_->get({x, y}) : nullptr;
+    MapCell* c = crossed ? store_->get(cell) : nullptr;
     if (c != nullptr && !(config_.keep_grazed_walls && runs_along_own_surface(*c, direction)))
       lower_evidence(*c);
-    const int e2 = 2 * err;
-    if (e2 >= dy) {
-      err += dy;
-      x += sx;
-    }
-    if (e2 <= dx) {
-      err += dx;
-      y += sy;
-    }
-  }
+    return true;
+  });
 }
 
 // A beam at less than about 14 degrees to the wall surface a cell holds (its reference point's

@@ -2,6 +2,7 @@
 // A dense 2D grid over the world plane (maps, cost maps, simulator worlds).
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdlib>
 #include <vector>
 
 namespace slamnav {
@@ -48,6 +49,28 @@ class GridGeometry {
   int width_ = 0;
   int height_ = 0;
 };
+
+// Bresenham: calls visit(cell) for each cell of the line from `from` up to `to`, leaving out
+// `to` (a beam's cells before its end); stops when visit returns false.
+template <class F>
+void walk_line(const Cell& from, const Cell& to, F&& visit) {
+  int x = from.col, y = from.row;
+  const int dx = std::abs(to.col - x), dy = -std::abs(to.row - y);
+  const int sx = x < to.col ? 1 : -1, sy = y < to.row ? 1 : -1;
+  int err = dx + dy;
+  while (x != to.col || y != to.row) {
+    if (!visit(Cell{x, y})) return;
+    const int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y += sy;
+    }
+  }
+}
 
 template <class T>
 class Grid2 {
