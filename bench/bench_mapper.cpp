@@ -4,7 +4,9 @@
 //  - real: Intel Research Lab scans (carmen-corrected) against a map built at the corrected poses;
 //  - the whole per-scan update (match + map update with ray clearing) along a simulated drive;
 //  - the graph mapper's two heavy steps: one loop search of a scan against one submap (Intel,
-//    the widest window the graph mapper uses) and one solve of a 1000-node pose graph (intel.g2o).
+//    the widest window the graph mapper uses) and one solve of a 1000-node pose graph (intel.g2o);
+//  - one GMapping update (30 particles, 650-point scans) along the office corridor, and the
+//    memory its particles take.
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <random>
 
 #include "bench_support.hpp"
+#include "gmapping.hpp"
 #include "graph_optimizer.hpp"
 #include "ideal_scan.hpp"
 #include "loop_search.hpp"
@@ -193,6 +196,36 @@ void scan_total(std::mt19937& rng) {
   bench::report_figure("mapper.scan_total_ms_median", median(ms), "ms");
 }
 
+// GMapping with its defaults (30 particles, an update per metre) down the office corridor at
+// 0.5 m/s, 10 scans/s, with 5 % odometry scale error: the time of the scans that were updates.
+void gmapping_update(std::mt19937& rng) {
+  const auto world = sim::office_world();
+  MapperConfig c;
+  c.initial_pose = {2.0, 15.0, 0.0};
+  mapper::GmappingMapper m(c);
+  std::vector<double> ms;
+  for (int i = 0; i < 320; ++i) {
+    const int64_t t = i * 100000;
+    const Pose2 truth(2.0 + 0.05 * i, 15.0 + 0.3 * std::sin(i * 0.025), 0.0);
+    m.on_odometry(t, Pose2(0.0525 * i, 0.0, 0.0));
+    LaserScan scan = scan_of(world, truth, rng);
+    scan.utime = t;
+    const long before = m.filter_counts().updates;
+    const int64_t t0 = monotonic_us();
+    m.on_scan(scan);
+    if (before > 0 && m.filter_counts().updates > before)
+      ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
+  }
+  const double per_particle_kb = static_cast<double>(m.memory_bytes()) / c.gmapping.particles / 1e3;
+  std::printf(
+      "\ngmapping update (%d particles, %zu updates): median %.1f ms, max %.1f ms; %.0f kB "
+      "per particle\n",
+      c.gmapping.particles, ms.size(), median(ms), *std::max_element(ms.begin(), ms.end()),
+      per_particle_kb);
+  bench::report_figure("mapper.gmapping_ms_per_update", median(ms), "ms");
+  bench::report_figure("mapper.gmapping_kb_per_particle", per_particle_kb, "kB");
+}
+
 // Intel's first 40 scans as one submap at the corrected poses; each of them searched for again
 // from a guess off by up to the window's half-width.
 void loop_search(const std::string& datasets, std::mt19937& rng) {
@@ -277,5 +310,6 @@ int main(int argc, char** argv) {
   scan_total(rng);
   loop_search(datasets, rng);
   graph_optimise(datasets);
+  gmapping_update(rng);
   return 0;
 }

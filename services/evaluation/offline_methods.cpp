@@ -3,6 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "gmapping.hpp"
 #include "graph_mapper.hpp"
 #include "landmark_tracker.hpp"
 #include "mapper.hpp"
@@ -54,6 +55,18 @@ class GraphMethod : public ScanMapperMethod<mapper::GraphMapper> {
   std::map<std::string, long> counts() const override {
     auto c = ScanMapperMethod::counts();
     c.merge(mapper::to_map(mapper_.graph_counts()));
+    return c;
+  }
+};
+
+// GMapping: its trajectory is the best particle's at the end of the run.
+class GmappingMethod : public ScanMapperMethod<mapper::GmappingMapper> {
+ public:
+  using ScanMapperMethod::ScanMapperMethod;
+  std::optional<std::vector<Pose2>> finish() override { return mapper_.scan_poses(); }
+  std::map<std::string, long> counts() const override {
+    auto c = ScanMapperMethod::counts();
+    c.merge(mapper::to_map(mapper_.filter_counts()));
     return c;
   }
 };
@@ -129,6 +142,8 @@ const std::map<std::string, MethodFactory>& offline_methods() {
       {"icp-pcl", mapper_with("icp-pcl")},
       {"graph",
        [](const OfflineConfig& config) { return std::make_unique<GraphMethod>(config.mapper); }},
+      {"gmapping",
+       [](const OfflineConfig& config) { return std::make_unique<GmappingMethod>(config.mapper); }},
       {"fastslam1", landmarks_with("fastslam1")},
       {"fastslam2", landmarks_with("fastslam2")},
       {"simpleslam", landmarks_with("simpleslam")},

@@ -15,7 +15,8 @@ namespace slamnav::eval {
 
 struct OfflineConfig {
   OdometryNoise odometry_noise;
-  mapper::MapperConfig mapper;  // methods icp and icp-pcl (the matcher is set by the method name)
+  // methods icp and icp-pcl (the matcher is set by the method name), graph and gmapping
+  mapper::MapperConfig mapper;
   landmarks::LandmarkSlamConfig
       landmarks;  // fastslam1, fastslam2, simpleslam (filter.method set by the name)
   template <class V>

@@ -14,6 +14,9 @@ add_library(slamnav_mapper
   graph_optimizer.cpp
   loop_search.cpp
   graph_mapper.cpp
+  patch_grid.cpp
+  gmapping_matcher.cpp
+  gmapping.cpp
   mapper.cpp)
 slamnav_set_warnings(slamnav_mapper)
 target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

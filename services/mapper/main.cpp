@@ -1,9 +1,13 @@
 // slamnav-mapper: LIDAR_SCAN + WHEEL_ODOMETRY -> POSE_ESTIMATE on every scan, MAP_VISUAL and
 // MAP_PATHING every publish_period of scan time, and the map saved into map_dir. The config's
-// method picks the library: the icp Mapper or the GraphMapper (with its live map).
+// method picks the library: the icp Mapper, the GraphMapper or the GmappingMapper (each with its
+// live map).
+#include <stdexcept>
+
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "gmapping.hpp"
 #include "graph_mapper.hpp"
 #include "mapper.hpp"
 #include "mapper_service_config.hpp"
@@ -19,6 +23,7 @@
 
 namespace {
 
+using slamnav::mapper::GmappingMapper;
 using slamnav::mapper::GraphMapper;
 using slamnav::mapper::LiveMap;
 using slamnav::mapper::Mapper;
@@ -46,6 +51,16 @@ GraphMapper make_graph_mapper(const MapperServiceConfig& config) {
   return GraphMapper(config.mapper, LiveMap::kOn);
 }
 
+// A new filter; a saved map in map_dir with resume on is refused rather than overwritten.
+GmappingMapper make_gmapping_mapper(const MapperServiceConfig& config) {
+  if (config.resume && !config.map_dir.empty() && Mapper::has_saved_map(config.map_dir)) {
+    throw std::runtime_error(
+        "method gmapping cannot resume the map saved in " + config.map_dir +
+        " (a saved map holds no particles): move it away or set resume: false");
+  }
+  return GmappingMapper(config.mapper, LiveMap::kOn);
+}
+
 std::string counts_of(const Mapper& mapper) {
   return slamnav::mapper::to_string(mapper.counts());
 }
@@ -53,6 +68,12 @@ std::string counts_of(const Mapper& mapper) {
 std::string counts_of(const GraphMapper& mapper) {
   auto counts = slamnav::mapper::to_map(mapper.counts());
   counts.merge(slamnav::mapper::to_map(mapper.graph_counts()));
+  return slamnav::mapper::to_string(counts);
+}
+
+std::string counts_of(const GmappingMapper& mapper) {
+  auto counts = slamnav::mapper::to_map(mapper.counts());
+  counts.merge(slamnav::mapper::to_map(mapper.filter_counts()));
   return slamnav::mapper::to_string(counts);
 }
 
@@ -190,6 +211,10 @@ int main(int argc, char** argv) {
     // A map to localise in is matched by icp whatever the method: that adds nothing to a graph.
     if (config.method == "graph" && config.load_map.empty()) {
       MapperService<GraphMapper> service(config, make_graph_mapper(config), "graph", node);
+      return node.run();
+    }
+    if (config.method == "gmapping" && config.load_map.empty()) {
+      MapperService<GmappingMapper> service(config, make_gmapping_mapper(config), "gmapping", node);
       return node.run();
     }
     MapperService<Mapper> service(config, make_icp_mapper(config), config.mapper.match.matcher,

@@ -13,64 +13,15 @@
 namespace slamnav::mapper {
 namespace {
 
-// Counter-clockwise round the ring's centre line, 0.25 m per scan, turning on the spot at the
-// corners by 15 degrees per scan, a little more than once round.
-std::vector<Pose2> ring_path() {
-  std::vector<Pose2> path;
-  const std::vector<Eigen::Vector2d> corners = {{-9, -5}, {9, -5},  {9, 5},
-                                                {-9, 5},  {-9, -5}, {9, -5}};
-  for (size_t c = 0; c + 1 < corners.size(); ++c) {
-    const Eigen::Vector2d a = corners[c], b = corners[c + 1];
-    const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
-    for (int k = 1; c > 0 && k < 6; ++k)
-      path.emplace_back(a.x(), a.y(), heading - M_PI / 2 + k * M_PI / 12);
-    const int steps = static_cast<int>((b - a).norm() / 0.25);
-    for (int i = 0; i < steps; ++i) {
-      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
-      path.emplace_back(p.x(), p.y(), heading);
-    }
-  }
-  return path;
-}
+using testing::odometry_of;
+using testing::ring_path;
+using testing::worst_error;
 
-// Wheel odometry whose heading gains `bias` rad per metre driven; it stands still from scan
-// `stall_from` for `stall_scans` scans and then catches up in one step.
-std::vector<Pose2> odometry_of(const std::vector<Pose2>& truth, double bias, int stall_from = -1,
-                               int stall_scans = 0) {
-  std::vector<Pose2> odometry = {truth.front()};
-  for (size_t i = 1; i < truth.size(); ++i) {
-    Pose2 step = between(truth[i - 1], truth[i]);
-    step.theta += bias * step.translation().norm();
-    odometry.push_back(odometry.back() * step);
-  }
-  std::vector<Pose2> reported = odometry;
-  for (int k = 0; k < stall_scans; ++k)
-    reported[static_cast<size_t>(stall_from + k)] = odometry[static_cast<size_t>(stall_from - 1)];
-  return reported;
-}
-
-double worst_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>& truth) {
-  double worst = 0.0;
-  const Pose2 align = truth.front() * estimate.front().inverse();
-  for (size_t i = 0; i < truth.size(); ++i)
-    worst = std::max(worst, ((align * estimate[i]).translation() - truth[i].translation()).norm());
-  return worst;
-}
-
-// Feeds scans [from, to) of the path (all by default).
+// Feeds scans [from, to) of the ring path (all by default).
 template <class M>
 std::vector<Pose2> run(M& mapper, const std::vector<Pose2>& truth,
                        const std::vector<Pose2>& odometry, size_t from = 0, size_t to = SIZE_MAX) {
-  const auto world = testing::ring_world();
-  std::vector<Pose2> poses;
-  for (size_t i = from; i < std::min(to, truth.size()); ++i) {
-    const int64_t t = static_cast<int64_t>(i) * 200'000;
-    mapper.on_odometry(t, odometry[i]);
-    LaserScan scan = testing::scan_of(world, truth[i], 360, 0.01, static_cast<unsigned>(i));
-    scan.utime = t;
-    poses.push_back(mapper.on_scan(scan).pose);
-  }
-  return poses;
+  return testing::drive(mapper, testing::ring_world(), truth, odometry, from, to);
 }
 
 MapperConfig config() {

@@ -1,0 +1,172 @@
+#include "gmapping_matcher.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace slamnav::mapper {
+
+RangeScan make_range_scan(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& points,
+                          double resolution, const GmappingConfig& config) {
+  RangeScan scan;
+  scan.sensor = sensor;
+  // GMapping's free cell: sqrt(2) cells back along the beam, out of the end's own cell.
+  const double back = std::sqrt(2.0) * resolution;
+  for (const auto& p : points) {
+    const Eigen::Vector2d beam = p - sensor;
+    const double range = beam.norm();
+    if (range < 1e-6) continue;
+    if (range > config.update_range) {
+      scan.far_beams.push_back(sensor + beam * (config.update_range / range));
+      continue;
+    }
+    if (scan.ends.size() % static_cast<size_t>(config.match_beam_step) == 0)
+      scan.scored.push_back(scan.ends.size());
+    scan.ends.push_back(p);
+    scan.before.push_back(p - beam * (std::min(back, range) / range));
+  }
+  return scan;
+}
+
+namespace {
+
+// Squared distance from `end` to the nearest mean beam end in the kernel around its cell,
+// taking only occupied cells with a free cell before them (seen from the sensor's side);
+// negative when there is none.
+double nearest_mean_d2(const PatchGrid& grid, const Eigen::Vector2d& end,
+                       const Eigen::Vector2d& before, const GmappingConfig& config) {
+  const Cell hit = grid.cell_of(end);
+  const Cell free = grid.cell_of(before);
+  const int fc = free.col - hit.col, fr = free.row - hit.row;
+  double best = -1.0;
+  for (int dr = -config.kernel_size; dr <= config.kernel_size; ++dr) {
+    for (int dc = -config.kernel_size; dc <= config.kernel_size; ++dc) {
+      const Cell c{hit.col + dc, hit.row + dr};
+      const HitCell* cell = grid.find(c);
+      if (cell == nullptr || !cell->occupied(config.occupied_share)) continue;
+      const HitCell* before_cell = grid.find({c.col + fc, c.row + fr});
+      if (before_cell != nullptr && before_cell->visits > 0 &&
+          !before_cell->free(config.occupied_share))
+        continue;
+      const double d2 = (end - grid.mean_of(c, *cell)).squaredNorm();
+      if (best < 0.0 || d2 < best) best = d2;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan,
+                  const GmappingConfig& config) {
+  BeamFit fit;
+  const double score_k = -0.5 / (config.score_sigma * config.score_sigma);
+  const double likelihood_k = -0.5 / (config.likelihood_sigma * config.likelihood_sigma);
+  const Eigen::Matrix2d r = pose.rotation();
+  const Eigen::Vector2d t = pose.translation();
+  for (size_t i : scan.scored) {
+    const double d2 = nearest_mean_d2(grid, r * scan.ends[i] + t, r * scan.before[i] + t, config);
+    ++fit.beams;
+    if (d2 < 0.0) {
+      fit.log_likelihood += config.miss_log_likelihood;
+      continue;
+    }
+    ++fit.hits;
+    fit.score += std::exp(score_k * d2);
+    fit.log_likelihood += likelihood_k * d2;
+  }
+  return fit;
+}
+
+Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& scan,
+                 const GmappingConfig& config) {
+  Climb climb{start, fit_beams(grid, start, scan, config), {}};
+  climb.tried.push_back({start, climb.fit.log_likelihood});
+  double linear = config.linear_step, angular = config.angular_step;
+  int refinement = 0;
+  while (refinement < config.refinements) {
+    const Pose2 from = climb.pose;
+    const std::array<Pose2, 6> moves = {
+        Pose2(from.x + linear, from.y, from.theta), Pose2(from.x - linear, from.y, from.theta),
+        Pose2(from.x, from.y + linear, from.theta), Pose2(from.x, from.y - linear, from.theta),
+        Pose2(from.x, from.y, from.theta + angular), Pose2(from.x, from.y, from.theta - angular)};
+    bool improved = false;
+    for (const auto& move : moves) {
+      const BeamFit fit = fit_beams(grid, move, scan, config);
+      climb.tried.push_back({move, fit.log_likelihood});
+      if (fit.score > climb.fit.score) {
+        climb.fit = fit;
+        climb.pose = move;
+        improved = true;
+      }
+    }
+    if (!improved) {
+      ++refinement;
+      linear *= 0.5;
+      angular *= 0.5;
+    }
+  }
+  return climb;
+}
+
+Proposal improved_proposal(const Climb& climb, const Pose2& from, const Pose2& predicted,
+                           const Eigen::Vector3d& motion_sigma, const GmappingConfig& config) {
+  const Pose2& best = climb.pose;
+  const Pose2 step = between(from, predicted);
+  // Offsets from the best pose, so angles average without wrapping.
+  std::vector<std::pair<Eigen::Vector3d, double>> samples;  // offset, log weight
+  double top = -INFINITY;
+  for (const auto& t : climb.tried) {
+    const Eigen::Vector3d offset(t.pose.x - best.x, t.pose.y - best.y,
+                                 wrap_angle(t.pose.theta - best.theta));
+    if (std::abs(offset.x()) > config.proposal_window_xy ||
+        std::abs(offset.y()) > config.proposal_window_xy ||
+        std::abs(offset.z()) > config.proposal_window_theta)
+      continue;
+    const Pose2 moved = between(from, t.pose);
+    const Eigen::Vector3d motion_error(moved.x - step.x, moved.y - step.y,
+                                       wrap_angle(moved.theta - step.theta));
+    const double log_motion = -0.5 * motion_error.cwiseQuotient(motion_sigma).squaredNorm();
+    samples.emplace_back(offset, t.log_likelihood + log_motion);
+    top = std::max(top, samples.back().second);
+  }
+  Proposal proposal;
+  double sum = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (auto& [offset, w] : samples) {
+    w = std::exp(w - top);
+    sum += w;
+    mean += w * offset;
+  }
+  mean /= sum;
+  for (const auto& [offset, w] : samples) {
+    const Eigen::Vector3d d = offset - mean;
+    proposal.covariance += (w / sum) * d * d.transpose();
+  }
+  proposal.mean = Pose2(best.x + mean.x(), best.y + mean.y(), best.theta + mean.z());
+  proposal.log_weight = top + std::log(sum / static_cast<double>(samples.size()));
+  return proposal;
+}
+
+void register_scan(PatchGrid& grid, const Pose2& pose, const RangeScan& scan) {
+  const Eigen::Vector2d sensor = pose.transform(scan.sensor);
+  const Cell from = grid.cell_of(sensor);
+  const auto visit = [&grid](const Cell& c) {
+    grid.visit(c);
+    return true;
+  };
+  for (const auto& end : scan.ends) {
+    const Eigen::Vector2d p = pose.transform(end);
+    const Cell to = grid.cell_of(p);
+    walk_line(from, to, visit);
+    grid.hit(to, p);
+  }
+  for (const auto& end : scan.far_beams) {
+    const Cell to = grid.cell_of(pose.transform(end));
+    walk_line(from, to, visit);
+    grid.visit(to);
+  }
+}
+
+}  // namespace slamnav::mapper

@@ -1,0 +1,207 @@
+// GMapping's pieces against what they must do: the copy-on-write grid keeps particles apart,
+// the hill climb finds the pose a scan was taken at, the proposal's Gaussian, the filter's
+// resampling, determinism by seed, and a loop closed by the filter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gmapping.hpp"
+#include "scan_fixtures.hpp"
+
+namespace slamnav::mapper {
+namespace {
+
+using slamnav::testing::scan_of;
+using slamnav::testing::test_room;
+
+std::vector<Eigen::Vector2d> points_of(const LaserScan& scan) {
+  OdometryBuffer none;
+  MapperConfig config;
+  config.deskew = false;
+  return scan_points(scan, none, config);
+}
+
+RangeScan range_scan_at(const sim::World& world, const Pose2& pose, const GmappingConfig& g) {
+  const LaserScan scan = scan_of(world, pose);
+  return make_range_scan(scan.sensor_pose.translation(), points_of(scan), 0.05, g);
+}
+
+TEST(PatchGrid, ACopySharesItsPatchesUntilOneOfThemWrites) {
+  PatchGrid a(0.05);
+  a.hit({3, 4}, {0.17, 0.22});
+  PatchGrid b = a;
+  EXPECT_EQ(b.find({3, 4})->hits, 1);
+  b.hit({3, 4}, {0.17, 0.22});
+  b.visit({-100, 50});
+  EXPECT_EQ(a.find({3, 4})->hits, 1) << "the copy's write reached the original";
+  EXPECT_EQ(b.find({3, 4})->hits, 2);
+  EXPECT_EQ(a.find({-100, 50}), nullptr);
+  EXPECT_EQ(b.find({-100, 50})->visits, 1);
+}
+
+TEST(PatchGrid, KeepsTheMeanBeamEndOfACell) {
+  PatchGrid g(0.05);
+  const Cell c = g.cell_of({1.01, -2.02});
+  g.hit(c, {1.01, -2.02});
+  g.hit(c, {1.03, -2.04});
+  const Eigen::Vector2d mean = g.mean_of(c, *g.find(c));
+  EXPECT_NEAR(mean.x(), 1.02, 1e-5);
+  EXPECT_NEAR(mean.y(), -2.03, 1e-5);
+  EXPECT_DOUBLE_EQ(g.find(c)->occupancy(), 1.0);
+}
+
+TEST(PatchGrid, FarAndNonFiniteCellsStayWithinTheClamp) {
+  PatchGrid g(0.05);
+  const Cell far = g.cell_of({1e12, -1e12});
+  const Cell nan = g.cell_of({NAN, 0.0});
+  EXPECT_EQ(far.col, 1 << 29);
+  EXPECT_EQ(far.row, -(1 << 29));
+  EXPECT_EQ(nan.col, 1 << 29);
+}
+
+TEST(GmappingMatcher, HillClimbFindsThePoseTheScanWasTakenAt) {
+  GmappingConfig g;
+  const auto world = test_room();
+  PatchGrid grid(0.05);
+  const Pose2 truth(0.3, -0.2, 0.1);
+  register_scan(grid, truth, range_scan_at(world, truth, g));
+  const RangeScan scan = range_scan_at(world, truth, g);
+  for (const Pose2& off : {Pose2(0.08, 0.0, 0.0), Pose2(0.0, -0.07, 0.03), Pose2(-0.05, 0.05, -0.05)}) {
+    const Pose2 start(truth.x + off.x, truth.y + off.y, truth.theta + off.theta);
+    const Climb climb = hill_climb(grid, start, scan, g);
+    EXPECT_NEAR(climb.pose.x, truth.x, 0.01);
+    EXPECT_NEAR(climb.pose.y, truth.y, 0.01);
+    EXPECT_NEAR(climb.pose.theta, truth.theta, 0.01);
+    EXPECT_GT(climb.fit.hits, 0.9 * climb.fit.beams);
+  }
+}
+
+
+TEST(GmappingMatcher, TheProposalIsTheGaussianOfTheTriedPosesAroundTheBest) {
+  GmappingConfig g;
+  Climb climb;
+  climb.pose = Pose2(1.0, 2.0, 0.5);
+  // Equal likelihood at the best and at +-2 cm in x: the mean stays, the x variance is
+  // (2 * 0.02^2) / 3; a pose beyond the window counts for nothing.
+  climb.tried = {{Pose2(1.0, 2.0, 0.5), -10.0},
+                 {Pose2(1.02, 2.0, 0.5), -10.0},
+                 {Pose2(0.98, 2.0, 0.5), -10.0},
+                 {Pose2(1.5, 2.0, 0.5), 0.0}};
+  const Eigen::Vector3d broad(100.0, 100.0, 100.0);
+  const Proposal p = improved_proposal(climb, Pose2(), climb.pose, broad, g);
+  EXPECT_NEAR(p.mean.x, 1.0, 1e-9);
+  EXPECT_NEAR(p.covariance(0, 0), 2.0 * 0.02 * 0.02 / 3.0, 1e-6);
+  EXPECT_NEAR(p.covariance(1, 1), 0.0, 1e-12);
+  EXPECT_NEAR(p.log_weight, -10.0, 1e-3);
+  // A pose twice as likely (log 2 more) pulls the mean towards it.
+  climb.tried[1].log_likelihood += std::log(2.0);
+  const Proposal q = improved_proposal(climb, Pose2(), climb.pose, broad, g);
+  EXPECT_NEAR(q.mean.x, 1.0 + 0.02 * (2.0 - 1.0) / 4.0, 1e-6);
+}
+
+TEST(GmappingMatcher, TheMotionModelPullsTheProposalTowardsWhereOdometryPutsIt) {
+  GmappingConfig g;
+  Climb climb;
+  climb.pose = Pose2(0.0, 0.0, 0.0);
+  climb.tried = {{Pose2(0.0, 0.0, 0.0), -10.0}, {Pose2(0.02, 0.0, 0.0), -10.0}};
+  const Proposal p =
+      improved_proposal(climb, Pose2(), Pose2(0.02, 0.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.01), g);
+  EXPECT_GT(p.mean.x, 0.015);
+}
+
+MapperConfig filter_config(int particles = 30, int seed = 1) {
+  MapperConfig c;
+  c.gmapping.particles = particles;
+  c.gmapping.seed = seed;
+  return c;
+}
+
+TEST(Gmapping, DrawsItsParticlesApartAndResamplingBringsThemTogether) {
+  const auto world = testing::ring_world();
+  const auto truth = testing::ring_path();
+  const auto odometry = testing::odometry_of(truth, 0.02);
+  GmappingMapper filter(filter_config());
+  const auto spread = [&filter] {
+    double worst = 0.0;
+    const auto poses = filter.particle_poses();
+    for (const auto& p : poses)
+      worst = std::max(worst, (p.translation() - poses.front().translation()).norm());
+    return worst;
+  };
+  long resamples = 0;
+  int diverse_after_update = 0, uniform_after_resample = 0;
+  for (size_t i = 0; i < 120; ++i) {
+    testing::drive(filter, world, truth, odometry, i, i + 1);
+    if (filter.filter_counts().resamples > resamples) {
+      resamples = filter.filter_counts().resamples;
+      const auto w = filter.particle_weights();
+      const bool uniform = std::all_of(w.begin(), w.end(),
+                                       [&](double v) { return std::abs(v - 1.0 / 30) < 1e-12; });
+      uniform_after_resample += uniform;
+    }
+    if (i > 0 && spread() > 1e-4) ++diverse_after_update;
+  }
+  EXPECT_GT(resamples, 0);
+  EXPECT_EQ(uniform_after_resample, resamples) << "a resample leaves equal weights";
+  EXPECT_GT(diverse_after_update, 100) << "the motion model draws the particles apart";
+}
+
+TEST(Gmapping, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
+  const auto world = testing::ring_world();
+  const auto truth = testing::ring_path();
+  const auto odometry = testing::odometry_of(truth, 0.02);
+  GmappingMapper a(filter_config(10, 1)), b(filter_config(10, 1)), c(filter_config(10, 2));
+  for (auto* m : {&a, &b, &c}) testing::drive(*m, world, truth, odometry, 0, 80);
+  const auto pa = a.scan_poses(), pb = b.scan_poses(), pc = c.scan_poses();
+  ASSERT_EQ(pa.size(), 80u);
+  bool differs = false;
+  for (size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].x, pb[i].x);
+    EXPECT_EQ(pa[i].theta, pb[i].theta);
+    differs |= pa[i].x != pc[i].x || pa[i].theta != pc[i].theta;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(Gmapping, MatchesTheSameOnOneThreadAsOnMany) {
+  const auto world = testing::ring_world();
+  const auto truth = testing::ring_path();
+  const auto odometry = testing::odometry_of(truth, 0.02);
+  MapperConfig one = filter_config(8), four = filter_config(8);
+  one.gmapping.threads = 1;
+  four.gmapping.threads = 4;
+  GmappingMapper a(one), b(four);
+  testing::drive(a, world, truth, odometry, 0, 60);
+  testing::drive(b, world, truth, odometry, 0, 60);
+  const auto pa = a.scan_poses(), pb = b.scan_poses();
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_EQ(pa[i].x, pb[i].x);
+}
+
+// Once round a 60 m loop on odometry whose heading drifts 1.1 degrees per metre: the filter's
+// heading where the loop closes is within a degree of the truth.
+TEST(Gmapping, ClosesASixtyMetreLoop) {
+  const auto world = testing::ring_world(11.0, 6.0);
+  const auto truth = testing::ring_path(11.0, 6.0);
+  const auto odometry = testing::odometry_of(truth, 0.02);
+  GmappingMapper filter(filter_config());
+  testing::drive(filter, world, truth, odometry);
+  const auto poses = filter.scan_poses();
+  // The first scan back at the start's place, heading the same way.
+  size_t closure = 0;
+  for (size_t i = 100; i < truth.size() && closure == 0; ++i) {
+    if ((truth[i].translation() - truth[0].translation()).norm() < 0.13 &&
+        std::abs(wrap_angle(truth[i].theta - truth[0].theta)) < 0.01)
+      closure = i;
+  }
+  ASSERT_GT(closure, 0u);
+  const Pose2 align = truth.front() * poses.front().inverse();
+  const auto heading_error = [&](const std::vector<Pose2>& p) {
+    return std::abs(wrap_angle((align * p[closure]).theta - truth[closure].theta));
+  };
+  EXPECT_LT(heading_error(poses), 1.0 * M_PI / 180.0);
+  EXPECT_GT(heading_error(odometry), 10.0 * M_PI / 180.0);
+  EXPECT_LT(testing::worst_error(poses, truth), 0.3);
+}
+
+}  // namespace
+}  // namespace slamnav::mapper
