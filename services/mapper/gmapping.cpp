@@ -99,7 +99,8 @@ ScanUpdate GmappingMapper::on_scan(const LaserScan& scan) {
   if (odometry) last_odometry_ = odometry;
   last_scan_utime_ = scan.utime;
   const bool first = particles_.empty();
-  const Pose2 prior = first ? config_.initial() : particles_[best()].node->pose * since_update_ * step;
+  const Pose2 prior =
+      first ? config_.initial() : particles_[best()].node->pose * since_update_ * step;
   // As GMapping, each particle draws its motion at every scan: the noise of many short steps
   // adds up to less than that of one long one.
   const Eigen::Vector3d sigma = motion_sigma(step);
@@ -173,8 +174,14 @@ Eigen::Vector3d GmappingMapper::motion_sigma(const Pose2& m) const {
   // GMapping's MotionModel::drawFromMotion: the sideways term is 0.3 srr.
   const double sxy = 0.3 * g.srr;
   const double dx = std::abs(m.x), dy = std::abs(m.y), dt = std::abs(wrap_angle(m.theta));
-  return {g.srr * dx + g.str * dt + sxy * dy, g.srr * dy + g.str * dt + sxy * dx,
-          g.stt * dt + g.srt * std::hypot(m.x, m.y)};
+  const Eigen::Vector3d per_step(g.srr * dx + g.str * dt + sxy * dy,
+                                 g.srr * dy + g.str * dt + sxy * dx,
+                                 g.stt * dt + g.srt * std::hypot(m.x, m.y));
+  // n pieces of 1/n of the step, each drawn: the noise's standard deviation over them is
+  // that of one piece times sqrt(n), that of the whole step over sqrt(n).
+  const double pieces = std::max({1.0, std::ceil(std::hypot(m.x, m.y) / g.noise_step_linear),
+                                  std::ceil(dt / g.noise_step_angular)});
+  return per_step / std::sqrt(pieces);
 }
 
 Pose2 GmappingMapper::sample_motion(const Pose2& from, const Pose2& motion,
@@ -230,12 +237,12 @@ void GmappingMapper::update(const RangeScan& scan, const Pose2& motion) {
   }
   const size_t b = best();
   const BeamFit& fit = climbs[b].fit;
-  spdlog::debug("update {}: best particle {} climbed {:.3f} m {:.3f} rad, {} of {} beams hit, "
-                "{} poses tried",
-                filter_counts_.updates, b,
-                (climbs[b].pose.translation() - sampled[b].translation()).norm(),
-                wrap_angle(climbs[b].pose.theta - sampled[b].theta), fit.hits, fit.beams,
-                climbs[b].tried.size());
+  spdlog::debug(
+      "update {}: best particle {} climbed {:.3f} m {:.3f} rad, {} of {} beams hit, "
+      "{} poses tried",
+      filter_counts_.updates, b, (climbs[b].pose.translation() - sampled[b].translation()).norm(),
+      wrap_angle(climbs[b].pose.theta - sampled[b].theta), fit.hits, fit.beams,
+      climbs[b].tried.size());
   last_quality_ = fit.beams > 0 ? static_cast<double>(fit.hits) / fit.beams : 0.0;
   last_matched_ = last_quality_ >= config_.match.min_quality;
   resample_if_needed();
@@ -294,7 +301,8 @@ std::vector<Pose2> GmappingMapper::scan_poses() const {
   std::vector<Pose2> poses;
   if (particles_.empty()) return poses;
   const auto nodes = lineage(best());
-  for (const auto& s : scans_) poses.push_back(nodes[static_cast<size_t>(s.update)]->pose * s.offset);
+  for (const auto& s : scans_)
+    poses.push_back(nodes[static_cast<size_t>(s.update)]->pose * s.offset);
   return poses;
 }
 

@@ -16,6 +16,12 @@ struct GmappingConfig {
   double srt = 0.2;
   double str = 0.1;
   double stt = 0.2;
+  // GMapping draws the noise once per scan, so the same path gets less noise the more often
+  // scans come (it adds up as a random walk). Here a step longer than these is drawn as that
+  // many pieces of them: the noise is GMapping's at a scan every 5 cm or 0.05 rad, whatever the
+  // scan rate (the robot's own 10 Hz scans are shorter steps: GMapping's noise exactly).
+  double noise_step_linear = 0.05;   // m
+  double noise_step_angular = 0.05;  // rad
   // The filter updates (matches, weighs, resamples, draws the scan) once the robot has driven
   // this far or turned this much since the last update; scans in between are placed by odometry.
   double linear_update = 1.0;   // m
@@ -46,9 +52,9 @@ struct GmappingConfig {
   double min_score = 0.0;
   // The improved proposal (Grisetti 2007, eqs. 18-20) is the Gaussian of the hill climb's
   // poses within this of its best, weighed by observation and motion likelihood.
-  double proposal_window_xy = 0.1;      // m
-  double proposal_window_theta = 0.1;   // rad
-  int threads = 0;                      // particles matched in parallel; 0 = every core
+  double proposal_window_xy = 0.1;     // m
+  double proposal_window_theta = 0.1;  // rad
+  int threads = 0;                     // particles matched in parallel; 0 = every core
   template <class V>
   void visit(V& v) {
     v("particles", particles, config::in_range(1, 10000));
@@ -57,6 +63,8 @@ struct GmappingConfig {
     v("srt", srt, config::in_range(0.0, 10.0));
     v("str", str, config::in_range(0.0, 10.0));
     v("stt", stt, config::in_range(0.0, 10.0));
+    v("noise_step_linear", noise_step_linear, config::in_range(1e-4, 100.0));
+    v("noise_step_angular", noise_step_angular, config::in_range(1e-4, 10.0));
     v("linear_update", linear_update, config::in_range(0.0, 1000.0));
     v("angular_update", angular_update, config::in_range(0.0, 100.0));
     v("resample_threshold", resample_threshold, config::in_range(0.0, 1.0));

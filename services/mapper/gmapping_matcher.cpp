@@ -34,7 +34,8 @@ namespace {
 // Squared distance from `end` to the nearest mean beam end in the kernel around its cell,
 // taking only occupied cells with a free cell before them (seen from the sensor's side);
 // negative when there is none.
-double nearest_mean_d2(const PatchGrid& grid, const Eigen::Vector2d& end,
+double nearest_mean_d2(const PatchGrid& grid, PatchGrid::Reader& cells,
+                       PatchGrid::Reader& before_cells, const Eigen::Vector2d& end,
                        const Eigen::Vector2d& before, const GmappingConfig& config) {
   const Cell hit = grid.cell_of(end);
   const Cell free = grid.cell_of(before);
@@ -43,9 +44,9 @@ double nearest_mean_d2(const PatchGrid& grid, const Eigen::Vector2d& end,
   for (int dr = -config.kernel_size; dr <= config.kernel_size; ++dr) {
     for (int dc = -config.kernel_size; dc <= config.kernel_size; ++dc) {
       const Cell c{hit.col + dc, hit.row + dr};
-      const HitCell* cell = grid.find(c);
+      const HitCell* cell = cells.find(c);
       if (cell == nullptr || !cell->occupied(config.occupied_share)) continue;
-      const HitCell* before_cell = grid.find({c.col + fc, c.row + fr});
+      const HitCell* before_cell = before_cells.find({c.col + fc, c.row + fr});
       if (before_cell != nullptr && before_cell->visits > 0 &&
           !before_cell->free(config.occupied_share))
         continue;
@@ -65,8 +66,10 @@ BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& sca
   const double likelihood_k = -0.5 / (config.likelihood_sigma * config.likelihood_sigma);
   const Eigen::Matrix2d r = pose.rotation();
   const Eigen::Vector2d t = pose.translation();
+  PatchGrid::Reader cells(grid), before_cells(grid);
   for (size_t i : scan.scored) {
-    const double d2 = nearest_mean_d2(grid, r * scan.ends[i] + t, r * scan.before[i] + t, config);
+    const double d2 = nearest_mean_d2(grid, cells, before_cells, r * scan.ends[i] + t,
+                                      r * scan.before[i] + t, config);
     ++fit.beams;
     if (d2 < 0.0) {
       fit.log_likelihood += config.miss_log_likelihood;
@@ -88,8 +91,8 @@ Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& sca
   while (refinement < config.refinements) {
     const Pose2 from = climb.pose;
     const std::array<Pose2, 6> moves = {
-        Pose2(from.x + linear, from.y, from.theta), Pose2(from.x - linear, from.y, from.theta),
-        Pose2(from.x, from.y + linear, from.theta), Pose2(from.x, from.y - linear, from.theta),
+        Pose2(from.x + linear, from.y, from.theta),  Pose2(from.x - linear, from.y, from.theta),
+        Pose2(from.x, from.y + linear, from.theta),  Pose2(from.x, from.y - linear, from.theta),
         Pose2(from.x, from.y, from.theta + angular), Pose2(from.x, from.y, from.theta - angular)};
     bool improved = false;
     for (const auto& move : moves) {

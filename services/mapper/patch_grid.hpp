@@ -1,11 +1,13 @@
 #pragma once
 // GMapping's map, one per particle: each cell counts the beams that ended in it (hits) and that
 // reached it (visits), and keeps the mean of the beam ends (Grisetti 2007, section IV). Cells
-// live in 16 x 16 patches shared between particles copy-on-write: copying a grid (a resample)
-// copies patch pointers, and a particle copies a patch only when it first writes into one that
-// another particle still holds. Cell (col, row) covers [col*res, (col+1)*res) x [row*res, ...).
+// live in 16 x 16 patches, patches in 16 x 16 chunks, both shared between particles
+// copy-on-write: copying a grid (a resample) copies chunk pointers, and a particle copies a
+// chunk or a patch only when it first writes into one that another particle still holds.
+// Cell (col, row) covers [col*res, (col+1)*res) x [row*res, ...).
 #include <Eigen/Core>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -16,10 +18,12 @@
 namespace slamnav::mapper {
 
 struct HitCell {
-  uint16_t hits = 0;
-  uint16_t visits = 0;
-  // The mean beam end, from the cell's centre, in 1/65536 of a cell.
-  int16_t mean_x = 0, mean_y = 0;
+  // Counts saturate by halving both (keeping their ratio, all the matcher asks of them); four
+  // bytes a cell keep 30 particles' maps within tens of MB.
+  uint8_t hits = 0;
+  uint8_t visits = 0;
+  // The mean beam end, from the cell's centre, in 1/256 of a cell (0.2 mm at 5 cm).
+  int8_t mean_x = 0, mean_y = 0;
   // Share of visits that ended here; -1 when never visited (GMapping's unknown).
   double occupancy() const {
     return visits == 0 ? -1.0 : static_cast<double>(hits) / static_cast<double>(visits);
@@ -31,29 +35,52 @@ struct HitCell {
 
 class PatchGrid {
  public:
-  static constexpr int kPatchBits = 4;
+  static constexpr int kPatchBits = 4;  // 16 x 16 cells per patch
   static constexpr int kPatchCells = 1 << kPatchBits;
+  static constexpr int kChunkBits = 4;  // 16 x 16 patches per chunk of the directory
+  static constexpr int kChunkPatches = 1 << kChunkBits;
 
+ private:
+  struct Patch {
+    std::array<HitCell, kPatchCells * kPatchCells> cells;
+  };
+
+ public:
   explicit PatchGrid(double resolution);
 
   double resolution() const { return resolution_; }
   // Clamped to +-2^29 cells (ScanMap's clamp), NaN to the far end.
-  Cell cell_of(const Eigen::Vector2d& p) const {
-    return {to_cell(p.x()), to_cell(p.y())};
-  }
+  Cell cell_of(const Eigen::Vector2d& p) const { return {to_cell(p.x()), to_cell(p.y())}; }
   Eigen::Vector2d center_of(const Cell& c) const {
     return {(c.col + 0.5) * resolution_, (c.row + 0.5) * resolution_};
   }
   // nullptr when the cell's patch was never written. Inline: the matcher's inner loop.
   const HitCell* find(const Cell& c) const {
-    const long slot = slot_of(c.col >> kPatchBits, c.row >> kPatchBits);
-    if (slot < 0) return nullptr;
-    const Patch* patch = patches_[static_cast<size_t>(slot)].get();
+    const Patch* patch = patch_of(c);
     return patch ? &patch->cells[cell_slot(c)] : nullptr;
   }
+  // find() that remembers the last patch it looked in: a beam's kernel mostly lies in one.
+  class Reader {
+   public:
+    explicit Reader(const PatchGrid& grid) : grid_(grid) {}
+    const HitCell* find(const Cell& c) {
+      const int pc = c.col >> kPatchBits, pr = c.row >> kPatchBits;
+      if (pc != patch_col_ || pr != patch_row_) {
+        patch_col_ = pc;
+        patch_row_ = pr;
+        patch_ = grid_.patch_of(c);
+      }
+      return patch_ ? &patch_->cells[cell_slot(c)] : nullptr;
+    }
+
+   private:
+    const PatchGrid& grid_;
+    int patch_col_ = INT32_MIN, patch_row_ = INT32_MIN;
+    const Patch* patch_ = nullptr;
+  };
   // The mean beam end of a cell that was hit.
   Eigen::Vector2d mean_of(const Cell& c, const HitCell& cell) const {
-    return center_of(c) + Eigen::Vector2d(cell.mean_x, cell.mean_y) * (resolution_ / 65536.0);
+    return center_of(c) + Eigen::Vector2d(cell.mean_x, cell.mean_y) * (resolution_ / 256.0);
   }
 
   // A beam reached the cell and went on.
@@ -61,24 +88,41 @@ class PatchGrid {
   // A beam ended at `p`, in cell c.
   void hit(const Cell& c, const Eigen::Vector2d& p);
 
-  // Bytes of the patches this grid holds, each divided by the grids sharing it (so the sum
-  // over particles is what they all take), plus its patch directory.
+  // Bytes of what this grid holds, each chunk and patch divided by the grids sharing it (so the
+  // sum over particles is what they all take), plus its directory.
   size_t shared_memory_bytes() const;
   size_t patch_count() const;
 
  private:
-  struct Patch {
-    std::array<HitCell, kPatchCells * kPatchCells> cells;
+  // Chunks are shared copy-on-write too: a particle copies a chunk's patch pointers (4 kB) when
+  // it first writes into it, not a directory of the whole map.
+  struct Chunk {
+    std::array<std::shared_ptr<Patch>, kChunkPatches * kChunkPatches> patches;
   };
-  // The patch of cell c, unshared and created if need be (the directory grows to hold it).
+  const Patch* patch_of(const Cell& c) const {
+    const long slot = chunk_slot(c);
+    if (slot < 0) return nullptr;
+    const Chunk* chunk = chunks_[static_cast<size_t>(slot)].get();
+    return chunk ? chunk->patches[patch_slot(c)].get() : nullptr;
+  }
+  // The cell, in a patch and chunk of this grid's own (created or copied if need be; the
+  // directory grows to hold it).
   HitCell& writable(const Cell& c);
-  void grow_to(int patch_col, int patch_row);
-  // Cells to patches by arithmetic shift: floor division, for negatives too (defined since
-  // C++20, and by GCC and Clang before).
-  long slot_of(int patch_col, int patch_row) const {
-    const int i = patch_col - first_col_, j = patch_row - first_row_;
+  void grow_to(int chunk_col, int chunk_row);
+  // Cells to patches and chunks by arithmetic shift: floor division, for negatives too
+  // (defined since C++20, and by GCC and Clang before).
+  long chunk_slot(const Cell& c) const {
+    return slot_of(c.col >> (kPatchBits + kChunkBits), c.row >> (kPatchBits + kChunkBits));
+  }
+  long slot_of(int chunk_col, int chunk_row) const {
+    const int i = chunk_col - first_col_, j = chunk_row - first_row_;
     if (i < 0 || j < 0 || i >= width_ || j >= height_) return -1;
     return static_cast<long>(j) * width_ + i;
+  }
+  static size_t patch_slot(const Cell& c) {
+    constexpr int kMask = kChunkPatches - 1;
+    return static_cast<size_t>(((c.row >> kPatchBits) & kMask) * kChunkPatches +
+                               ((c.col >> kPatchBits) & kMask));
   }
   static size_t cell_slot(const Cell& c) {
     constexpr int kMask = kPatchCells - 1;
@@ -93,8 +137,8 @@ class PatchGrid {
 
   double resolution_;
   double inverse_resolution_;
-  // Patches (first_col_ + i, first_row_ + j) at [j * width_ + i]; null where none.
-  std::vector<std::shared_ptr<Patch>> patches_;
+  // Chunks (first_col_ + i, first_row_ + j) at [j * width_ + i]; null where none.
+  std::vector<std::shared_ptr<Chunk>> chunks_;
   int first_col_ = 0, first_row_ = 0, width_ = 0, height_ = 0;
 };
 
