@@ -275,10 +275,10 @@ std::optional<Trajectory> run_method(const Case& c, const std::string& method,
   return read_trajectory((out / "trajectory.txt").string());
 }
 
-// The semi-real logs with a working clock, run by odometry, icp and graph on both odometry
-// profiles with three seeds each: the ATE's mean and range over the seeds.
+// The semi-real logs with a working clock, run by odometry, icp, graph and gmapping on both
+// odometry profiles with three seeds each: the ATE's mean and range over the seeds.
 std::string profile_table(const std::vector<Case>& cases, const fs::path& work) {
-  const std::vector<std::string> methods = {"odometry", "icp", "graph"};
+  const std::vector<std::string> methods = {"odometry", "icp", "graph", "gmapping"};
   const std::vector<std::string> profiles = {"mild", "realistic"};
   const std::vector<int> seeds = {1, 2, 3};
   std::map<std::pair<std::string, int>, fs::path> configs;

@@ -50,8 +50,14 @@ GmappingMapper::GmappingMapper(const MapperConfig& config, LiveMap live)
       live_(live),
       odometry_(config.odometry_buffer),
       rng_(static_cast<std::mt19937::result_type>(config.gmapping.seed)),
-      empty_map_(config.map) {
-  if (live_ == LiveMap::kOn) live_map_.emplace(config.map);
+      empty_map_(drawn_map_config()) {
+  if (live_ == LiveMap::kOn) live_map_.emplace(drawn_map_config());
+}
+
+MapConfig GmappingMapper::drawn_map_config() const {
+  MapConfig c = config_.map;
+  c.obstacle_hits = config_.gmapping.obstacle_hits;
+  return c;
 }
 
 GmappingMapper::~GmappingMapper() = default;
@@ -179,8 +185,11 @@ Eigen::Vector3d GmappingMapper::motion_sigma(const Pose2& m) const {
                                  g.stt * dt + g.srt * std::hypot(m.x, m.y));
   // n pieces of 1/n of the step, each drawn: the noise's standard deviation over them is
   // that of one piece times sqrt(n), that of the whole step over sqrt(n).
-  const double pieces = std::max({1.0, std::ceil(std::hypot(m.x, m.y) / g.noise_step_linear),
-                                  std::ceil(dt / g.noise_step_angular)});
+  // (A step of exactly the piece's length is one piece, whatever the rounding.)
+  constexpr double kRounding = 1e-9;
+  const double pieces =
+      std::max({1.0, std::ceil(std::hypot(m.x, m.y) / g.noise_step_linear - kRounding),
+                std::ceil(dt / g.noise_step_angular - kRounding)});
   return per_step / std::sqrt(pieces);
 }
 
@@ -314,7 +323,7 @@ void GmappingMapper::draw(ScanMap& map, const Node& node) const {
 }
 
 ScanMap GmappingMapper::render() const {
-  ScanMap map(config_.map);
+  ScanMap map(drawn_map_config());
   if (particles_.empty()) return map;
   for (const Node* node : lineage(best())) draw(map, *node);
   return map;
@@ -326,7 +335,7 @@ void GmappingMapper::draw_live() {
   const bool extends = drawn_ && static_cast<size_t>(drawn_->update) < nodes.size() &&
                        nodes[static_cast<size_t>(drawn_->update)] == drawn_.get();
   if (!extends) {
-    live_map_.emplace(config_.map);
+    live_map_.emplace(drawn_map_config());
     for (const Node* node : nodes) draw(*live_map_, *node);
   } else {
     for (size_t k = static_cast<size_t>(drawn_->update) + 1; k < nodes.size(); ++k)

@@ -84,6 +84,7 @@ class GmappingMapper {
   // The particle's trajectory nodes, one per update, oldest first.
   std::vector<const Node*> lineage(size_t particle) const;
   void draw(ScanMap& map, const Node& node) const;
+  MapConfig drawn_map_config() const;
   void draw_live();
   ScanUpdate scan_update(const LaserScan& scan, const Pose2& prior, bool updated) const;
   // Runs f(i) for every particle on the configured threads.

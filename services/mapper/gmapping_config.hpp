@@ -55,6 +55,10 @@ struct GmappingConfig {
   double proposal_window_xy = 0.1;     // m
   double proposal_window_theta = 0.1;  // rad
   int threads = 0;                     // particles matched in parallel; 0 = every core
+  // The published and saved map draws the best particle's update scans, one a metre rather
+  // than ten a second: a cell is an obstacle after this many of them hit it (map.obstacle_hits
+  // for the other methods).
+  int obstacle_hits = 1;
   template <class V>
   void visit(V& v) {
     v("particles", particles, config::in_range(1, 10000));
@@ -83,6 +87,7 @@ struct GmappingConfig {
     v("proposal_window_xy", proposal_window_xy, config::in_range(0.0, 10.0));
     v("proposal_window_theta", proposal_window_theta, config::in_range(0.0, 3.2));
     v("threads", threads, config::in_range(0, 256));
+    v("obstacle_hits", obstacle_hits, config::in_range(1, 60000));
   }
 };
 

@@ -146,6 +146,34 @@ TEST(Gmapping, DrawsItsParticlesApartAndResamplingBringsThemTogether) {
   EXPECT_GT(diverse_after_update, 100) << "the motion model draws the particles apart";
 }
 
+// 2 m straight ahead in 2 scans or in 40: the particles spread about as far (GMapping's own
+// per-scan draws would spread the 2-scan run sqrt(20) times wider).
+TEST(Gmapping, TheMotionNoiseDoesNotDependOnTheScanRate) {
+  const auto world = test_room();
+  const auto spread_after = [&](int scans) {
+    MapperConfig c = filter_config(400);
+    c.gmapping.linear_update = 100.0;  // only the motion model acts
+    c.gmapping.angular_update = 100.0;
+    GmappingMapper filter(c);
+    for (int i = 0; i <= scans; ++i) {
+      const double x = -1.0 + 2.0 * i / scans;
+      const int64_t t = i * 100'000;
+      filter.on_odometry(t, Pose2(x, 0.0, 0.0));
+      LaserScan scan = scan_of(world, Pose2(x, 0.0, 0.0));
+      scan.utime = t;
+      filter.on_scan(scan);
+    }
+    double mean = 0.0, var = 0.0;
+    const auto poses = filter.particle_poses();
+    for (const auto& p : poses) mean += p.theta / poses.size();
+    for (const auto& p : poses) var += (p.theta - mean) * (p.theta - mean) / poses.size();
+    return std::sqrt(var);
+  };
+  const double coarse = spread_after(2), fine = spread_after(40);
+  EXPECT_GT(fine, 0.0);
+  EXPECT_NEAR(coarse / fine, 1.0, 0.25);
+}
+
 TEST(Gmapping, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
   const auto world = testing::ring_world();
   const auto truth = testing::ring_path();

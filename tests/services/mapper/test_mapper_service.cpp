@@ -1,12 +1,13 @@
-// slamnav-mapper as a process fed by the simulator over LCM, with either method: its pose
+// slamnav-mapper as a process fed by the simulator over LCM, with each method: its pose
 // follows the truth, it publishes both maps, saves on SIGTERM, and a restarted mapper resumes
-// from the saved map.
+// from the saved map (gmapping refuses to: a saved map holds no particles).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "child_process.hpp"
 #include "service_under_sim.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/grid_message.hpp"
@@ -99,7 +100,7 @@ void MapperService::expect_follows_the_truth_publishes_maps_and_resumes(const st
   EXPECT_NEAR(last.x, truth.x, 0.05);
   EXPECT_NEAR(last.y, truth.y, 0.05);
   EXPECT_EQ(last.status, int8_t{slamnav::pose_estimate_t::STATUS_OK});
-  EXPECT_EQ(last.source, method == "graph" ? "graph" : "icp");
+  EXPECT_EQ(last.source, method == "icp" ? "icp" : method);
   ASSERT_TRUE(first.status) << "no SERVICE_STATUS from the mapper";
   EXPECT_EQ(first.status->state, int8_t{slamnav::service_status_t::STATE_OK});
   EXPECT_NE(first.status->detail.find("scans_matched="), std::string::npos) << first.status->detail;
@@ -112,6 +113,7 @@ void MapperService::expect_follows_the_truth_publishes_maps_and_resumes(const st
       << "inflated by 30 cm";
   ASSERT_TRUE(std::filesystem::exists(dir_ / "map" / "map.cells")) << "saved at SIGTERM";
   ASSERT_TRUE(std::filesystem::exists(dir_ / "map" / "visual.png"));
+  if (method == "gmapping") return;  // cannot resume: its own test
 
   // A restarted mapper starts from the saved map: its first map already holds the first run's.
   const Observed second = run(url, method);
@@ -130,6 +132,27 @@ TEST_F(MapperService, GraphFollowsTheTruthPublishesMapsAndResumesAfterARestart) 
   expect_follows_the_truth_publishes_maps_and_resumes("graph", first);
   ASSERT_TRUE(first.status);
   EXPECT_NE(first.status->detail.find("submaps="), std::string::npos) << first.status->detail;
+}
+
+// GMapping saves what icp and graph save, but a map folder holds no particles: a restart with
+// resume on refuses to start rather than overwrite the saved map.
+TEST_F(MapperService, GmappingFollowsTheTruthPublishesMapsAndKeepsItsSavedMap) {
+  Observed first;
+  expect_follows_the_truth_publishes_maps_and_resumes("gmapping", first);
+  ASSERT_TRUE(first.status);
+  EXPECT_NE(first.status->detail.find("filter_updates="), std::string::npos)
+      << first.status->detail;
+  const auto saved = std::filesystem::last_write_time(dir_ / "map" / "map.cells");
+  slamnav::testing::ChildProcess again(
+      {SLAMNAV_BIN_DIR "/slamnav-mapper", "--config", (dir_ / "mapper.yaml").string(), "--map-dir",
+       (dir_ / "map").string(), "--lcm-url", slamnav::testing::loopback_lcm_url()},
+      true);
+  const std::string output = again.read_output_until("cannot resume", 10000);
+  EXPECT_NE(again.wait(), 0);
+  EXPECT_NE(output.find("gmapping cannot resume the map saved in " + (dir_ / "map").string()),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(std::filesystem::last_write_time(dir_ / "map" / "map.cells"), saved);
 }
 
 }  // namespace
