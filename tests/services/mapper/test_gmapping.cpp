@@ -174,6 +174,31 @@ TEST(Gmapping, TheMotionNoiseDoesNotDependOnTheScanRate) {
   EXPECT_NEAR(coarse / fine, 1.0, 0.25);
 }
 
+// NaN, infinite and max-range readings are no beams: a scan of nothing but those is an update
+// with nothing to match (poor, the particles stay at their draws), never a NaN pose.
+TEST(Gmapping, BeamsWithNoReturnAreLeftOut) {
+  const auto world = test_room();
+  GmappingMapper filter(filter_config(10));
+  for (int i = 0; i < 30; ++i) {
+    const double x = -1.0 + 0.1 * i;
+    const int64_t t = i * 100'000;
+    filter.on_odometry(t, Pose2(x, 0.0, 0.0));
+    LaserScan scan = scan_of(world, Pose2(x, 0.0, 0.0));
+    scan.utime = t;
+    scan.range_max = 8.0f;
+    for (size_t k = 0; k < scan.size(); ++k) {
+      if (i >= 20) scan.ranges[k] = k % 2 ? NAN : INFINITY;  // nothing comes back
+      else if (k % 3 == 0) scan.ranges[k] = NAN;
+      else if (k % 3 == 1) scan.ranges[k] = 8.0f;
+    }
+    const ScanUpdate u = filter.on_scan(scan);
+    EXPECT_TRUE(std::isfinite(u.pose.x) && std::isfinite(u.pose.y) && std::isfinite(u.pose.theta));
+    if (i < 20) EXPECT_NEAR(u.pose.x, x + 1.0, 0.05) << "scan " << i;  // the map starts at 0
+  }
+  EXPECT_GT(filter.counts().poor, 0);
+  EXPECT_GT(filter.filter_counts().matches_refused, 0);
+}
+
 TEST(Gmapping, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
   const auto world = testing::ring_world();
   const auto truth = testing::ring_path();
