@@ -125,3 +125,14 @@ mapper:
   odometry_min_dt: 0.2
   stall_aware_prior: true
   initial_pose: []
+  lost_after: 5
+  update_map: true
+  deskew: true
+  range_min: 0.15
+  range_max: 25
+  odometry_buffer: 5
+  max_odometry_speed: 5
+  max_odometry_turn_rate: 10
+  odometry_min_dt: 0.2
+  stall_aware_prior: true
+  initial_pose: []

@@ -227,7 +227,7 @@ void GmappingMapper::update(const RangeScan& scan, const Pose2& motion) {
   std::vector<Climb> climbs(n);
   std::vector<Proposal> proposals(n);
   for_each_particle([&](size_t i) {
-    climbs[i] = hill_climb(particles_[i].map, sampled[i], scan, config_.gmapping);
+    climbs[i] = climb_with_recovery(particles_[i].map, sampled[i], scan, config_.gmapping);
     proposals[i] =
         improved_proposal(climbs[i], from[i], predicted[i], density_sigma, config_.gmapping);
   });

@@ -55,6 +55,18 @@ struct GmappingConfig {
   double proposal_window_xy = 0.1;     // m
   double proposal_window_theta = 0.1;  // rad
   int threads = 0;                     // particles matched in parallel; 0 = every core
+  // Beyond GMapping, off by default: a particle whose climb ends with fewer than recovery_share
+  // of its beams on the map (odometry that turned further than its draws reach) searches a grid
+  // of starts this wide around its draw, every recovery_beam_step-th beam, and climbs again from
+  // the best. It mends exp2's map (odometry off by up to 0.26 rad per half metre) but made aces
+  // and edmonton worse (docs/mapper.md).
+  bool recovery = false;
+  double recovery_share = 0.5;
+  double recovery_window_xy = 0.3;     // m, half-width
+  double recovery_window_theta = 0.3;  // rad, half-width
+  double recovery_step_xy = 0.1;       // m
+  double recovery_step_theta = 0.05;   // rad
+  int recovery_beam_step = 4;
   // The published and saved map draws the best particle's update scans, one a metre rather
   // than ten a second: a cell is an obstacle after this many of them hit it (map.obstacle_hits
   // for the other methods).
@@ -87,6 +99,13 @@ struct GmappingConfig {
     v("proposal_window_xy", proposal_window_xy, config::in_range(0.0, 10.0));
     v("proposal_window_theta", proposal_window_theta, config::in_range(0.0, 3.2));
     v("threads", threads, config::in_range(0, 256));
+    v("recovery", recovery);
+    v("recovery_share", recovery_share, config::in_range(0.0, 1.0));
+    v("recovery_window_xy", recovery_window_xy, config::in_range(0.0, 10.0));
+    v("recovery_window_theta", recovery_window_theta, config::in_range(0.0, 3.2));
+    v("recovery_step_xy", recovery_step_xy, config::in_range(0.001, 10.0));
+    v("recovery_step_theta", recovery_step_theta, config::in_range(0.001, 3.2));
+    v("recovery_beam_step", recovery_beam_step, config::in_range(1, 1000));
     v("obstacle_hits", obstacle_hits, config::in_range(1, 60000));
   }
 };

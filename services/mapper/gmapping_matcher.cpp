@@ -113,6 +113,46 @@ Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& sca
   return climb;
 }
 
+namespace {
+
+// The start of the recovery grid whose beams (every recovery_beam_step-th) score best.
+Pose2 best_start(const PatchGrid& grid, const Pose2& around, const RangeScan& scan,
+                 const GmappingConfig& config) {
+  RangeScan sparse = scan;
+  sparse.scored.clear();
+  for (size_t k = 0; k < scan.scored.size(); k += static_cast<size_t>(config.recovery_beam_step))
+    sparse.scored.push_back(scan.scored[k]);
+  const int nxy = static_cast<int>(config.recovery_window_xy / config.recovery_step_xy);
+  const int nt = static_cast<int>(config.recovery_window_theta / config.recovery_step_theta);
+  Pose2 best = around;
+  double best_score = -1.0;
+  for (int t = -nt; t <= nt; ++t) {
+    for (int j = -nxy; j <= nxy; ++j) {
+      for (int i = -nxy; i <= nxy; ++i) {
+        const Pose2 p(around.x + i * config.recovery_step_xy,
+                      around.y + j * config.recovery_step_xy,
+                      around.theta + t * config.recovery_step_theta);
+        const double score = fit_beams(grid, p, sparse, config).score;
+        if (score > best_score) {
+          best_score = score;
+          best = p;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Climb climb_with_recovery(const PatchGrid& grid, const Pose2& start, const RangeScan& scan,
+                          const GmappingConfig& config) {
+  Climb climb = hill_climb(grid, start, scan, config);
+  if (!config.recovery || climb.fit.hits >= config.recovery_share * climb.fit.beams) return climb;
+  Climb again = hill_climb(grid, best_start(grid, start, scan, config), scan, config);
+  return again.fit.score > climb.fit.score ? again : climb;
+}
+
 Proposal improved_proposal(const Climb& climb, const Pose2& from, const Pose2& predicted,
                            const Eigen::Vector3d& motion_sigma, const GmappingConfig& config) {
   const Pose2& best = climb.pose;

@@ -48,6 +48,12 @@ struct Climb {
 Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& scan,
                  const GmappingConfig& config);
 
+// The hill climb from `start`; when it ends with fewer than recovery_share of its beams on the
+// map, also from the best of a grid of starts around it (the recovery window), keeping the
+// better climb.
+Climb climb_with_recovery(const PatchGrid& grid, const Pose2& start, const RangeScan& scan,
+                          const GmappingConfig& config);
+
 // The improved proposal: the Gaussian of the tried poses within the proposal window of the best,
 // each weighed by its observation likelihood times the motion model's density there.
 struct Proposal {

@@ -77,6 +77,25 @@ TEST(GmappingMatcher, HillClimbFindsThePoseTheScanWasTakenAt) {
   }
 }
 
+// In the ring's corridor, where beams reach 10 m: a turn 0.28 rad further than the draw
+// throws every far beam off the map.
+TEST(GmappingMatcher, TheRecoverySearchFindsAPoseBeyondTheClimbsReach) {
+  GmappingConfig g;
+  const auto world = testing::ring_world();
+  PatchGrid grid(0.05);
+  const Pose2 truth(-3.0, -5.0, 0.1);
+  register_scan(grid, truth, range_scan_at(world, truth, g));
+  const RangeScan scan = range_scan_at(world, truth, g);
+  const Pose2 start(truth.x + 0.25, truth.y - 0.25, truth.theta + 0.28);
+  const Climb plain = hill_climb(grid, start, scan, g);
+  ASSERT_GT(std::abs(plain.pose.theta - truth.theta), 0.05) << "within the climb's own reach";
+  g.recovery = true;
+  const Climb recovered = climb_with_recovery(grid, start, scan, g);
+  EXPECT_NEAR(recovered.pose.x, truth.x, 0.02);
+  EXPECT_NEAR(recovered.pose.y, truth.y, 0.02);
+  EXPECT_NEAR(recovered.pose.theta, truth.theta, 0.01);
+}
+
 TEST(GmappingMatcher, TheProposalIsTheGaussianOfTheTriedPosesAroundTheBest) {
   GmappingConfig g;
   Climb climb;
@@ -187,9 +206,12 @@ TEST(Gmapping, BeamsWithNoReturnAreLeftOut) {
     scan.utime = t;
     scan.range_max = 8.0f;
     for (size_t k = 0; k < scan.size(); ++k) {
-      if (i >= 20) scan.ranges[k] = k % 2 ? NAN : INFINITY;  // nothing comes back
-      else if (k % 3 == 0) scan.ranges[k] = NAN;
-      else if (k % 3 == 1) scan.ranges[k] = 8.0f;
+      if (i >= 20)
+        scan.ranges[k] = k % 2 ? NAN : INFINITY;  // nothing comes back
+      else if (k % 3 == 0)
+        scan.ranges[k] = NAN;
+      else if (k % 3 == 1)
+        scan.ranges[k] = 8.0f;
     }
     const ScanUpdate u = filter.on_scan(scan);
     EXPECT_TRUE(std::isfinite(u.pose.x) && std::isfinite(u.pose.y) && std::isfinite(u.pose.theta));
