@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <utility>
 
 #include "gmapping.hpp"
 #include "scan_fixtures.hpp"
@@ -148,7 +150,7 @@ TEST(Gmapping, DrawsItsParticlesApartAndResamplingBringsThemTogether) {
     return worst;
   };
   long resamples = 0;
-  int diverse_after_update = 0, uniform_after_resample = 0;
+  int diverse_after_update = 0, uniform_after_resample = 0, fewer_after_resample = 0;
   for (size_t i = 0; i < 120; ++i) {
     testing::drive(filter, world, truth, odometry, i, i + 1);
     if (filter.filter_counts().resamples > resamples) {
@@ -157,11 +159,18 @@ TEST(Gmapping, DrawsItsParticlesApartAndResamplingBringsThemTogether) {
       const bool uniform =
           std::all_of(w.begin(), w.end(), [&](double v) { return std::abs(v - 1.0 / 30) < 1e-12; });
       uniform_after_resample += uniform;
+      // A resample copies the likely particles over the unlikely: fewer distinct poses, until
+      // the next draws move the copies apart.
+      const auto poses = filter.particle_poses();
+      std::set<std::pair<double, double>> distinct;
+      for (const auto& p : poses) distinct.insert({p.x, p.theta});
+      if (distinct.size() < poses.size()) ++fewer_after_resample;
     }
     if (i > 0 && spread() > 1e-4) ++diverse_after_update;
   }
   EXPECT_GT(resamples, 0);
   EXPECT_EQ(uniform_after_resample, resamples) << "a resample leaves equal weights";
+  EXPECT_EQ(fewer_after_resample, resamples) << "a resample leaves copies";
   EXPECT_GT(diverse_after_update, 100) << "the motion model draws the particles apart";
 }
 
@@ -206,16 +215,19 @@ TEST(Gmapping, BeamsWithNoReturnAreLeftOut) {
     scan.utime = t;
     scan.range_max = 8.0f;
     for (size_t k = 0; k < scan.size(); ++k) {
-      if (i >= 20)
+      if (i >= 20) {
         scan.ranges[k] = k % 2 ? NAN : INFINITY;  // nothing comes back
-      else if (k % 3 == 0)
+      } else if (k % 3 == 0) {
         scan.ranges[k] = NAN;
-      else if (k % 3 == 1)
+      } else if (k % 3 == 1) {
         scan.ranges[k] = 8.0f;
+      }
     }
     const ScanUpdate u = filter.on_scan(scan);
     EXPECT_TRUE(std::isfinite(u.pose.x) && std::isfinite(u.pose.y) && std::isfinite(u.pose.theta));
-    if (i < 20) EXPECT_NEAR(u.pose.x, x + 1.0, 0.05) << "scan " << i;  // the map starts at 0
+    if (i < 20) {
+      EXPECT_NEAR(u.pose.x, x + 1.0, 0.05) << "scan " << i;  // the map starts at 0
+    }
   }
   EXPECT_GT(filter.counts().poor, 0);
   EXPECT_GT(filter.filter_counts().matches_refused, 0);
