@@ -1,6 +1,7 @@
 #include "slamnav/common/config.hpp"
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace slamnav::config {
@@ -37,8 +38,18 @@ void Loader::fail(const YAML::Node& where, const std::string& key,
 }
 
 void Loader::finish() const {
+  std::map<std::string, int> seen;  // key -> its first line
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>();
+    // YAML takes the first of two equal keys: the second, often the edit meant to count, would
+    // be dropped without a word.
+    const auto first = seen.find(key);
+    if (first != seen.end()) {
+      throw ConfigError(detail::mark_prefix(file_, entry.first) + ": key '" + full_key(key) +
+                        "' given twice (first at line " + std::to_string(first->second) +
+                        "): remove one");
+    }
+    seen.emplace(key, entry.first.Mark().line + 1);
     if (used_.count(key)) continue;
     std::string known;
     for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;

@@ -72,6 +72,15 @@ TEST(Config, UnknownKeyNamesFileLineAndFullKey) {
   EXPECT_NE(e.find("max_iterations"), std::string::npos) << "lists the known keys: " << e;
 }
 
+TEST(Config, AKeyGivenTwiceIsRefusedWithBothLines) {
+  const std::string e =
+      error_of("resolution: 0.05\nicp:\n  max_iterations: 5\n  max_iterations: 9\n");
+  EXPECT_NE(e.find("mapper.yaml:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'icp.max_iterations' given twice (first at line 3)"), std::string::npos)
+      << e;
+  EXPECT_NE(error_of("matcher: icp\nmatcher: icp-pcl\n").find("given twice"), std::string::npos);
+}
+
 TEST(Config, FailedCheckNamesKeyReasonAndValue) {
   const std::string e = error_of("\nicp:\n  max_distance: -1\n");
   EXPECT_NE(e.find("mapper.yaml:3"), std::string::npos) << e;
