@@ -1,5 +1,7 @@
 // slamnav-planner: MAP_PATHING + POSE_ESTIMATE + NAVIGATION_COMMAND -> PATH and
 // NAVIGATION_STATUS. Owns the navigation stages (docs/planner.md).
+#include <stdexcept>
+
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
@@ -79,19 +81,30 @@ class PlannerService {
     if (navigator_.status().stage != before) publish_status();
   }
 
+  // A command that cannot be carried out is reported (naming the channel) and leaves the task
+  // in hand as it was.
   void on_command(const slamnav::navigation_command_t& c) {
-    using C = slamnav::navigation_command_t;
     const int64_t t = last_utime_ != 0 ? last_utime_ : c.utime;
+    try {
+      apply(c, t);
+    } catch (const std::invalid_argument& e) {
+      node_.report_error(fmt::format("NAVIGATION_COMMAND: {}: ignored", e.what()));
+      return;
+    }
+    publish_status();
+  }
+
+  void apply(const slamnav::navigation_command_t& c, int64_t t) {
+    using C = slamnav::navigation_command_t;
     switch (c.command) {
       case C::COMMAND_STOP:
         navigator_.stop(t);
         break;
       case C::COMMAND_EXPLORE:
         if (!c.strategy.empty() && !slamnav::planner::exploration_strategies().count(c.strategy)) {
-          node_.report_error(
-              fmt::format("NAVIGATION_COMMAND: unknown exploration strategy '{}' ({})", c.strategy,
+          throw std::invalid_argument(
+              fmt::format("unknown exploration strategy '{}' ({})", c.strategy,
                           slamnav::config::join(slamnav::planner::exploration_strategy_names())));
-          return;
         }
         navigator_.explore(t, c.strategy);
         break;
@@ -107,10 +120,8 @@ class PlannerService {
         break;
       }
       default:
-        node_.report_error(fmt::format("NAVIGATION_COMMAND: unknown command {}", c.command));
-        return;
+        throw std::invalid_argument(fmt::format("unknown command {}", c.command));
     }
-    publish_status();
   }
 
   void publish_path(int64_t utime, const slamnav::planner::PlannedPath& p) {

@@ -1,8 +1,10 @@
 #include "navigator.hpp"
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "frontiers.hpp"
 #include "slamnav/common/process_stats.hpp"
@@ -87,12 +89,23 @@ void Navigator::explore(int64_t utime, const std::string& strategy) {
   excluded_goals_.clear();
   viewpoint_.reset();
 }
+namespace {
+void require_finite(const std::vector<Eigen::Vector2d>& points, const char* what) {
+  for (const auto& p : points) {
+    if (!p.allFinite())
+      throw std::invalid_argument(fmt::format("{} ({}, {}) is not finite", what, p.x(), p.y()));
+  }
+}
+}  // namespace
+
 void Navigator::go_to(int64_t utime, const Eigen::Vector2d& goal) {
+  require_finite({goal}, "goal");
   begin(Stage::kDriving, utime, "driving to the goal");
   waypoints_ = {goal};
   next_waypoint_ = 0;
 }
 void Navigator::follow(int64_t utime, const std::vector<Eigen::Vector2d>& waypoints) {
+  require_finite(waypoints, "waypoint");
   begin(Stage::kFollowing, utime, "following " + std::to_string(waypoints.size()) + " waypoints");
   waypoints_ = waypoints;
   next_waypoint_ = 0;

@@ -49,6 +49,8 @@ class Navigator {
 
   // `strategy`: "frontier" or "outside"; empty keeps NavigatorConfig::exploration.
   void explore(int64_t utime, const std::string& strategy = "");
+  // Throw std::invalid_argument for a goal or waypoint that is not finite (the task in hand
+  // goes on).
   void go_to(int64_t utime, const Eigen::Vector2d& goal);
   void follow(int64_t utime, const std::vector<Eigen::Vector2d>& waypoints);
   void stop(int64_t utime);

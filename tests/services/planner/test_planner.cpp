@@ -374,6 +374,20 @@ TEST_F(NavigatorDownACorridor, AStopClearsThePathAndAnUnreachableGoalFailsIt) {
   EXPECT_FALSE(failed->cleared);
 }
 
+TEST(Navigator, AGoalOrWaypointThatIsNotFiniteIsRefusedAndTheTaskGoesOn) {
+  PlannerConfig pc;
+  NavigatorConfig nc;
+  Navigator nav(pc, nc);
+  nav.on_map(empty_map(200, 40));
+  nav.go_to(0, {9.5, 1.0});
+  EXPECT_THROW(nav.go_to(1, {NAN, 1.0}), std::invalid_argument);
+  EXPECT_THROW(nav.follow(2, {{1.0, 1.0}, {INFINITY, 0.0}}), std::invalid_argument);
+  EXPECT_EQ(nav.status().stage, Stage::kDriving);
+  const auto path = nav.on_pose(100'000, Pose2(0.5, 1.0, 0.0));
+  ASSERT_TRUE(path && path->found);
+  EXPECT_NEAR(path->goal.x(), 9.5, 1e-9) << "still driving to the first goal";
+}
+
 TEST(Navigator, ACommandBeforeTheFirstMapPlansOnThePoseAfterIt) {
   PlannerConfig pc;
   NavigatorConfig nc;
