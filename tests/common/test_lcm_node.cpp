@@ -119,6 +119,7 @@ TEST(LcmNode, HandlerExceptionsAreReportedAndTheLoopGoesOn) {
   node.publish("CMD", cmd);
   node.publish("CMD", cmd);
   ASSERT_TRUE(spin_until(node, [&] { return calls == 2; }));
+  EXPECT_EQ(node.last_error(), "handling CMD (velocity_command_t) failed: boom");
 }
 
 TEST(LcmNode, BadUrlGivesAClearError) {

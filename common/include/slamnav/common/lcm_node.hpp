@@ -35,15 +35,20 @@ class LcmNode {
 
   template <class Msg>
   void subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
-    add_raw_subscription(
-        channel, [this, channel, handler = std::move(handler)](const lcm::ReceiveBuffer* rbuf) {
-          Msg msg;
-          if (!decode_exact(rbuf->data, rbuf->data_size, msg)) {
-            report_decode_error(channel, Msg::getTypeName(), rbuf->data_size);
-            return;
-          }
-          handler(msg);
-        });
+    add_raw_subscription(channel, [this, channel,
+                                   handler = std::move(handler)](const lcm::ReceiveBuffer* rbuf) {
+      Msg msg;
+      if (!decode_exact(rbuf->data, rbuf->data_size, msg)) {
+        report_decode_error(channel, Msg::getTypeName(), rbuf->data_size);
+        return;
+      }
+      // Which channel's message failed is what a user needs to find the sender.
+      try {
+        handler(msg);
+      } catch (const std::exception& e) {
+        report_error("handling " + channel + " (" + Msg::getTypeName() + ") failed: " + e.what());
+      }
+    });
   }
 
   // Member-function handler: node.subscribe("LIDAR_SCAN", this, &Mapper::on_scan).
@@ -70,6 +75,7 @@ class LcmNode {
   void set_detail(std::string detail) { detail_ = std::move(detail); }
   // Logs, counts and keeps the error for service_status_t.last_error.
   void report_error(const std::string& message);
+  const std::string& last_error() const { return last_error_; }
 
   // Handles messages and timers until request_stop() or SIGINT/SIGTERM; returns 0.
   int run();
