@@ -140,9 +140,9 @@ int main(int argc, char** argv) {
     if (distances_cmd->parsed()) {
       const auto errors = map_accuracy(slamnav::load_map(map_path), read_spans(spans_path));
       nlohmann::json j = nlohmann::json::array();
-      double worst = 0.0;
+      size_t measured = 0;
       for (const auto& e : errors) {
-        if (e.measured) worst = std::max(worst, std::abs(e.error()));
+        measured += e.measured ? 1 : 0;
         if (json) {
           j.push_back({{"name", e.name},
                        {"truth_m", e.truth},
@@ -155,10 +155,10 @@ int main(int argc, char** argv) {
           std::printf("%-20s truth %.3f m  map: no wall found\n", e.name.c_str(), e.truth);
         }
       }
-      if (json)
-        std::printf("%s\n", j.dump(2).c_str());
-      else
-        std::printf("largest error: %.3f m\n", worst);
+      if (json) std::printf("%s\n", j.dump(2).c_str());
+      const double worst = largest_span_error(errors);  // throws when no span was measured
+      warn_if_few(measured, errors.size(), "spans");
+      if (!json) std::printf("largest error: %.3f m (of %zu spans)\n", worst, measured);
     } else if (rel->parsed()) {
       print_relations(relations_error(read_trajectory(trajectory), read_relations(relations)),
                       json);

@@ -106,4 +106,18 @@ void write_spans(const std::string& path, const std::vector<FeatureSpan>& spans)
   if (!out) throw ReadError(path + ": cannot write");
 }
 
+double largest_span_error(const std::vector<SpanError>& errors) {
+  std::optional<double> worst;
+  for (const auto& e : errors) {
+    if (e.measured) worst = std::max(worst.value_or(0.0), std::abs(e.error()));
+  }
+  if (!worst) {
+    throw std::invalid_argument(errors.empty()
+                                    ? std::string("no spans to measure")
+                                    : "none of the " + std::to_string(errors.size()) +
+                                          " spans found both walls in the map: no error to report");
+  }
+  return *worst;
+}
+
 }  // namespace slamnav::eval

@@ -31,6 +31,9 @@ struct SpanError {
   double error() const { return measured ? *measured - truth : 0.0; }
 };
 std::vector<SpanError> map_accuracy(const OccupancyMap& map, const std::vector<FeatureSpan>& spans);
+// The largest |error| over the spans that found both walls. Throws std::invalid_argument when
+// none did (or there are none): a map error over nothing is not a zero.
+double largest_span_error(const std::vector<SpanError>& errors);
 
 // The area the map knows to be free (m²): free cells times the cell area. Exploration runs in
 // worlds of different sizes compare by it (time per explored area).

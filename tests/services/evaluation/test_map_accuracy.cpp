@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "map_accuracy.hpp"
 
@@ -45,6 +46,15 @@ TEST(MapAccuracy, NoWallMeansNoMeasurement) {
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NEAR(errors[0].error(), 0.0, 0.05);
   EXPECT_FALSE(errors[1].measured);
+}
+
+TEST(MapAccuracy, TheLargestErrorIsOverMeasuredSpansAndNothingMeasuredIsAnError) {
+  const auto errors = eval::map_accuracy(
+      room(), {{"width", {1.0, 1.0}, 0.0, 3.9}, {"outside", {-0.5, 1.0}, 0.0, 1.0}});
+  EXPECT_NEAR(eval::largest_span_error(errors), 0.1, 0.05);
+  const auto none = eval::map_accuracy(room(), {{"outside", {-0.5, 1.0}, 0.0, 1.0}});
+  EXPECT_THROW(eval::largest_span_error(none), std::invalid_argument);
+  EXPECT_THROW(eval::largest_span_error({}), std::invalid_argument);
 }
 
 TEST(MapAccuracy, FreeAreaCountsOnlyFreeCells) {
