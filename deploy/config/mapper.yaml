@@ -113,18 +113,14 @@ mapper:
     proposal_window_xy: 0.1
     proposal_window_theta: 0.1
     threads: 0
+    recovery: false
+    recovery_share: 0.5
+    recovery_window_xy: 0.3
+    recovery_window_theta: 0.3
+    recovery_step_xy: 0.1
+    recovery_step_theta: 0.05
+    recovery_beam_step: 4
     obstacle_hits: 1
-  lost_after: 5
-  update_map: true
-  deskew: true
-  range_min: 0.15
-  range_max: 25
-  odometry_buffer: 5
-  max_odometry_speed: 5
-  max_odometry_turn_rate: 10
-  odometry_min_dt: 0.2
-  stall_aware_prior: true
-  initial_pose: []
   lost_after: 5
   update_map: true
   deskew: true
