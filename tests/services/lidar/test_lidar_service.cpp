@@ -71,5 +71,8 @@ TEST(LidarService, PublishesScansAndSurvivesAnUnplug) {
 
   const uint64_t stops = emulator.stop_requests();
   EXPECT_EQ(lidar.stop(SIGTERM), 0);
-  EXPECT_GT(emulator.stop_requests(), stops) << "the driver stops the scan on shutdown";
+  // The emulator reads the STOP on its own thread, which a busy machine may not have run yet.
+  EXPECT_TRUE(spin_until(
+      node, [&] { return emulator.stop_requests() > stops; }, 5.0))
+      << "the driver stops the scan on shutdown";
 }
