@@ -85,11 +85,6 @@ void GmappingMapper::for_each_particle(const F& f) {
 
 ScanUpdate GmappingMapper::on_scan(const LaserScan& scan) {
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
-  auto drawn = std::make_shared<DrawnScan>();
-  drawn->sensor = scan.sensor_pose.translation();
-  drawn->points = scan_points(scan, odometry_, config_);
-  const RangeScan range =
-      make_range_scan(drawn->sensor, drawn->points, config_.map.resolution, config_.gmapping);
   Pose2 step;
   if (odometry && last_odometry_) {
     step = between(*last_odometry_, *odometry);
@@ -119,6 +114,12 @@ ScanUpdate GmappingMapper::on_scan(const LaserScan& scan) {
   const bool due = first || !odometry || linear_ >= config_.gmapping.linear_update ||
                    angular_ >= config_.gmapping.angular_update;
   if (due) {
+    // Only updates use the scan's points: scans between them are placed by odometry alone.
+    auto drawn = std::make_shared<DrawnScan>();
+    drawn->sensor = scan.sensor_pose.translation();
+    drawn->points = scan_points(scan, odometry_, config_);
+    const RangeScan range =
+        make_range_scan(drawn->sensor, drawn->points, config_.map.resolution, config_.gmapping);
     update_scans_.push_back(std::move(drawn));
     if (first) {
       start(range);
