@@ -41,4 +41,76 @@ LaserScan from_message(const laser_scan_t& msg) {
   return scan;
 }
 
+pose_estimate_t to_message(const PoseEstimate& estimate) {
+  pose_estimate_t msg{};
+  msg.utime = estimate.utime;
+  msg.x = estimate.pose.x;
+  msg.y = estimate.pose.y;
+  msg.theta = wrap_angle(estimate.pose.theta);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) msg.covariance[r * 3 + c] = estimate.covariance(r, c);
+  }
+  msg.source = estimate.source;
+  msg.status = estimate.status;
+  msg.match_quality = estimate.match_quality;
+  return msg;
+}
+
+PoseEstimate from_message(const pose_estimate_t& msg) {
+  PoseEstimate estimate;
+  estimate.utime = msg.utime;
+  estimate.pose = {msg.x, msg.y, msg.theta};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) estimate.covariance(r, c) = msg.covariance[r * 3 + c];
+  }
+  estimate.source = msg.source;
+  estimate.status = msg.status;
+  estimate.match_quality = msg.match_quality;
+  return estimate;
+}
+
+namespace {
+
+void pack(const std::vector<Eigen::Vector2d>& points, std::vector<double>& xs,
+          std::vector<double>& ys, int32_t& count) {
+  xs.clear();
+  ys.clear();
+  for (const auto& p : points) {
+    xs.push_back(p.x());
+    ys.push_back(p.y());
+  }
+  count = static_cast<int32_t>(points.size());
+}
+
+std::vector<Eigen::Vector2d> unpack(const std::vector<double>& xs, const std::vector<double>& ys,
+                                    int32_t count, const char* what) {
+  if (count < 0 || xs.size() != static_cast<size_t>(count) ||
+      ys.size() != static_cast<size_t>(count)) {
+    throw std::invalid_argument(std::string(what) + ": count " + std::to_string(count) +
+                                " disagrees with the arrays");
+  }
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(xs.size());
+  for (size_t i = 0; i < xs.size(); ++i) points.emplace_back(xs[i], ys[i]);
+  return points;
+}
+
+}  // namespace
+
+void set_points(path_t& msg, const std::vector<Eigen::Vector2d>& points) {
+  pack(points, msg.x, msg.y, msg.npoints);
+}
+
+std::vector<Eigen::Vector2d> points_of(const path_t& msg) {
+  return unpack(msg.x, msg.y, msg.npoints, "path_t");
+}
+
+void set_waypoints(navigation_command_t& msg, const std::vector<Eigen::Vector2d>& waypoints) {
+  pack(waypoints, msg.waypoints_x, msg.waypoints_y, msg.nwaypoints);
+}
+
+std::vector<Eigen::Vector2d> waypoints_of(const navigation_command_t& msg) {
+  return unpack(msg.waypoints_x, msg.waypoints_y, msg.nwaypoints, "navigation_command_t");
+}
+
 }  // namespace slamnav

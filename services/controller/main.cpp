@@ -8,6 +8,7 @@
 #include "mpc_controller.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/grid_message.hpp"
+#include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/pose_extrapolator.hpp"
 #include "slamnav/common/process_stats.hpp"
@@ -29,12 +30,9 @@ class ControllerService {
   ControllerService(const ControllerConfig& config, slamnav::LcmNode& node)
       : mpc_(config), node_(node) {
     node_.subscribe<slamnav::path_t>(slamnav::channels::kPath, [this](const slamnav::path_t& p) {
-      std::vector<Eigen::Vector2d> points;
-      if (p.status == slamnav::path_t::STATUS_OK) {
-        for (int i = 0; i < p.npoints; ++i)
-          points.emplace_back(p.x[static_cast<size_t>(i)], p.y[static_cast<size_t>(i)]);
-      }
-      mpc_.set_path(points, p.utime);
+      mpc_.set_path(p.status == slamnav::path_t::STATUS_OK ? slamnav::points_of(p)
+                                                           : std::vector<Eigen::Vector2d>{},
+                    p.utime);
     });
     node_.subscribe<slamnav::occupancy_grid_t>(
         slamnav::channels::kMapVisual,
@@ -54,7 +52,7 @@ class ControllerService {
     const bool lost = p.status == slamnav::pose_estimate_t::STATUS_LOST;
     mpc_.set_lost(lost);
     if (lost) return;
-    pose_.add_estimate(p.utime, slamnav::Pose2(p.x, p.y, p.theta));
+    pose_.add_estimate(p.utime, slamnav::from_message(p).pose);
     mpc_.set_estimate_utime(p.utime);
   }
 

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
           ++bad;
           continue;
         }
-        t.push_back({m.utime, slamnav::Pose2(m.x, m.y, m.theta)});
+        t.push_back({m.utime, slamnav::from_message(m).pose});
       }
       if (bad > 0)
         spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);

@@ -17,6 +17,7 @@
 #include "plot.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_codec.hpp"
+#include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/ground_truth_t.hpp"
 #include "slamnav/navigation_status_t.hpp"
@@ -46,7 +47,7 @@ Recorded read_log(const std::string& path) {
     if (ch == channels::kPoseEstimate) {
       pose_estimate_t m;
       if (decode_exact(e->data, e->datalen, m))
-        r.estimate.push_back({m.utime, Pose2(m.x, m.y, m.theta)});
+        r.estimate.push_back({m.utime, from_message(m).pose});
     } else if (ch == channels::kGroundTruth) {
       ground_truth_t m;
       if (decode_exact(e->data, e->datalen, m)) {

@@ -36,16 +36,13 @@ class LandmarkService {
     const int64_t t0 = slamnav::monotonic_us();
     const auto u = tracker_.on_scan(slamnav::from_message(msg));
     const double ms = static_cast<double>(slamnav::monotonic_us() - t0) / 1e3;
-    slamnav::pose_estimate_t p{};
+    slamnav::PoseEstimate p;
     p.utime = msg.utime;
-    p.x = u.estimate.pose.x;
-    p.y = u.estimate.pose.y;
-    p.theta = slamnav::wrap_angle(u.estimate.pose.theta);
-    for (int i = 0; i < 9; ++i) p.covariance[i] = u.estimate.covariance(i / 3, i % 3);
+    p.pose = u.estimate.pose;
+    p.covariance = u.estimate.covariance;
     p.source = config_.landmarks.filter.method;
-    p.status = slamnav::pose_estimate_t::STATUS_OK;
     p.match_quality = u.observations.empty() ? 0.0f : 1.0f;
-    node_.publish(config_.pose_channel, p);
+    node_.publish(config_.pose_channel, slamnav::to_message(p));
     node_.publish(slamnav::channels::kLandmarks, landmarks_message(msg.utime, u));
     node_.set_detail(fmt::format("{} observations={} landmarks={} {:.3f} ms",
                                  config_.landmarks.filter.method, u.observations.size(),

@@ -145,18 +145,14 @@ class MapperService {
   }
 
   void publish_pose(const slamnav::mapper::ScanUpdate& u) {
-    slamnav::pose_estimate_t p{};
+    slamnav::PoseEstimate p;
     p.utime = u.utime;
-    p.x = u.pose.x;
-    p.y = u.pose.y;
-    p.theta = slamnav::wrap_angle(u.pose.theta);
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) p.covariance[r * 3 + c] = u.covariance(r, c);
-    }
+    p.pose = u.pose;
+    p.covariance = u.covariance;
     p.source = source_;
     p.status = to_message_status(u.status);
     p.match_quality = static_cast<float>(u.fit.quality);
-    node_.publish(slamnav::channels::kPoseEstimate, p);
+    node_.publish(slamnav::channels::kPoseEstimate, slamnav::to_message(p));
   }
 
   void publish_maps(int64_t utime) {

@@ -11,6 +11,7 @@
 #include "planner_service_config.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/grid_message.hpp"
+#include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/navigation_command_t.hpp"
@@ -111,14 +112,9 @@ class PlannerService {
       case C::COMMAND_GO_TO:
         navigator_.go_to(t, {c.x, c.y});
         break;
-      case C::COMMAND_FOLLOW: {
-        std::vector<Eigen::Vector2d> w;
-        for (int i = 0; i < c.nwaypoints; ++i)
-          w.emplace_back(c.waypoints_x[static_cast<size_t>(i)],
-                         c.waypoints_y[static_cast<size_t>(i)]);
-        navigator_.follow(t, w);
+      case C::COMMAND_FOLLOW:
+        navigator_.follow(t, slamnav::waypoints_of(c));
         break;
-      }
       default:
         throw std::invalid_argument(fmt::format("unknown command {}", c.command));
     }
@@ -135,11 +131,7 @@ class PlannerService {
     m.goal_y = p.goal.y();
     m.planning_time = static_cast<float>(p.planning_time);
     m.length = static_cast<float>(p.length);
-    for (const auto& q : p.points) {
-      m.x.push_back(q.x());
-      m.y.push_back(q.y());
-    }
-    m.npoints = static_cast<int32_t>(m.x.size());
+    slamnav::set_points(m, p.points);
     node_.publish(slamnav::channels::kPath, m);
     last_path_ = m;
   }

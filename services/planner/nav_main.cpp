@@ -11,6 +11,7 @@
 
 #include "planner_config.hpp"
 #include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "slamnav/common/service.hpp"
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
     if (follow->parsed()) {
       c.command = slamnav::navigation_command_t::COMMAND_FOLLOW;
       std::ifstream in(file);
+      std::vector<Eigen::Vector2d> waypoints;
       std::string line;
       int n = 0;
       while (std::getline(in, line)) {
@@ -88,11 +90,10 @@ int main(int argc, char** argv) {
         double x = 0, y = 0;
         if (!(fields >> x >> y))
           throw std::runtime_error(file + ":" + std::to_string(n) + ": expected 'x y'");
-        c.waypoints_x.push_back(x);
-        c.waypoints_y.push_back(y);
+        waypoints.emplace_back(x, y);
       }
-      c.nwaypoints = static_cast<int32_t>(c.waypoints_x.size());
-      if (c.nwaypoints == 0) throw std::runtime_error(file + ": no waypoints");
+      if (waypoints.empty()) throw std::runtime_error(file + ": no waypoints");
+      slamnav::set_waypoints(c, waypoints);
     }
     slamnav::LcmNode node("nav", slamnav::resolve_lcm_url(url));
     node.publish(slamnav::channels::kNavigationCommand, c);

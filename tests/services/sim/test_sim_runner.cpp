@@ -101,8 +101,7 @@ TEST(SimRunner, AScriptedRunSendsOdometryScansClockAndTruthAtTheirRatesOnTheStac
   const base::OdometryState& last = sink.odometry.back();
   EXPECT_NEAR(last.pose.x, last_truth.pose.x, 0.02);
   EXPECT_NEAR(last.pose.y, last_truth.pose.y, 0.02);
-  EXPECT_NEAR(std::abs(last_truth.pose.theta), std::abs(std::remainder(0.2 * 10.0, 2 * M_PI)),
-              0.1);
+  EXPECT_NEAR(std::abs(last_truth.pose.theta), std::abs(std::remainder(0.2 * 10.0, 2 * M_PI)), 0.1);
   EXPECT_EQ(sink.collisions.back(), 0);
 }
 
@@ -178,7 +177,8 @@ TEST(SimRunner, TheRunsFilesHoldTheTruthAndSimJsonSaysWhatHappened) {
   ASSERT_EQ(json.at("true_circumferences_m").size(), 2u);
   std::ifstream truth(dir + "/ground_truth.txt");
   int lines = 0;
-  for (std::string line; std::getline(truth, line);) lines += line.empty() || line[0] == '#' ? 0 : 1;
+  for (std::string line; std::getline(truth, line);)
+    lines += line.empty() || line[0] == '#' ? 0 : 1;
   EXPECT_EQ(lines, static_cast<int>(2.0 * simulation.config().physics_rate));
   EXPECT_TRUE(std::ifstream(dir + "/world.png").good());
   EXPECT_TRUE(std::ifstream(dir + "/spans.txt").good());

@@ -10,6 +10,8 @@ constexpr double to_seconds(int64_t microseconds) {
 }
 
 // Truncates towards zero, as a cast does: durations from configs are whole microseconds.
-constexpr int64_t to_microseconds(double seconds) { return static_cast<int64_t>(seconds * 1e6); }
+constexpr int64_t to_microseconds(double seconds) {
+  return static_cast<int64_t>(seconds * 1e6);
+}
 
 }  // namespace slamnav
