@@ -137,7 +137,7 @@ void OdriveEmulator::step_physics(int64_t now_us) {
   last_physics_us_ = now_us;
   for (auto& a : axes_) {
     if (a.state == kClosedLoop && a.watchdog_enabled &&
-        (now_us - a.last_feed_us) * 1e-6 > a.watchdog_timeout) {
+        (now_us - a.last_feed_us) * 1e-6 > a.watchdog_timeout * config_.clock_speed) {
       a.state = kIdle;
       a.error |= kWatchdogExpired;
     }

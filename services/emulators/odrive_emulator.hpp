@@ -25,6 +25,10 @@ struct OdriveEmulatorConfig {
   double max_accel = 20.0;   // turns/s^2 the motor can follow
   double vbus_voltage = 36.4;
   uint32_t seed = 1;
+  // Seconds of the emulator's clock per wall second (a simulation at N x). The real axis
+  // watchdog counts wall time since the host's last command, so this one waits
+  // timeout x clock_speed of its clock: a 50 ms stall of the host stays 50 ms to it.
+  double clock_speed = 1.0;
 };
 
 struct OdriveFaults {

@@ -47,7 +47,8 @@ double WorldRangeSource::range(double angle_rad, int64_t utime) {
   return *hit + lidar_.range_noise * gauss_(rng_);
 }
 
-EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& paths, int64_t epoch_us)
+EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& paths, int64_t epoch_us,
+                                 double speed)
     : sim_(simulation),
       epoch_us_(epoch_us),
       now_us_(epoch_us + simulation.utime()),
@@ -68,6 +69,7 @@ EmulatedDevices::EmulatedDevices(Simulation& simulation, const DevicePaths& path
   lidar_ = std::make_unique<emulators::RplidarEmulator>(paths.lidar, source_, lidar, clock);
   emulators::OdriveEmulatorConfig odrive;
   odrive.states_per_turn = sim_.config().robot.encoder_states_per_turn;
+  odrive.clock_speed = speed;
   odrive_ = std::make_unique<emulators::OdriveEmulator>(paths.base, odrive, clock);
 }
 

@@ -50,7 +50,9 @@ struct DevicePaths {
 
 class EmulatedDevices {
  public:
-  EmulatedDevices(Simulation& simulation, const DevicePaths& paths, int64_t epoch_us);
+  // `speed`: simulated seconds per wall second (the ODrive's watchdog counts wall time).
+  EmulatedDevices(Simulation& simulation, const DevicePaths& paths, int64_t epoch_us,
+                  double speed = 1.0);
   // After each physics step: the robot follows the motors; the LIDAR sees the new pose.
   void after_step();
   // Before each physics step: wheel speeds from the emulated motors.

@@ -131,7 +131,7 @@ class SimService {
       devices_ = std::make_unique<sim::EmulatedDevices>(
           simulation,
           sim::DevicePaths{options.device_dir + "/ttyUSB0", options.device_dir + "/ttyACM0"},
-          sim::kEpochUs);
+          sim::kEpochUs, options.run.speed > 0.0 ? options.run.speed : 1.0);
       spdlog::info("emulated RPLIDAR on {0}/ttyUSB0 and ODrive on {0}/ttyACM0", options.device_dir);
     }
     runner_ = std::make_unique<sim::SimRunner>(simulation, options.run, sink_, devices_.get());

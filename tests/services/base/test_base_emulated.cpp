@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <poll.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 
@@ -209,6 +210,35 @@ TEST_F(BaseEmulated, TheOdrivesOwnWatchdogIdlesTheAxesWhenTheHostGoesQuiet) {
   base.connect();
   base.drive(0.1, 0.0);
   // The host is silent now; the emulator's clock runs on until its watchdog trips.
+  EXPECT_TRUE(slamnav::testing::wait_for([&] { return odrive.axis_state(0) == 1; }, 2.0));
+}
+
+// At 10x the emulator's clock runs ten times faster than the wall clock; the watchdog still
+// waits its timeout of wall time (1 s of the emulator's clock for 0.1 s), as the real one does.
+TEST_F(BaseEmulated, TheWatchdogOfAFasterClockWaitsItsTimeoutOfWallTime) {
+  std::atomic<int64_t> now{1'000'000};
+  slamnav::emulators::OdriveEmulatorConfig emulator_config;
+  emulator_config.clock_speed = 10.0;
+  emulator_config.max_accel = 1e6;  // at speed at once: the position shows each step's time
+  OdriveEmulator odrive(link, emulator_config, [&] { return now.load(); });
+  config.odrive_watchdog = 0.1;
+  OdriveBase base(config);
+  base.connect();
+  base.drive(0.1, 0.0);  // the last command, at 1.0 s of its clock
+  now += 100'000;
+  ASSERT_TRUE(slamnav::testing::wait_for([&] { return odrive.velocity_turns_s(0) != 0.0; }, 2.0));
+  const double start = odrive.position_turns(0);
+  // 0.5 s of its clock since the command: moved on (its physics ran), still in closed loop.
+  now += 400'000;
+  ASSERT_TRUE(slamnav::testing::wait_for(
+      [&] {
+        return std::abs(odrive.position_turns(0) - start) >
+               0.35 * std::abs(odrive.velocity_turns_s(0));
+      },
+      2.0));
+  EXPECT_EQ(odrive.axis_state(0), 8) << "tripped after 0.05 s of wall time at 10x";
+  // 1.2 s of its clock: past 0.1 s x 10.
+  now += 700'000;
   EXPECT_TRUE(slamnav::testing::wait_for([&] { return odrive.axis_state(0) == 1; }, 2.0));
 }
 
