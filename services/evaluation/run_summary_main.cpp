@@ -19,6 +19,7 @@
 #include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/service.hpp"
+#include "slamnav/common/time_units.hpp"
 #include "slamnav/ground_truth_t.hpp"
 #include "slamnav/navigation_status_t.hpp"
 #include "slamnav/pose_estimate_t.hpp"
@@ -78,6 +79,72 @@ double distance(const eval::Trajectory& t) {
   return d;
 }
 
+// Completion, time, distance and the navigation's own figures.
+nlohmann::json navigation_summary(const Recorded& r) {
+  nlohmann::json j;
+  const auto& nav = r.navigation;
+  j["completed"] = nav && nav->stage == navigation_status_t::STAGE_DONE;
+  j["stage_detail"] = nav ? nav->detail : "no NAVIGATION_STATUS recorded";
+  j["collisions"] = r.collisions;
+  j["duration_s"] =
+      r.truth.size() > 1 ? to_seconds(r.truth.back().utime - r.truth.front().utime) : 0.0;
+  j["distance_m"] = distance(r.truth);
+  // Until the map was complete, without the drive back to the start.
+  j["exploring_s"] = r.exploring_s ? nlohmann::json(*r.exploring_s) : nlohmann::json();
+  j["paths"] = nav ? nav->paths_planned : 0;
+  j["replans"] = nav ? nav->replans : 0;
+  j["planning_delay_s"] = nav ? nav->planning_delay : 0.0;
+  return j;
+}
+
+// The live pose estimates against the truth (ATE, and the plot into `out`).
+nlohmann::json accuracy_summary(const Recorded& r, const std::string& out) {
+  if (r.estimate.empty() || r.truth.empty()) return nullptr;
+  nlohmann::json ate = nullptr;
+  try {
+    ate = eval::absolute_trajectory_error(r.estimate, r.truth).rmse_m;
+  } catch (const std::invalid_argument& e) {
+    spdlog::warn("{}", e.what());
+  }
+  eval::write_trajectory_plot(out + "/trajectory.png", r.estimate, r.truth,
+                              "estimate (red) against the truth (black)");
+  return ate;
+}
+
+// The explored area of the final map and its spans against the world's.
+void add_map_summary(nlohmann::json& j, const std::string& map_path, const std::string& sim_dir) {
+  j["map_distance_error_max_m"] = nullptr;
+  j["explored_area_m2"] = nullptr;
+  nlohmann::json spans = nlohmann::json::array();
+  if (!map_path.empty()) {
+    const OccupancyMap map = load_map(map_path);
+    j["explored_area_m2"] = eval::free_area_m2(map);
+    if (!sim_dir.empty()) {
+      double worst = 0.0;
+      for (const auto& e : eval::map_accuracy(map, eval::read_spans(sim_dir + "/spans.txt"))) {
+        spans.push_back({{"name", e.name},
+                         {"truth_m", e.truth},
+                         {"map_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()}});
+        if (e.measured) worst = std::max(worst, std::abs(e.error()));
+      }
+      j["map_distance_error_max_m"] = worst;
+    }
+  }
+  j["map_distances"] = spans;
+}
+
+void write_markdown(const nlohmann::json& j, const std::string& path) {
+  std::ofstream md(path);
+  md << "# slamnav run\n\n| what | value |\n|---|---|\n";
+  for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "exploring_s",
+                        "distance_m", "paths", "replans", "planning_delay_s", "ate_m",
+                        "map_distance_error_max_m", "explored_area_m2"}) {
+    md << "| " << k << " | " << j.at(k).dump() << " |\n";
+  }
+  md << "\nCPU per service (% of one core): " << j.at("cpu_pct").dump()
+     << "\n\nMap distances: " << j.at("map_distances").dump() << "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,57 +160,12 @@ int main(int argc, char** argv) {
     slamnav::init_logging("run-summary", "info");
     const Recorded r = read_log(log_path);
     std::filesystem::create_directories(out);
-    nlohmann::json j;
-    const auto& nav = r.navigation;
-    j["completed"] = nav && nav->stage == navigation_status_t::STAGE_DONE;
-    j["stage_detail"] = nav ? nav->detail : "no NAVIGATION_STATUS recorded";
-    j["collisions"] = r.collisions;
-    j["duration_s"] = r.truth.size() > 1
-                          ? static_cast<double>(r.truth.back().utime - r.truth.front().utime) * 1e-6
-                          : 0.0;
-    j["distance_m"] = distance(r.truth);
-    // Until the map was complete, without the drive back to the start.
-    j["exploring_s"] = r.exploring_s ? nlohmann::json(*r.exploring_s) : nlohmann::json();
-    j["paths"] = nav ? nav->paths_planned : 0;
-    j["replans"] = nav ? nav->replans : 0;
-    j["planning_delay_s"] = nav ? nav->planning_delay : 0.0;
-    j["ate_m"] = nullptr;
-    if (!r.estimate.empty() && !r.truth.empty()) {
-      try {
-        j["ate_m"] = eval::absolute_trajectory_error(r.estimate, r.truth).rmse_m;
-      } catch (const std::invalid_argument& e) {
-        spdlog::warn("{}", e.what());
-      }
-      eval::write_trajectory_plot(out + "/trajectory.png", r.estimate, r.truth,
-                                  "estimate (red) against the truth (black)");
-    }
-    j["map_distance_error_max_m"] = nullptr;
-    j["explored_area_m2"] = nullptr;
-    nlohmann::json spans = nlohmann::json::array();
-    const OccupancyMap map = map_path.empty() ? OccupancyMap() : load_map(map_path);
-    if (!map_path.empty()) j["explored_area_m2"] = eval::free_area_m2(map);
-    if (!map_path.empty() && !sim_dir.empty()) {
-      double worst = 0.0;
-      for (const auto& e : eval::map_accuracy(map, eval::read_spans(sim_dir + "/spans.txt"))) {
-        spans.push_back({{"name", e.name},
-                         {"truth_m", e.truth},
-                         {"map_m", e.measured ? nlohmann::json(*e.measured) : nlohmann::json()}});
-        if (e.measured) worst = std::max(worst, std::abs(e.error()));
-      }
-      j["map_distance_error_max_m"] = worst;
-    }
-    j["map_distances"] = spans;
+    nlohmann::json j = navigation_summary(r);
+    j["ate_m"] = accuracy_summary(r, out);
+    add_map_summary(j, map_path, sim_dir);
     j["cpu_pct"] = r.cpu_pct;
     std::ofstream(out + "/summary.json") << j.dump(2) << "\n";
-    std::ofstream md(out + "/summary.md");
-    md << "# slamnav run\n\n| what | value |\n|---|---|\n";
-    for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "exploring_s",
-                          "distance_m", "paths", "replans", "planning_delay_s", "ate_m",
-                          "map_distance_error_max_m", "explored_area_m2"}) {
-      md << "| " << k << " | " << j[k].dump() << " |\n";
-    }
-    md << "\nCPU per service (% of one core): " << j["cpu_pct"].dump()
-       << "\n\nMap distances: " << spans.dump() << "\n";
+    write_markdown(j, out + "/summary.md");
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   });
