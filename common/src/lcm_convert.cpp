@@ -41,6 +41,34 @@ LaserScan from_message(const laser_scan_t& msg) {
   return scan;
 }
 
+wheel_odometry_t to_message(const WheelOdometry& odometry) {
+  wheel_odometry_t msg{};
+  msg.utime = odometry.utime;
+  msg.left_distance = odometry.left_distance;
+  msg.right_distance = odometry.right_distance;
+  msg.left_velocity = odometry.left_velocity;
+  msg.right_velocity = odometry.right_velocity;
+  msg.x = odometry.pose.x;
+  msg.y = odometry.pose.y;
+  msg.theta = odometry.pose.theta;
+  msg.v = odometry.v;
+  msg.omega = odometry.omega;
+  return msg;
+}
+
+WheelOdometry from_message(const wheel_odometry_t& msg) {
+  WheelOdometry odometry;
+  odometry.utime = msg.utime;
+  odometry.left_distance = msg.left_distance;
+  odometry.right_distance = msg.right_distance;
+  odometry.left_velocity = msg.left_velocity;
+  odometry.right_velocity = msg.right_velocity;
+  odometry.pose = {msg.x, msg.y, msg.theta};
+  odometry.v = msg.v;
+  odometry.omega = msg.omega;
+  return odometry;
+}
+
 pose_estimate_t to_message(const PoseEstimate& estimate) {
   pose_estimate_t msg{};
   msg.utime = estimate.utime;

@@ -10,13 +10,9 @@ target_include_directories(slamnav_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # A driver library (the ODrive client speaks over slamnav::node's serial port).
 target_link_libraries(slamnav_base PUBLIC slamnav::node)
 
-# The odometry message, for the base service and the simulator's direct mode.
-add_library(slamnav_base_messages odometry_message.cpp)
-slamnav_set_warnings(slamnav_base_messages)
-target_link_libraries(slamnav_base_messages PUBLIC slamnav_base)
 
 slamnav_add_executable(slamnav-base main.cpp)
-target_link_libraries(slamnav-base PRIVATE slamnav_base_messages)
+target_link_libraries(slamnav-base PRIVATE slamnav_base)
 
 slamnav_add_executable(slamnav-base-calibrate calibrate_main.cpp)
 target_link_libraries(slamnav-base-calibrate PRIVATE slamnav_base)

@@ -5,9 +5,9 @@
 
 #include "base_config.hpp"
 #include "motion_limiter.hpp"
-#include "odometry_message.hpp"
 #include "odrive_base.hpp"
 #include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/retry_reporter.hpp"
 #include "slamnav/common/service.hpp"
@@ -67,7 +67,7 @@ class BaseService {
     try {
       const int64_t now = node_.now_utime();
       if (const auto odometry = device_.read_odometry(now)) {
-        node_.publish(slamnav::channels::kWheelOdometry, slamnav::base::to_message(*odometry));
+        node_.publish(slamnav::channels::kWheelOdometry, slamnav::to_message(*odometry));
       } else if (device_.missed_reads() >= config_.max_missed_reads) {
         return lose(fmt::format("{} encoder reads in a row failed", device_.missed_reads()));
       }

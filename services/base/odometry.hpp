@@ -4,20 +4,10 @@
 //   dx = D cos(theta_mid), dy = D sin(theta_mid), theta_mid = theta + dtheta / 2.
 #include <cstdint>
 
+#include "slamnav/common/diff_drive.hpp"
 #include "slamnav/common/pose2.hpp"
 
 namespace slamnav::base {
-
-struct OdometryState {
-  int64_t utime = 0;
-  double left_distance = 0.0;  // m since start
-  double right_distance = 0.0;
-  double left_velocity = 0.0;  // m/s
-  double right_velocity = 0.0;
-  Pose2 pose;
-  double v = 0.0;
-  double omega = 0.0;
-};
 
 class DiffDriveOdometry {
  public:
@@ -29,7 +19,7 @@ class DiffDriveOdometry {
   // The encoders restarted (a reconnect, a power cycle): take these readings as the current
   // cumulative distances, so the pose and distances carry on without a jump.
   void continue_from(double left_m, double right_m);
-  const OdometryState& state() const { return state_; }
+  const WheelOdometry& state() const { return state_; }
   bool initialised() const { return initialised_; }
 
  private:
@@ -37,7 +27,7 @@ class DiffDriveOdometry {
   bool initialised_ = false;
   double left_origin_ = 0.0;
   double right_origin_ = 0.0;
-  OdometryState state_;
+  WheelOdometry state_;
 };
 
 // Encoder readings that no wheel could produce. A reply taken for another's (a late answer to a

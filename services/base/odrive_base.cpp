@@ -71,7 +71,7 @@ void OdriveBase::disconnect() {
   port_.close();
 }
 
-std::optional<OdometryState> OdriveBase::read_odometry(int64_t utime) {
+std::optional<WheelOdometry> OdriveBase::read_odometry(int64_t utime) {
   if (!connected()) return std::nullopt;
   const auto left = client_->feedback(config_.left_axis);
   const auto right = client_->feedback(config_.right_axis);

@@ -26,7 +26,7 @@ class OdriveBase {
 
   // Reads both encoders and integrates odometry at `utime`; nullopt when a read failed.
   // Throws SerialError when the device went away.
-  std::optional<OdometryState> read_odometry(int64_t utime);
+  std::optional<WheelOdometry> read_odometry(int64_t utime);
   // Sends wheel velocities for body velocity (v, omega) (already limited by the caller).
   void drive(double v, double omega);
   // Puts an axis that left closed-loop control (watchdog expired, motor error) back into it

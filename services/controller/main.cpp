@@ -57,7 +57,7 @@ class ControllerService {
   }
 
   void on_odometry(const slamnav::wheel_odometry_t& o) {
-    pose_.add_odometry(o.utime, slamnav::Pose2(o.x, o.y, o.theta));
+    pose_.add_odometry(o.utime, slamnav::from_message(o).pose);
     const auto pose = pose_.now();
     if (!pose) return;
     const int64_t t0 = slamnav::monotonic_us();

@@ -2,6 +2,22 @@
 
 namespace slamnav::eval {
 
+OdometryReading reading_of(const WheelOdometry& odometry) {
+  return {odometry.pose, odometry.v, odometry.omega, odometry.left_distance,
+          odometry.right_distance};
+}
+
+WheelOdometry wheel_odometry_of(int64_t utime, const OdometryReading& reading) {
+  WheelOdometry odometry;
+  odometry.utime = utime;
+  odometry.left_distance = reading.left_distance;
+  odometry.right_distance = reading.right_distance;
+  odometry.pose = reading.pose;
+  odometry.v = reading.v;
+  odometry.omega = reading.omega;
+  return odometry;
+}
+
 void ReadReport::skip(const std::string& file, size_t line, const std::string& reason) {
   ++skipped;
   if (problems.size() < kMaxProblems)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "slamnav/common/diff_drive.hpp"
 #include "slamnav/common/laser_scan.hpp"
 #include "slamnav/common/pose2.hpp"
 
@@ -24,6 +25,10 @@ struct OdometryReading {
   double left_distance = 0.0;  // cumulative wheel travel (m), when the log has encoders
   double right_distance = 0.0;
 };
+
+// Between a log's reading and the base's odometry (wheel_odometry_t): wheel speeds are not kept.
+OdometryReading reading_of(const WheelOdometry& odometry);
+WheelOdometry wheel_odometry_of(int64_t utime, const OdometryReading& reading);
 
 struct LandmarkObservation {
   int id = -1;           // the log's landmark id (barcode subject), -1 when unknown

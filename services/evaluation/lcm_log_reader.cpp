@@ -49,8 +49,7 @@ Dataset read_lcm_log(const std::string& path) {
       Event e;
       e.kind = Event::Kind::kOdometry;
       e.utime = msg.utime;
-      e.odometry = {
-          {msg.x, msg.y, msg.theta}, msg.v, msg.omega, msg.left_distance, msg.right_distance};
+      e.odometry = reading_of(from_message(msg));
       d.events.push_back(e);
     } else {
       ++d.report.ignored;  // other channels of a recorded run

@@ -16,6 +16,52 @@
 #include "slamnav/wheel_odometry_t.hpp"
 #include "trajectory_io.hpp"
 
+namespace {
+
+// The pose_estimate_t messages on `channel` of an LCM log as a trajectory file.
+void write_poses(const std::string& input, const std::string& channel, const std::string& out) {
+  lcm::LogFile log(input, "r");
+  if (!log.good()) throw std::runtime_error(input + ": cannot open the LCM log");
+  slamnav::eval::Trajectory t;
+  size_t bad = 0;
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    if (channel != e->channel) continue;
+    slamnav::pose_estimate_t m;
+    if (!slamnav::decode_exact(e->data, e->datalen, m)) {
+      ++bad;
+      continue;
+    }
+    t.push_back({m.utime, slamnav::from_message(m).pose});
+  }
+  if (bad > 0) spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);
+  slamnav::eval::write_trajectory(out, t);
+}
+
+// A dataset as an LCM log with the dataset's own times.
+void convert_dataset(const std::string& input, const std::string& format, const std::string& out) {
+  const auto dataset = slamnav::eval::read_dataset(input, format);
+  for (const auto& p : dataset.report.problems) spdlog::warn("skipped {}", p);
+  lcm::LogFile log(out, "w");
+  if (!log.good()) throw std::runtime_error(out + ": cannot create the LCM log");
+  size_t scans = 0, odometry = 0;
+  for (const auto& e : dataset.events) {
+    if (e.kind == slamnav::eval::Event::Kind::kScan) {
+      slamnav::write_log_event(log, slamnav::channels::kLidarScan, e.utime,
+                               slamnav::to_message(e.scan), out);
+      ++scans;
+    } else if (e.kind == slamnav::eval::Event::Kind::kOdometry) {
+      slamnav::write_log_event(
+          log, slamnav::channels::kWheelOdometry, e.utime,
+          slamnav::to_message(slamnav::eval::wheel_odometry_of(e.utime, e.odometry)), out);
+      ++odometry;
+    }
+  }
+  spdlog::info("{}: {} scans and {} odometry readings written to {} ({} bad lines skipped)", input,
+               scans, odometry, out, dataset.report.skipped);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return slamnav::run_guarded("slamnav-log", [&] {
     CLI::App app{"Convert real datasets to LCM logs"};
@@ -34,51 +80,10 @@ int main(int argc, char** argv) {
     poses->add_option("--out", out)->required();
     slamnav::parse_options(app, argc, argv);
     if (poses->parsed()) {
-      lcm::LogFile log(input, "r");
-      if (!log.good()) throw std::runtime_error(input + ": cannot open the LCM log");
-      slamnav::eval::Trajectory t;
-      size_t bad = 0;
-      while (const lcm::LogEvent* e = log.readNextEvent()) {
-        if (channel != e->channel) continue;
-        slamnav::pose_estimate_t m;
-        if (!slamnav::decode_exact(e->data, e->datalen, m)) {
-          ++bad;
-          continue;
-        }
-        t.push_back({m.utime, slamnav::from_message(m).pose});
-      }
-      if (bad > 0)
-        spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);
-      slamnav::eval::write_trajectory(out, t);
-      return 0;
+      write_poses(input, channel, out);
+    } else {
+      convert_dataset(input, format, out);
     }
-
-    const auto dataset = slamnav::eval::read_dataset(input, format);
-    for (const auto& p : dataset.report.problems) spdlog::warn("skipped {}", p);
-    lcm::LogFile log(out, "w");
-    if (!log.good()) throw std::runtime_error(out + ": cannot create the LCM log");
-    size_t scans = 0, odometry = 0;
-    for (const auto& e : dataset.events) {
-      if (e.kind == slamnav::eval::Event::Kind::kScan) {
-        slamnav::write_log_event(log, slamnav::channels::kLidarScan, e.utime,
-                                 slamnav::to_message(e.scan), out);
-        ++scans;
-      } else if (e.kind == slamnav::eval::Event::Kind::kOdometry) {
-        slamnav::wheel_odometry_t m{};
-        m.utime = e.utime;
-        m.left_distance = e.odometry.left_distance;
-        m.right_distance = e.odometry.right_distance;
-        m.x = e.odometry.pose.x;
-        m.y = e.odometry.pose.y;
-        m.theta = e.odometry.pose.theta;
-        m.v = e.odometry.v;
-        m.omega = e.odometry.omega;
-        slamnav::write_log_event(log, slamnav::channels::kWheelOdometry, e.utime, m, out);
-        ++odometry;
-      }
-    }
-    spdlog::info("{}: {} scans and {} odometry readings written to {} ({} bad lines skipped)",
-                 input, scans, odometry, out, dataset.report.skipped);
     return 0;
   });
 }

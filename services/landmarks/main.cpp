@@ -25,7 +25,7 @@ class LandmarkService {
       : config_(config), tracker_(config.landmarks), node_(node) {
     node_.subscribe<slamnav::wheel_odometry_t>(
         slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
-          tracker_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
+          tracker_.on_odometry(m.utime, slamnav::from_message(m).pose);
         });
     node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this,
                                            &LandmarkService::on_scan);

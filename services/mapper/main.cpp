@@ -109,7 +109,7 @@ class MapperService {
       : config_(config), mapper_(std::move(mapper)), source_(std::move(source)), node_(node) {
     node_.subscribe<slamnav::wheel_odometry_t>(
         slamnav::channels::kWheelOdometry, [this](const slamnav::wheel_odometry_t& m) {
-          mapper_.on_odometry(m.utime, slamnav::Pose2(m.x, m.y, m.theta));
+          mapper_.on_odometry(m.utime, slamnav::from_message(m).pose);
         });
     node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this,
                                            &MapperService::on_scan);

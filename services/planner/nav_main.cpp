@@ -36,6 +36,25 @@ int wait_for_the_end(const std::string& url, double timeout_s) {
   return result < 0 ? 3 : result;
 }
 
+// One "x y" per line; '#' starts a comment line.
+std::vector<Eigen::Vector2d> read_waypoints(const std::string& file) {
+  std::ifstream in(file);
+  std::vector<Eigen::Vector2d> waypoints;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double x = 0, y = 0;
+    if (!(fields >> x >> y))
+      throw std::runtime_error(file + ":" + std::to_string(n) + ": expected 'x y'");
+    waypoints.emplace_back(x, y);
+  }
+  if (waypoints.empty()) throw std::runtime_error(file + ": no waypoints");
+  return waypoints;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,21 +98,7 @@ int main(int argc, char** argv) {
     }
     if (follow->parsed()) {
       c.command = slamnav::navigation_command_t::COMMAND_FOLLOW;
-      std::ifstream in(file);
-      std::vector<Eigen::Vector2d> waypoints;
-      std::string line;
-      int n = 0;
-      while (std::getline(in, line)) {
-        ++n;
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        double x = 0, y = 0;
-        if (!(fields >> x >> y))
-          throw std::runtime_error(file + ":" + std::to_string(n) + ": expected 'x y'");
-        waypoints.emplace_back(x, y);
-      }
-      if (waypoints.empty()) throw std::runtime_error(file + ": no waypoints");
-      slamnav::set_waypoints(c, waypoints);
+      slamnav::set_waypoints(c, read_waypoints(file));
     }
     slamnav::LcmNode node("nav", slamnav::resolve_lcm_url(url));
     node.publish(slamnav::channels::kNavigationCommand, c);

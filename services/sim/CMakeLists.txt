@@ -11,4 +11,4 @@ slamnav_set_warnings(slamnav_sim_runner)
 target_link_libraries(slamnav_sim_runner PUBLIC slamnav_sim slamnav_base PRIVATE nlohmann_json::nlohmann_json)
 
 slamnav_add_executable(slamnav-sim main.cpp)
-target_link_libraries(slamnav-sim PRIVATE slamnav_sim_runner slamnav_base_messages)
+target_link_libraries(slamnav-sim PRIVATE slamnav_sim_runner)

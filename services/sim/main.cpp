@@ -8,7 +8,6 @@
 #include <filesystem>
 
 #include "emulated_devices.hpp"
-#include "odometry_message.hpp"
 #include "sim_runner.hpp"
 #include "simulation.hpp"
 #include "slamnav/common/channels.hpp"
@@ -77,8 +76,8 @@ class LcmSimSink : public sim::SimSink {
     log_ = std::make_unique<lcm::LogFile>(log_path, "w");
     if (!log_->good()) throw std::runtime_error(log_path + ": cannot create the LCM log");
   }
-  void wheel_odometry(const base::OdometryState& state) override {
-    emit(channels::kWheelOdometry, base::to_message(state));
+  void wheel_odometry(const WheelOdometry& state) override {
+    emit(channels::kWheelOdometry, to_message(state));
   }
   void scan(const LaserScan& scan) override { emit(channels::kLidarScan, to_message(scan)); }
   void clock(int64_t utime, double speed) override {

@@ -35,7 +35,7 @@ struct RunnerOptions {
 class SimSink {
  public:
   virtual ~SimSink() = default;
-  virtual void wheel_odometry(const base::OdometryState& state) = 0;
+  virtual void wheel_odometry(const WheelOdometry& state) = 0;
   virtual void scan(const LaserScan& scan) = 0;
   // speed 0: simulated time stands still (held for the stack, or run unpaced).
   virtual void clock(int64_t utime, double speed) = 0;

@@ -31,8 +31,8 @@ class BaseEmulated : public ::testing::Test {
 
 // Reads odometry until `done` holds (bounded at 5 s).
 template <class Pred>
-std::optional<slamnav::base::OdometryState> read_until(OdriveBase& base, Pred done) {
-  std::optional<slamnav::base::OdometryState> last;
+std::optional<slamnav::WheelOdometry> read_until(OdriveBase& base, Pred done) {
+  std::optional<slamnav::WheelOdometry> last;
   const int64_t deadline = slamnav::monotonic_us() + 5'000'000;
   while (slamnav::monotonic_us() < deadline) {
     if (auto s = base.read_odometry(slamnav::monotonic_us())) last = s;

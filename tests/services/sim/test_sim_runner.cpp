@@ -15,13 +15,13 @@ using namespace slamnav::sim;
 namespace {
 
 struct Recorded : SimSink {
-  std::vector<base::OdometryState> odometry;
+  std::vector<WheelOdometry> odometry;
   std::vector<int64_t> scans;
   std::vector<std::pair<int64_t, double>> clocks;
   std::vector<TruthSample> truths;
   std::vector<int> collisions;
   int commands = 0;
-  void wheel_odometry(const base::OdometryState& s) override { odometry.push_back(s); }
+  void wheel_odometry(const WheelOdometry& s) override { odometry.push_back(s); }
   void scan(const LaserScan& s) override { scans.push_back(s.utime); }
   void clock(int64_t utime, double speed) override { clocks.emplace_back(utime, speed); }
   void truth(const TruthSample& s, int c) override {
@@ -98,7 +98,7 @@ TEST(SimRunner, AScriptedRunSendsOdometryScansClockAndTruthAtTheirRatesOnTheStac
   EXPECT_EQ(sink.commands, 0);  // direct mode drives the motors itself
   // Noise-free encoders and the true geometry: the odometry follows the true circle.
   const TruthSample& last_truth = sink.truths.back();
-  const base::OdometryState& last = sink.odometry.back();
+  const WheelOdometry& last = sink.odometry.back();
   EXPECT_NEAR(last.pose.x, last_truth.pose.x, 0.02);
   EXPECT_NEAR(last.pose.y, last_truth.pose.y, 0.02);
   EXPECT_NEAR(std::abs(last_truth.pose.theta), std::abs(std::remainder(0.2 * 10.0, 2 * M_PI)), 0.1);

@@ -5,18 +5,23 @@
 #include <string>
 #include <vector>
 
+#include "slamnav/common/diff_drive.hpp"
 #include "slamnav/common/laser_scan.hpp"
 #include "slamnav/common/pose2.hpp"
 #include "slamnav/laser_scan_t.hpp"
 #include "slamnav/navigation_command_t.hpp"
 #include "slamnav/path_t.hpp"
 #include "slamnav/pose_estimate_t.hpp"
+#include "slamnav/wheel_odometry_t.hpp"
 
 namespace slamnav {
 
 laser_scan_t to_message(const LaserScan& scan);
 // Throws std::invalid_argument when the message's arrays disagree with nsamples.
 LaserScan from_message(const laser_scan_t& msg);
+
+wheel_odometry_t to_message(const WheelOdometry& odometry);
+WheelOdometry from_message(const wheel_odometry_t& msg);
 
 // What a localisation publishes (the mapper, the landmark service).
 struct PoseEstimate {
