@@ -8,7 +8,7 @@
 
 #include "bench_support.hpp"
 #include "child_process.hpp"
-#include "odrive_emulator.hpp"
+#include "emulators/odrive_emulator.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/velocity_command_t.hpp"

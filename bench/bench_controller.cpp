@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "bench_support.hpp"
-#include "mpc_controller.hpp"
+#include "controller/mpc_controller.hpp"
 #include "slamnav/common/process_stats.hpp"
 
 int main() {

@@ -13,14 +13,14 @@
 
 #include "bench_support.hpp"
 #include "child_process.hpp"
-#include "map_accuracy.hpp"
-#include "metrics.hpp"
-#include "offline_methods.hpp"
-#include "plot.hpp"
-#include "readers.hpp"
-#include "sim_config.hpp"
+#include "evaluation/map_accuracy.hpp"
+#include "evaluation/metrics.hpp"
+#include "evaluation/offline_methods.hpp"
+#include "evaluation/plot.hpp"
+#include "evaluation/readers.hpp"
+#include "evaluation/trajectory_io.hpp"
+#include "sim/sim_config.hpp"
 #include "slamnav/common/occupancy_map.hpp"
-#include "trajectory_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace slamnav::eval;

@@ -6,11 +6,11 @@
 #include <random>
 
 #include "bench_support.hpp"
-#include "corner_extractor.hpp"
-#include "ideal_scan.hpp"
-#include "landmark_slam.hpp"
+#include "landmarks/corner_extractor.hpp"
+#include "landmarks/landmark_slam.hpp"
+#include "sim/ideal_scan.hpp"
+#include "sim/world.hpp"
 #include "slamnav/common/process_stats.hpp"
-#include "world.hpp"
 
 namespace {
 

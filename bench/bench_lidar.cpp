@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "bench_support.hpp"
-#include "rplidar_protocol.hpp"
-#include "scan_assembler.hpp"
-#include "scan_stream_parser.hpp"
+#include "lidar/rplidar_protocol.hpp"
+#include "lidar/scan_assembler.hpp"
+#include "lidar/scan_stream_parser.hpp"
 
 namespace {
 

@@ -14,15 +14,15 @@
 #include <random>
 
 #include "bench_support.hpp"
-#include "gmapping.hpp"
-#include "graph_optimizer.hpp"
-#include "ideal_scan.hpp"
-#include "loop_search.hpp"
-#include "mapper.hpp"
-#include "pose_graph.hpp"
-#include "readers.hpp"
+#include "evaluation/pose_graph.hpp"
+#include "evaluation/readers.hpp"
+#include "mapper/gmapping.hpp"
+#include "mapper/graph_optimizer.hpp"
+#include "mapper/loop_search.hpp"
+#include "mapper/mapper.hpp"
+#include "sim/ideal_scan.hpp"
+#include "sim/world.hpp"
 #include "slamnav/common/process_stats.hpp"
-#include "world.hpp"
 
 namespace {
 

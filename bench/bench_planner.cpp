@@ -6,11 +6,11 @@
 #include <cstdlib>
 
 #include "bench_support.hpp"
-#include "grid_planner.hpp"
-#include "scan_map.hpp"
+#include "mapper/scan_map.hpp"
+#include "planner/grid_planner.hpp"
+#include "planner/viewpoints.hpp"
+#include "sim/world.hpp"
 #include "slamnav/common/process_stats.hpp"
-#include "viewpoints.hpp"
-#include "world.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@ add_library(slamnav_base
   odrive_client.cpp
   odrive_base.cpp)
 slamnav_set_warnings(slamnav_base)
-target_include_directories(slamnav_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_base PUBLIC ${PROJECT_SOURCE_DIR}/services)
 # A driver library (the ODrive client speaks over slamnav::node's serial port).
 target_link_libraries(slamnav_base PUBLIC slamnav::node)
 

@@ -3,7 +3,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 # MPC path following (no LCM).
 add_library(slamnav_controller mpc_controller.cpp)
 slamnav_set_warnings(slamnav_controller)
-target_include_directories(slamnav_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_controller PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(slamnav_controller PUBLIC slamnav::core slamnav::map_io PRIVATE opencv_core opencv_imgproc)
 
 slamnav_add_executable(slamnav-controller main.cpp)

@@ -4,5 +4,5 @@ add_library(slamnav_emulators
   rplidar_emulator.cpp
   odrive_emulator.cpp)
 slamnav_set_warnings(slamnav_emulators)
-target_include_directories(slamnav_emulators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_emulators PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(slamnav_emulators PUBLIC slamnav_lidar slamnav_base slamnav::core util Threads::Threads)

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "odrive_ascii.hpp"
+#include "base/odrive_ascii.hpp"
 #include "pseudo_terminal.hpp"
 #include "slamnav/common/process_stats.hpp"
 

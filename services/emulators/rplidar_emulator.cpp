@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "rplidar_protocol.hpp"
+#include "lidar/rplidar_protocol.hpp"
 #include "slamnav/common/process_stats.hpp"
 
 namespace slamnav::emulators {

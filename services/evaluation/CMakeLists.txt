@@ -5,7 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 # Trajectory and map-accuracy files (the simulator writes them, the evaluation reads them).
 add_library(slamnav_trajectory_io dataset.cpp line_reader.cpp trajectory_io.cpp map_accuracy.cpp)
 slamnav_set_warnings(slamnav_trajectory_io)
-target_include_directories(slamnav_trajectory_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_trajectory_io PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(slamnav_trajectory_io PUBLIC slamnav::core slamnav::map_io ZLIB::ZLIB)
 
 add_library(slamnav_evaluation
@@ -21,7 +21,7 @@ add_library(slamnav_evaluation
   offline_runner.cpp
   plot.cpp)
 slamnav_set_warnings(slamnav_evaluation)
-target_include_directories(slamnav_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_evaluation PUBLIC ${PROJECT_SOURCE_DIR}/services)
 # The LCM log reader decodes the messages (slamnav::node): a tool library, not an algorithm.
 target_link_libraries(slamnav_evaluation PUBLIC slamnav_trajectory_io slamnav::node nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

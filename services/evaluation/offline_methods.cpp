@@ -3,10 +3,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "gmapping.hpp"
-#include "graph_mapper.hpp"
-#include "landmark_tracker.hpp"
-#include "mapper.hpp"
+#include "landmarks/landmark_tracker.hpp"
+#include "mapper/gmapping.hpp"
+#include "mapper/graph_mapper.hpp"
+#include "mapper/mapper.hpp"
 
 namespace slamnav::eval {
 namespace {

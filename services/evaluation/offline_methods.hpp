@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "landmark_config.hpp"
-#include "mapper_config.hpp"
+#include "landmarks/landmark_config.hpp"
+#include "mapper/mapper_config.hpp"
 #include "odometry_noise.hpp"
 #include "offline_runner.hpp"
 

@@ -5,7 +5,7 @@ add_library(slamnav_landmarks
   fastslam.cpp
   simple_slam.cpp)
 slamnav_set_warnings(slamnav_landmarks)
-target_include_directories(slamnav_landmarks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_landmarks PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(slamnav_landmarks PUBLIC slamnav::core)
 
 slamnav_add_executable(slamnav-landmarks main.cpp)

@@ -4,7 +4,7 @@ add_library(slamnav_lidar
   scan_assembler.cpp
   rplidar_device.cpp)
 slamnav_set_warnings(slamnav_lidar)
-target_include_directories(slamnav_lidar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_lidar PUBLIC ${PROJECT_SOURCE_DIR}/services)
 # A driver library (the serial port lives in slamnav::node).
 target_link_libraries(slamnav_lidar PUBLIC slamnav::node)
 

@@ -19,7 +19,7 @@ add_library(slamnav_mapper
   gmapping.cpp
   mapper.cpp)
 slamnav_set_warnings(slamnav_mapper)
-target_include_directories(slamnav_mapper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_mapper PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_include_directories(slamnav_mapper SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(slamnav_mapper PUBLIC slamnav::core slamnav::map_io
   PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc Ceres::ceres)

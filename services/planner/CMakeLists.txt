@@ -1,7 +1,7 @@
 # Planning algorithms (no LCM): cost map, A*, A*+, RRT*, frontiers and the navigation stages.
 add_library(slamnav_planner cost_map.cpp grid_planner.cpp coarse_heuristic.cpp rrt_star.cpp phi_star.cpp frontiers.cpp viewpoints.cpp navigator.cpp)
 slamnav_set_warnings(slamnav_planner)
-target_include_directories(slamnav_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_planner PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(slamnav_planner PUBLIC slamnav::core slamnav::map_io)
 
 slamnav_add_executable(slamnav-planner main.cpp)

@@ -9,8 +9,8 @@
 #include <random>
 #include <string>
 
-#include "odrive_emulator.hpp"
-#include "rplidar_emulator.hpp"
+#include "emulators/odrive_emulator.hpp"
+#include "emulators/rplidar_emulator.hpp"
 #include "simulation.hpp"
 
 namespace slamnav::sim {

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "map_accuracy.hpp"
+#include "evaluation/map_accuracy.hpp"
+#include "evaluation/trajectory_io.hpp"
 #include "render.hpp"
 #include "slamnav/common/time_units.hpp"
-#include "trajectory_io.hpp"
 
 namespace slamnav::sim {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "base_config.hpp"
+#include "base/base_config.hpp"
+#include "base/odometry.hpp"
 #include "emulated_devices.hpp"
-#include "odometry.hpp"
 #include "sim_pace.hpp"
 #include "simulation.hpp"
 

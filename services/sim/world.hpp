@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "map_accuracy.hpp"
+#include "evaluation/map_accuracy.hpp"
 #include "sim_config.hpp"
 #include "slamnav/common/occupancy_map.hpp"
 #include "slamnav/common/pose2.hpp"

@@ -1,6 +1,6 @@
 add_library(slamnav_status_board status_board.cpp)
 slamnav_set_warnings(slamnav_status_board)
-target_include_directories(slamnav_status_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamnav_status_board PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(slamnav_status_board PUBLIC slamnav::node)
 
 slamnav_add_executable(slamnav-status main.cpp)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "rplidar_emulator.hpp"
+#include "emulators/rplidar_emulator.hpp"
 
 namespace slamnav::testing {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "child_process.hpp"
-#include "odrive_emulator.hpp"
+#include "emulators/odrive_emulator.hpp"
 #include "wait_for.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "odrive_base.hpp"
-#include "odrive_emulator.hpp"
+#include "base/odrive_base.hpp"
+#include "emulators/odrive_emulator.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "wait_for.hpp"
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "child_process.hpp"
-#include "odrive_emulator.hpp"
+#include "emulators/odrive_emulator.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/pose_estimate_t.hpp"

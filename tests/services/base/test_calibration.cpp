@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "calibration.hpp"
+#include "base/calibration.hpp"
 
 using namespace slamnav::base;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "motion_limiter.hpp"
+#include "base/motion_limiter.hpp"
 
 using namespace slamnav::base;
 

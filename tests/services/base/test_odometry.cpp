@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "odometry.hpp"
+#include "base/odometry.hpp"
 
 using slamnav::base::WheelJumpFilter;
 

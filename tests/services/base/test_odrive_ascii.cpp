@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "odrive_ascii.hpp"
+#include "base/odrive_ascii.hpp"
 
 using namespace slamnav::odrive;
 

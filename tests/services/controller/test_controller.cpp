@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "mpc_controller.hpp"
+#include "controller/mpc_controller.hpp"
 
 namespace slamnav::controller {
 namespace {

@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
-#include "readers.hpp"
+#include "evaluation/readers.hpp"
+#include "evaluation/trajectory_io.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/velocity_command_t.hpp"
 #include "test_lcm_url.hpp"
-#include "trajectory_io.hpp"
 #include "wait_for.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "map_accuracy.hpp"
+#include "evaluation/map_accuracy.hpp"
 
 using namespace slamnav;
 

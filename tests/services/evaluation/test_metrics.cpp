@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "metrics.hpp"
-#include "odometry_noise.hpp"
+#include "evaluation/metrics.hpp"
+#include "evaluation/odometry_noise.hpp"
 
 using namespace slamnav::eval;
 using slamnav::Pose2;

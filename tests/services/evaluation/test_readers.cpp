@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pose_graph.hpp"
-#include "readers.hpp"
+#include "evaluation/pose_graph.hpp"
+#include "evaluation/readers.hpp"
 
 using namespace slamnav::eval;
 

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <random>
 
-#include "corner_extractor.hpp"
-#include "fastslam.hpp"
-#include "ideal_scan.hpp"
-#include "simple_slam.hpp"
+#include "landmarks/corner_extractor.hpp"
+#include "landmarks/fastslam.hpp"
+#include "landmarks/simple_slam.hpp"
+#include "sim/ideal_scan.hpp"
+#include "sim/world.hpp"
 #include "slamnav/common/resampling.hpp"
-#include "world.hpp"
 
 namespace slamnav::landmarks {
 namespace {

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "rplidar_device.hpp"
-#include "rplidar_emulator.hpp"
+#include "emulators/rplidar_emulator.hpp"
+#include "lidar/rplidar_device.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "square_room.hpp"
 #include "wait_for.hpp"

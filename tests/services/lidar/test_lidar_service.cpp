@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "child_process.hpp"
-#include "rplidar_emulator.hpp"
+#include "emulators/rplidar_emulator.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/laser_scan_t.hpp"

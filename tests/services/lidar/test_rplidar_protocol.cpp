@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "rplidar_protocol.hpp"
+#include "lidar/rplidar_protocol.hpp"
 
 using namespace slamnav::rplidar;
 

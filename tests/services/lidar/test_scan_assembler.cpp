@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "scan_assembler.hpp"
+#include "lidar/scan_assembler.hpp"
 
 using namespace slamnav::rplidar;
 

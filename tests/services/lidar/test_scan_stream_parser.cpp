@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "rplidar_protocol.hpp"
-#include "scan_stream_parser.hpp"
+#include "lidar/rplidar_protocol.hpp"
+#include "lidar/scan_stream_parser.hpp"
 
 using namespace slamnav::rplidar;
 

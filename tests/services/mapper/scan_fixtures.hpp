@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "ideal_scan.hpp"
+#include "sim/ideal_scan.hpp"
+#include "sim/world.hpp"
 #include "slamnav/common/laser_scan.hpp"
-#include "world.hpp"
 
 namespace slamnav::testing {
 

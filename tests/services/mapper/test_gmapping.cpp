@@ -7,7 +7,7 @@
 #include <set>
 #include <utility>
 
-#include "gmapping.hpp"
+#include "mapper/gmapping.hpp"
 #include "scan_fixtures.hpp"
 
 namespace slamnav::mapper {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "graph_mapper.hpp"
+#include "mapper/graph_mapper.hpp"
 #include "scan_fixtures.hpp"
 
 namespace slamnav::mapper {

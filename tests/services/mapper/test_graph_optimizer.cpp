@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "graph_optimizer.hpp"
-#include "pose_graph.hpp"
+#include "evaluation/pose_graph.hpp"
+#include "mapper/graph_optimizer.hpp"
 
 using namespace slamnav;
 using namespace slamnav::mapper;

@@ -2,8 +2,8 @@
 // guess, and nothing claimed where the scan does not fit.
 #include <gtest/gtest.h>
 
-#include "loop_search.hpp"
-#include "mapper.hpp"
+#include "mapper/loop_search.hpp"
+#include "mapper/mapper.hpp"
 #include "scan_fixtures.hpp"
 
 namespace slamnav::mapper {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "mapper.hpp"
+#include "mapper/mapper.hpp"
 #include "scan_fixtures.hpp"
 
 namespace slamnav::mapper {

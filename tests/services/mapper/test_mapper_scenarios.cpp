@@ -10,8 +10,9 @@
 #include <set>
 
 #include "child_process.hpp"
-#include "map_accuracy.hpp"
-#include "metrics.hpp"
+#include "evaluation/map_accuracy.hpp"
+#include "evaluation/metrics.hpp"
+#include "evaluation/trajectory_io.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/occupancy_map.hpp"
@@ -20,7 +21,6 @@
 #include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/service_status_t.hpp"
 #include "test_lcm_url.hpp"
-#include "trajectory_io.hpp"
 
 namespace {
 

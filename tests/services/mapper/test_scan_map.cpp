@@ -6,8 +6,8 @@
 #include <fstream>
 #include <limits>
 
-#include "mapper.hpp"
-#include "prefilter.hpp"
+#include "mapper/mapper.hpp"
+#include "mapper/prefilter.hpp"
 #include "scan_fixtures.hpp"
 
 namespace slamnav::mapper {

@@ -1,8 +1,8 @@
 // The matchers recover known offsets, on synthetic scans and on real RPLIDAR C1 scans.
 #include <gtest/gtest.h>
 
-#include "mapper.hpp"
-#include "readers.hpp"
+#include "evaluation/readers.hpp"
+#include "mapper/mapper.hpp"
 #include "scan_fixtures.hpp"
 
 namespace slamnav::mapper {

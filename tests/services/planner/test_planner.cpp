@@ -7,10 +7,10 @@
 #include <queue>
 #include <random>
 
-#include "frontiers.hpp"
-#include "grid_planner.hpp"
-#include "navigator.hpp"
-#include "world.hpp"
+#include "planner/frontiers.hpp"
+#include "planner/grid_planner.hpp"
+#include "planner/navigator.hpp"
+#include "sim/world.hpp"
 
 namespace slamnav::planner {
 namespace {

@@ -6,7 +6,7 @@
 #include <deque>
 #include <random>
 
-#include "viewpoints.hpp"
+#include "planner/viewpoints.hpp"
 
 namespace slamnav::planner {
 namespace {

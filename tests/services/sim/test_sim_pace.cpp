@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "sim_pace.hpp"
+#include "sim/sim_pace.hpp"
 
 using namespace slamnav::sim;
 

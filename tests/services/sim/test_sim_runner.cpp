@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim_runner.hpp"
+#include "sim/sim_runner.hpp"
 
 using namespace slamnav;
 using namespace slamnav::sim;

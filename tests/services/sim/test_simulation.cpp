@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "simulation.hpp"
+#include "sim/simulation.hpp"
 
 using namespace slamnav::sim;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "world.hpp"
+#include "sim/world.hpp"
 
 #include <cstdlib>
 

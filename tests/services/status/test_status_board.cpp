@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "slamnav/common/config.hpp"
-#include "status_board.hpp"
+#include "status/status_board.hpp"
 
 using slamnav::service_status_t;
 using slamnav::status::StatusBoard;
