@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "slamnav/common/segment.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::controller {
 
@@ -120,72 +121,90 @@ std::vector<Pose2> MpcController::reference(const Pose2& pose) {
 }
 
 Command MpcController::step(int64_t utime, const Pose2& pose) {
-  const double dt = last_utime_
-                        ? std::clamp(static_cast<double>(utime - *last_utime_) * 1e-6, 0.01, 0.5)
-                        : config_.step;
+  const double dt =
+      last_utime_ ? std::clamp(to_seconds(utime - *last_utime_), 0.01, 0.5) : config_.step;
   last_utime_ = utime;
-  if (lost_) return brake("localisation lost");
-  if (estimate_utime_ &&
-      static_cast<double>(utime - *estimate_utime_) * 1e-6 > config_.estimate_max_age)
-    return brake("the pose estimate is stale");
-  if (path_.size() < 2) return brake("no path");
-  if (static_cast<double>(utime - path_utime_) * 1e-6 > config_.stale_after)
-    return brake("the path is stale");
-  // The next waypoint becomes the target within switch_distance, and at the latest when the
-  // robot is on the segment to it (one it cut a corner to).
-  target_ = std::max(target_, std::min(progress_, path_.size() - 1));
-  while (target_ + 1 < path_.size() &&
-         (pose.translation() - path_[target_]).norm() < config_.switch_distance)
-    ++target_;
+  if (const auto why = reason_to_brake(utime)) return brake(*why);
+  advance_target(pose);
   if (target_ + 1 == path_.size() &&
       (pose.translation() - path_.back()).norm() < config_.goal_tolerance) {
     reached_ = true;
     return brake("goal reached");
   }
   if (auto backing = continue_backoff(pose)) return *backing;
-  const std::vector<Pose2> ref = reference(pose);
-  const double v_lo = std::max(0.0, v_ - config_.accel_v * dt),
-               v_hi = std::min(config_.v_max, v_ + config_.accel_v * dt);
-  const double w_lo = std::max(-config_.omega_max, omega_ - config_.accel_omega * dt);
-  const double w_hi = std::min(config_.omega_max, omega_ + config_.accel_omega * dt);
-  const double limit = config_.robot_radius + config_.crash_margin;
-  const double touch = config_.robot_radius + config_.contact_margin;
   const double now_clearance = clearance(pose.translation());
-  Command best{0.0, 0.0, "", INFINITY};
-  for (int iv = 0; iv < config_.v_samples; ++iv) {
-    const double v = v_lo + (v_hi - v_lo) * iv / (config_.v_samples - 1);
-    for (int iw = 0; iw < config_.omega_samples; ++iw) {
-      const double w = w_lo + (w_hi - w_lo) * iw / (config_.omega_samples - 1);
-      double cost = config_.weight_v * (v - v_) * (v - v_) + config_.weight_omega * w * w;
-      Pose2 predicted = pose;
-      for (int k = 0; k < config_.horizon; ++k) {
-        predicted = unicycle_step(predicted, v, w, config_.step);
-        const double x = predicted.x, y = predicted.y, th = predicted.theta;
-        const Pose2& r = ref[static_cast<size_t>(k)];
-        const double e_th = std::isnan(r.theta) ? 0.0 : wrap_angle(th - r.theta);
-        cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) +
-                config_.weight_theta * e_th * e_th;
-        if (config_.crash_check) {
-          // Only getting closer counts: the planner pads by the radius alone, so paths may run
-          // inside the margin, and moving along or away must stay possible. Inside the margin
-          // closing in costs (a 0.9 m door leaves 15 cm a side: off-centre the margin is
-          // entered, and refusing it there stalled the robot in doorways); at contact it is
-          // refused.
-          const double c = clearance({x, y});
-          if (closes_in_on_contact(c, now_clearance))
-            cost += 1e9 * (1.0 + touch - c);
-          else if (c < now_clearance - 1e-3 && c < limit)
-            cost += config_.crash_weight * (limit - c) * (limit - c);
-        }
-      }
-      if (cost < best.cost) best = {v, w, "", cost};
-    }
-  }
+  const Command best = best_command(pose, reference(pose), dt, now_clearance);
   v_ = best.v;
   omega_ = best.omega;
   if (best.cost >= 1e9) return brake("every move would touch an obstacle");
   if (auto backing = start_backoff_if_held(utime, pose, best, now_clearance)) return *backing;
   return best;
+}
+
+std::optional<std::string> MpcController::reason_to_brake(int64_t utime) const {
+  if (lost_) return "localisation lost";
+  if (estimate_utime_ && to_seconds(utime - *estimate_utime_) > config_.estimate_max_age)
+    return "the pose estimate is stale";
+  if (path_.size() < 2) return "no path";
+  if (to_seconds(utime - path_utime_) > config_.stale_after) return "the path is stale";
+  return std::nullopt;
+}
+
+// The next waypoint becomes the target within switch_distance, and at the latest when the
+// robot is on the segment to it (one it cut a corner to).
+void MpcController::advance_target(const Pose2& pose) {
+  target_ = std::max(target_, std::min(progress_, path_.size() - 1));
+  while (target_ + 1 < path_.size() &&
+         (pose.translation() - path_[target_]).norm() < config_.switch_distance)
+    ++target_;
+}
+
+// The cheapest (v, omega) on a grid within one step's acceleration of the current command.
+Command MpcController::best_command(const Pose2& pose, const std::vector<Pose2>& ref, double dt,
+                                    double now_clearance) const {
+  const double v_lo = std::max(0.0, v_ - config_.accel_v * dt),
+               v_hi = std::min(config_.v_max, v_ + config_.accel_v * dt);
+  const double w_lo = std::max(-config_.omega_max, omega_ - config_.accel_omega * dt);
+  const double w_hi = std::min(config_.omega_max, omega_ + config_.accel_omega * dt);
+  Command best{0.0, 0.0, "", INFINITY};
+  for (int iv = 0; iv < config_.v_samples; ++iv) {
+    const double v = v_lo + (v_hi - v_lo) * iv / (config_.v_samples - 1);
+    for (int iw = 0; iw < config_.omega_samples; ++iw) {
+      const double w = w_lo + (w_hi - w_lo) * iw / (config_.omega_samples - 1);
+      const double cost = rollout_cost(pose, v, w, ref, now_clearance);
+      if (cost < best.cost) best = {v, w, "", cost};
+    }
+  }
+  return best;
+}
+
+// Holding (v, w) over the horizon: the distance to the reference, the heading error, the
+// change of speed and the turn rate, and the obstacle terms.
+double MpcController::rollout_cost(const Pose2& pose, double v, double w,
+                                   const std::vector<Pose2>& ref, double now_clearance) const {
+  const double limit = config_.robot_radius + config_.crash_margin;
+  const double touch = config_.robot_radius + config_.contact_margin;
+  double cost = config_.weight_v * (v - v_) * (v - v_) + config_.weight_omega * w * w;
+  Pose2 predicted = pose;
+  for (int k = 0; k < config_.horizon; ++k) {
+    predicted = unicycle_step(predicted, v, w, config_.step);
+    const double x = predicted.x, y = predicted.y, th = predicted.theta;
+    const Pose2& r = ref[static_cast<size_t>(k)];
+    const double e_th = std::isnan(r.theta) ? 0.0 : wrap_angle(th - r.theta);
+    cost += config_.weight_xy * ((x - r.x) * (x - r.x) + (y - r.y) * (y - r.y)) +
+            config_.weight_theta * e_th * e_th;
+    if (!config_.crash_check) continue;
+    // Only getting closer counts: the planner pads by the radius alone, so paths may run
+    // inside the margin, and moving along or away must stay possible. Inside the margin
+    // closing in costs (a 0.9 m door leaves 15 cm a side: off-centre the margin is entered,
+    // and refusing it there stalled the robot in doorways); at contact it is refused.
+    const double c = clearance({x, y});
+    if (closes_in_on_contact(c, now_clearance))
+      cost += 1e9 * (1.0 + touch - c);
+    else if (c < now_clearance - 1e-3 && c < limit)
+      cost += config_.crash_weight * (limit - c) * (limit - c);
+  }
+  return cost;
 }
 
 std::optional<Command> MpcController::continue_backoff(const Pose2& pose) {

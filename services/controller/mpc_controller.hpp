@@ -50,6 +50,12 @@ class MpcController {
  private:
   std::vector<Pose2> reference(const Pose2& pose);
   Command brake(const std::string& why);
+  std::optional<std::string> reason_to_brake(int64_t utime) const;
+  void advance_target(const Pose2& pose);
+  Command best_command(const Pose2& pose, const std::vector<Pose2>& ref, double dt,
+                       double now_clearance) const;
+  double rollout_cost(const Pose2& pose, double v, double w, const std::vector<Pose2>& ref,
+                      double now_clearance) const;
   bool closes_in_on_contact(double clearance_m, double now_clearance) const;
   // The held-robot recovery: a command while backing off (nullopt when not), and the decision
   // to start after `best` was chosen.

@@ -181,23 +181,15 @@ void RplidarEmulator::handle_request(uint8_t command, const std::vector<uint8_t>
       send(std::vector<uint8_t>(banner.begin(), banner.end()), false);
       break;
     }
-    case cmd::kGetInfo: {
-      std::vector<uint8_t> data{config_.model, config_.firmware_minor, config_.firmware_major,
-                                config_.hardware};
-      for (int i = 0; i < 16; ++i) data.push_back(static_cast<uint8_t>(0xA0 + i));
-      reply(ans::kDeviceInfo, 0, data);
+    case cmd::kGetInfo:
+      answer_device_info();
       break;
-    }
     case cmd::kGetHealth:
       reply(ans::kHealth, 0, {config_.health_status, 0, 0});
       break;
-    case cmd::kGetSampleRate: {
-      std::vector<uint8_t> data;
-      append_le(data, static_cast<uint32_t>(config_.modes.front().us_per_sample), 2);
-      append_le(data, static_cast<uint32_t>(config_.modes.back().us_per_sample), 2);
-      reply(ans::kSampleRate, 0, data);
+    case cmd::kGetSampleRate:
+      answer_sample_rate();
       break;
-    }
     case cmd::kGetLidarConf:
       if (!config_.legacy_firmware) answer_lidar_conf(payload);
       break;
@@ -212,25 +204,44 @@ void RplidarEmulator::handle_request(uint8_t command, const std::vector<uint8_t>
       break;
     case cmd::kScan:
     case cmd::kForceScan:
-      for (const auto& m : config_.modes) {
-        if (m.answer_type == ans::kMeasurement) return start_scan(m);
-      }
+    case cmd::kExpressScan:
+      start_requested_scan(command, payload);
       break;
-    case cmd::kExpressScan: {
-      const int wanted = payload.empty() ? 0 : payload[0];
-      for (const auto& m : config_.modes) {
-        if (m.id == wanted && m.answer_type != ans::kMeasurement) return start_scan(m);
-      }
-      // Working mode 0 on firmware without scan modes: the legacy express scan.
-      if (wanted == 0) {
-        for (const auto& m : config_.modes) {
-          if (m.answer_type == ans::kCapsuled) return start_scan(m);
-        }
-      }
-      break;
-    }
     default:
       break;  // unknown commands are ignored by the device
+  }
+}
+
+void RplidarEmulator::answer_device_info() {
+  std::vector<uint8_t> data{config_.model, config_.firmware_minor, config_.firmware_major,
+                            config_.hardware};
+  for (int i = 0; i < 16; ++i) data.push_back(static_cast<uint8_t>(0xA0 + i));
+  reply(ans::kDeviceInfo, 0, data);
+}
+
+void RplidarEmulator::answer_sample_rate() {
+  std::vector<uint8_t> data;
+  append_le(data, static_cast<uint32_t>(config_.modes.front().us_per_sample), 2);
+  append_le(data, static_cast<uint32_t>(config_.modes.back().us_per_sample), 2);
+  reply(ans::kSampleRate, 0, data);
+}
+
+// SCAN and FORCE_SCAN take the standard mode; EXPRESS_SCAN the mode its payload names, or on
+// firmware without scan modes (working mode 0) the legacy express scan. None: ignored.
+void RplidarEmulator::start_requested_scan(uint8_t command, const std::vector<uint8_t>& payload) {
+  if (command != cmd::kExpressScan) {
+    for (const auto& m : config_.modes) {
+      if (m.answer_type == ans::kMeasurement) return start_scan(m);
+    }
+    return;
+  }
+  const int wanted = payload.empty() ? 0 : payload[0];
+  for (const auto& m : config_.modes) {
+    if (m.id == wanted && m.answer_type != ans::kMeasurement) return start_scan(m);
+  }
+  if (wanted != 0) return;
+  for (const auto& m : config_.modes) {
+    if (m.answer_type == ans::kCapsuled) return start_scan(m);
   }
 }
 

@@ -96,6 +96,9 @@ class RplidarEmulator {
   void handle_input();
   bool parse_request(size_t& pos);
   void handle_request(uint8_t command, const std::vector<uint8_t>& payload);
+  void answer_device_info();
+  void answer_sample_rate();
+  void start_requested_scan(uint8_t command, const std::vector<uint8_t>& payload);
   void answer_lidar_conf(const std::vector<uint8_t>& payload);
   void reply(uint8_t type, uint8_t send_mode, const std::vector<uint8_t>& data);
   void start_scan(const EmulatedScanMode& mode);

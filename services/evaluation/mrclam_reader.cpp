@@ -43,29 +43,8 @@ int64_t us(double seconds) {
   return std::llround(seconds * 1e6);
 }
 
-}  // namespace
-
-Dataset read_mrclam(const std::string& path) {
-  if (path.find("_Odometry.dat") == std::string::npos) {
-    throw ReadError(path + ": give the RobotN_Odometry.dat file of an MRCLAM dataset");
-  }
-  Dataset d;
-  d.source = path;
-  d.format = "mrclam";
-
-  std::map<int, int> subject_of_barcode;
-  read_table(d, shared_file(path, "Barcodes.dat"), 2, [&](const std::vector<double>& v) {
-    subject_of_barcode[static_cast<int>(v[1])] = static_cast<int>(v[0]);
-  });
-  read_table(d, shared_file(path, "Landmark_Groundtruth.dat"), 5,
-             [&](const std::vector<double>& v) {
-               d.landmark_truth.push_back({static_cast<int>(v[0]), v[1], v[2]});
-             });
-  read_table(d, sibling(path, "_Odometry", "_Groundtruth"), 4, [&](const std::vector<double>& v) {
-    d.reference.push_back({us(v[0]), {v[1], v[2], v[3]}});
-  });
-
-  // Dead reckoning: each (v, omega) holds until the next sample.
+// Dead reckoning from the (v, omega) samples: each holds until the next one.
+void read_odometry(Dataset& d, const std::string& path) {
   Pose2 pose;
   double v_prev = 0.0, w_prev = 0.0;
   int64_t t_prev = -1;
@@ -89,8 +68,12 @@ Dataset read_mrclam(const std::string& path) {
     w_prev = v[2];
   });
   if (d.events.empty()) throw ReadError(path + ": no odometry sample in this MRCLAM file");
+}
 
-  read_table(d, sibling(path, "_Odometry", "_Measurement"), 4, [&](const std::vector<double>& v) {
+// Range-bearing sightings of the landmarks (not of the other robots), one event per time.
+void read_measurements(Dataset& d, const std::string& path,
+                       const std::map<int, int>& subject_of_barcode) {
+  read_table(d, path, 4, [&](const std::vector<double>& v) {
     const auto it = subject_of_barcode.find(static_cast<int>(v[1]));
     if (it == subject_of_barcode.end() || it->second <= kRobotSubjects) {
       ++d.report.ignored;  // another robot, or an unknown barcode
@@ -106,6 +89,30 @@ Dataset read_mrclam(const std::string& path) {
     }
     d.events.back().landmarks.push_back({it->second, v[2], v[3]});
   });
+}
+
+}  // namespace
+
+Dataset read_mrclam(const std::string& path) {
+  if (path.find("_Odometry.dat") == std::string::npos) {
+    throw ReadError(path + ": give the RobotN_Odometry.dat file of an MRCLAM dataset");
+  }
+  Dataset d;
+  d.source = path;
+  d.format = "mrclam";
+  std::map<int, int> subject_of_barcode;
+  read_table(d, shared_file(path, "Barcodes.dat"), 2, [&](const std::vector<double>& v) {
+    subject_of_barcode[static_cast<int>(v[1])] = static_cast<int>(v[0]);
+  });
+  read_table(d, shared_file(path, "Landmark_Groundtruth.dat"), 5,
+             [&](const std::vector<double>& v) {
+               d.landmark_truth.push_back({static_cast<int>(v[0]), v[1], v[2]});
+             });
+  read_table(d, sibling(path, "_Odometry", "_Groundtruth"), 4, [&](const std::vector<double>& v) {
+    d.reference.push_back({us(v[0]), {v[1], v[2], v[3]}});
+  });
+  read_odometry(d, path);
+  read_measurements(d, sibling(path, "_Odometry", "_Measurement"), subject_of_barcode);
   return d;
 }
 

@@ -38,72 +38,109 @@ MatchQuality evaluate_match(const ScanMap& map, const std::vector<Eigen::Vector2
   return q;
 }
 
+namespace {
+
+// The Gauss-Newton system of one iteration, H delta = -g, over (x, y, theta).
+struct NormalEquations {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  double residual2 = 0.0;
+  int used = 0;
+};
+
+// The correspondence gate at iteration `it`: it shrinks over the first half, so far matches
+// pull a bad prior in and near ones refine. Returns the share of the shrinking done (1: done).
+double shrink_fraction(int it, const MatchConfig& config) {
+  return std::min(1.0, 2.0 * it / std::max(1, config.max_iterations));
+}
+
+// Point-to-point term, Cauchy-weighted: e = w - q, J = [I | dw/dtheta].
+void add_point_to_point(NormalEquations& eq, const Eigen::Vector2d& e, const Eigen::Vector2d& dw,
+                        double k2) {
+  const double w_robust = 1.0 / (1.0 + e.squaredNorm() / k2);
+  Eigen::Matrix<double, 2, 3> j;
+  j << 1.0, 0.0, dw.x(), 0.0, 1.0, dw.y();
+  eq.h.noalias() += w_robust * j.transpose() * j;
+  eq.g.noalias() += w_robust * j.transpose() * e;
+  eq.residual2 += e.squaredNorm();
+  ++eq.used;
+}
+
+// Point-to-line term, Cauchy-weighted: r = n . (w - q), J = [n^T, n . dw/dtheta].
+void add_point_to_line(NormalEquations& eq, const Eigen::Vector2d& n, const Eigen::Vector2d& e,
+                       const Eigen::Vector2d& dw, double k2) {
+  const double r = n.dot(e);
+  const double w_robust = 1.0 / (1.0 + r * r / k2);
+  const Eigen::Vector3d j{n.x(), n.y(), n.dot(dw)};
+  eq.h.noalias() += w_robust * j * j.transpose();
+  eq.g.noalias() += w_robust * r * j;
+  eq.residual2 += r * r;
+  ++eq.used;
+}
+
+// The system over every point with a reference within the gate, at `pose`.
+NormalEquations linearise(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
+                          const Pose2& pose, double gate, bool point_to_point,
+                          const MatchConfig& config) {
+  NormalEquations eq;
+  const double gate2 = gate * gate;
+  const double k2 = config.robust_scale * config.robust_scale;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  for (const auto& p : points) {
+    const Eigen::Vector2d w{c * p.x() - s * p.y() + pose.x, s * p.x() + c * p.y() + pose.y};
+    const ReferencePoint* ref = map.nearest(w);
+    if (ref == nullptr) continue;
+    const Eigen::Vector2d e = w - ref->position;
+    if (e.squaredNorm() > gate2) continue;
+    const Eigen::Vector2d dw{-s * p.x() - c * p.y(), c * p.x() - s * p.y()};  // d w / d theta
+    // Corners and clutter have no line to slide along: point-to-point there.
+    if (point_to_point || ref->normal.isZero()) {
+      add_point_to_point(eq, e, dw, k2);
+    } else {
+      add_point_to_line(eq, ref->normal, e, dw, k2);
+    }
+  }
+  return eq;
+}
+
+// A weak pull to the prior: directions the scan cannot fix (a corridor's length) keep
+// odometry. Adds lambda (I, pose - guess) to the system, lambda = prior_weight x points used.
+void add_prior(NormalEquations& eq, const Pose2& pose, const Pose2& guess,
+               const MatchConfig& config) {
+  const double lambda = config.prior_weight * eq.used;
+  const Eigen::Vector3d off{pose.x - guess.x, pose.y - guess.y,
+                            wrap_angle(pose.theta - guess.theta)};
+  eq.h += lambda * Eigen::Matrix3d::Identity();
+  eq.g += lambda * off;
+}
+
+}  // namespace
+
 MatchResult PointToLineIcp::match(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
                                   const Pose2& guess) {
   MatchResult result;
   Pose2 pose = guess;
-
-  Eigen::Matrix3d h = Eigen::Matrix3d::Identity();
-  double residual2 = 0.0;
-  int used = 0;
+  NormalEquations eq;
+  eq.h = Eigen::Matrix3d::Identity();
   for (int it = 0; it < config_.max_iterations; ++it) {
-    // The gate shrinks over the first half: far matches pull a bad prior in, near ones refine.
-    const double f = std::min(1.0, 2.0 * it / std::max(1, config_.max_iterations));
+    const double f = shrink_fraction(it, config_);
     const double gate =
         config_.max_correspondence + f * (config_.min_correspondence - config_.max_correspondence);
-    const double gate2 = gate * gate;
     const bool point_to_point = it < config_.point_to_point_iterations;
-    const double k2 = config_.robust_scale * config_.robust_scale;
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-    h.setZero();
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    residual2 = 0.0;
-    used = 0;
-    for (const auto& p : points) {
-      const Eigen::Vector2d w{c * p.x() - s * p.y() + pose.x, s * p.x() + c * p.y() + pose.y};
-      const ReferencePoint* ref = map.nearest(w);
-      if (ref == nullptr) continue;
-      const Eigen::Vector2d e = w - ref->position;
-      if (e.squaredNorm() > gate2) continue;
-      const Eigen::Vector2d dw{-s * p.x() - c * p.y(), c * p.x() - s * p.y()};  // d w / d theta
-      if (point_to_point || ref->normal.isZero()) {
-        // Corners and clutter have no line to slide along: point-to-point there.
-        const double w_robust = 1.0 / (1.0 + e.squaredNorm() / k2);
-        Eigen::Matrix<double, 2, 3> j;
-        j << 1.0, 0.0, dw.x(), 0.0, 1.0, dw.y();
-        h.noalias() += w_robust * j.transpose() * j;
-        g.noalias() += w_robust * j.transpose() * e;
-        residual2 += e.squaredNorm();
-        ++used;
-        continue;
-      }
-      const Eigen::Vector2d& n = ref->normal;
-      const double r = n.dot(e);
-      const double w_robust = 1.0 / (1.0 + r * r / k2);
-      const Eigen::Vector3d j{n.x(), n.y(), n.dot(dw)};
-      h.noalias() += w_robust * j * j.transpose();
-      g.noalias() += w_robust * r * j;
-      residual2 += r * r;
-      ++used;
-    }
+    eq = linearise(map, points, pose, gate, point_to_point, config_);
     result.iterations = it + 1;
-    if (used < 3) break;
-    // A weak pull to the prior: directions the scan cannot fix (a corridor's length) keep odometry.
-    const double lambda = config_.prior_weight * used;
-    const Eigen::Vector3d off{pose.x - guess.x, pose.y - guess.y,
-                              wrap_angle(pose.theta - guess.theta)};
-    h += lambda * Eigen::Matrix3d::Identity();
-    g += lambda * off;
-    const Eigen::Vector3d delta = -h.ldlt().solve(g);
+    if (eq.used < 3) break;
+    add_prior(eq, pose, guess, config_);
+    const Eigen::Vector3d delta = -eq.h.ldlt().solve(eq.g);
     pose = Pose2(pose.x + delta.x(), pose.y + delta.y(), wrap_angle(pose.theta + delta.z()));
     if (f >= 1.0 && !point_to_point && delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5)
       break;
   }
   result.pose = pose;
   result.fit = evaluate_match(map, points, pose, config_.inlier_distance);
-  if (used >= 3) {
-    const double sigma2 = std::max(1e-6, residual2 / std::max(1, used - 3));
-    result.covariance = sigma2 * h.inverse();
+  if (eq.used >= 3) {
+    const double sigma2 = std::max(1e-6, eq.residual2 / std::max(1, eq.used - 3));
+    result.covariance = sigma2 * eq.h.inverse();
   }
   return result;
 }

@@ -158,80 +158,15 @@ class AStar : public Planner {
     if (!grid.connected(start, goal))
       return fail(r, "no path: the goal is not connected to the start");
     // The search runs on the padded grid: no bounds checks, neighbours by index offsets.
-    const int pw = grid.padded_width();
-    const auto& pass = grid.padded_passable();
-    const auto& obstacle = grid.padded_obstacle_cost();
-    const auto& unknown = grid.padded_unknown_cost();
-    const size_t n = pass.size();
-    if (g_.size() != n) {
-      g_.assign(n, 0.0f);
-      parent_.assign(n, -1);
-      stamp_.assign(n, 0);
-      closed_.assign(n, 0);
-    }
-    ++generation_;
-    const auto pad = [&](const Cell& c) { return (c.row + 1) * pw + c.col + 1; };
-    const int goal_col = goal.col + 1, goal_row = goal.row + 1;
-    const float weight =
-        use_cost_ ? static_cast<float>(config_.heuristic_weight) : 1.0f;  // plain A* stays optimal
+    pw_ = grid.padded_width();
+    const auto pad = [&](const Cell& c) { return (c.row + 1) * pw_ + c.col + 1; };
     const int32_t s = pad(start), t = pad(goal);
-    const bool guided = use_cost_ && config_.coarse_block > 1;
-    if (guided) coarse_.compute(grid, t, s, config_.coarse_block, true);
-    // Within a block of the goal the coarse estimate is 0..2 blocks off: the octile takes over.
-    const float slack = static_cast<float>(config_.coarse_block);
-    const auto h = [&](int i) {
-      const int dx = std::abs(i % pw - goal_col), dy = std::abs(i / pw - goal_row);
-      const float octile =
-          static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
-      return weight * (guided ? std::max(octile, coarse_.at(i) - slack) : octile);
-    };
-    // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still
-    // optimal.
-    struct Entry {
-      float f, g;
-      int32_t i;
-      bool operator>(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }
-    };
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    const auto seen = [&](int32_t i) { return stamp_[static_cast<size_t>(i)] == generation_; };
-    stamp_[static_cast<size_t>(s)] = generation_;
-    g_[static_cast<size_t>(s)] = 0.0f;
-    parent_[static_cast<size_t>(s)] = -1;
-    closed_[static_cast<size_t>(s)] = 0;
-    open.push({h(s), 0.0f, s});
-    const int offsets[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
-    const float lengths[8] = {1.0f,        1.0f,        1.0f,        1.0f,
-                              1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
-    while (!open.empty()) {
-      const Entry e = open.top();
-      open.pop();
-      const auto i = static_cast<size_t>(e.i);
-      if (closed_[i] || e.g > g_[i]) continue;
-      closed_[i] = 1;
-      ++r.expanded;
-      if (e.i == t) break;
-      for (int k = 0; k < 8; ++k) {
-        const auto j = static_cast<size_t>(e.i + offsets[k]);
-        if (!pass[j]) continue;
-        // No corner cutting: a diagonal step needs both of its side cells.
-        if (k >= 4) {
-          const int dc = (offsets[k] - (offsets[k] > 0 ? pw : -pw)), dr = offsets[k] - dc;
-          if (!pass[i + static_cast<size_t>(dc)] || !pass[i + static_cast<size_t>(dr)]) continue;
-        }
-        float step = lengths[k] + unknown[j];
-        if (use_cost_) step += obstacle[j];
-        const float gj = e.g + step;
-        if (stamp_[j] == generation_ && (closed_[j] || g_[j] <= gj)) continue;
-        stamp_[j] = generation_;
-        closed_[j] = 0;
-        g_[j] = gj;
-        parent_[j] = e.i;
-        open.push({gj + h(static_cast<int>(j)), gj, static_cast<int32_t>(j)});
-      }
-    }
-    if (!seen(t) || !closed_[static_cast<size_t>(t)]) return fail(r, "no path found");
+    prepare(grid, goal, s, t);
+    r.expanded = search(grid, s, t);
+    if (stamp_[static_cast<size_t>(t)] != generation_ || !closed_[static_cast<size_t>(t)])
+      return fail(r, "no path found");
     for (int32_t i = t; i != -1; i = parent_[static_cast<size_t>(i)])
-      r.cells.push_back({i % pw - 1, i / pw - 1});
+      r.cells.push_back({i % pw_ - 1, i / pw_ - 1});
     std::reverse(r.cells.begin(), r.cells.end());
     r.found = true;
     r.cost = g_[static_cast<size_t>(t)];
@@ -241,13 +176,104 @@ class AStar : public Planner {
   }
 
  private:
+  // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still
+  // optimal.
+  struct Entry {
+    float f, g;
+    int32_t i;
+    bool operator>(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }
+  };
+  using OpenList = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+
   static PlanResult& fail(PlanResult& r, const std::string& why) {
     r.found = false;
     r.reason = why;
     return r;
   }
+
+  // A new search generation from padded cell s to t, with the heuristic's settings.
+  void prepare(const PlanningGrid& grid, const Cell& goal, int32_t s, int32_t t) {
+    const size_t n = grid.padded_passable().size();
+    if (g_.size() != n) {
+      g_.assign(n, 0.0f);
+      parent_.assign(n, -1);
+      stamp_.assign(n, 0);
+      closed_.assign(n, 0);
+    }
+    ++generation_;
+    goal_col_ = goal.col + 1;
+    goal_row_ = goal.row + 1;
+    weight_ =
+        use_cost_ ? static_cast<float>(config_.heuristic_weight) : 1.0f;  // plain A* stays optimal
+    guided_ = use_cost_ && config_.coarse_block > 1;
+    if (guided_) coarse_.compute(grid, t, s, config_.coarse_block, true);
+    // Within a block of the goal the coarse estimate is 0..2 blocks off: the octile takes over.
+    slack_ = static_cast<float>(config_.coarse_block);
+  }
+
+  float h(int i) const {
+    const int dx = std::abs(i % pw_ - goal_col_), dy = std::abs(i / pw_ - goal_row_);
+    const float octile =
+        static_cast<float>(std::max(dx, dy)) + 0.41421356f * static_cast<float>(std::min(dx, dy));
+    return weight_ * (guided_ ? std::max(octile, coarse_.at(i) - slack_) : octile);
+  }
+
+  // Expands from s until t is closed or nothing is open; returns the expansions.
+  size_t search(const PlanningGrid& grid, int32_t s, int32_t t) {
+    OpenList open;
+    stamp_[static_cast<size_t>(s)] = generation_;
+    g_[static_cast<size_t>(s)] = 0.0f;
+    parent_[static_cast<size_t>(s)] = -1;
+    closed_[static_cast<size_t>(s)] = 0;
+    open.push({h(s), 0.0f, s});
+    size_t expanded = 0;
+    while (!open.empty()) {
+      const Entry e = open.top();
+      open.pop();
+      const auto i = static_cast<size_t>(e.i);
+      if (closed_[i] || e.g > g_[i]) continue;
+      closed_[i] = 1;
+      ++expanded;
+      if (e.i == t) break;
+      relax_neighbours(grid, e, open);
+    }
+    return expanded;
+  }
+
+  void relax_neighbours(const PlanningGrid& grid, const Entry& e, OpenList& open) {
+    const auto& pass = grid.padded_passable();
+    const auto& obstacle = grid.padded_obstacle_cost();
+    const auto& unknown = grid.padded_unknown_cost();
+    const int offsets[8] = {1, -1, pw_, -pw_, pw_ + 1, pw_ - 1, -pw_ + 1, -pw_ - 1};
+    const float lengths[8] = {1.0f,        1.0f,        1.0f,        1.0f,
+                              1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
+    const auto i = static_cast<size_t>(e.i);
+    for (int k = 0; k < 8; ++k) {
+      const auto j = static_cast<size_t>(e.i + offsets[k]);
+      if (!pass[j]) continue;
+      // No corner cutting: a diagonal step needs both of its side cells.
+      if (k >= 4) {
+        const int dc = (offsets[k] - (offsets[k] > 0 ? pw_ : -pw_)), dr = offsets[k] - dc;
+        if (!pass[i + static_cast<size_t>(dc)] || !pass[i + static_cast<size_t>(dr)]) continue;
+      }
+      float step = lengths[k] + unknown[j];
+      if (use_cost_) step += obstacle[j];
+      const float gj = e.g + step;
+      if (stamp_[j] == generation_ && (closed_[j] || g_[j] <= gj)) continue;
+      stamp_[j] = generation_;
+      closed_[j] = 0;
+      g_[j] = gj;
+      parent_[j] = e.i;
+      open.push({gj + h(static_cast<int>(j)), gj, static_cast<int32_t>(j)});
+    }
+  }
+
   PlannerConfig config_;
   bool use_cost_;
+  int pw_ = 0;
+  int goal_col_ = 0, goal_row_ = 0;
+  float weight_ = 1.0f, slack_ = 0.0f;
+  bool guided_ = false;
   std::vector<float> g_;
   std::vector<int32_t> parent_;
   std::vector<uint32_t> stamp_;

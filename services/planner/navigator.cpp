@@ -147,76 +147,87 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
   const bool at_goal = goal_ && (here - *goal_).norm() <= config_.goal_tolerance;
   const bool no_progress = stuck(utime);
   switch (status_.stage) {
-    case Stage::kExploring: {
-      if (goal_ && no_progress) {  // give this frontier up, take the next
-        excluded_goals_.push_back(grid_.map().geometry().world_to_cell(*goal_));
-        status_.detail = "gave up a frontier the robot could not reach";
-        return next_exploration_goal();
-      }
-      // A reached viewpoint is not chosen again, even if part of what it was to see stayed
-      // unknown (cells between the LIDAR's rays far away).
-      if (at_goal && viewpoint_) excluded_goals_.push_back(*viewpoint_);
-      // The target got seen (no longer a frontier, or no longer outside the grown map), or
-      // reached, or the way there is blocked: the next one.
-      const bool target_gone =
-          goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
-      if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
-        if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
-        return next_exploration_goal();
-      }
-      return better_viewpoint(utime);
-    }
+    case Stage::kExploring:
+      return check_exploring(utime, at_goal, no_progress);
     case Stage::kReturning:
-      if (no_progress && !at_goal) {
-        ++status_.replans;
-        return plan_to(*goal_);
-      }
-      if (at_goal) {
-        set(Stage::kDone, "exploration complete and back at the start");
-        path_.clear();
-        goal_.reset();
-        return cleared_path();
-      }
-      if (path_ahead_blocked()) {
-        ++status_.replans;
-        return plan_to(*goal_);
-      }
-      return std::nullopt;
+      return check_returning(at_goal, no_progress);
     case Stage::kDriving:
-    case Stage::kFollowing: {
-      if (no_progress && !at_goal) {  // reported, not retried forever
-        ++status_.goals_failed;
-        ++next_waypoint_;
-        goal_.reset();
-        if (next_waypoint_ >= waypoints_.size()) {
-          set(Stage::kFailed, "stuck short of the goal");
-          path_.clear();
-          return cleared_path();
-        }
-        return plan_to(waypoints_[next_waypoint_]);
-      }
-      if (at_goal || !goal_) {
-        if (goal_) {
-          ++status_.goals_reached;
-          ++next_waypoint_;
-        }
-        if (next_waypoint_ >= waypoints_.size()) {
-          set(Stage::kIdle, goal_ ? "goal reached" : "nothing to do");
-          goal_.reset();
-          path_.clear();
-          return cleared_path();
-        }
-        return plan_to(waypoints_[next_waypoint_]);
-      }
-      if (path_ahead_blocked()) {
-        ++status_.replans;
-        return plan_to(*goal_);
-      }
-      return std::nullopt;
-    }
+    case Stage::kFollowing:
+      return check_driving(at_goal, no_progress);
     default:
       return std::nullopt;
   }
+}
+
+std::optional<PlannedPath> Navigator::check_exploring(int64_t utime, bool at_goal,
+                                                      bool no_progress) {
+  if (goal_ && no_progress) {  // give this frontier up, take the next
+    excluded_goals_.push_back(grid_.map().geometry().world_to_cell(*goal_));
+    status_.detail = "gave up a frontier the robot could not reach";
+    return next_exploration_goal();
+  }
+  // A reached viewpoint is not chosen again, even if part of what it was to see stayed
+  // unknown (cells between the LIDAR's rays far away).
+  if (at_goal && viewpoint_) excluded_goals_.push_back(*viewpoint_);
+  // The target got seen (no longer a frontier, or no longer outside the grown map), or
+  // reached, or the way there is blocked: the next one.
+  const bool target_gone = goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
+  if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
+    if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
+    return next_exploration_goal();
+  }
+  return better_viewpoint(utime);
+}
+
+std::optional<PlannedPath> Navigator::check_returning(bool at_goal, bool no_progress) {
+  if (no_progress && !at_goal) {
+    ++status_.replans;
+    return plan_to(*goal_);
+  }
+  if (at_goal) {
+    set(Stage::kDone, "exploration complete and back at the start");
+    path_.clear();
+    goal_.reset();
+    return cleared_path();
+  }
+  if (path_ahead_blocked()) {
+    ++status_.replans;
+    return plan_to(*goal_);
+  }
+  return std::nullopt;
+}
+
+// Driving to a goal, or along waypoints: each reached or given up in turn.
+std::optional<PlannedPath> Navigator::check_driving(bool at_goal, bool no_progress) {
+  if (no_progress && !at_goal) {  // reported, not retried forever
+    ++status_.goals_failed;
+    ++next_waypoint_;
+    goal_.reset();
+    if (next_waypoint_ >= waypoints_.size()) {
+      set(Stage::kFailed, "stuck short of the goal");
+      path_.clear();
+      return cleared_path();
+    }
+    return plan_to(waypoints_[next_waypoint_]);
+  }
+  if (at_goal || !goal_) {
+    if (goal_) {
+      ++status_.goals_reached;
+      ++next_waypoint_;
+    }
+    if (next_waypoint_ >= waypoints_.size()) {
+      set(Stage::kIdle, goal_ ? "goal reached" : "nothing to do");
+      goal_.reset();
+      path_.clear();
+      return cleared_path();
+    }
+    return plan_to(waypoints_[next_waypoint_]);
+  }
+  if (path_ahead_blocked()) {
+    ++status_.replans;
+    return plan_to(*goal_);
+  }
+  return std::nullopt;
 }
 
 bool Navigator::still_a_target(const Cell& goal) const {

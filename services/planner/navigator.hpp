@@ -60,6 +60,9 @@ class Navigator {
 
  private:
   std::optional<PlannedPath> check(int64_t utime);
+  std::optional<PlannedPath> check_exploring(int64_t utime, bool at_goal, bool no_progress);
+  std::optional<PlannedPath> check_returning(bool at_goal, bool no_progress);
+  std::optional<PlannedPath> check_driving(bool at_goal, bool no_progress);
   std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal);
   std::optional<PlannedPath> next_exploration_goal();
   std::optional<PlannedPath> exploration_target_found(std::optional<PlannedPath> planned);

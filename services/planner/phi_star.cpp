@@ -213,7 +213,21 @@ class PhiStar : public Planner {
     open_.swap(keep);
   }
 
+  // The cells that got worse (blocked or costlier) since the snapshot, with their bounding
+  // box, and those that got cheaper.
+  struct Changes {
+    std::vector<uint8_t> worse;
+    std::vector<int32_t> better;
+    int c0 = 0, c1 = -1, r0 = 0, r1 = -1;
+  };
+  enum : uint8_t { kUnmarked = 0, kKept = 1, kAffected = 2 };
+
   void repair(const PlanningGrid& grid);
+  Changes changes_since_snapshot(const PlanningGrid& grid) const;
+  bool crosses_worse(const Changes& changes, int32_t a, int32_t b) const;
+  std::vector<uint8_t> affected_vertices(const Changes& changes) const;
+  std::vector<int32_t> reset_affected(const std::vector<uint8_t>& mark);
+  void reopen(const std::vector<int32_t>& reset, const std::vector<int32_t>& better);
 
   PlannerConfig config_;
   bool guided_ = false;
@@ -229,97 +243,124 @@ class PhiStar : public Planner {
   std::vector<Entry> open_;  // a heap, with stale entries skipped
 };
 
+// After a map change: reset the vertices whose path crosses a worse cell, let them take what
+// their surviving neighbours offer, and re-expand the neighbours of cheaper cells.
 void PhiStar::repair(const PlanningGrid& grid) {
+  const Changes changes = changes_since_snapshot(grid);
+  const std::vector<uint8_t> mark = affected_vertices(changes);
+  snapshot(grid);
+  reopen(reset_affected(mark), changes.better);
+  if (state_[static_cast<size_t>(goal_)] != kOpen) push(goal_);
+}
+
+PhiStar::Changes PhiStar::changes_since_snapshot(const PlanningGrid& grid) const {
   const auto& pass = grid.padded_passable();
   const auto& obstacle = grid.padded_obstacle_cost();
   const auto& unknown = grid.padded_unknown_cost();
   const size_t n = pass.size();
-  // Cells that got worse (blocked or costlier) and better, with the worse ones' bounding box.
-  std::vector<uint8_t> worse(n, 0);
-  std::vector<int32_t> better;
-  int c0 = pw_, c1 = -1, r0 = static_cast<int>(n) / pw_, r1 = -1;
+  Changes ch;
+  ch.worse.assign(n, 0);
+  ch.c0 = pw_;
+  ch.r0 = static_cast<int>(n) / pw_;
   for (size_t i = 0; i < n; ++i) {
     const float cost = 1.0f + obstacle[i] + unknown[i];
     if (pass[i] == pass_[i] && cost == cell_cost_[i]) continue;
     if (pass[i] < pass_[i] || (pass[i] == pass_[i] && cost > cell_cost_[i])) {
-      worse[i] = 1;
+      ch.worse[i] = 1;
       const int c = static_cast<int>(i) % pw_, r = static_cast<int>(i) / pw_;
-      c0 = std::min(c0, c);
-      c1 = std::max(c1, c);
-      r0 = std::min(r0, r);
-      r1 = std::max(r1, r);
+      ch.c0 = std::min(ch.c0, c);
+      ch.c1 = std::max(ch.c1, c);
+      ch.r0 = std::min(ch.r0, r);
+      ch.r1 = std::max(ch.r1, r);
     } else {
-      better.push_back(static_cast<int32_t>(i));
+      ch.better.push_back(static_cast<int32_t>(i));
     }
   }
-  // A vertex is affected when it, its parent or the line between them is on a worse cell, or
-  // its parent is affected. Lines are walked only when their box meets the changed box.
-  std::vector<uint8_t> mark(n, 0);  // 0 unknown, 1 kept, 2 affected
-  const auto crosses = [&](int32_t a, int32_t b) {
-    if (std::max(a % pw_, b % pw_) < c0 || std::min(a % pw_, b % pw_) > c1 ||
-        std::max(a / pw_, b / pw_) < r0 || std::min(a / pw_, b / pw_) > r1) {
-      return false;
-    }
-    const int ac = a % pw_, ar = a / pw_, dx = b % pw_ - ac, dy = b / pw_ - ar;
-    const int steps = std::max(std::abs(dx), std::abs(dy)) * 2;
-    for (int k = 0; k <= steps; ++k) {  // half-cell samples and both neighbours at a corner
-      const float f = steps == 0 ? 0.0f : static_cast<float>(k) / static_cast<float>(steps);
-      const float x = static_cast<float>(ac) + 0.5f + f * static_cast<float>(dx),
-                  y = static_cast<float>(ar) + 0.5f + f * static_cast<float>(dy);
-      for (const float ox : {-0.01f, 0.01f}) {
-        for (const float oy : {-0.01f, 0.01f}) {
-          if (worse[static_cast<size_t>(static_cast<int>(y + oy)) * static_cast<size_t>(pw_) +
-                    static_cast<size_t>(static_cast<int>(x + ox))])
-            return true;
-        }
+  return ch;
+}
+
+// The line between a and b touches a worse cell: walked only when its box meets the changed
+// box, in half-cell samples with both neighbours at a corner.
+bool PhiStar::crosses_worse(const Changes& ch, int32_t a, int32_t b) const {
+  if (std::max(a % pw_, b % pw_) < ch.c0 || std::min(a % pw_, b % pw_) > ch.c1 ||
+      std::max(a / pw_, b / pw_) < ch.r0 || std::min(a / pw_, b / pw_) > ch.r1) {
+    return false;
+  }
+  const int ac = a % pw_, ar = a / pw_, dx = b % pw_ - ac, dy = b / pw_ - ar;
+  const int steps = std::max(std::abs(dx), std::abs(dy)) * 2;
+  for (int k = 0; k <= steps; ++k) {
+    const float f = steps == 0 ? 0.0f : static_cast<float>(k) / static_cast<float>(steps);
+    const float x = static_cast<float>(ac) + 0.5f + f * static_cast<float>(dx),
+                y = static_cast<float>(ar) + 0.5f + f * static_cast<float>(dy);
+    for (const float ox : {-0.01f, 0.01f}) {
+      for (const float oy : {-0.01f, 0.01f}) {
+        if (ch.worse[static_cast<size_t>(static_cast<int>(y + oy)) * static_cast<size_t>(pw_) +
+                     static_cast<size_t>(static_cast<int>(x + ox))])
+          return true;
       }
     }
-    return false;
-  };
+  }
+  return false;
+}
+
+// A vertex is affected when it, its parent or the line between them is on a worse cell, or
+// its parent is affected. Each chain towards the goal is followed until a vertex already
+// judged; everything below an affected vertex is affected, above it the chain is kept.
+std::vector<uint8_t> PhiStar::affected_vertices(const Changes& ch) const {
+  const size_t n = ch.worse.size();
+  std::vector<uint8_t> mark(n, kUnmarked);
   std::vector<int32_t> chain;
   for (size_t v = 0; v < n; ++v) {
-    if (state_[v] == kNew || mark[v] != 0) continue;
+    if (state_[v] == kNew || mark[v] != kUnmarked) continue;
     chain.clear();
     int32_t i = static_cast<int32_t>(v);
-    uint8_t verdict = 1;
+    uint8_t verdict = kKept;
     while (true) {
       const auto si = static_cast<size_t>(i);
-      if (mark[si] != 0) {
+      if (mark[si] != kUnmarked) {
         verdict = mark[si];
         break;
       }
       chain.push_back(i);
       const int32_t p = parent_[si];
       if (p < 0) {
-        verdict = worse[si] ? 2 : 1;
+        verdict = ch.worse[si] ? kAffected : kKept;
         break;
       }
-      if (worse[si] || crosses(p, i)) {
-        verdict = 2;
+      if (ch.worse[si] || crosses_worse(ch, p, i)) {
+        verdict = kAffected;
         break;
       }
       i = p;
     }
-    // Everything below an affected vertex is affected; above it the chain is kept.
-    bool below = verdict == 2;
+    bool below = verdict == kAffected;
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       const auto si = static_cast<size_t>(*it);
-      if (!below && (worse[si] || (parent_[si] >= 0 && crosses(parent_[si], *it)))) below = true;
-      mark[si] = below ? 2 : 1;
+      if (!below && (ch.worse[si] || (parent_[si] >= 0 && crosses_worse(ch, parent_[si], *it))))
+        below = true;
+      mark[si] = below ? kAffected : kKept;
     }
   }
-  snapshot(grid);
+  return mark;
+}
+
+// The affected vertices (but the goal) back to new; returns them.
+std::vector<int32_t> PhiStar::reset_affected(const std::vector<uint8_t>& mark) {
   std::vector<int32_t> reset;
-  for (size_t v = 0; v < n; ++v) {
-    if (mark[v] != 2 || static_cast<int32_t>(v) == goal_) continue;
+  for (size_t v = 0; v < mark.size(); ++v) {
+    if (mark[v] != kAffected || static_cast<int32_t>(v) == goal_) continue;
     g_[v] = kInf;
     parent_[v] = -1;
     state_[v] = kNew;
     reset.push_back(static_cast<int32_t>(v));
   }
+  return reset;
+}
+
+// Reset vertices take what their surviving neighbours offer; vertices next to cheaper cells
+// are expanded again so the saving spreads.
+void PhiStar::reopen(const std::vector<int32_t>& reset, const std::vector<int32_t>& better) {
   const int offsets[8] = {1, -1, pw_, -pw_, pw_ + 1, pw_ - 1, -pw_ + 1, -pw_ - 1};
-  // Reset vertices take what their surviving neighbours offer; vertices next to cheaper cells
-  // are expanded again so the saving spreads.
   for (const int32_t v : reset) {
     if (!walkable(v)) continue;
     for (const int off : offsets) {
@@ -333,7 +374,6 @@ void PhiStar::repair(const PlanningGrid& grid) {
       if (state_[u] == kClosed) push(c + off);
     }
   }
-  if (state_[static_cast<size_t>(goal_)] != kOpen) push(goal_);
 }
 
 }  // namespace

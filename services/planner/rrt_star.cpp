@@ -69,6 +69,121 @@ class Buckets {
   std::vector<std::vector<int>> cells_;
 };
 
+// One search: the tree grown from the start, its buckets, and the goal once reached.
+class RrtTree {
+ public:
+  RrtTree(const PlanningGrid& grid, const PlannerConfig& config, const Eigen::Vector2d& start,
+          const Eigen::Vector2d& goal)
+      : grid_(grid),
+        g_(grid.map().geometry()),
+        config_(config),
+        goal_(goal),
+        buckets_(g_, config.rrt_radius) {
+    nodes_.push_back({start, -1, 0.0});
+    buckets_.add(start, 0);
+  }
+
+  // Steers from the nearest node towards `sample`; false when the step is not free. The new
+  // node takes the cheapest parent nearby and rewires its neighbours through itself.
+  bool grow(const Eigen::Vector2d& sample) {
+    const int nearest = buckets_.nearest(sample, [&](int i) { return node(i).p; });
+    const Eigen::Vector2d from = node(nearest).p;
+    Eigen::Vector2d p = sample;
+    if ((p - from).norm() > config_.rrt_step) p = from + (p - from).normalized() * config_.rrt_step;
+    if (!free_line(from, p)) return false;
+    const std::vector<int> near = near_nodes(p);
+    double cost = node(nearest).cost + (p - from).norm();
+    const int parent = cheapest_parent(p, near, nearest, cost);
+    nodes_.push_back({p, parent, cost});
+    const int self = static_cast<int>(nodes_.size()) - 1;
+    buckets_.add(p, self);
+    rewire(self, near);
+    connect_goal(self);
+    return true;
+  }
+
+  // Start to goal; empty while the goal is not reached.
+  std::vector<Eigen::Vector2d> path() const {
+    std::vector<Eigen::Vector2d> path;
+    for (int i = best_goal_; i != -1; i = node(i).parent) path.push_back(node(i).p);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+ private:
+  struct Node {
+    Eigen::Vector2d p;
+    int parent;
+    double cost;
+  };
+  const Node& node(int i) const { return nodes_[static_cast<size_t>(i)]; }
+  Node& node(int i) { return nodes_[static_cast<size_t>(i)]; }
+
+  // Every half cell along a -> b is on the map and passable.
+  bool free_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    const double len = (b - a).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g_.resolution()))));
+    for (int k = 1; k <= steps; ++k) {
+      const Cell c = g_.world_to_cell(a + (b - a) * (static_cast<double>(k) / steps));
+      if (!g_.contains(c) || !grid_.passable(c)) return false;
+    }
+    return true;
+  }
+
+  std::vector<int> near_nodes(const Eigen::Vector2d& p) const {
+    std::vector<int> near;
+    buckets_.within(p, config_.rrt_radius, [&](int i) {
+      if ((node(i).p - p).norm() <= config_.rrt_radius) near.push_back(i);
+    });
+    return near;
+  }
+
+  int cheapest_parent(const Eigen::Vector2d& p, const std::vector<int>& near, int parent,
+                      double& cost) const {
+    for (const int i : near) {
+      const double c = node(i).cost + (node(i).p - p).norm();
+      if (c < cost && free_line(node(i).p, p)) {
+        cost = c;
+        parent = i;
+      }
+    }
+    return parent;
+  }
+
+  void rewire(int self, const std::vector<int>& near) {
+    const Eigen::Vector2d p = node(self).p;
+    const double cost = node(self).cost;
+    for (const int i : near) {
+      Node& n = node(i);
+      const double c = cost + (n.p - p).norm();
+      if (c < n.cost && free_line(p, n.p)) {
+        n.parent = self;
+        n.cost = c;
+      }
+    }
+  }
+
+  // A node in reach of the goal with a free line to it connects the goal (as its own node).
+  void connect_goal(int self) {
+    const Eigen::Vector2d p = node(self).p;
+    const double cost = node(self).cost;
+    const double to_goal = (p - goal_).norm();
+    if (to_goal <= config_.rrt_step && free_line(p, goal_) &&
+        (best_goal_ < 0 || cost + to_goal < node(best_goal_).cost)) {
+      nodes_.push_back({goal_, self, cost + to_goal});
+      best_goal_ = static_cast<int>(nodes_.size()) - 1;
+    }
+  }
+
+  const PlanningGrid& grid_;
+  const GridGeometry& g_;
+  const PlannerConfig& config_;
+  Eigen::Vector2d goal_;
+  std::vector<Node> nodes_;
+  Buckets buckets_;
+  int best_goal_ = -1;
+};
+
 class RrtStar : public Planner {
  public:
   explicit RrtStar(const PlannerConfig& config) : config_(config) {}
@@ -93,76 +208,17 @@ class RrtStar : public Planner {
     std::uniform_real_distribution<double> uy(g.origin().y(),
                                               g.origin().y() + g.height() * g.resolution());
     std::uniform_real_distribution<double> coin(0.0, 1.0);
-    struct Node {
-      Eigen::Vector2d p;
-      int parent;
-      double cost;
-    };
-    std::vector<Node> nodes = {{start, -1, 0.0}};
-    Buckets buckets(g, config_.rrt_radius);
-    buckets.add(start, 0);
-    int best_goal = -1;
-    const auto free_line = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      const double len = (b - a).norm();
-      const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution()))));
-      for (int k = 1; k <= steps; ++k) {
-        const Cell c = g.world_to_cell(a + (b - a) * (static_cast<double>(k) / steps));
-        if (!g.contains(c) || !grid.passable(c)) return false;
-      }
-      return true;
-    };
+    RrtTree tree(grid, config_, start, goal);
     for (int it = 0; it < config_.rrt_iterations; ++it) {
       const Eigen::Vector2d sample =
           coin(rng) < config_.rrt_goal_bias ? goal : Eigen::Vector2d(ux(rng), uy(rng));
-      const int nearest =
-          buckets.nearest(sample, [&](int i) { return nodes[static_cast<size_t>(i)].p; });
-      Eigen::Vector2d p = sample;
-      const Eigen::Vector2d from = nodes[static_cast<size_t>(nearest)].p;
-      if ((p - from).norm() > config_.rrt_step)
-        p = from + (p - from).normalized() * config_.rrt_step;
-      if (!free_line(from, p)) continue;
-      // Choose the cheapest parent nearby, then rewire the neighbours through the new node.
-      std::vector<int> near;
-      buckets.within(p, config_.rrt_radius, [&](int i) {
-        if ((nodes[static_cast<size_t>(i)].p - p).norm() <= config_.rrt_radius) near.push_back(i);
-      });
-      int parent = nearest;
-      double cost = nodes[static_cast<size_t>(nearest)].cost + (p - from).norm();
-      for (const int i : near) {
-        const double c =
-            nodes[static_cast<size_t>(i)].cost + (nodes[static_cast<size_t>(i)].p - p).norm();
-        if (c < cost && free_line(nodes[static_cast<size_t>(i)].p, p)) {
-          cost = c;
-          parent = i;
-        }
-      }
-      nodes.push_back({p, parent, cost});
-      const int self = static_cast<int>(nodes.size()) - 1;
-      buckets.add(p, self);
-      for (const int i : near) {
-        Node& n = nodes[static_cast<size_t>(i)];
-        const double c = cost + (n.p - p).norm();
-        if (c < n.cost && free_line(p, n.p)) {
-          n.parent = self;
-          n.cost = c;
-        }
-      }
-      ++r.expanded;
-      // A node in reach of the goal with a free line to it connects the goal (as its own node).
-      const double to_goal = (p - goal).norm();
-      if (to_goal <= config_.rrt_step && free_line(p, goal) &&
-          (best_goal < 0 || cost + to_goal < nodes[static_cast<size_t>(best_goal)].cost)) {
-        nodes.push_back({goal, self, cost + to_goal});
-        best_goal = static_cast<int>(nodes.size()) - 1;
-      }
+      if (tree.grow(sample)) ++r.expanded;
     }
-    if (best_goal < 0) {
+    r.path = tree.path();
+    if (r.path.empty()) {
       r.reason = "no path found within " + std::to_string(config_.rrt_iterations) + " samples";
       return r;
     }
-    for (int i = best_goal; i != -1; i = nodes[static_cast<size_t>(i)].parent)
-      r.path.push_back(nodes[static_cast<size_t>(i)].p);
-    std::reverse(r.path.begin(), r.path.end());
     r.found = true;
     r.length = path_length(r.path);
     r.cost = r.length;
