@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "slamnav/common/channels.hpp"
+#include "slamnav/common/time_units.hpp"
 #include "slamnav/sim_clock_t.hpp"
 
 namespace slamnav {
@@ -87,7 +88,7 @@ void LcmNode::add_raw_subscription(const std::string& channel,
 }
 
 void LcmNode::every(double period_s, std::function<void()> fn) {
-  const auto period_us = static_cast<int64_t>(period_s * 1e6);
+  const auto period_us = to_microseconds(period_s);
   if (period_us <= 0) throw std::invalid_argument("timer period must be > 0 s");
   timers_.push_back({period_us, now_utime() + period_us, std::move(fn)});
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::base {
 namespace {
@@ -21,14 +22,14 @@ void MotionLimiter::command(double v, double omega, int64_t utime) {
 
 MotionOutput MotionLimiter::step(int64_t utime) {
   MotionOutput out;
-  const double dt = stepped_ ? std::max(0.0, (utime - last_step_utime_) * 1e-6) : 0.0;
+  const double dt = stepped_ ? std::max(0.0, to_seconds(utime - last_step_utime_)) : 0.0;
   last_step_utime_ = utime;
   stepped_ = true;
   if (lost_) {
     out.stop_reason = "localisation lost";
   } else if (!have_command_) {
     out.stop_reason = "no command yet";
-  } else if ((utime - last_command_utime_) * 1e-6 > limits_.command_timeout) {
+  } else if (to_seconds(utime - last_command_utime_) > limits_.command_timeout) {
     out.stop_reason = "command timeout";
   }
   if (!out.stop_reason.empty()) {

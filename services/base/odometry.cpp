@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "slamnav/common/diff_drive.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::base {
 
@@ -49,7 +50,7 @@ WheelJumpFilter::Verdict WheelJumpFilter::check(double left_m, double right_m, i
     return v;
   };
   if (!has_last_) return take(Verdict::kTaken);
-  const double dt = std::max(0.0, static_cast<double>(utime - last_utime_) * 1e-6);
+  const double dt = std::max(0.0, to_seconds(utime - last_utime_));
   const double reach = max_speed_ * dt + 0.05;  // + encoder quantisation and stamp jitter
   if (std::abs(left_m - last_left_) <= reach && std::abs(right_m - last_right_) <= reach)
     return take(Verdict::kTaken);

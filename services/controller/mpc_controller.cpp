@@ -234,7 +234,7 @@ std::optional<Command> MpcController::start_backoff_if_held(int64_t utime, const
     return std::nullopt;
   }
   if (!held_since_) held_since_ = utime;
-  if (static_cast<double>(utime - *held_since_) * 1e-6 < config_.backoff_after) return std::nullopt;
+  if (to_seconds(utime - *held_since_) < config_.backoff_after) return std::nullopt;
   const Eigen::Vector2d back(-std::cos(pose.theta), -std::sin(pose.theta));
   for (double d = 0.05; d <= config_.backoff_distance + 1e-9; d += 0.05) {
     if (closes_in_on_contact(clearance(pose.translation() + d * back), now_clearance))

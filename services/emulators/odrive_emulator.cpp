@@ -11,6 +11,7 @@
 #include "base/odrive_ascii.hpp"
 #include "pseudo_terminal.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::emulators {
 namespace {
@@ -133,11 +134,11 @@ void OdriveEmulator::run() {
 
 void OdriveEmulator::step_physics(int64_t now_us) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const double dt = last_physics_us_ > 0 ? (now_us - last_physics_us_) * 1e-6 : 0.0;
+  const double dt = last_physics_us_ > 0 ? to_seconds(now_us - last_physics_us_) : 0.0;
   last_physics_us_ = now_us;
   for (auto& a : axes_) {
     if (a.state == kClosedLoop && a.watchdog_enabled &&
-        (now_us - a.last_feed_us) * 1e-6 > a.watchdog_timeout * config_.clock_speed) {
+        to_seconds(now_us - a.last_feed_us) > a.watchdog_timeout * config_.clock_speed) {
       a.state = kIdle;
       a.error |= kWatchdogExpired;
     }
@@ -285,8 +286,7 @@ void OdriveEmulator::respond(const std::string& text, bool with_checksum) {
     bytes = junk + "\n" + bytes;
   }
   if (f.reply_delay_s > 0.0) {
-    delayed_.push_back(
-        {monotonic_us() + static_cast<int64_t>(f.reply_delay_s * 1e6), std::move(bytes)});
+    delayed_.push_back({monotonic_us() + to_microseconds(f.reply_delay_s), std::move(bytes)});
   } else {
     send(std::move(bytes));
   }

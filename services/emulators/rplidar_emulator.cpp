@@ -9,6 +9,7 @@
 
 #include "lidar/rplidar_protocol.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::emulators {
 namespace {
@@ -156,7 +157,7 @@ void RplidarEmulator::reply(uint8_t type, uint8_t send_mode, const std::vector<u
   bytes.insert(bytes.end(), data.begin(), data.end());
   const double delay = faults().reply_delay_s;
   if (delay > 0.0) {
-    delayed_.push_back({monotonic_us() + static_cast<int64_t>(delay * 1e6), std::move(bytes)});
+    delayed_.push_back({monotonic_us() + to_microseconds(delay), std::move(bytes)});
   } else {
     send(std::move(bytes), false);
   }
@@ -303,7 +304,7 @@ RplidarEmulator::Sample RplidarEmulator::take_sample(uint64_t index) {
       mode_.answer_type == ans::kCapsuled ? static_cast<uint8_t>((index * 7) % 48) : 0;
   const double look_deg = encoder_deg - offset_q3 / 8.0;
   const double angle_rad = -look_deg * M_PI / 180.0;  // clockwise on the wire
-  const auto utime = scan_start_us_ + static_cast<int64_t>(t_s * 1e6);
+  const auto utime = scan_start_us_ + to_microseconds(t_s);
   const double r = source_.range(angle_rad, utime);
   const bool valid = std::isfinite(r) && r >= config_.range_min_m && r <= mode_.max_distance_m;
   return {encoder_deg, valid ? static_cast<uint32_t>(std::lround(r * 1000.0)) : 0u, offset_q3};

@@ -14,6 +14,7 @@
 #include <map>
 
 #include "readers.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::eval {
 namespace {
@@ -80,7 +81,7 @@ class CarmenParser {
   bool timestamp(const std::vector<std::string>& f, size_t at, int64_t& utime) {
     double t = 0.0;
     if (at >= f.size() || !parse_double(f[at], t)) return false;
-    utime = std::llround(t * 1e6);
+    utime = to_microseconds(t);
     return true;
   }
 

@@ -1,4 +1,5 @@
 #include "dataset.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::eval {
 
@@ -60,7 +61,7 @@ size_t Dataset::non_increasing_scan_steps() const {
 
 double Dataset::duration_s() const {
   if (events.empty()) return 0.0;
-  return static_cast<double>(events.back().utime - events.front().utime) * 1e-6;
+  return to_seconds(events.back().utime - events.front().utime);
 }
 
 }  // namespace slamnav::eval

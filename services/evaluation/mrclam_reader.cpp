@@ -7,6 +7,7 @@
 #include <map>
 
 #include "readers.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::eval {
 namespace {
@@ -40,7 +41,7 @@ void read_table(Dataset& d, const std::string& path, size_t columns, Row row) {
 }
 
 int64_t us(double seconds) {
-  return std::llround(seconds * 1e6);
+  return to_microseconds(seconds);
 }
 
 // Dead reckoning from the (v, omega) samples: each holds until the next one.
@@ -51,7 +52,7 @@ void read_odometry(Dataset& d, const std::string& path) {
   read_table(d, path, 3, [&](const std::vector<double>& v) {
     const int64_t t = us(v[0]);
     if (t_prev >= 0) {
-      const double dt = static_cast<double>(t - t_prev) * 1e-6;
+      const double dt = to_seconds(t - t_prev);
       const double mid = pose.theta + w_prev * dt / 2.0;
       pose = {pose.x + v_prev * dt * std::cos(mid), pose.y + v_prev * dt * std::sin(mid),
               wrap_angle(pose.theta + w_prev * dt)};

@@ -6,6 +6,7 @@
 
 #include "slamnav/common/percentile.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::eval {
 
@@ -48,7 +49,7 @@ RunResult run_offline(const Dataset& dataset, OfflineMethod& method,
                              " poses of " + std::to_string(result.trajectory.size()));
     for (size_t i = 0; i < corrected->size(); ++i) result.trajectory[i].pose = (*corrected)[i];
   }
-  result.wall_s = static_cast<double>(monotonic_us() - start) / 1e6;
+  result.wall_s = to_seconds(monotonic_us() - start);
   result.counts = method.counts();
   return result;
 }

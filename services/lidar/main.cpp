@@ -10,6 +10,7 @@
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/retry_reporter.hpp"
 #include "slamnav/common/service.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace {
 
@@ -30,7 +31,7 @@ class LidarService {
   void check_device() {
     if (device_.connected()) {
       const int64_t quiet_since = std::max(device_.last_data_utime(), connected_utime_);
-      const double silence = static_cast<double>(node_.now_utime() - quiet_since) * 1e-6;
+      const double silence = slamnav::to_seconds(node_.now_utime() - quiet_since);
       if (silence > config_.max_silence)
         disconnect(fmt::format("no scan data for {:.1f} s", silence));
       return;

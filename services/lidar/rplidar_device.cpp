@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::lidar {
 namespace {
@@ -42,7 +43,7 @@ std::string describe(const DeviceInfo& info) {
 RplidarDevice::RplidarDevice(LidarConfig config) : config_(std::move(config)) {}
 
 std::vector<uint8_t> RplidarDevice::read_exact(size_t size, const char* what) {
-  const int64_t deadline = monotonic_us() + static_cast<int64_t>(config_.reply_timeout * 1e6);
+  const int64_t deadline = monotonic_us() + to_microseconds(config_.reply_timeout);
   uint8_t buf[512];
   while (pending_.size() < size) {
     const int64_t left_ms = (deadline - monotonic_us()) / 1000;
@@ -59,7 +60,7 @@ std::vector<uint8_t> RplidarDevice::read_exact(size_t size, const char* what) {
 }
 
 Descriptor RplidarDevice::read_descriptor(const char* what) {
-  const int64_t deadline = monotonic_us() + static_cast<int64_t>(config_.reply_timeout * 1e6);
+  const int64_t deadline = monotonic_us() + to_microseconds(config_.reply_timeout);
   uint8_t buf[512];
   for (;;) {
     // Skip anything before A5 5A: leftovers of a scan, or a late answer to an earlier request.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::rplidar {
 
@@ -25,7 +26,7 @@ void ScanAssembler::finish_revolution(int64_t utime, std::vector<LaserScan>& don
     ++stats_.too_sparse;
     return;
   }
-  current_.scan_duration = static_cast<float>(utime - current_.utime) * 1e-6f;
+  current_.scan_duration = static_cast<float>(to_seconds(utime - current_.utime));
   ++stats_.revolutions;
   done.push_back(current_);
 }

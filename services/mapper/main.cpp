@@ -17,6 +17,7 @@
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "slamnav/common/service.hpp"
+#include "slamnav/common/time_units.hpp"
 #include "slamnav/laser_scan_t.hpp"
 #include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
@@ -129,12 +130,12 @@ class MapperService {
     }
     last_status_ = update.status;
     node_.set_state(to_service_state(update.status));
-    if (scan.utime - last_publish_ >= static_cast<int64_t>(config_.publish_period * 1e6)) {
+    if (scan.utime - last_publish_ >= slamnav::to_microseconds(config_.publish_period)) {
       publish_maps(scan.utime);
       last_publish_ = scan.utime;
     }
     if (!config_.map_dir.empty() &&
-        scan.utime - last_save_ >= static_cast<int64_t>(config_.save_period * 1e6)) {
+        scan.utime - last_save_ >= slamnav::to_microseconds(config_.save_period)) {
       if (last_save_ != 0) save();
       last_save_ = scan.utime;
     }

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "slamnav/common/atomic_file.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::mapper {
 
@@ -62,7 +63,7 @@ void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
 }
 
 bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config) {
-  const double dt = std::max(static_cast<double>(dt_us) * 1e-6, config.odometry_min_dt);
+  const double dt = std::max(to_seconds(dt_us), config.odometry_min_dt);
   const double distance = step.translation().norm();
   return dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
          distance <= config.max_odometry_speed * dt &&
@@ -73,7 +74,7 @@ Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
                     const MapperConfig& config) {
   const auto newest = odometry.newest();
   if (!newest || scan.scan_duration <= 0.0f) return Pose2();
-  const auto duration_us = static_cast<int64_t>(static_cast<double>(scan.scan_duration) * 1e6);
+  const auto duration_us = to_microseconds(static_cast<double>(scan.scan_duration));
   const int64_t end = scan.utime + duration_us;
   // A log read in order (one odometry reading per scan) has no odometry after the scan's start:
   // take the motion over the same span before it (constant velocity).
@@ -121,8 +122,8 @@ std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& 
     spdlog::warn(
         "odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible "
         "(limits {} m/s, {} rad/s): matching from the last pose",
-        step.translation().norm(), step.theta, static_cast<double>(dt_us) * 1e-6,
-        config_.max_odometry_speed, config_.max_odometry_turn_rate);
+        step.translation().norm(), step.theta, to_seconds(dt_us), config_.max_odometry_speed,
+        config_.max_odometry_turn_rate);
     return std::nullopt;
   }
   return from.pose * step;

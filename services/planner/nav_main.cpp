@@ -15,6 +15,7 @@
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "slamnav/common/service.hpp"
+#include "slamnav/common/time_units.hpp"
 #include "slamnav/navigation_command_t.hpp"
 #include "slamnav/navigation_status_t.hpp"
 
@@ -30,7 +31,7 @@ int wait_for_the_end(const std::string& url, double timeout_s) {
     if (s.stage == S::STAGE_FAILED) result = 1;
     if (result >= 0) spdlog::info("navigation ended: {}", s.detail);
   });
-  const int64_t deadline = slamnav::wall_utime() + static_cast<int64_t>(timeout_s * 1e6);
+  const int64_t deadline = slamnav::wall_utime() + slamnav::to_microseconds(timeout_s);
   while (result < 0 && slamnav::wall_utime() < deadline) node.spin_once(200);
   if (result < 0) spdlog::error("no end of navigation within {} s", timeout_s);
   return result < 0 ? 3 : result;

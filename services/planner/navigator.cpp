@@ -8,6 +8,7 @@
 
 #include "frontiers.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/time_units.hpp"
 #include "viewpoints.hpp"
 
 namespace slamnav::planner {
@@ -117,7 +118,7 @@ void Navigator::stop(int64_t utime) {
 std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) {
   if (pose_) {
     status_.distance_travelled += (pose.translation() - pose_->translation()).norm();
-    const double dt = static_cast<double>(utime - pose_utime_) * 1e-6;
+    const double dt = to_seconds(utime - pose_utime_);
     const bool active = status_.stage == Stage::kExploring || status_.stage == Stage::kReturning ||
                         status_.stage == Stage::kDriving || status_.stage == Stage::kFollowing;
     if (active && path_.empty() && dt > 0.0 && dt < 1.0) status_.planning_delay += dt;
@@ -125,12 +126,12 @@ std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) 
   pose_ = pose;
   pose_utime_ = utime;
   if (status_.stage == Stage::kExploring && !start_) start_ = pose.translation();
-  status_.elapsed = static_cast<double>(utime - command_utime_) * 1e-6;
+  status_.elapsed = to_seconds(utime - command_utime_);
   // Without a map there is nothing to check: the command stays new, so the first pose after
   // the first map plans at once (the mapper sends a map after its first pose; waiting a
   // replan_period then was the whole 0.5 s planning delay of every run).
   if (!grid_.has_map()) return std::nullopt;
-  if (!new_command_ && utime - last_check_ < static_cast<int64_t>(config_.replan_period * 1e6))
+  if (!new_command_ && utime - last_check_ < to_microseconds(config_.replan_period))
     return std::nullopt;
   last_check_ = utime;
   const bool was_new = new_command_;
@@ -250,7 +251,7 @@ int Navigator::excluded_radius_cells() const {
 // replaces it (the map grew, and the goal is worth less than when it was chosen).
 std::optional<PlannedPath> Navigator::better_viewpoint(int64_t utime) {
   if (config_.exploration != "gain" || !viewpoint_ ||
-      utime - last_choice_utime_ < static_cast<int64_t>(config_.viewpoints.reselect_period * 1e6))
+      utime - last_choice_utime_ < to_microseconds(config_.viewpoints.reselect_period))
     return std::nullopt;
   last_choice_utime_ = utime;
   const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
@@ -316,7 +317,7 @@ std::optional<PlannedPath> Navigator::exploration_target_found(std::optional<Pla
 
 std::optional<PlannedPath> Navigator::no_exploration_target(const std::string& why) {
   if (!no_target_since_) no_target_since_ = pose_utime_;
-  if (static_cast<double>(pose_utime_ - *no_target_since_) * 1e-6 < config_.closed_after) {
+  if (to_seconds(pose_utime_ - *no_target_since_) < config_.closed_after) {
     status_.detail = why + " reachable now: holding before calling the area explored";
     goal_.reset();
     viewpoint_.reset();
@@ -337,7 +338,7 @@ bool Navigator::stuck(int64_t utime) {
     progress_utime_ = utime;
     return false;
   }
-  if (static_cast<double>(utime - progress_utime_) * 1e-6 < config_.stuck_after) return false;
+  if (to_seconds(utime - progress_utime_) < config_.stuck_after) return false;
   progress_utime_ = utime;
   return true;
 }
@@ -347,7 +348,7 @@ std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal) {
   const PlanResult r = planner_->plan(grid_, pose_->translation(), goal);
   PlannedPath out;
   out.goal = goal;
-  out.planning_time = static_cast<double>(monotonic_us() - t0) * 1e-6;
+  out.planning_time = to_seconds(monotonic_us() - t0);
   ++status_.paths_planned;
   goal_ = goal;
   if (!r.found) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "slamnav/common/diff_drive.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::sim {
 namespace {
@@ -75,8 +76,7 @@ void Simulation::set_wheel_speeds(double left, double right) {
 
 void Simulation::step(int64_t dt_us, StepOutput& out) {
   const int64_t end = utime_ + dt_us;
-  while (utime_ + physics_dt_us_ <= end)
-    physics_step(static_cast<double>(physics_dt_us_) * 1e-6, out);
+  while (utime_ + physics_dt_us_ <= end) physics_step(to_seconds(physics_dt_us_), out);
 }
 
 // The motors turn at the rates the nominal geometry asks for; the true wheels turn that into
@@ -116,7 +116,7 @@ void Simulation::stall_at_random() {
   if (!e.enabled || feedback_stalled()) return;
   if (uniform_(rng_) >= e.stalls_per_s / config_.odometry_rate) return;
   const double seconds = 0.1 + uniform_(rng_) * (e.stall_max - 0.1);
-  stalled_until_us_ = utime_ + static_cast<int64_t>(seconds * 1e6);
+  stalled_until_us_ = utime_ + to_microseconds(seconds);
   ++stalls_;
 }
 
@@ -210,13 +210,12 @@ void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, in
   const auto& l = config_.lidar;
   const double rate = l.samples_per_turn * l.rotation_hz;  // samples per second
   for (;;) {
-    const auto t =
-        static_cast<int64_t>(std::llround(static_cast<double>(lidar_sample_) / rate * 1e6));
+    const auto t = to_microseconds(static_cast<double>(lidar_sample_) / rate);
     if (t >= t1) break;
     const uint64_t k = lidar_sample_ % static_cast<uint64_t>(l.samples_per_turn);
     if (k == 0) {
       if (!scan_.ranges.empty()) {
-        scan_.scan_duration = static_cast<float>(static_cast<double>(t - scan_.utime) * 1e-6);
+        scan_.scan_duration = static_cast<float>(to_seconds(t - scan_.utime));
         out.scans.push_back(scan_);
       }
       scan_.clear();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "slamnav/common/segment.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::sim {
 namespace {
@@ -352,7 +353,7 @@ std::optional<Circle> person_after(const PersonConfig& person, double walked,
 }
 
 std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
-  return person_after(person, person.speed * static_cast<double>(utime) * 1e-6);
+  return person_after(person, person.speed * to_seconds(utime));
 }
 
 const char* builtin_world_names() {

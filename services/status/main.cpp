@@ -6,6 +6,7 @@
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/service.hpp"
+#include "slamnav/common/time_units.hpp"
 #include "status_board.hpp"
 
 namespace {
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
                                               });
 
     if (once_after > 0.0) {
-      const int64_t end = slamnav::monotonic_us() + static_cast<int64_t>(once_after * 1e6);
+      const int64_t end = slamnav::monotonic_us() + slamnav::to_microseconds(once_after);
       while (slamnav::monotonic_us() < end && node.spin_once(50)) {
       }
       print_table(board);
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
     while (node.spin_once(50)) {
       if (slamnav::monotonic_us() >= next_print) {
         print_table(board);
-        next_print += static_cast<int64_t>(config.print_period * 1e6);
+        next_print += slamnav::to_microseconds(config.print_period);
       }
     }
     return 0;

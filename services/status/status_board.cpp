@@ -3,6 +3,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "slamnav/common/config.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::status {
 
@@ -51,8 +52,7 @@ void StatusBoard::update(const service_status_t& status, int64_t received_monoto
 }
 
 bool StatusBoard::is_silent(const BoardRow& row, int64_t now_monotonic_us) const {
-  return static_cast<double>(now_monotonic_us - row.received_monotonic_us) >
-         config_.stale_after * 1e6;
+  return to_seconds(now_monotonic_us - row.received_monotonic_us) > config_.stale_after;
 }
 
 std::vector<std::string> StatusBoard::render(int64_t now_monotonic_us) const {

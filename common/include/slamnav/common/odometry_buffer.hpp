@@ -7,12 +7,13 @@
 #include <utility>
 
 #include "slamnav/common/pose2.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav {
 
 class OdometryBuffer {
  public:
-  explicit OdometryBuffer(double keep_s = 5.0) : keep_us_(static_cast<int64_t>(keep_s * 1e6)) {}
+  explicit OdometryBuffer(double keep_s = 5.0) : keep_us_(to_microseconds(keep_s)) {}
   // A reading older than the newest means the source restarted (a log replayed again): start over.
   void push(int64_t utime, const Pose2& pose);
   // Interpolated at `utime`; the nearest end outside the buffer; nullopt when empty.

@@ -1,6 +1,7 @@
 #pragma once
 // Message times are int64 microseconds (utime); algorithms think in seconds. One conversion
 // each way, so a factor is never typed by hand.
+#include <cmath>
 #include <cstdint>
 
 namespace slamnav {
@@ -9,9 +10,9 @@ constexpr double to_seconds(int64_t microseconds) {
   return static_cast<double>(microseconds) * 1e-6;
 }
 
-// Truncates towards zero, as a cast does: durations from configs are whole microseconds.
-constexpr int64_t to_microseconds(double seconds) {
-  return static_cast<int64_t>(seconds * 1e6);
+// To the nearest microsecond: 0.29 s is 290000 us, though 0.29 * 1e6 lies just below it.
+inline int64_t to_microseconds(double seconds) {
+  return std::llround(seconds * 1e6);
 }
 
 }  // namespace slamnav
