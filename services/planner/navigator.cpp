@@ -70,11 +70,12 @@ void Navigator::set(Stage stage, const std::string& why) {
   status_.detail = why;
 }
 
-const std::map<std::string, std::string>& exploration_strategies() {
-  static const std::map<std::string, std::string> strategies = {
-      {"frontier", "nearest frontier first"},
-      {"gain", "the viewpoint revealing the most unknown, discounted by its path"},
-      {"outside", "a goal outside the known map"},
+const std::map<std::string, ExplorationStrategy>& exploration_strategies() {
+  static const std::map<std::string, ExplorationStrategy> strategies = {
+      {"frontier", {Exploration::kFrontier, "nearest frontier first"}},
+      {"gain",
+       {Exploration::kGain, "the viewpoint revealing the most unknown, discounted by its path"}},
+      {"outside", {Exploration::kOutside, "a goal outside the known map"}},
   };
   return strategies;
 }
@@ -85,7 +86,9 @@ std::vector<std::string> exploration_strategy_names() {
 
 void Navigator::explore(int64_t utime, const std::string& strategy) {
   if (exploration_strategies().count(strategy)) config_.exploration = strategy;
-  begin(Stage::kExploring, utime, "exploring: " + exploration_strategies().at(config_.exploration));
+  const ExplorationStrategy& chosen = exploration_strategies().at(config_.exploration);
+  exploration_ = chosen.kind;
+  begin(Stage::kExploring, utime, "exploring: " + chosen.description);
   start_.reset();
   excluded_goals_.clear();
   viewpoint_.reset();
@@ -128,8 +131,7 @@ std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) 
   if (status_.stage == Stage::kExploring && !start_) start_ = pose.translation();
   status_.elapsed = to_seconds(utime - command_utime_);
   // Without a map there is nothing to check: the command stays new, so the first pose after
-  // the first map plans at once (the mapper sends a map after its first pose; waiting a
-  // replan_period then was the whole 0.5 s planning delay of every run).
+  // the first map plans at once instead of a replan_period later.
   if (!grid_.has_map()) return std::nullopt;
   if (!new_command_ && utime - last_check_ < to_microseconds(config_.replan_period))
     return std::nullopt;
@@ -232,8 +234,8 @@ std::optional<PlannedPath> Navigator::check_driving(bool at_goal, bool no_progre
 }
 
 bool Navigator::still_a_target(const Cell& goal) const {
-  if (config_.exploration == "frontier") return is_frontier(grid_.map(), goal);
-  if (config_.exploration == "gain")
+  if (exploration_ == Exploration::kFrontier) return is_frontier(grid_.map(), goal);
+  if (exploration_ == Exploration::kGain)
     return visible_unknown_area(grid_.map(), goal, config_.viewpoints) >=
            config_.viewpoints.min_gain;
   const GridGeometry& g = grid_.map().geometry();
@@ -250,7 +252,7 @@ int Navigator::excluded_radius_cells() const {
 // Every reselect_period: a viewpoint scoring (1 + hysteresis) times the current goal's score
 // replaces it (the map grew, and the goal is worth less than when it was chosen).
 std::optional<PlannedPath> Navigator::better_viewpoint(int64_t utime) {
-  if (config_.exploration != "gain" || !viewpoint_ ||
+  if (exploration_ != Exploration::kGain || !viewpoint_ ||
       utime - last_choice_utime_ < to_microseconds(config_.viewpoints.reselect_period))
     return std::nullopt;
   last_choice_utime_ = utime;
@@ -277,7 +279,7 @@ std::optional<PlannedPath> Navigator::plan_to_viewpoint(const Viewpoint& v, int6
 
 std::optional<PlannedPath> Navigator::next_exploration_goal() {
   const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());
-  if (config_.exploration == "gain") {
+  if (exploration_ == Exploration::kGain) {
     viewpoint_.reset();
     // A viewpoint the planner finds no path to is excluded and the next one tried.
     for (int attempt = 0; attempt < config_.max_failures; ++attempt) {
@@ -290,7 +292,7 @@ std::optional<PlannedPath> Navigator::next_exploration_goal() {
     }
     return no_exploration_target("no viewpoint reveals enough");
   }
-  if (config_.exploration == "outside") {
+  if (exploration_ == Exploration::kOutside) {
     if (const auto out = nearest_way_out(grid_, robot, excluded_goals_, excluded_radius_cells())) {
       auto planned = plan_to(grid_.map().geometry().cell_center(*out));
       if (planned && planned->found) return exploration_target_found(std::move(planned));
@@ -376,9 +378,9 @@ std::optional<PlannedPath> Navigator::plan_to(const Eigen::Vector2d& goal) {
 }
 
 // Only the check_distance metres ahead of the robot count: farther blockages may clear before
-// the robot gets there (the thesis replanned every 0.5 s and stood still 15 s per run doing
-// so). Ahead of the robot, not of the path's start: a path is kept while it stays clear, and
-// walls seen on its later part (one planned through unknown space) must still replan it.
+// the robot gets there, and replanning for them stands the robot still. Ahead of the robot,
+// not of the path's start: a path is kept while it stays clear, and walls seen on its later
+// part (one planned through unknown space) must still replan it.
 bool Navigator::path_ahead_blocked() const {
   if (path_.size() < 2 || !pose_) return false;
   const GridGeometry& g = grid_.map().geometry();

@@ -98,7 +98,8 @@ class Navigator {
   // Exploration goals the robot could not reach, and viewpoints it reached: none is chosen
   // within given_up_radius of them again.
   std::vector<Cell> excluded_goals_;
-  std::optional<Cell> viewpoint_;           // the "gain" strategy's current goal
+  std::optional<Cell> viewpoint_;                     // the "gain" strategy's current goal
+  Exploration exploration_ = Exploration::kFrontier;  // config_.exploration, set by explore()
   std::optional<int64_t> no_target_since_;  // pose time since when no target was reachable
   int64_t last_choice_utime_ = INT64_MIN;
 };

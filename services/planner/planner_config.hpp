@@ -12,7 +12,12 @@ namespace slamnav::planner {
 // help text and the "not known" error all read this one list.
 const std::vector<std::string>& planner_names();
 // How exploring picks its goals, by name, each with what it does (navigator.cpp).
-const std::map<std::string, std::string>& exploration_strategies();
+enum class Exploration { kFrontier, kGain, kOutside };
+struct ExplorationStrategy {
+  Exploration kind;
+  std::string description;
+};
+const std::map<std::string, ExplorationStrategy>& exploration_strategies();
 std::vector<std::string> exploration_strategy_names();
 
 struct PlannerConfig {
