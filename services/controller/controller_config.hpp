@@ -29,7 +29,7 @@ struct ControllerConfig {
   double crash_weight = 10.0;
   // m: within this, getting closer is refused (the footprint is about to touch). Clearance is
   // measured between cell centres: the robot anywhere in its 5 cm cell and the obstacle's face
-  // half a cell from its centre make up to 6 cm of it (the demo touched door jambs with 3 cm).
+  // half a cell from its centre make up to 6 cm of it.
   double contact_margin = 0.06;
   // Held: when the best command is to stand still (the crash check refuses every way forward,
   // e.g. off-centre in a door) for backoff_after s of pose time, reverse straight back

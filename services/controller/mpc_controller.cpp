@@ -42,7 +42,7 @@ void MpcController::set_map(const OccupancyMap& visual) {
 }
 
 // Interpolated between the four cell centres around `p`: the robot lies anywhere in its cell,
-// and the cell's own value would be up to 3.5 cm off (the demo touched door jambs so).
+// and the cell's own value would be up to 3.5 cm off.
 double MpcController::clearance(const Eigen::Vector2d& p) const {
   if (!clearance_geometry_) return INFINITY;
   const GridGeometry& g = *clearance_geometry_;

@@ -20,14 +20,12 @@ struct MapConfig {
   bool ray_clearing = true;    // free space along each beam lowers a cell's evidence (log-odds)
   // A beam meeting a wall at a grazing angle runs through the wall's own cells before its end:
   // leave those (within 1.5 cells of the surface) uncleared, and any cell whose own wall surface
-  // a passing beam meets at less than about 14 degrees. Off by default: on the 180° carmen
-  // logs it made 3 of 7 ATEs worse and 3 better (docs/mapper.md); on for the 360° office runs,
-  // whose corridor walls it keeps (deploy/config/mapper.yaml).
+  // a passing beam meets at less than about 14 degrees; it keeps long corridor walls
+  // (docs/mapper.md, "Grazing beams", says where it helps and where not).
   bool keep_grazed_walls = false;
   // Cells: a beam lowers only the cells whose centre lies within this of it (0.5 = every cell
-  // it crosses). Less keeps thin wall ends (door jambs) that beams through a door clip; off
-  // (0.5) in the code and in deploy/config/mapper.yaml: 0.3 did not change the office runs'
-  // jamb collisions beyond run-to-run variation (docs/mapper.md).
+  // it crosses); less keeps thin wall ends (door jambs) that beams through a door clip
+  // (docs/mapper.md, "Door jambs").
   double clear_cell_core = 0.5;
   double log_odds_hit = 0.85;   // added at a beam's end
   double log_odds_miss = -0.4;  // added to each cell a beam passes through
@@ -61,13 +59,10 @@ struct MatchConfig {
   std::string matcher =
       "icp";  // "icp" (ours: point-to-line, grid-indexed) or "icp-pcl" (reference)
   int max_iterations = 30;
-  double max_correspondence = 0.3;  // m, first iterations; shrinks to min_correspondence
-  double min_correspondence =
-      0.3;  // m (equal to max: no shrinking; shrinking drifted more on the carmen logs)
+  double max_correspondence = 0.3;     // m, first iterations; shrinks to min_correspondence
+  double min_correspondence = 0.3;     // m; equal to max: no shrinking (docs/mapper.md, Matchers)
   int point_to_point_iterations = 10;  // the first iterations match point to point (wider basin)
-  // m, Cauchy weight scale. Tighter (0.05) matched single simulated scans 0.3 mm better but
-  // drifted more on every cluttered real log (docs/mapper.md).
-  double robust_scale = 0.15;
+  double robust_scale = 0.15;          // m, Cauchy weight scale (docs/mapper.md, Matchers)
   double prior_weight = 1e-3;     // pull towards the odometry prior (keeps corridors well posed)
   double inlier_distance = 0.10;  // m, a point nearer than this to its match is an inlier
   double min_quality = 0.5;       // inlier share of the covered points below which a match is poor
