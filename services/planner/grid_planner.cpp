@@ -139,6 +139,20 @@ double distance_along(const std::vector<Eigen::Vector2d>& path, const Eigen::Vec
   return at;
 }
 
+std::string why_unplannable(const PlanningGrid& grid, const Cell& start, const Cell& goal) {
+  const GridGeometry& g = grid.map().geometry();
+  if (!g.contains(start) || !g.contains(goal)) return "start or goal outside the map";
+  if (!grid.passable(goal)) return "the goal is blocked";
+  if (!grid.connected(start, goal)) return "no path: the goal is not connected to the start";
+  return {};
+}
+
+PlanResult& not_found(PlanResult& r, const std::string& why) {
+  r.found = false;
+  r.reason = why;
+  return r;
+}
+
 namespace {
 
 // A* over cells; with `use_cost` the obstacle cost of each entered cell is added (A*+).
@@ -153,10 +167,7 @@ class AStar : public Planner {
     const OccupancyMap& map = grid.map();
     const GridGeometry& g = map.geometry();
     const Cell start = g.world_to_cell(start_w), goal = g.world_to_cell(goal_w);
-    if (!g.contains(start) || !g.contains(goal)) return fail(r, "start or goal outside the map");
-    if (!grid.passable(goal)) return fail(r, "the goal is blocked");
-    if (!grid.connected(start, goal))
-      return fail(r, "no path: the goal is not connected to the start");
+    if (const auto why = why_unplannable(grid, start, goal); !why.empty()) return not_found(r, why);
     // The search runs on the padded grid: no bounds checks, neighbours by index offsets.
     pw_ = grid.padded_width();
     const auto pad = [&](const Cell& c) { return (c.row + 1) * pw_ + c.col + 1; };
@@ -164,7 +175,7 @@ class AStar : public Planner {
     prepare(grid, goal, s, t);
     r.expanded = search(grid, s, t);
     if (stamp_[static_cast<size_t>(t)] != generation_ || !closed_[static_cast<size_t>(t)])
-      return fail(r, "no path found");
+      return not_found(r, "no path found");
     for (int32_t i = t; i != -1; i = parent_[static_cast<size_t>(i)])
       r.cells.push_back({i % pw_ - 1, i / pw_ - 1});
     std::reverse(r.cells.begin(), r.cells.end());
@@ -184,12 +195,6 @@ class AStar : public Planner {
     bool operator>(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }
   };
   using OpenList = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
-
-  static PlanResult& fail(PlanResult& r, const std::string& why) {
-    r.found = false;
-    r.reason = why;
-    return r;
-  }
 
   // A new search generation from padded cell s to t, with the heuristic's settings.
   void prepare(const PlanningGrid& grid, const Cell& goal, int32_t s, int32_t t) {

@@ -76,6 +76,12 @@ struct PlanResult {
   std::string reason;  // why not found
 };
 
+// Why no path can exist from start to goal (a cell off the map, the goal blocked, the goal not
+// connected to the start); empty when one may. Every planner checks this first.
+std::string why_unplannable(const PlanningGrid& grid, const Cell& start, const Cell& goal);
+// Marks `r` as not found, for `why`.
+PlanResult& not_found(PlanResult& r, const std::string& why);
+
 class Planner {
  public:
   virtual ~Planner() = default;

@@ -30,10 +30,7 @@ class PhiStar : public Planner {
     PlanResult r;
     const GridGeometry& g = grid.map().geometry();
     const Cell start = g.world_to_cell(start_w), goal = g.world_to_cell(goal_w);
-    if (!g.contains(start) || !g.contains(goal)) return fail(r, "start or goal outside the map");
-    if (!grid.passable(goal)) return fail(r, "the goal is blocked");
-    if (!grid.connected(start, goal))
-      return fail(r, "no path: the goal is not connected to the start");
+    if (const auto why = why_unplannable(grid, start, goal); !why.empty()) return not_found(r, why);
     pw_ = grid.padded_width();
     const int32_t s = (start.row + 1) * pw_ + start.col + 1,
                   t = (goal.row + 1) * pw_ + goal.col + 1;
@@ -48,7 +45,7 @@ class PhiStar : public Planner {
       coarse_.compute(grid, s, t, config_.coarse_block, true);  // cost-to-go of the start
     rekey();
     r.expanded = search();
-    if (!std::isfinite(g_[static_cast<size_t>(s)])) return fail(r, "no path found");
+    if (!std::isfinite(g_[static_cast<size_t>(s)])) return not_found(r, "no path found");
     for (int32_t i = s; i != -1; i = parent_[static_cast<size_t>(i)]) {
       r.cells.push_back({i % pw_ - 1, i / pw_ - 1});
       r.path.push_back(g.cell_center(r.cells.back()));
@@ -65,12 +62,6 @@ class PhiStar : public Planner {
     int32_t i;
     bool operator>(const Entry& o) const { return key > o.key || (key == o.key && g < o.g); }
   };
-
-  static PlanResult& fail(PlanResult& r, const std::string& why) {
-    r.found = false;
-    r.reason = why;
-    return r;
-  }
 
   void snapshot(const PlanningGrid& grid) {
     version_ = grid.version();

@@ -193,15 +193,8 @@ class RrtStar : public Planner {
                   const Eigen::Vector2d& goal) override {
     PlanResult r;
     const GridGeometry& g = grid.map().geometry();
-    const Cell gc = g.world_to_cell(goal), sc = g.world_to_cell(start);
-    if (!g.contains(gc) || !g.contains(sc) || !grid.passable(gc)) {
-      r.reason = "the goal is blocked or outside the map";
-      return r;
-    }
-    if (!grid.connected(sc, gc)) {
-      r.reason = "no path: the goal is not connected to the start";
-      return r;
-    }
+    const auto why = why_unplannable(grid, g.world_to_cell(start), g.world_to_cell(goal));
+    if (!why.empty()) return not_found(r, why);
     std::mt19937 rng(static_cast<unsigned>(config_.seed));
     std::uniform_real_distribution<double> ux(g.origin().x(),
                                               g.origin().x() + g.width() * g.resolution());
@@ -215,10 +208,9 @@ class RrtStar : public Planner {
       if (tree.grow(sample)) ++r.expanded;
     }
     r.path = tree.path();
-    if (r.path.empty()) {
-      r.reason = "no path found within " + std::to_string(config_.rrt_iterations) + " samples";
-      return r;
-    }
+    if (r.path.empty())
+      return not_found(
+          r, "no path found within " + std::to_string(config_.rrt_iterations) + " samples");
     r.found = true;
     r.length = path_length(r.path);
     r.cost = r.length;
