@@ -387,9 +387,23 @@ bool Navigator::path_ahead_blocked() const {
   const Cell robot = g.world_to_cell(pose_->translation());
   const double from = distance_along(path_, pose_->translation());
   const double to = std::min(from + config_.check_distance, path_length(path_));
-  for (double d = from; d <= to + 1e-9; d += 0.5 * g.resolution()) {
-    const Cell c = g.world_to_cell(point_along(path_, d));
-    if (g.contains(c) && !grid_.passable(c) && !grid_.near_robot(c, robot)) return true;
+  const auto clear = [&](const Cell& c) {
+    return !g.contains(c) || grid_.passable(c) || grid_.near_robot(c, robot);
+  };
+  // The path's corners between the two distances, and the two ends.
+  std::vector<Eigen::Vector2d> ahead{point_along(path_, from)};
+  double at = 0.0;
+  for (size_t k = 1; k < path_.size(); ++k) {
+    at += (path_[k] - path_[k - 1]).norm();
+    if (at > from && at < to) ahead.push_back(path_[k]);
+  }
+  ahead.push_back(point_along(path_, to));
+  for (size_t k = 1; k < ahead.size(); ++k) {
+    const bool open = walk_cells_crossed(
+        g.to_cell_units(ahead[k - 1]), g.to_cell_units(ahead[k]),
+        [&](const Cell& c, double) { return clear(c); },
+        [&](const Cell& s1, const Cell& s2) { return clear(s1) && clear(s2); });
+    if (!open) return true;
   }
   return false;
 }

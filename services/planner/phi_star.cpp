@@ -87,42 +87,27 @@ class PhiStar : public Planner {
 
   bool walkable(int32_t i) const { return pass_[static_cast<size_t>(i)] != 0 || i == start_; }
 
-  // Cost of the straight line between the centres of padded cells a and b (infinity when it
-  // touches a blocked cell); the line is walked through every cell it crosses.
+  Eigen::Vector2d centre(int32_t i) const { return {i % pw_ + 0.5, i / pw_ + 0.5}; }
+  int32_t index(const Cell& c) const { return c.row * pw_ + c.col; }
+
+  // Cost of the straight line between the centres of padded cells a and b: the integral of
+  // each crossed cell's cost over the length inside it; infinity when it touches a blocked
+  // cell (a's own excepted: the robot may start in the padding).
   float line_cost(int32_t a, int32_t b) const {
-    const int ac = a % pw_, ar = a / pw_, dx = b % pw_ - ac, dy = b / pw_ - ar;
-    const int nx = std::abs(dx), ny = std::abs(dy), sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    const int dx = b % pw_ - a % pw_, dy = b / pw_ - a / pw_;
     const float length = std::sqrt(static_cast<float>(dx * dx + dy * dy));
     float cost = 0.0f, t_prev = 0.0f;
-    int32_t i = a;
-    for (int ix = 0, iy = 0; ix < nx || iy < ny;) {
-      // The next crossing: of a vertical cell side at t = (ix + 0.5) / nx, horizontal at (iy + 0.5)
-      // / ny.
-      const int64_t cross =
-          static_cast<int64_t>(1 + 2 * ix) * ny - static_cast<int64_t>(1 + 2 * iy) * nx;
-      float t;
-      if (ny == 0 || (nx != 0 && cross < 0)) {
-        t = (0.5f + static_cast<float>(ix)) / static_cast<float>(nx);
-        cost += (t - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
-        i += sx;
-        ++ix;
-      } else if (nx == 0 || cross > 0) {
-        t = (0.5f + static_cast<float>(iy)) / static_cast<float>(ny);
-        cost += (t - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
-        i += sy * pw_;
-        ++iy;
-      } else {  // through a corner: both side cells must be free (no corner cutting)
-        t = (0.5f + static_cast<float>(ix)) / static_cast<float>(nx);
-        cost += (t - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
-        if (!walkable(i + sx) || !walkable(i + sy * pw_)) return kInf;
-        i += sx + sy * pw_;
-        ++ix;
-        ++iy;
-      }
-      if (!walkable(i)) return kInf;
-      t_prev = t;
-    }
-    return cost + (1.0f - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
+    const bool open = walk_cells_crossed(
+        centre(a), centre(b),
+        [&](const Cell& c, double t) {
+          const int32_t i = index(c);
+          if (i != a && !walkable(i)) return false;
+          cost += (static_cast<float>(t) - t_prev) * length * cell_cost_[static_cast<size_t>(i)];
+          t_prev = static_cast<float>(t);
+          return true;
+        },
+        [&](const Cell& s1, const Cell& s2) { return walkable(index(s1)) && walkable(index(s2)); });
+    return open ? cost : kInf;
   }
 
   float h(int32_t i) const {
@@ -270,28 +255,17 @@ PhiStar::Changes PhiStar::changes_since_snapshot(const PlanningGrid& grid) const
   return ch;
 }
 
-// The line between a and b touches a worse cell: walked only when its box meets the changed
-// box, in half-cell samples with both neighbours at a corner.
+// The line between a and b touches a worse cell (one it crosses, or one beside a corner it
+// passes through): walked only when its box meets the changed box.
 bool PhiStar::crosses_worse(const Changes& ch, int32_t a, int32_t b) const {
   if (std::max(a % pw_, b % pw_) < ch.c0 || std::min(a % pw_, b % pw_) > ch.c1 ||
       std::max(a / pw_, b / pw_) < ch.r0 || std::min(a / pw_, b / pw_) > ch.r1) {
     return false;
   }
-  const int ac = a % pw_, ar = a / pw_, dx = b % pw_ - ac, dy = b / pw_ - ar;
-  const int steps = std::max(std::abs(dx), std::abs(dy)) * 2;
-  for (int k = 0; k <= steps; ++k) {
-    const float f = steps == 0 ? 0.0f : static_cast<float>(k) / static_cast<float>(steps);
-    const float x = static_cast<float>(ac) + 0.5f + f * static_cast<float>(dx),
-                y = static_cast<float>(ar) + 0.5f + f * static_cast<float>(dy);
-    for (const float ox : {-0.01f, 0.01f}) {
-      for (const float oy : {-0.01f, 0.01f}) {
-        if (ch.worse[static_cast<size_t>(static_cast<int>(y + oy)) * static_cast<size_t>(pw_) +
-                     static_cast<size_t>(static_cast<int>(x + ox))])
-          return true;
-      }
-    }
-  }
-  return false;
+  const auto worse = [&](const Cell& c) { return ch.worse[static_cast<size_t>(index(c))] != 0; };
+  return !walk_cells_crossed(
+      centre(a), centre(b), [&](const Cell& c, double) { return !worse(c); },
+      [&](const Cell& s1, const Cell& s2) { return !worse(s1) && !worse(s2); });
 }
 
 // A vertex is affected when it, its parent or the line between them is on a worse cell, or

@@ -119,15 +119,15 @@ class RrtTree {
   const Node& node(int i) const { return nodes_[static_cast<size_t>(i)]; }
   Node& node(int i) { return nodes_[static_cast<size_t>(i)]; }
 
-  // Every half cell along a -> b is on the map and passable.
+  // Every cell a -> b crosses (and both beside a corner it passes through) is on the map and
+  // passable; a's own cell excepted (the robot may start in the padding).
   bool free_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-    const double len = (b - a).norm();
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g_.resolution()))));
-    for (int k = 1; k <= steps; ++k) {
-      const Cell c = g_.world_to_cell(a + (b - a) * (static_cast<double>(k) / steps));
-      if (!g_.contains(c) || !grid_.passable(c)) return false;
-    }
-    return true;
+    const Cell first = g_.world_to_cell(a);
+    const auto free = [&](const Cell& c) { return g_.contains(c) && grid_.passable(c); };
+    return walk_cells_crossed(
+        g_.to_cell_units(a), g_.to_cell_units(b),
+        [&](const Cell& c, double) { return c == first || free(c); },
+        [&](const Cell& s1, const Cell& s2) { return free(s1) && free(s2); });
   }
 
   std::vector<int> near_nodes(const Eigen::Vector2d& p) const {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "slamnav/common/grid2.hpp"
@@ -62,4 +64,88 @@ TEST(Grid2, FillDiscSetsTheCellsWithinTheRadiusAndStaysInTheGrid) {
   int in_corner = 0;
   for (int v : corner.cells()) in_corner += v;
   EXPECT_EQ(in_corner, 11);
+}
+
+namespace {
+
+struct Crossing {
+  slamnav::Cell cell;
+  double t;
+};
+
+std::vector<Crossing> crossings(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                std::vector<std::pair<slamnav::Cell, slamnav::Cell>>* corners) {
+  std::vector<Crossing> out;
+  slamnav::walk_cells_crossed(
+      a, b,
+      [&](const slamnav::Cell& c, double t) {
+        out.push_back({c, t});
+        return true;
+      },
+      [&](const slamnav::Cell& s1, const slamnav::Cell& s2) {
+        if (corners) corners->emplace_back(s1, s2);
+        return true;
+      });
+  return out;
+}
+
+}  // namespace
+
+// Oracle: a dense sampling of a random segment (which almost surely meets no corner) finds the
+// same cells in the same order, and each cell's t is where the samples leave it.
+TEST(WalkCellsCrossed, VisitsTheCellsADenseSamplingFindsInOrder) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
+    std::vector<slamnav::Cell> sampled;
+    std::vector<double> left;
+    const int n = 200000;
+    for (int k = 0; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      const Eigen::Vector2d p = a + t * (b - a);
+      const slamnav::Cell c{static_cast<int>(std::floor(p.x())),
+                            static_cast<int>(std::floor(p.y()))};
+      if (sampled.empty() || !(sampled.back() == c)) {
+        if (!sampled.empty()) left.push_back(t);
+        sampled.push_back(c);
+      }
+    }
+    left.push_back(1.0);
+    const auto walked = crossings(a, b, nullptr);
+    ASSERT_EQ(walked.size(), sampled.size()) << "trial " << trial;
+    for (size_t i = 0; i < walked.size(); ++i) {
+      EXPECT_EQ(walked[i].cell, sampled[i]) << "trial " << trial << " cell " << i;
+      EXPECT_NEAR(walked[i].t, left[i], 2.0 / n) << "trial " << trial << " cell " << i;
+    }
+  }
+}
+
+TEST(WalkCellsCrossed, ADiagonalThroughCornersAsksAboutBothSideCellsAndCanBeStopped) {
+  std::vector<std::pair<slamnav::Cell, slamnav::Cell>> corners;
+  const auto walked = crossings({0.5, 0.5}, {3.5, -2.5}, &corners);
+  ASSERT_EQ(walked.size(), 4u);
+  EXPECT_EQ(walked[1].cell, (slamnav::Cell{1, -1}));
+  EXPECT_DOUBLE_EQ(walked[0].t, 1.0 / 6.0);
+  EXPECT_DOUBLE_EQ(walked[3].t, 1.0);
+  ASSERT_EQ(corners.size(), 3u);
+  EXPECT_EQ(corners[0].first, (slamnav::Cell{1, 0}));
+  EXPECT_EQ(corners[0].second, (slamnav::Cell{0, -1}));
+  int visited = 0;
+  const bool ran = slamnav::walk_cells_crossed(
+      {0.5, 0.5}, {3.5, 3.5},
+      [&](const slamnav::Cell&, double) {
+        ++visited;
+        return true;
+      },
+      [](const slamnav::Cell&, const slamnav::Cell&) { return false; });
+  EXPECT_FALSE(ran);
+  EXPECT_EQ(visited, 1);
+}
+
+TEST(WalkCellsCrossed, ASegmentInsideOneCellVisitsItOnce) {
+  const auto walked = crossings({2.2, 3.7}, {2.9, 3.1}, nullptr);
+  ASSERT_EQ(walked.size(), 1u);
+  EXPECT_EQ(walked[0].cell, (slamnav::Cell{2, 3}));
+  EXPECT_EQ(walked[0].t, 1.0);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // A dense 2D grid over the world plane (maps, cost maps, simulator worlds).
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <vector>
@@ -29,6 +30,10 @@ class GridGeometry {
   size_t cell_count() const { return static_cast<size_t>(width_) * static_cast<size_t>(height_); }
 
   Cell world_to_cell(const Eigen::Vector2d& point) const;
+  // The point in cell units (cell (c, r) spans [c, c + 1) x [r, r + 1)): what world_to_cell floors.
+  Eigen::Vector2d to_cell_units(const Eigen::Vector2d& point) const {
+    return (point - origin_) / resolution_;
+  }
   Eigen::Vector2d cell_center(const Cell& cell) const;
   bool contains(const Cell& cell) const {
     return cell.col >= 0 && cell.row >= 0 && cell.col < width_ && cell.row < height_;
@@ -70,6 +75,42 @@ void walk_line(const Cell& from, const Cell& to, F&& visit) {
       y += sy;
     }
   }
+}
+
+// Every cell a straight segment crosses, in order (Amanatides & Woo 1987), from the cell of `a`
+// to the cell of `b`, both in cell units (cell (c, r) spans [c, c + 1) x [r, r + 1)).
+// visit(cell, t) gets each cell with the fraction t of the segment at which it leaves it (1
+// for the last). Where the segment passes exactly through a cell corner, corner(side, side)
+// is asked about the two cells beside it before the diagonal step (no corner cutting). Either
+// returning false stops the walk; returns whether it ran to the end. Each crossing's t is
+// computed afresh (side - a) / d, so lines between cell centres meet corners exactly.
+template <class Visit, class Corner>
+bool walk_cells_crossed(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit,
+                        Corner&& corner) {
+  int x = static_cast<int>(std::floor(a.x())), y = static_cast<int>(std::floor(a.y()));
+  const int ex = static_cast<int>(std::floor(b.x())), ey = static_cast<int>(std::floor(b.y()));
+  const Eigen::Vector2d d = b - a;
+  const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
+  const auto next_t = [](int cell, int step, double from, double delta) {
+    return delta == 0.0 ? INFINITY : (cell + (step > 0 ? 1 : 0) - from) / delta;
+  };
+  for (int steps = std::abs(ex - x) + std::abs(ey - y); steps > 0 && (x != ex || y != ey);) {
+    const double tx = next_t(x, sx, a.x(), d.x()), ty = next_t(y, sy, a.y(), d.y());
+    if (!visit(Cell{x, y}, std::min(tx, ty))) return false;
+    if (tx == ty) {
+      if (!corner(Cell{x + sx, y}, Cell{x, y + sy})) return false;
+      x += sx;
+      y += sy;
+      steps -= 2;
+    } else if (tx < ty) {
+      x += sx;
+      --steps;
+    } else {
+      y += sy;
+      --steps;
+    }
+  }
+  return visit(Cell{x, y}, 1.0);
 }
 
 template <class T>
