@@ -187,13 +187,7 @@ class AStar : public Planner {
   }
 
  private:
-  // Ties in f go to the deeper node (larger g): far fewer expansions in open space, still
-  // optimal.
-  struct Entry {
-    float f, g;
-    int32_t i;
-    bool operator>(const Entry& o) const { return f > o.f || (f == o.f && g < o.g); }
-  };
+  using Entry = OpenEntry;
   using OpenList = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
 
   // A new search generation from padded cell s to t, with the heuristic's settings.

@@ -76,6 +76,14 @@ struct PlanResult {
   std::string reason;  // why not found
 };
 
+// An entry of a search's open list (a min-heap with std::greater<>): ties in key go to the
+// deeper node (larger g), far fewer expansions in open space and still optimal.
+struct OpenEntry {
+  float key, g;
+  int32_t i;
+  bool operator>(const OpenEntry& o) const { return key > o.key || (key == o.key && g < o.g); }
+};
+
 // Why no path can exist from start to goal (a cell off the map, the goal blocked, the goal not
 // connected to the start); empty when one may. Every planner checks this first.
 std::string why_unplannable(const PlanningGrid& grid, const Cell& start, const Cell& goal);

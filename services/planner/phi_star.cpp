@@ -57,11 +57,7 @@ class PhiStar : public Planner {
   }
 
  private:
-  struct Entry {
-    float key, g;
-    int32_t i;
-    bool operator>(const Entry& o) const { return key > o.key || (key == o.key && g < o.g); }
-  };
+  using Entry = OpenEntry;
 
   void snapshot(const PlanningGrid& grid) {
     version_ = grid.version();
