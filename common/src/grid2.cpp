@@ -20,8 +20,8 @@ GridGeometry::GridGeometry(double resolution, Eigen::Vector2d origin, int width,
 
 Cell GridGeometry::world_to_cell(const Eigen::Vector2d& point) const {
   // floor, not truncation: points just below the origin belong to cell -1.
-  const Eigen::Vector2d p = to_cell_units(point);
-  return {static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y()))};
+  return {static_cast<int>(std::floor((point.x() - origin_.x()) / resolution_)),
+          static_cast<int>(std::floor((point.y() - origin_.y()) / resolution_))};
 }
 
 Eigen::Vector2d GridGeometry::cell_center(const Cell& cell) const {

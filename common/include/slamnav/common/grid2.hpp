@@ -94,20 +94,20 @@ bool walk_cells_crossed(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visi
   const auto next_t = [](int cell, int step, double from, double delta) {
     return delta == 0.0 ? INFINITY : (cell + (step > 0 ? 1 : 0) - from) / delta;
   };
+  double tx = next_t(x, sx, a.x(), d.x()), ty = next_t(y, sy, a.y(), d.y());
   for (int steps = std::abs(ex - x) + std::abs(ey - y); steps > 0 && (x != ex || y != ey);) {
-    const double tx = next_t(x, sx, a.x(), d.x()), ty = next_t(y, sy, a.y(), d.y());
     if (!visit(Cell{x, y}, std::min(tx, ty))) return false;
-    if (tx == ty) {
-      if (!corner(Cell{x + sx, y}, Cell{x, y + sy})) return false;
-      x += sx;
-      y += sy;
-      steps -= 2;
-    } else if (tx < ty) {
+    const bool across_x = tx <= ty, across_y = ty <= tx;
+    if (across_x && across_y && !corner(Cell{x + sx, y}, Cell{x, y + sy})) return false;
+    if (across_x) {
       x += sx;
       --steps;
-    } else {
+      tx = next_t(x, sx, a.x(), d.x());
+    }
+    if (across_y) {
       y += sy;
       --steps;
+      ty = next_t(y, sy, a.y(), d.y());
     }
   }
   return visit(Cell{x, y}, 1.0);
