@@ -23,8 +23,9 @@ void write_poses(const std::string& input, const std::string& channel, const std
   lcm::LogFile log(input, "r");
   if (!log.good()) throw std::runtime_error(input + ": cannot open the LCM log");
   slamnav::eval::Trajectory t;
-  size_t bad = 0;
+  size_t bad = 0, events = 0;
   while (const lcm::LogEvent* e = log.readNextEvent()) {
+    ++events;
     if (channel != e->channel) continue;
     slamnav::pose_estimate_t m;
     if (!slamnav::decode_exact(e->data, e->datalen, m)) {
@@ -32,6 +33,13 @@ void write_poses(const std::string& input, const std::string& channel, const std
       continue;
     }
     t.push_back({m.utime, slamnav::from_message(m).pose});
+  }
+  if (events == 0)
+    throw std::runtime_error(input + ": no LCM event could be read (empty or not an LCM log)");
+  if (t.empty()) {
+    throw std::runtime_error(
+        fmt::format("{}: no pose_estimate_t on {} ({} events read, {} on that channel undecodable)",
+                    input, channel, events, bad));
   }
   if (bad > 0) spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);
   slamnav::eval::write_trajectory(out, t);

@@ -1,6 +1,7 @@
 // The offline tools as a user runs them: fixed command lines, files out, clear errors; and a
 // converted log replayed with lcm-logplayer gives the same offline trajectory as the file.
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -142,6 +143,28 @@ TEST(EvalTool, ScoresOverNothingAreErrorsNotZeros) {
            dir + "/ref.txt"});
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("only 20 of 50 poses matched"), std::string::npos) << r.output;
+}
+
+TEST(LogPoses, GarbageOrALogWithoutPosesIsAnErrorNotAnEmptyTrajectory) {
+  const auto dir = temp_dir();
+  std::ofstream(dir + "/garbage.lcm") << "this is not an LCM log";
+  auto r = run(
+      {kBin + "/slamnav-log", "poses", "--input", dir + "/garbage.lcm", "--out", dir + "/t.txt"});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("no LCM event could be read"), std::string::npos) << r.output;
+  {
+    lcm::LogFile log(dir + "/other.lcm", "w");
+    lcm::LogEvent e{};
+    char data[4] = {1, 2, 3, 4};
+    e.channel = "WHEEL_ODOMETRY";
+    e.datalen = 4;
+    e.data = data;
+    log.writeEvent(&e);
+  }
+  r = run({kBin + "/slamnav-log", "poses", "--input", dir + "/other.lcm", "--out", dir + "/t.txt"});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("no pose_estimate_t on POSE_ESTIMATE (1 events read"), std::string::npos)
+      << r.output;
 }
 
 TEST(LogConvert, ReplayedWithLcmLogplayerGivesTheSameOfflineTrajectory) {
