@@ -1,5 +1,6 @@
 #include "slamnav/common/config.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -68,6 +69,8 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
 }
 
 YAML::Node read_yaml_file(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw ConfigError(path + ": is a directory, not a config file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the config file");
   std::ostringstream text;

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 namespace slamnav::eval {
 
 LineReader::LineReader(const std::string& path) : path_(path), buffer_(1 << 16) {
+  if (std::filesystem::is_directory(path)) throw ReadError(path + ": is a directory, not a log");
   file_ = gzopen(path.c_str(), "rb");
   if (file_ == nullptr) throw ReadError(path + ": cannot open: " + std::strerror(errno));
   gzbuffer(file_, 1 << 17);

@@ -9,6 +9,7 @@
 
 #include "offline_methods.hpp"
 #include "readers.hpp"
+#include "slamnav/common/atomic_file.hpp"
 #include "slamnav/common/logging.hpp"
 #include "slamnav/common/service.hpp"
 #include "trajectory_io.hpp"
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
     });
     std::filesystem::create_directories(out);
     slamnav::eval::write_trajectory(out + "/trajectory.txt", result.trajectory);
-    std::ofstream(out + "/stats.json") << slamnav::eval::stats_json(dataset, result, method);
+    slamnav::write_text_atomically(out + "/stats.json",
+                                   slamnav::eval::stats_json(dataset, result, method));
     runner->write_outputs(out);
     spdlog::info("{}: {} scans, {} poses, {} bad lines skipped, {:.2f} s -> {}", input,
                  dataset.scan_count(), result.trajectory.size(), dataset.report.skipped,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "slamnav/common/config.hpp"
@@ -44,6 +45,19 @@ std::string error_of(const std::string& yaml) {
 }
 
 }  // namespace
+
+TEST(Config, ADirectoryGivenAsTheConfigFileIsRefused) {
+  char pattern[] = "/tmp/slamnav-config-XXXXXX";
+  const std::string dir = mkdtemp(pattern);
+  try {
+    config::load_file<MapperLikeConfig>(dir);
+    FAIL() << "a directory was taken as an (empty) config";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + ": is a directory, not a config file"),
+              std::string::npos)
+        << e.what();
+  }
+}
 
 TEST(Config, AbsentKeysKeepDefaults) {
   const auto c = config::load_string<MapperLikeConfig>("");

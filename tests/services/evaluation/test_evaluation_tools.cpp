@@ -145,6 +145,17 @@ TEST(EvalTool, ScoresOverNothingAreErrorsNotZeros) {
   EXPECT_NE(r.output.find("only 20 of 50 poses matched"), std::string::npos) << r.output;
 }
 
+TEST(OfflineTool, AStatsFileThatCannotBeWrittenIsAnError) {
+  if (!std::filesystem::exists(kData)) GTEST_SKIP();
+  const auto dir = temp_dir();
+  std::filesystem::create_directories(dir + "/out/stats.json");  // in the way of the file
+  const auto r = run({kBin + "/slamnav-offline", "--method", "odometry", "--input",
+                      kData + "/rplidar-a1-slambot/data_24JUL14_14m.log.gz", "--out", dir + "/out",
+                      "--log-level", "warn"});
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("stats.json"), std::string::npos) << r.output;
+}
+
 TEST(LogPoses, GarbageOrALogWithoutPosesIsAnErrorNotAnEmptyTrajectory) {
   const auto dir = temp_dir();
   std::ofstream(dir + "/garbage.lcm") << "this is not an LCM log";

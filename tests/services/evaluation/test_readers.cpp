@@ -125,6 +125,19 @@ TEST(CarmenReader, AFileThatIsNotALogIsOneClearError) {
   EXPECT_THROW(read_dataset(dir + "/missing.log"), ReadError);
 }
 
+TEST(CarmenReader, ADirectoryGivenAsALogIsSaidToBeOne) {
+  const std::string dir = temp_dir();
+  for (const char* format : {"auto", "carmen"}) {
+    try {
+      read_dataset(dir, format);
+      FAIL() << "a directory was read as a log (" << format << ")";
+    } catch (const ReadError& e) {
+      EXPECT_NE(std::string(e.what()).find(dir + ": is a directory, not a log"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(SlambotReader, TicksBecomeOdometryAndACutLastLineIsSkipped) {
   const std::string dir = temp_dir();
   auto line = [](long l, long r, long t, int ray_mm) {
