@@ -124,7 +124,7 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
   const double dt =
       last_utime_ ? std::clamp(to_seconds(utime - *last_utime_), 0.01, 0.5) : config_.step;
   last_utime_ = utime;
-  if (const auto why = reason_to_brake(utime)) return brake(*why);
+  if (const auto why = reason_to_brake(utime, pose)) return brake(*why);
   advance_target(pose);
   if (target_ + 1 == path_.size() &&
       (pose.translation() - path_.back()).norm() < config_.goal_tolerance) {
@@ -141,11 +141,16 @@ Command MpcController::step(int64_t utime, const Pose2& pose) {
   return best;
 }
 
-std::optional<std::string> MpcController::reason_to_brake(int64_t utime) const {
+std::optional<std::string> MpcController::reason_to_brake(int64_t utime, const Pose2& pose) const {
   if (lost_) return "localisation lost";
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+    return "the pose is not finite";
   if (estimate_utime_ && to_seconds(utime - *estimate_utime_) > config_.estimate_max_age)
     return "the pose estimate is stale";
   if (path_.size() < 2) return "no path";
+  for (const auto& p : path_) {
+    if (!p.allFinite()) return "the path has a point that is not finite";
+  }
   if (to_seconds(utime - path_utime_) > config_.stale_after) return "the path is stale";
   return std::nullopt;
 }

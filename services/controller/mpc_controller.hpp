@@ -50,7 +50,7 @@ class MpcController {
  private:
   std::vector<Pose2> reference(const Pose2& pose);
   Command brake(const std::string& why);
-  std::optional<std::string> reason_to_brake(int64_t utime) const;
+  std::optional<std::string> reason_to_brake(int64_t utime, const Pose2& pose) const;
   void advance_target(const Pose2& pose);
   Command best_command(const Pose2& pose, const std::vector<Pose2>& ref, double dt,
                        double now_clearance) const;

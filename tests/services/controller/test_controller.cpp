@@ -121,6 +121,19 @@ TEST(Mpc, StopsWhenLostWhenThePathIsStaleOrEmpty) {
   EXPECT_EQ(mpc.step(5'100'000, Pose2()).stop_reason, "no path");
 }
 
+// Not "every move would touch an obstacle": the reason is the input.
+TEST(Mpc, ANonFinitePoseOrPathStopsTheRobotAndSaysWhy) {
+  MpcController mpc{ControllerConfig{}};
+  mpc.set_path({{0.0, 0.0}, {5.0, 0.0}}, 0);
+  const Command c = mpc.step(100'000, Pose2(std::nan(""), 0.0, 0.0));
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_EQ(c.stop_reason, "the pose is not finite");
+  EXPECT_EQ(mpc.step(200'000, Pose2(0.0, 0.0, INFINITY)).stop_reason, "the pose is not finite");
+  EXPECT_GT(drive(mpc, Pose2(), 5, 300'000).commands.back().v, 0.0) << "drives on good input";
+  mpc.set_path({{0.0, 0.0}, {std::nan(""), 1.0}}, 1'000'000);
+  EXPECT_EQ(mpc.step(1'100'000, Pose2()).stop_reason, "the path has a point that is not finite");
+}
+
 TEST(Mpc, StopsDrivingOnOdometryFromAnEstimateTooOld) {
   MpcController mpc{held()};
   mpc.set_path({{0.0, 0.0}, {5.0, 0.0}}, 0);
