@@ -128,13 +128,11 @@ class PatchGrid {
     constexpr int kMask = kPatchCells - 1;
     return static_cast<size_t>((c.row & kMask) * kPatchCells + (c.col & kMask));
   }
-  // floor() by truncation: without SSE4.1 std::floor is a library call, four per beam.
   int to_cell(double v) const {
     constexpr int kFarthest = 1 << 29;
     const double c = v * inverse_resolution_;
     if (!(c > -kFarthest && c < kFarthest)) return c < 0.0 ? -kFarthest : kFarthest;  // NaN: far
-    const int i = static_cast<int>(c);
-    return i - (c < i ? 1 : 0);
+    return floor_to_int(c);
   }
 
   double resolution_;

@@ -77,37 +77,48 @@ void walk_line(const Cell& from, const Cell& to, F&& visit) {
   }
 }
 
+// floor() as an int, by truncation: without SSE4.1 std::floor is a library call. `v` must fit
+// an int.
+inline int floor_to_int(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i ? 1 : 0);
+}
+
 // Every cell a straight segment crosses, in order (Amanatides & Woo 1987), from the cell of `a`
 // to the cell of `b`, both in cell units (cell (c, r) spans [c, c + 1) x [r, r + 1)).
 // visit(cell, t) gets each cell with the fraction t of the segment at which it leaves it (1
 // for the last). Where the segment passes exactly through a cell corner, corner(side, side)
 // is asked about the two cells beside it before the diagonal step (no corner cutting). Either
-// returning false stops the walk; returns whether it ran to the end. Each crossing's t is
-// computed afresh (side - a) / d, so lines between cell centres meet corners exactly.
+// returning false stops the walk; returns whether it ran to the end. Which side comes first
+// is decided by cross-multiplied distances, exact for lines between cell centres, so those
+// meet corners exactly.
 template <class Visit, class Corner>
 bool walk_cells_crossed(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit,
                         Corner&& corner) {
-  int x = static_cast<int>(std::floor(a.x())), y = static_cast<int>(std::floor(a.y()));
-  const int ex = static_cast<int>(std::floor(b.x())), ey = static_cast<int>(std::floor(b.y()));
-  const Eigen::Vector2d d = b - a;
-  const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
-  const auto next_t = [](int cell, int step, double from, double delta) {
-    return delta == 0.0 ? INFINITY : (cell + (step > 0 ? 1 : 0) - from) / delta;
-  };
-  double tx = next_t(x, sx, a.x(), d.x()), ty = next_t(y, sy, a.y(), d.y());
+  int x = floor_to_int(a.x()), y = floor_to_int(a.y());
+  const int ex = floor_to_int(b.x()), ey = floor_to_int(b.y());
+  const double lx = std::abs(b.x() - a.x()), ly = std::abs(b.y() - a.y());
+  const int sx = b.x() > a.x() ? 1 : -1, sy = b.y() > a.y() ? 1 : -1;
+  // Distance (along each axis) from a to the next vertical and horizontal cell side.
+  double to_x = sx > 0 ? x + 1 - a.x() : a.x() - x;
+  double to_y = sy > 0 ? y + 1 - a.y() : a.y() - y;
+  const double inv_x = lx > 0.0 ? 1.0 / lx : 0.0, inv_y = ly > 0.0 ? 1.0 / ly : 0.0;
   for (int steps = std::abs(ex - x) + std::abs(ey - y); steps > 0 && (x != ex || y != ey);) {
-    if (!visit(Cell{x, y}, std::min(tx, ty))) return false;
-    const bool across_x = tx <= ty, across_y = ty <= tx;
+    // t_x = to_x / lx against t_y = to_y / ly, without dividing; an axis not moved along
+    // is never crossed.
+    const double cx = lx > 0.0 ? to_x * ly : INFINITY, cy = ly > 0.0 ? to_y * lx : INFINITY;
+    const bool across_x = cx <= cy, across_y = cy <= cx;
+    if (!visit(Cell{x, y}, across_x ? to_x * inv_x : to_y * inv_y)) return false;
     if (across_x && across_y && !corner(Cell{x + sx, y}, Cell{x, y + sy})) return false;
     if (across_x) {
       x += sx;
+      to_x += 1.0;
       --steps;
-      tx = next_t(x, sx, a.x(), d.x());
     }
     if (across_y) {
       y += sy;
+      to_y += 1.0;
       --steps;
-      ty = next_t(y, sy, a.y(), d.y());
     }
   }
   return visit(Cell{x, y}, 1.0);
