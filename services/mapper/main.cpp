@@ -203,6 +203,7 @@ int main(int argc, char** argv) {
     if (!map_dir.empty()) config.map_dir = map_dir;
     if (!load_map.empty()) config.load_map = load_map;
     if (!initial_pose.empty()) config.mapper.initial_pose = initial_pose;
+    if (!config.map_dir.empty()) Mapper::check_map_folder(config.map_dir);
     slamnav::LcmNode node("mapper", slamnav::resolve_lcm_url(options.lcm_url));
     slamnav::LcmNode::install_signal_handlers();
     // A map to localise in is matched by icp whatever the method: that adds nothing to a graph.

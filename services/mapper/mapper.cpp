@@ -278,6 +278,21 @@ bool Mapper::has_saved_map(const std::string& dir) {
          std::filesystem::exists(dir + "/map_from_odom.txt");
 }
 
+void Mapper::check_map_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(dir)) return;
+  if (!fs::is_directory(dir))
+    throw std::invalid_argument("map folder " + dir + " is a file, not a folder");
+  const bool cells = fs::exists(dir + "/map.cells");
+  const bool pose = fs::exists(dir + "/map_from_odom.txt");
+  if (cells == pose) return;
+  throw std::invalid_argument(
+      "map folder " + dir + " holds " +
+      (cells ? "map.cells but no map_from_odom.txt" : "map_from_odom.txt but no map.cells") +
+      ": half a save; restore the missing file or move the folder away "
+      "(nothing was changed)");
+}
+
 SavedMap load_map_folder(const std::string& dir, const MapConfig& config) {
   ScanMap map = ScanMap::load_raw(dir + "/map.cells", config);
   const std::string pose_file = dir + "/map_from_odom.txt";

@@ -87,6 +87,10 @@ class Mapper {
   // Throws std::runtime_error when `dir` holds no complete saved map.
   static Mapper load(const std::string& dir, const MapperConfig& config);
   static bool has_saved_map(const std::string& dir);
+  // A map folder a service may save into: absent, empty, or holding a whole save. Throws
+  // std::invalid_argument naming the folder when it is a file, or holds one of map.cells and
+  // map_from_odom.txt without the other (a damaged save that would be overwritten).
+  static void check_map_folder(const std::string& dir);
 
   // The scan as points in the robot frame at the scan's start (range-filtered, deskewed).
   std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan) const;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "mapper/mapper.hpp"
@@ -165,6 +166,29 @@ TEST(Mapper, AScanEarlierThanTheLastIsNotMatchedFromItsOdometry) {
   EXPECT_TRUE(u.odometry_refused);
   EXPECT_EQ(u.status, TrackingStatus::kOk);
   EXPECT_NEAR(u.pose.x, 0.05, 0.02);
+}
+
+TEST(Mapper, AMapFolderThatIsAFileOrHalfASaveIsRefusedBeforeAnythingIsWritten) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("slamnav-folder-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  EXPECT_NO_THROW(Mapper::check_map_folder(dir.string()));  // absent: created at the first save
+  std::filesystem::create_directories(dir);
+  EXPECT_NO_THROW(Mapper::check_map_folder(dir.string()));  // empty
+  std::ofstream(dir / "map.cells") << "cells";
+  try {
+    Mapper::check_map_folder(dir.string());
+    FAIL() << "half a save was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("holds map.cells but no map_from_odom.txt"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir / "map_from_odom.txt") << "0 0 0";
+  EXPECT_NO_THROW(Mapper::check_map_folder(dir.string()));  // a whole save
+  std::ofstream(dir / "file") << "x";
+  EXPECT_THROW(Mapper::check_map_folder((dir / "file").string()), std::invalid_argument);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Mapper, ALoadedMapIsNotChangedWhenUpdatesAreOff) {
