@@ -21,6 +21,8 @@ Pose2 unicycle_step(const Pose2& pose, double v, double omega, double dt) {
 void MpcController::set_path(const std::vector<Eigen::Vector2d>& path, int64_t utime) {
   const bool same = path == path_;
   path_ = path;
+  path_finite_ = std::all_of(path_.begin(), path_.end(),
+                             [](const Eigen::Vector2d& p) { return p.allFinite(); });
   path_utime_ = utime;
   if (!same) {
     target_ = path_.size() > 1 ? 1 : 0;
@@ -148,9 +150,7 @@ std::optional<std::string> MpcController::reason_to_brake(int64_t utime, const P
   if (estimate_utime_ && to_seconds(utime - *estimate_utime_) > config_.estimate_max_age)
     return "the pose estimate is stale";
   if (path_.size() < 2) return "no path";
-  for (const auto& p : path_) {
-    if (!p.allFinite()) return "the path has a point that is not finite";
-  }
+  if (!path_finite_) return "the path has a point that is not finite";
   if (to_seconds(utime - path_utime_) > config_.stale_after) return "the path is stale";
   return std::nullopt;
 }

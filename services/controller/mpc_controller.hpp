@@ -66,6 +66,7 @@ class MpcController {
   ControllerConfig config_;
   std::vector<Eigen::Vector2d> path_;
   int64_t path_utime_ = 0;
+  bool path_finite_ = true;  // every point of path_, checked once when it comes
   size_t target_ = 0;
   size_t progress_ = 1;  // segment of the path the robot is on
   bool lost_ = false;
