@@ -102,11 +102,6 @@ class PlannerService {
         navigator_.stop(t);
         break;
       case C::COMMAND_EXPLORE:
-        if (!c.strategy.empty() && !slamnav::planner::exploration_strategies().count(c.strategy)) {
-          throw std::invalid_argument(
-              fmt::format("unknown exploration strategy '{}' ({})", c.strategy,
-                          slamnav::config::join(slamnav::planner::exploration_strategy_names())));
-        }
         navigator_.explore(t, c.strategy);
         break;
       case C::COMMAND_GO_TO:

@@ -85,7 +85,13 @@ std::vector<std::string> exploration_strategy_names() {
 }
 
 void Navigator::explore(int64_t utime, const std::string& strategy) {
-  if (exploration_strategies().count(strategy)) config_.exploration = strategy;
+  if (!strategy.empty()) {
+    if (!exploration_strategies().count(strategy)) {
+      throw std::invalid_argument(fmt::format("unknown exploration strategy '{}' ({})", strategy,
+                                              config::join(exploration_strategy_names())));
+    }
+    config_.exploration = strategy;
+  }
   const ExplorationStrategy& chosen = exploration_strategies().at(config_.exploration);
   exploration_ = chosen.kind;
   begin(Stage::kExploring, utime, "exploring: " + chosen.description);
@@ -175,8 +181,9 @@ std::optional<PlannedPath> Navigator::check_exploring(int64_t utime, bool at_goa
   // The target got seen (no longer a frontier, or no longer outside the grown map), or
   // reached, or the way there is blocked: the next one.
   const bool target_gone = goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
-  if (!goal_ || at_goal || target_gone || path_ahead_blocked()) {
-    if (goal_ && path_ahead_blocked() && !at_goal && !target_gone) ++status_.replans;
+  const bool blocked = goal_ && !at_goal && !target_gone && path_ahead_blocked();
+  if (!goal_ || at_goal || target_gone || blocked) {
+    if (blocked) ++status_.replans;
     return next_exploration_goal();
   }
   return better_viewpoint(utime);

@@ -47,7 +47,8 @@ class Navigator {
   // Returns a path to publish when the plan changed.
   std::optional<PlannedPath> on_pose(int64_t utime, const Pose2& pose);
 
-  // `strategy`: "frontier" or "outside"; empty keeps NavigatorConfig::exploration.
+  // `strategy`: a name of exploration_strategies(); empty keeps NavigatorConfig::exploration;
+  // another name throws std::invalid_argument (the task in hand stays).
   void explore(int64_t utime, const std::string& strategy = "");
   // Throw std::invalid_argument for a goal or waypoint that is not finite (the task in hand
   // goes on).

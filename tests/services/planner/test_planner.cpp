@@ -388,6 +388,21 @@ TEST(Navigator, AGoalOrWaypointThatIsNotFiniteIsRefusedAndTheTaskGoesOn) {
   EXPECT_NEAR(path->goal.x(), 9.5, 1e-9) << "still driving to the first goal";
 }
 
+TEST(Navigator, AnUnknownExplorationStrategyIsRefusedNamingTheKnownOnes) {
+  Navigator nav(PlannerConfig{}, NavigatorConfig{});
+  nav.on_map(empty_map(200, 40));
+  nav.go_to(0, {9.5, 1.0});
+  try {
+    nav.explore(1, "spiral");
+    FAIL() << "an unknown strategy was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown exploration strategy 'spiral' (frontier"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(nav.status().stage, Stage::kDriving);
+}
+
 TEST(Navigator, ACommandBeforeTheFirstMapPlansOnThePoseAfterIt) {
   PlannerConfig pc;
   NavigatorConfig nc;
