@@ -65,8 +65,9 @@ void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
 bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config) {
   const double dt = std::max(to_seconds(dt_us), config.odometry_min_dt);
   const double distance = step.translation().norm();
-  return dt_us >= 0 && std::isfinite(distance) && std::isfinite(step.theta) &&
-         distance <= config.max_odometry_speed * dt &&
+  // A scan stamped a little before the last is jitter; one well before it, a clock that jumped.
+  return to_seconds(dt_us) > -config.odometry_min_dt && std::isfinite(distance) &&
+         std::isfinite(step.theta) && distance <= config.max_odometry_speed * dt &&
          std::abs(wrap_angle(step.theta)) <= config.max_odometry_turn_rate * dt;
 }
 

@@ -225,7 +225,8 @@ struct MapperConfig {
   // About 5x what the robots driven here reach.
   double max_odometry_speed = 5.0;       // m/s
   double max_odometry_turn_rate = 10.0;  // rad/s
-  // Scans closer in time than this (repeated or jittery timestamps) are judged as this far apart.
+  // Scans closer in time than this (repeated or jittery timestamps, also a scan stamped up to
+  // this much before the last) are judged as this far apart.
   double odometry_min_dt = 0.2;  // s
   // Odometry that stalls (stands still for a few scans while the robot moves) and then catches
   // up (the whole motion in one step): while it stands, each scan is matched from the last

@@ -168,6 +168,24 @@ TEST(Mapper, AScanEarlierThanTheLastIsNotMatchedFromItsOdometry) {
   EXPECT_NEAR(u.pose.x, 0.05, 0.02);
 }
 
+// Jitter: a scan stamped 50 ms before the last (the carmen logs have such) takes its odometry
+// step as its prior; only a clock that went back further (above) does not.
+TEST(Mapper, AScanStampedALittleBeforeTheLastTakesItsOdometryStep) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  mapper.on_odometry(1'000'000, Pose2());
+  mapper.on_scan(stamped(testing::scan_of(office, office.start), 1'000'000));
+  const Pose2 step(0.05, 0.0, 0.1);
+  mapper.on_odometry(950'000, step);
+  const auto u = mapper.on_scan(
+      stamped(testing::scan_of(office, office.start * step, 650, 0.005, 2), 950'000));
+  EXPECT_FALSE(u.odometry_refused);
+  EXPECT_NEAR(u.prior.theta, 0.1, 1e-9);
+  EXPECT_EQ(u.status, TrackingStatus::kOk);
+  EXPECT_NEAR(u.pose.theta, 0.1, 0.01);
+}
+
 TEST(Mapper, AMapFolderThatIsAFileOrHalfASaveIsRefusedBeforeAnythingIsWritten) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("slamnav-folder-" + std::to_string(::getpid()));
