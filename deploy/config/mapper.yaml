@@ -49,6 +49,20 @@ mapper:
     step_xy: 0.05
     step_theta: 0.02
     points: 120
+  search:                  # the prior search; the graph method's front end always has it on
+    enabled: false
+    window_xy: 0.1
+    window_xy_per_m: 0.1
+    window_xy_max: 0.3
+    window_theta: 0.1
+    window_theta_per_rad: 0.3
+    window_theta_per_m: 0.1
+    window_theta_max: 0.6
+    step_xy: 0.1
+    step_theta: 0.02
+    points: 60
+    min_overlap: 0.5
+    min_gain: 0.1
   prefilter:
     voxel: 0
     outlier_radius: 0

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "prefilter.hpp"
@@ -5,12 +6,17 @@
 
 namespace slamnav::mapper {
 
+SearchWindow recovery_window(const RecoveryConfig& config) {
+  return {config.window_xy, config.window_theta, config.step_xy, config.step_theta, config.points};
+}
+
 Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
-                         const Pose2& guess, const RecoveryConfig& config) {
+                         const Pose2& guess, const SearchWindow& config) {
   const std::vector<Eigen::Vector2d> subset = evenly_thinned(points, config.points);
-  const double sigma2 = 2.0 * map.resolution() * map.resolution();
-  const int nxy = static_cast<int>(std::floor(config.window_xy / config.step_xy));
-  const int nth = static_cast<int>(std::floor(config.window_theta / config.step_theta));
+  const double sigma2 =
+      std::max(2.0 * map.resolution() * map.resolution(), config.step_xy * config.step_xy);
+  const int nxy = static_cast<int>(std::floor(config.xy / config.step_xy));
+  const int nth = static_cast<int>(std::floor(config.theta / config.step_theta));
   Pose2 best = guess;
   double best_score = -1.0;
   std::vector<Eigen::Vector2d> rotated(subset.size());

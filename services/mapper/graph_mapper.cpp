@@ -48,6 +48,7 @@ double moved_by(const Pose2& a, const Pose2& b, double reach) {
 
 MapperConfig front_end(MapperConfig config) {
   config.stall_aware_prior = true;
+  config.search.enabled = true;
   return config;
 }
 // A loop's translation information in the submap's frame, from the match's covariance (drawing

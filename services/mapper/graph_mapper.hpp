@@ -10,7 +10,7 @@
 // Optimisation runs in a background thread: a solve started at scan k is applied at scan
 // k + optimise_lag (waiting for it only if it is not done by then), so results depend on the
 // scans alone and a replay equals the offline run at any speed. The front end always has
-// stall_aware_prior on, as real odometry needs.
+// stall_aware_prior and the prior search on, as real odometry needs.
 #include <deque>
 #include <future>
 #include <map>

@@ -30,7 +30,8 @@ std::map<std::string, long> to_map(const TrackingCounts& c) {
           {"scans_recovered", c.recovered},
           {"scans_poor", c.poor},
           {"scans_lost", c.lost},
-          {"odometry_refused", c.odometry_refused}};
+          {"odometry_refused", c.odometry_refused},
+          {"scans_searched", c.searched}};
 }
 
 std::string to_string(const std::map<std::string, long>& counts) {
@@ -69,6 +70,19 @@ bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig
   return to_seconds(dt_us) > -config.odometry_min_dt && std::isfinite(distance) &&
          std::isfinite(step.theta) && distance <= config.max_odometry_speed * dt &&
          std::abs(wrap_angle(step.theta)) <= config.max_odometry_turn_rate * dt;
+}
+
+SearchWindow prior_search_window(const PriorSearchConfig& c, const Pose2& motion) {
+  const double d = motion.translation().norm();
+  const double turn = std::abs(wrap_angle(motion.theta));
+  SearchWindow w;
+  w.xy = std::min(c.window_xy_max, c.window_xy + c.window_xy_per_m * d);
+  w.theta = std::min(c.window_theta_max,
+                     c.window_theta + c.window_theta_per_rad * turn + c.window_theta_per_m * d);
+  w.step_xy = c.step_xy;
+  w.step_theta = c.step_theta;
+  w.points = c.points;
+  return w;
 }
 
 Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
@@ -150,6 +164,8 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   // where the robot was then, not at the map's origin.
   if (odometry && last_pose_ && !last_odometry_) map_from_odom_ = *last_pose_ * odometry->inverse();
   Pose2 prior;
+  Pose2 motion;        // how far the prior may be off: the odometry step, or the last one
+  bool stood = false;  // the odometry stands: a turning robot probably still turns
   bool refused = false;
   const bool odometry_moved = odometry && moved_since_anchor(*odometry);
   const auto anchor = odometry ? prior_anchor(odometry_moved) : std::nullopt;
@@ -157,8 +173,11 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
     const auto from_odometry = odometry_prior(scan, *odometry, *anchor);
     refused = !from_odometry;
     prior = from_odometry ? *from_odometry : *last_pose_;
+    if (from_odometry) motion = between(anchor->odometry, *odometry);
   } else if (odometry && last_pose_ && last_odometry_) {
     prior = *last_pose_;  // stalled odometry says nothing of the motion since the last scan
+    motion = last_step_;
+    stood = true;
   } else if (odometry) {
     // A new map with an initial pose: put the odometry frame where that pose says.
     if (map_.reference_size() == 0 && !config_.initial_pose.empty())
@@ -170,7 +189,8 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
     prior = config_.initial();
   }
   const auto points = scan_points(scan);
-  ScanUpdate update = localise(points, prior, refused);
+  const PriorGuess guess{stood ? prior * last_step_ : prior, motion};
+  ScanUpdate update = localise(points, prior, guess, refused);
   judge(update);
   update.utime = scan.utime;
   update.odometry_refused = refused;
@@ -182,6 +202,7 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
     map_.integrate(origin, world, true);
     update.map_updated = true;
   }
+  if (last_pose_) last_step_ = between(*last_pose_, update.pose);
   last_pose_ = update.pose;
   last_scan_utime_ = scan.utime;
   if (odometry_moved) anchor_ = OdometryAnchor{update.pose, *odometry, scan.utime};
@@ -195,6 +216,7 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
 
 void Mapper::count(const ScanUpdate& update) {
   if (update.odometry_refused) ++counts_.odometry_refused;
+  if (update.searched) ++counts_.searched;
   if (update.recovered) {
     ++counts_.recovered;
   } else if (update.matched) {
@@ -205,8 +227,37 @@ void Mapper::count(const ScanUpdate& update) {
   }
 }
 
+bool Mapper::good_match(const MatchResult& m, const Pose2& from) const {
+  const double jump = (m.pose.translation() - from.translation()).norm();
+  return m.fit.covered >= config_.match.min_points && m.fit.quality >= config_.match.min_quality &&
+         m.fit.overlap >= config_.match.min_overlap && jump <= config_.match.max_correction;
+}
+
+bool Mapper::replaced_by_search(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
+                                const PriorGuess& guess, MatchResult& m) {
+  const bool prior_good = good_match(m, prior);
+  // A match from the search could not gain enough over this one.
+  if (prior_good && m.fit.overlap + config_.search.min_gain > 1.0) return false;
+  const SearchWindow window = prior_search_window(config_.search, guess.motion);
+  const Pose2 start = correlative_search(map_, points, guess.centre, window);
+  const Pose2 off = between(m.pose, start);
+  // Within a step of the prior's match: ICP from there ends in the same basin.
+  if (off.translation().norm() <= window.step_xy && std::abs(off.theta) <= window.step_theta)
+    return false;
+  MatchResult again = matcher_->match(map_, points, start);
+  spdlog::trace("prior search: overlap {:.3f} from the prior, {:.3f} from {:.3f} m, {:.3f} rad off",
+                m.fit.overlap, again.fit.overlap,
+                (again.pose.translation() - m.pose.translation()).norm(),
+                wrap_angle(again.pose.theta - m.pose.theta));
+  if (!good_match(again, guess.centre) || again.fit.overlap < config_.search.min_overlap)
+    return false;
+  if (prior_good && again.fit.overlap < m.fit.overlap + config_.search.min_gain) return false;
+  m = again;
+  return true;
+}
+
 ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
-                            bool widen) {
+                            const PriorGuess& guess, bool widen) {
   ScanUpdate u;
   u.prior = prior;
   u.pose = prior;
@@ -216,24 +267,22 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
     return u;
   }
   map_.refresh_normals();
-  const auto good = [&](const MatchResult& m, const Pose2& from) {
-    const double jump = (m.pose.translation() - from.translation()).norm();
-    return m.fit.covered >= config_.match.min_points &&
-           m.fit.quality >= config_.match.min_quality &&
-           m.fit.overlap >= config_.match.min_overlap && jump <= config_.match.max_correction;
-  };
   // Without a prior from odometry the robot may be anywhere near its last pose: look wide first.
   const bool wide_first = widen && config_.recovery.enabled;
   MatchResult m;
   bool ok = false;
   if (!wide_first) {
     m = matcher_->match(map_, points, prior);
-    ok = good(m, prior);
+    ok = good_match(m, prior);
+    if (config_.search.enabled && replaced_by_search(points, prior, guess, m)) {
+      ok = true;
+      u.searched = true;
+    }
   }
   if (!ok && config_.recovery.enabled) {  // a poor match: before counting it, look wider
-    const Pose2 start = correlative_search(map_, points, prior, config_.recovery);
+    const Pose2 start = correlative_search(map_, points, prior, recovery_window(config_.recovery));
     MatchResult again = matcher_->match(map_, points, start);
-    ok = good(again, start) && again.fit.overlap >= config_.recovery.min_overlap;
+    ok = good_match(again, start) && again.fit.overlap >= config_.recovery.min_overlap;
     if (ok || wide_first) m = again;
     u.recovered = ok;
   }

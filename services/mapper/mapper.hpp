@@ -24,6 +24,7 @@ struct ScanUpdate {
   MatchQuality fit;
   bool matched = false;    // a good match corrected the pose
   bool recovered = false;  // ... found by the wider search after poor matches
+  bool searched = false;   // ... from the prior search's pose, not the prior's (config.search)
   bool map_updated = false;
   bool odometry_refused = false;  // the odometry step was impossible: matched from the last pose
   int poor_in_a_row = 0;
@@ -38,6 +39,7 @@ struct TrackingCounts {
   long poor = 0;              // no good match: the prior stands
   long lost = 0;              // poor scans with the status lost
   long odometry_refused = 0;  // scans whose odometry step was impossible
+  long searched = 0;          // matched from the prior search's pose (config.search)
   long scans() const { return matched + recovered + poor; }
 };
 // By name, as stats.json and SERVICE_STATUS give them.
@@ -50,6 +52,9 @@ std::string to_string(const std::map<std::string, long>& counts);
 // Whether an odometry step over dt_us is one the robot can make (max_odometry_speed and
 // max_odometry_turn_rate over at least odometry_min_dt).
 bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config);
+// The prior search's window (config.search) for a prior `motion` away from the pose it starts
+// from: the base half-widths, growing with the step's length and turn, at most the maxima.
+SearchWindow prior_search_window(const PriorSearchConfig& config, const Pose2& motion);
 // The robot's motion from the scan's first sample to its last, from odometry; none when the
 // odometry's step there is impossible.
 Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
@@ -109,8 +114,20 @@ class Mapper {
   std::optional<OdometryAnchor> prior_anchor(bool odometry_moved) const;
   // The odometry differs from the anchor's (true when there is no anchor yet).
   bool moved_since_anchor(const Pose2& odometry) const;
+  // Where the prior search looks: around `centre` (the prior; while the odometry stands, the
+  // last step repeated), over a window for a step of `motion`.
+  struct PriorGuess {
+    Pose2 centre, motion;
+  };
   // Matches the scan from `prior` (and a wider search when that is poor); changes no state.
-  ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior, bool widen);
+  ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
+                      const PriorGuess& guess, bool widen);
+  // A match good enough to correct the pose, from `from`.
+  bool good_match(const MatchResult& m, const Pose2& from) const;
+  // The prior search (config.search): replaces `m`, the match from `prior`, by ICP from the
+  // search's best pose when that lies in another basin and fits clearly better.
+  bool replaced_by_search(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
+                          const PriorGuess& guess, MatchResult& m);
   // Counts poor matches in a row and sets the status.
   void judge(ScanUpdate& update);
   void count(const ScanUpdate& update);
@@ -121,6 +138,7 @@ class Mapper {
   OdometryBuffer odometry_;
   Pose2 map_from_odom_;
   std::optional<Pose2> last_pose_, last_odometry_;
+  Pose2 last_step_;                       // between the last two scans' poses
   std::optional<OdometryAnchor> anchor_;  // the last scan at which the odometry moved
   int64_t last_scan_utime_ = 0;
   int poor_in_a_row_ = 0;

@@ -107,6 +107,46 @@ struct RecoveryConfig {
   }
 };
 
+// Correlative search around the prior before every match (docs/mapper.md, "The prior
+// search"): ICP from the search's best pose competes with ICP from the prior, so a prior off by
+// more than ICP's basin (a wheel slip, a turn a stalled odometry missed) does not lead into a
+// wrong local fit. Off for the thesis's icp; the graph mapper's front end always has it on.
+// The window grows with the odometry step (or, while the odometry stands, with the last
+// matched step).
+struct PriorSearchConfig {
+  bool enabled = false;
+  double window_xy = 0.1;  // m, half-width for no motion
+  double window_xy_per_m = 0.1;
+  double window_xy_max = 0.3;
+  double window_theta = 0.1;  // rad
+  double window_theta_per_rad = 0.3;
+  double window_theta_per_m = 0.1;
+  double window_theta_max = 0.6;
+  double step_xy = 0.1;      // m; ICP refines from the best
+  double step_theta = 0.02;  // rad
+  int points = 60;           // scan points the search scores
+  // The search's match replaces the prior's only when its inlier share is at least
+  // min_overlap (another basin is a big claim, as for recovery) and larger by min_gain.
+  double min_overlap = 0.5;
+  double min_gain = 0.1;
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled);
+    v("window_xy", window_xy, config::in_range(0.0, 10.0));
+    v("window_xy_per_m", window_xy_per_m, config::in_range(0.0, 10.0));
+    v("window_xy_max", window_xy_max, config::in_range(0.0, 10.0));
+    v("window_theta", window_theta, config::in_range(0.0, 3.2));
+    v("window_theta_per_rad", window_theta_per_rad, config::in_range(0.0, 10.0));
+    v("window_theta_per_m", window_theta_per_m, config::in_range(0.0, 10.0));
+    v("window_theta_max", window_theta_max, config::in_range(0.0, 3.2));
+    v("step_xy", step_xy, config::in_range(0.005, 1.0));
+    v("step_theta", step_theta, config::in_range(0.001, 1.0));
+    v("points", points, config::in_range(10, 100000));
+    v("min_overlap", min_overlap, config::in_range(0.0, 1.0));
+    v("min_gain", min_gain, config::in_range(0.0, 1.0));
+  }
+};
+
 struct PrefilterConfig {
   double voxel = 0.0;           // m, voxel grid leaf; 0 = off
   double outlier_radius = 0.0;  // m, radius outlier removal; 0 = off
@@ -211,6 +251,7 @@ struct MapperConfig {
   MapConfig map;
   MatchConfig match;
   RecoveryConfig recovery;
+  PriorSearchConfig search;
   PrefilterConfig prefilter;
   GraphConfig graph;             // the graph mapper only
   GmappingConfig gmapping;       // the gmapping filter only
@@ -246,6 +287,7 @@ struct MapperConfig {
     v.section("map", map);
     v.section("match", match);
     v.section("recovery", recovery);
+    v.section("search", search);
     v.section("prefilter", prefilter);
     v.section("graph", graph);
     v.section("gmapping", gmapping);

@@ -53,9 +53,21 @@ class PointToLineIcp : public ScanMatcher {
 std::unique_ptr<ScanMatcher> make_matcher(const MatchConfig& config);
 std::unique_ptr<ScanMatcher> make_pcl_icp(const MatchConfig& config);
 
-// Correlative search: scores every pose on a grid around `guess` by how near the points fall
-// to reference points; returns the best (for recovery after poor matches).
+// The poses a correlative search tries: every step within the half-widths around a guess.
+struct SearchWindow {
+  double xy = 0.5;      // m, half-width
+  double theta = 0.35;  // rad, half-width
+  double step_xy = 0.05;
+  double step_theta = 0.02;
+  int points = 120;  // scan points scored (evenly thinned)
+};
+SearchWindow recovery_window(const RecoveryConfig& config);
+
+// Correlative search: scores every pose of the window around `guess` by how near the points
+// fall to reference points (exp(-d^2 / sigma^2), sigma^2 the larger of two cells squared and
+// the translation step squared, so a coarse step does not miss); returns the best. For
+// recovery after poor matches, and coarse, as the prior search before each match.
 Pose2 correlative_search(const ScanMap& map, const std::vector<Eigen::Vector2d>& points,
-                         const Pose2& guess, const RecoveryConfig& config);
+                         const Pose2& guess, const SearchWindow& window);
 
 }  // namespace slamnav::mapper

@@ -81,6 +81,109 @@ TEST(Mapper, TheWiderSearchRecoversFromJumpsTheIcpCannotBridge) {
   EXPECT_GE(beyond_icp, 1) << "no jump was beyond ICP: the test shows nothing";
 }
 
+// The front 180 degrees of a scan, as the carmen logs' lasers see.
+LaserScan front_half(const LaserScan& scan) {
+  LaserScan out = scan;
+  out.clear();
+  for (size_t i = 0; i < scan.size(); ++i) {
+    if (std::abs(wrap_angle(scan.angles[i])) <= M_PI / 2)
+      out.push_back(scan.ranges[i], scan.angles[i], scan.quality[i]);
+  }
+  return out;
+}
+
+// A hall of 24 x 16 m with a few pillars: far walls, as in the carmen logs' halls.
+sim::World hall() {
+  sim::World w;
+  w.name = "hall";
+  w.wall(-12.0, -8.0, 12.0, -8.0);
+  w.wall(12.0, -8.0, 12.0, 8.0);
+  w.wall(12.0, 8.0, -12.0, 8.0);
+  w.wall(-12.0, 8.0, -12.0, -8.0);
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {-6.0, 3.0}, {-1.0, -4.0}, {3.0, 2.5}, {7.0, -3.0}, {8.5, 5.0}, {-8.0, -5.5}})
+    w.box(x, y, x + 0.5, y + 0.5);
+  return w;
+}
+
+// The robot drives 1 m and turns 0.6 rad; its odometry says so, but a wheel slipped on the
+// way: the truth is `slip` further (in the robot's frame at the end).
+ScanUpdate after_a_slip(bool search, const Pose2& slip) {
+  MapperConfig c;
+  c.search.enabled = search;
+  Mapper mapper(c);
+  const auto world = hall();
+  const Pose2 start(-4.0, -1.0, 0.2), step(1.0, 0.0, 0.6);
+  mapper.on_odometry(0, Pose2());
+  mapper.on_scan(stamped(front_half(testing::scan_of(world, start, 360)), 0));
+  mapper.on_odometry(1'000'000, step);
+  return mapper.on_scan(
+      stamped(front_half(testing::scan_of(world, start * step * slip, 360, 0.01, 3)), 1'000'000));
+}
+
+TEST(Mapper, ThePriorSearchFindsTheSlipsThatLeadIcpIntoAnotherBasin) {
+  // Slips turn more than they move (one wheel spins); a slip along a corridor would be a
+  // position the scan cannot tell.
+  const std::vector<Pose2> slips = {{0.0, 0.0, 0.3},    {0.0, 0.0, -0.3},    {0.1, 0.05, 0.35},
+                                    {0.05, -0.1, -0.3}, {-0.05, 0.05, 0.25}, {0.0, 0.0, -0.35}};
+  int beyond_icp = 0;
+  for (const Pose2& slip : slips) {
+    const Pose2 truth = Pose2(1.0, 0.0, 0.6) * slip;  // in the map frame
+    const auto without = after_a_slip(false, slip);
+    const bool icp_found = without.matched &&
+                           (without.pose.translation() - truth.translation()).norm() < 0.03 &&
+                           std::abs(wrap_angle(without.pose.theta - truth.theta)) < 0.01;
+    const auto u = after_a_slip(true, slip);
+    EXPECT_TRUE(u.matched) << slip.x << " " << slip.y << " " << slip.theta;
+    EXPECT_NEAR(u.pose.x, truth.x, 0.03);
+    EXPECT_NEAR(u.pose.y, truth.y, 0.03);
+    EXPECT_NEAR(wrap_angle(u.pose.theta - truth.theta), 0.0, 0.01);
+    if (icp_found) continue;
+    ++beyond_icp;
+    EXPECT_TRUE(u.searched) << "found by ICP from the prior alone?";
+  }
+  EXPECT_GE(beyond_icp, 1) << "ICP bridged every slip: the test shows nothing";
+}
+
+// Along a corridor nearly every position fits as well: the search must not move the match
+// there (the prior keeps the length), however far it looks.
+ScanUpdate along_a_corridor(bool search) {
+  MapperConfig c;
+  c.search.enabled = search;
+  c.search.window_xy = c.search.window_xy_max;
+  c.range_max = 8.0;  // the corridor's ends out of sight
+  Mapper mapper(c);
+  const auto corridor = sim::corridor_world();
+  const Pose2 start = corridor.start * Pose2(10.0, 0.0, 0.0);
+  mapper.on_odometry(0, Pose2());
+  mapper.on_scan(stamped(testing::scan_of(corridor, start), 0));
+  mapper.on_odometry(1'000'000, Pose2(0.3, 0.0, 0.0));
+  return mapper.on_scan(
+      stamped(testing::scan_of(corridor, start * Pose2(0.45, 0.0, 0.0), 650, 0.005, 2), 1'000'000));
+}
+
+TEST(Mapper, ThePriorSearchDoesNotSlideAlongACorridor) {
+  const auto without = along_a_corridor(false);
+  const auto with = along_a_corridor(true);
+  EXPECT_TRUE(with.matched);
+  EXPECT_FALSE(with.searched);
+  EXPECT_NEAR(with.pose.x, without.pose.x, 1e-9);
+}
+
+TEST(Mapper, ThePriorSearchWindowGrowsWithTheOdometryStepUpToItsMaximum) {
+  PriorSearchConfig c;
+  const SearchWindow still = prior_search_window(c, Pose2());
+  EXPECT_DOUBLE_EQ(still.xy, c.window_xy);
+  EXPECT_DOUBLE_EQ(still.theta, c.window_theta);
+  const SearchWindow step = prior_search_window(c, Pose2(0.5, 0.0, -0.4));
+  EXPECT_DOUBLE_EQ(step.xy, c.window_xy + 0.5 * c.window_xy_per_m);
+  EXPECT_DOUBLE_EQ(step.theta,
+                   c.window_theta + 0.4 * c.window_theta_per_rad + 0.5 * c.window_theta_per_m);
+  const SearchWindow far = prior_search_window(c, Pose2(20.0, 0.0, 3.0));
+  EXPECT_DOUBLE_EQ(far.xy, c.window_xy_max);
+  EXPECT_DOUBLE_EQ(far.theta, c.window_theta_max);
+}
+
 TEST(Mapper, OdometryThatStartsAfterTheFirstScansStartsWhereTheRobotIs) {
   MapperConfig c;
   c.initial_pose = {2.0, 15.0, 0.0};

@@ -114,8 +114,9 @@ TEST(CorrelativeSearch, FindsAPoseFarOutsideTheIcpBasin) {
   MapperConfig c;
   const ScanMap map = map_from(scan_of(world, truth), truth, c);
   const Mapper m(c);
-  const Pose2 found = correlative_search(map, m.scan_points(scan_of(world, truth)),
-                                         truth * Pose2(0.4, -0.35, 0.3), c.recovery);
+  const Pose2 found =
+      correlative_search(map, m.scan_points(scan_of(world, truth)), truth * Pose2(0.4, -0.35, 0.3),
+                         recovery_window(c.recovery));
   EXPECT_NEAR(found.x, truth.x, 0.06);
   EXPECT_NEAR(found.y, truth.y, 0.06);
   EXPECT_NEAR(wrap_angle(found.theta - truth.theta), 0.0, 0.03);
