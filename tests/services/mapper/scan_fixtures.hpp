@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "sim/ideal_scan.hpp"
@@ -29,6 +30,20 @@ inline sim::World test_room() {
   w.wall(-2.0, 1.5, -2.0, -1.5);
   w.box(0.8, 0.4, 1.1, 0.7);
   w.box(-1.4, -1.0, -1.0, -0.8);
+  return w;
+}
+
+// A hall of 24 x 16 m with a few pillars: far walls, as in the carmen logs' halls.
+inline sim::World hall() {
+  sim::World w;
+  w.name = "hall";
+  w.wall(-12.0, -8.0, 12.0, -8.0);
+  w.wall(12.0, -8.0, 12.0, 8.0);
+  w.wall(12.0, 8.0, -12.0, 8.0);
+  w.wall(-12.0, 8.0, -12.0, -8.0);
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {-6.0, 3.0}, {-1.0, -4.0}, {3.0, 2.5}, {7.0, -3.0}, {8.5, 5.0}, {-8.0, -5.5}})
+    w.box(x, y, x + 0.5, y + 0.5);
   return w;
 }
 

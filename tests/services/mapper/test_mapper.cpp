@@ -92,27 +92,13 @@ LaserScan front_half(const LaserScan& scan) {
   return out;
 }
 
-// A hall of 24 x 16 m with a few pillars: far walls, as in the carmen logs' halls.
-sim::World hall() {
-  sim::World w;
-  w.name = "hall";
-  w.wall(-12.0, -8.0, 12.0, -8.0);
-  w.wall(12.0, -8.0, 12.0, 8.0);
-  w.wall(12.0, 8.0, -12.0, 8.0);
-  w.wall(-12.0, 8.0, -12.0, -8.0);
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {-6.0, 3.0}, {-1.0, -4.0}, {3.0, 2.5}, {7.0, -3.0}, {8.5, 5.0}, {-8.0, -5.5}})
-    w.box(x, y, x + 0.5, y + 0.5);
-  return w;
-}
-
 // The robot drives 1 m and turns 0.6 rad; its odometry says so, but a wheel slipped on the
 // way: the truth is `slip` further (in the robot's frame at the end).
 ScanUpdate after_a_slip(bool search, const Pose2& slip) {
   MapperConfig c;
   c.search.enabled = search;
   Mapper mapper(c);
-  const auto world = hall();
+  const auto world = testing::hall();
   const Pose2 start(-4.0, -1.0, 0.2), step(1.0, 0.0, 0.6);
   mapper.on_odometry(0, Pose2());
   mapper.on_scan(stamped(front_half(testing::scan_of(world, start, 360)), 0));
