@@ -7,6 +7,11 @@ namespace slamnav {
 
 void OdometryBuffer::push(int64_t utime, const Pose2& pose) {
   if (!readings_.empty() && utime < readings_.back().first) readings_.clear();
+  // Stamped as the newest: it is the odometry now (a broken clock stamps every reading alike).
+  if (!readings_.empty() && utime == readings_.back().first) {
+    readings_.back().second = pose;
+    return;
+  }
   readings_.emplace_back(utime, pose);
   while (readings_.size() > 2 && readings_.front().first < utime - keep_us_) readings_.pop_front();
 }

@@ -14,7 +14,8 @@ namespace slamnav {
 class OdometryBuffer {
  public:
   explicit OdometryBuffer(double keep_s = 5.0) : keep_us_(to_microseconds(keep_s)) {}
-  // A reading older than the newest means the source restarted (a log replayed again): start over.
+  // A reading older than the newest means the source restarted (a log replayed again): start
+  // over. One stamped as the newest replaces it.
   void push(int64_t utime, const Pose2& pose);
   // Interpolated at `utime`; the nearest end outside the buffer; nullopt when empty.
   std::optional<Pose2> at(int64_t utime) const;
