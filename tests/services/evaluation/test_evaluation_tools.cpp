@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
+#include "evaluation/metrics.hpp"
 #include "evaluation/readers.hpp"
 #include "evaluation/trajectory_io.hpp"
 #include "slamnav/common/lcm_node.hpp"
@@ -68,6 +69,27 @@ TEST(OfflineTool, WritesTrajectoryAndStats) {
   for (const char* key : {"wall_time_s", "peak_rss_mb", "per_scan_ms"})
     EXPECT_TRUE(stats.contains(key)) << key;
   EXPECT_TRUE(stats["per_scan_ms"].contains("p95"));
+}
+
+// Örebro's scans are all stamped 0: its times say nothing of how far apart two scans are, so its
+// odometry steps (up to 3 m) must not be judged by speed over them. Before, every one over 1 m
+// was refused and icp's ATE was 17.9 m.
+TEST(OfflineTool, ALogWithABrokenClockIsMappedFromItsOdometry) {
+  if (!std::filesystem::exists(kData)) GTEST_SKIP();
+  const std::string log = kData + "/carmen-corrected/orebro-corrected.log.gz";
+  const std::string out = temp_dir() + "/orebro";
+  const auto r = run({kBin + "/slamnav-offline", "--method", "icp", "--input", log, "--out", out});
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("its clock is broken, so odometry steps are judged"), std::string::npos)
+      << r.output;
+  const auto by_index = [](slamnav::eval::Trajectory t) {
+    for (size_t i = 0; i < t.size(); ++i) t[i].utime = static_cast<int64_t>(i);
+    return t;
+  };
+  const auto estimate = by_index(slamnav::eval::read_trajectory(out + "/trajectory.txt"));
+  const auto reference = by_index(slamnav::eval::read_dataset(log).reference);
+  ASSERT_EQ(estimate.size(), reference.size());
+  EXPECT_LT(slamnav::eval::absolute_trajectory_error(estimate, reference).rmse_m, 1.0);
 }
 
 TEST(OfflineTool, UnknownMethodListsTheKnownOnesAndBadInputsAreOneLine) {
