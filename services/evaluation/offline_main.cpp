@@ -29,11 +29,11 @@ int main(int argc, char** argv) {
     slamnav::parse_options(app, argc, argv);
     slamnav::init_logging("offline", log_level);
 
-    const auto loaded = slamnav::config::load_file<slamnav::eval::OfflineConfig>(config_path);
-    slamnav::eval::make_offline_method(method, loaded);  // an unknown name before a long read
+    const auto config = slamnav::config::load_file<slamnav::eval::OfflineConfig>(config_path);
+    // An unknown name is reported before a long read; the method is made for the log.
+    const auto& make_method = slamnav::eval::offline_method(method);
     auto dataset = slamnav::eval::read_dataset(input, format);
-    const auto config = slamnav::eval::adapted_to_log(loaded, dataset);
-    auto runner = slamnav::eval::make_offline_method(method, config);
+    auto runner = make_method(slamnav::eval::adapted_to_log(config, dataset));
     for (const auto& p : dataset.report.problems) spdlog::warn("skipped {}", p);
     for (const auto& w : dataset.report.warnings) spdlog::warn("{}", w);
     if (dataset.report.skipped > dataset.report.problems.size()) {

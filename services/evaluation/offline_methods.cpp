@@ -167,14 +167,18 @@ std::string offline_method_names() {
   return config::join(config::names_of(offline_methods()));
 }
 
-std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name,
-                                                   const OfflineConfig& config) {
+const MethodFactory& offline_method(const std::string& name) {
   const auto it = offline_methods().find(name);
   if (it == offline_methods().end()) {
     throw std::invalid_argument("--method '" + name +
                                 "' is not known (known methods: " + offline_method_names() + ")");
   }
-  return it->second(config);
+  return it->second;
+}
+
+std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name,
+                                                   const OfflineConfig& config) {
+  return offline_method(name)(config);
 }
 
 }  // namespace slamnav::eval

@@ -36,7 +36,8 @@ OfflineConfig adapted_to_log(OfflineConfig config, Dataset& dataset);
 
 using MethodFactory = std::function<std::unique_ptr<OfflineMethod>(const OfflineConfig&)>;
 const std::map<std::string, MethodFactory>& offline_methods();
-// Throws std::invalid_argument listing the known methods.
+// Both throw std::invalid_argument listing the known methods.
+const MethodFactory& offline_method(const std::string& name);
 std::unique_ptr<OfflineMethod> make_offline_method(const std::string& name,
                                                    const OfflineConfig& config);
 std::string offline_method_names();
