@@ -233,9 +233,8 @@ bool Mapper::good_match(const MatchResult& m, const Pose2& from) const {
          m.fit.overlap >= config_.match.min_overlap && jump <= config_.match.max_correction;
 }
 
-bool Mapper::replaced_by_search(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
-                                const PriorGuess& guess, MatchResult& m) {
-  const bool prior_good = good_match(m, prior);
+bool Mapper::replaced_by_search(const std::vector<Eigen::Vector2d>& points, const PriorGuess& guess,
+                                bool prior_good, MatchResult& m) {
   // A match from the search could not gain enough over this one.
   if (prior_good && m.fit.overlap + config_.search.min_gain > 1.0) return false;
   const SearchWindow window = prior_search_window(config_.search, guess.motion);
@@ -274,7 +273,7 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
   if (!wide_first) {
     m = matcher_->match(map_, points, prior);
     ok = good_match(m, prior);
-    if (config_.search.enabled && replaced_by_search(points, prior, guess, m)) {
+    if (config_.search.enabled && replaced_by_search(points, guess, ok, m)) {
       ok = true;
       u.searched = true;
     }

@@ -124,10 +124,10 @@ class Mapper {
                       const PriorGuess& guess, bool widen);
   // A match good enough to correct the pose, from `from`.
   bool good_match(const MatchResult& m, const Pose2& from) const;
-  // The prior search (config.search): replaces `m`, the match from `prior`, by ICP from the
-  // search's best pose when that lies in another basin and fits clearly better.
-  bool replaced_by_search(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
-                          const PriorGuess& guess, MatchResult& m);
+  // The prior search (config.search): replaces `m`, the match from the prior (good or not),
+  // by ICP from the search's best pose when that lies in another basin and fits clearly better.
+  bool replaced_by_search(const std::vector<Eigen::Vector2d>& points, const PriorGuess& guess,
+                          bool prior_good, MatchResult& m);
   // Counts poor matches in a row and sets the status.
   void judge(ScanUpdate& update);
   void count(const ScanUpdate& update);
