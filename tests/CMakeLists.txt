@@ -15,7 +15,7 @@ add_subdirectory(services)
 add_subdirectory(deploy)
 
 # Every shipped config loads with its service (catches a renamed or removed key).
-foreach(service lidar base status sim mapper landmarks planner controller)
+foreach(service lidar base status sim mapper landmarks planner controller bridge)
   add_test(NAME config_${service}_yaml_loads
            COMMAND slamnav-${service} --check-config --config ${PROJECT_SOURCE_DIR}/deploy/config/${service}.yaml)
 endforeach()
@@ -36,6 +36,7 @@ set(help_cases
   "lidar=--device,${service_options}" "base=--device,${service_options}" "status=--once"
   "sim=--speed,--world,--print-start" "mapper=--map-dir,--load-map,${service_options}"
   "landmarks=${service_options}" "planner=--explore,${service_options}" "controller=${service_options}"
+  "bridge=--listen,${service_options}"
   "offline=--method,--input,--format,--out" "run-summary=--log,--map,--out" "lcm-relay=--a,--b,--drop"
   "base-calibrate=straight,spin" "eval=relations,ate,rpe,make-relations,compare,map-distances"
   "log=convert,poses" "nav=explore,go,follow,stop,wait"

@@ -1,0 +1,120 @@
+// slamnav-bridge: the live view. Serves the LCM channels over WebSocket in the Foxglove
+// WebSocket protocol (Foxglove, Lichtblick, and the page it serves at /), and publishes the
+// navigation commands its clients send.
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "bridge/bridge_config.hpp"
+#include "bridge/bridge_server.hpp"
+#include "bridge/foxglove_messages.hpp"
+#include "bridge/live_view.hpp"
+#include "bridge/wakeup_queue.hpp"
+#include "slamnav/common/channels.hpp"
+#include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/service.hpp"
+
+namespace {
+
+using slamnav::bridge::BridgeConfig;
+using slamnav::bridge::ClientPublication;
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Wires LCM to the live view and the server, and the clients' commands back to LCM.
+class BridgeService {
+ public:
+  BridgeService(const BridgeConfig& config, slamnav::LcmNode& node)
+      : node_(node),
+        server_(slamnav::bridge::server_config(config), slamnav::bridge::live_view_channels(),
+                [this](ClientPublication p) { publications_.push(std::move(p)); }),
+        view_(slamnav::bridge::view_config(config),
+              [this](uint32_t id, uint64_t ns, std::string payload) {
+                server_.publish(id, ns, std::move(payload));
+              }) {
+    namespace ch = slamnav::channels;
+    using slamnav::bridge::LiveView;
+    node_.subscribe<slamnav::occupancy_grid_t>(ch::kMapVisual, this, &BridgeService::on_map);
+    node_.subscribe<slamnav::occupancy_grid_t>(ch::kMapPathing, this, &BridgeService::on_map);
+    node_.subscribe(ch::kLidarScan, &view_, &LiveView::on_scan);
+    node_.subscribe(ch::kWheelOdometry, &view_, &LiveView::on_odometry);
+    node_.subscribe(ch::kPoseEstimate, &view_, &LiveView::on_pose);
+    node_.subscribe(ch::kPath, &view_, &LiveView::on_path);
+    node_.subscribe(ch::kLandmarks, &view_, &LiveView::on_landmarks);
+    node_.subscribe(ch::kGroundTruth, &view_, &LiveView::on_ground_truth);
+    node_.subscribe(ch::kServiceStatus, &view_, &LiveView::on_service_status);
+    node_.subscribe(ch::kNavigationStatus, &view_, &LiveView::on_navigation_status);
+    node_.watch_fd(publications_.fd(), [this] { publish_commands(); });
+    node_.every(1.0, [this] { update_detail(); });
+    server_.start();
+    spdlog::info("live view on http://{}:{}/ (Foxglove: ws://{}:{})",
+                 config.listen.substr(0, config.listen.rfind(':')), server_.port(),
+                 config.listen.substr(0, config.listen.rfind(':')), server_.port());
+    node_.set_state(slamnav::service_status_t::STATE_OK);
+  }
+
+  // The map rate limit runs on the wall clock, between LCM messages.
+  int run() {
+    while (node_.spin_once(20)) view_.tick(steady_seconds());
+    server_.stop();
+    return 0;
+  }
+
+ private:
+  void on_map(const slamnav::occupancy_grid_t& msg) { view_.on_map(msg, steady_seconds()); }
+
+  void publish_commands() {
+    for (const ClientPublication& p : publications_.take_all()) {
+      try {
+        if (p.topic != slamnav::channels::kNavigationCommand)
+          throw std::invalid_argument("clients may publish only on " +
+                                      std::string(slamnav::channels::kNavigationCommand));
+        const auto json = nlohmann::json::parse(p.payload, nullptr, false);
+        if (json.is_discarded()) throw std::invalid_argument("the payload is not JSON");
+        node_.publish(p.topic,
+                      slamnav::bridge::navigation_command_from_json(json, node_.now_utime()));
+      } catch (const std::exception& e) {
+        node_.report_error("a client's message on '" + p.topic + "' was refused: " + e.what());
+      }
+    }
+  }
+
+  void update_detail() {
+    const auto s = server_.stats();
+    node_.set_detail(fmt::format(
+        "port={} clients={} frames_sent={} frames_dropped={} queued_kb={} protocol_errors={} "
+        "maps_sent={} maps_unchanged={}",
+        server_.port(), s.clients, s.frames_sent, s.frames_dropped, s.queued_bytes / 1024,
+        s.protocol_errors, view_.maps_sent(), view_.maps_unchanged()));
+  }
+
+  slamnav::LcmNode& node_;
+  slamnav::bridge::WakeupQueue<ClientPublication> publications_;
+  slamnav::bridge::BridgeServer server_;
+  slamnav::bridge::LiveView view_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return slamnav::run_guarded("slamnav-bridge", [&] {
+    CLI::App app{"Live view: the LCM channels over WebSocket (Foxglove protocol) and a page at /"};
+    slamnav::ServiceOptions options;
+    slamnav::add_service_options(app, options);
+    std::string listen;
+    app.add_option("--listen", listen,
+                   "HOST:PORT to serve on (overrides the config's 'listen'; 0.0.0.0:8765 for "
+                   "the network)");
+    slamnav::parse_options(app, argc, argv);
+
+    auto config = slamnav::start_service<BridgeConfig>("bridge", options);
+    if (!listen.empty()) config.listen = listen;
+    slamnav::LcmNode node("bridge", slamnav::resolve_lcm_url(options.lcm_url));
+    slamnav::LcmNode::install_signal_handlers();
+    BridgeService service(config, node);
+    return service.run();
+  });
+}

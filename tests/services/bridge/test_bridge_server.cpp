@@ -1,0 +1,175 @@
+#include "bridge/bridge_server.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "bridge/live_view.hpp"
+#include "foxglove_client.hpp"
+#include "raw_socket.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "wait_for.hpp"
+
+namespace slamnav::bridge {
+namespace {
+
+using nlohmann::json;
+using testing::FoxgloveClient;
+using testing::wait_for;
+
+class BridgeServerTest : public ::testing::Test {
+ protected:
+  void start(BridgeServerConfig config = {}) {
+    config.port = 0;
+    config.web_root = ::testing::TempDir() + "/bridge_web";
+    std::system(("mkdir -p " + config.web_root).c_str());
+    std::ofstream(config.web_root + "/index.html") << "<!doctype html><title>slamnav</title>\n";
+    server =
+        std::make_unique<BridgeServer>(config, live_view_channels(), [this](ClientPublication p) {
+          std::lock_guard<std::mutex> lock(mutex);
+          publications.push_back(std::move(p));
+        });
+    server->start();
+  }
+  std::string url() const { return "ws://127.0.0.1:" + std::to_string(server->port()); }
+  size_t publication_count() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return publications.size();
+  }
+
+  std::unique_ptr<BridgeServer> server;
+  std::mutex mutex;
+  std::vector<ClientPublication> publications;
+};
+
+TEST_F(BridgeServerTest, AClientIsToldTheServerAndItsChannelsAndGetsOnlyWhatItSubscribed) {
+  start();
+  FoxgloveClient client(url());
+  ASSERT_TRUE(client.wait_open());
+  const json info = client.wait_text("serverInfo");
+  EXPECT_EQ(info["capabilities"], json::array({"clientPublish"}));
+  const auto ids = client.channels_by_topic();
+  EXPECT_EQ(ids.size(), live_view_channels().size());
+  ASSERT_TRUE(ids.count("MAP_VISUAL") && ids.count("LIDAR_SCAN"));
+  client.send_text({{"op", "subscribe"},
+                    {"subscriptions", {{{"id", 40}, {"channelId", ids.at("LIDAR_SCAN")}}}}});
+  ASSERT_TRUE(client.sync());
+  server->publish(ids.at("MAP_VISUAL"), 5, R"({"map":1})");
+  server->publish(ids.at("LIDAR_SCAN"), 6, R"({"scan":1})");
+  ASSERT_TRUE(wait_for([&] { return !client.frames().empty(); }, 10.0));
+  ASSERT_TRUE(client.sync());
+  const auto frames = client.frames();
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].subscription_id, 40u);
+  EXPECT_EQ(frames[0].time_ns, 6u);
+  EXPECT_EQ(json::parse(frames[0].payload)["scan"], 1);
+
+  client.send_text({{"op", "unsubscribe"}, {"subscriptionIds", {40}}});
+  ASSERT_TRUE(client.sync());
+  server->publish(ids.at("LIDAR_SCAN"), 7, R"({"scan":2})");
+  client.send_text({{"op", "subscribe"},
+                    {"subscriptions", {{{"id", 41}, {"channelId", ids.at("MAP_VISUAL")}}}}});
+  ASSERT_TRUE(client.sync());
+  server->publish(ids.at("MAP_VISUAL"), 8, R"({"map":2})");
+  ASSERT_TRUE(wait_for([&] { return client.frames().size() == 2; }, 10.0));
+  EXPECT_EQ(client.frames()[1].subscription_id, 41u);
+  EXPECT_EQ(server->stats().clients, 1u);
+}
+
+TEST_F(BridgeServerTest, AClientThatDoesNotSpeakTheProtocolIsRefused) {
+  start();
+  FoxgloveClient client(url(), false);
+  EXPECT_FALSE(client.wait_open());
+  EXPECT_TRUE(client.failed());
+}
+
+TEST_F(BridgeServerTest, ABadRequestIsAnsweredWithAnErrorStatusAndTheConnectionLives) {
+  start();
+  FoxgloveClient client(url());
+  ASSERT_TRUE(client.wait_open());
+  client.send_text({{"op", "subscribe"}, {"subscriptions", "all"}});
+  const json reply = client.wait_text("status");
+  EXPECT_EQ(reply["level"], kStatusError);
+  EXPECT_NE(reply["message"].get<std::string>().find("subscriptions"), std::string::npos);
+  client.send_text({{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", 999}}}}});
+  ASSERT_TRUE(client.sync());
+  EXPECT_GE(server->stats().protocol_errors, 1u);
+  EXPECT_EQ(server->stats().clients, 1u);
+}
+
+TEST_F(BridgeServerTest, WhatAClientPublishesOnAnAdvertisedChannelIsHandedOn) {
+  start();
+  FoxgloveClient client(url());
+  ASSERT_TRUE(client.wait_open());
+  client.send_binary(std::string("\x01\x09\x00\x00\x00{}", 7));  // channel 9: not advertised
+  EXPECT_EQ(client.wait_text("status")["level"], kStatusError);
+  client.send_text({{"op", "advertise"},
+                    {"channels",
+                     {{{"id", 9},
+                       {"topic", "NAVIGATION_COMMAND"},
+                       {"encoding", "json"},
+                       {"schemaName", "slamnav.navigation_command_t"}}}}});
+  client.send_binary(std::string("\x01\x09\x00\x00\x00{\"command\":0}", 18));
+  ASSERT_TRUE(wait_for([&] { return publication_count() == 1; }, 10.0));
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(publications[0].topic, "NAVIGATION_COMMAND");
+  EXPECT_EQ(publications[0].schema_name, "slamnav.navigation_command_t");
+  EXPECT_EQ(publications[0].payload, "{\"command\":0}");
+}
+
+TEST_F(BridgeServerTest, ThePageIsServedOverHttpAndNothingOutsideItsFolder) {
+  start();
+  const auto get = [&](const std::string& path) {
+    testing::RawSocket socket(server->port());
+    socket.send_all("GET " + path + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    return socket.read_to_close();
+  };
+  const std::string page = get("/");
+  EXPECT_NE(page.find("200 OK"), std::string::npos) << page;
+  EXPECT_NE(page.find("text/html"), std::string::npos);
+  EXPECT_NE(page.find("<!doctype html>"), std::string::npos);
+  const std::string outside = get("/../../etc/passwd");
+  EXPECT_NE(outside.find("404"), std::string::npos) << outside;
+  EXPECT_NE(get("/.hidden").find("404"), std::string::npos);
+  EXPECT_NE(get("/missing.js").find("404"), std::string::npos);
+}
+
+// A client that completes its handshake, subscribes to the map and never reads: the bridge
+// keeps at most its queue for it, drops the oldest frames, and serves a second client on.
+TEST_F(BridgeServerTest, AClientThatNeverReadsDoesNotGrowTheBridge) {
+  BridgeServerConfig config;
+  config.client_queue_bytes = 2 << 20;
+  config.client_bytes_per_second = 1e9;
+  config.client_burst_bytes = 1e9;
+  start(config);
+  testing::RawSocket stalled(server->port(), 4096);
+  stalled.send_all(
+      "GET / HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+      "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+      "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n");
+  const std::string handshake = stalled.read_until("\r\n\r\n");
+  EXPECT_NE(handshake.find("101 Switching Protocols"), std::string::npos) << handshake;
+  EXPECT_NE(handshake.find("Sec-WebSocket-Protocol: foxglove.websocket.v1"), std::string::npos);
+  stalled.send_all(
+      testing::masked_text_frame(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1}]})"));
+  FoxgloveClient reader(url());
+  ASSERT_TRUE(reader.wait_open());
+  reader.send_text({{"op", "subscribe"}, {"subscriptions", {{{"id", 2}, {"channelId", 1}}}}});
+  ASSERT_TRUE(reader.sync());
+  ASSERT_TRUE(wait_for([&] { return server->stats().clients == 2; }, 10.0));
+
+  const double rss_before = resident_mb();
+  const std::string map(256 << 10, 'm');
+  const int frames = 400;  // 100 MB
+  for (int i = 0; i < frames; ++i) server->publish(kMapVisualChannel, i, map);
+  ASSERT_TRUE(wait_for(
+      [&] { return reader.frames().size() >= 1 && server->stats().frames_dropped >= 300; }, 30.0))
+      << "dropped " << server->stats().frames_dropped;
+  ASSERT_TRUE(
+      wait_for([&] { return server->stats().queued_bytes <= config.client_queue_bytes; }, 10.0));
+  EXPECT_LT(resident_mb() - rss_before, 50.0);
+  EXPECT_EQ(server->stats().clients, 2u);
+}
+
+}  // namespace
+}  // namespace slamnav::bridge
