@@ -45,8 +45,8 @@ bool SimRunner::advance(int64_t wall_us) {
   last_wall_us_ = wall_us;
   const bool paced = options_.speed > 0.0;
   const int64_t end = options_.duration > 0.0 ? to_microseconds(options_.duration) : INT64_MAX;
-  const int64_t target =
-      paced ? pace_.target(wall_us, sim_.utime()) : sim_.utime() + kUnpacedChunkUs;
+  if (paced) paced_us_ = pace_.target(wall_us, paced_us_);
+  const int64_t target = paced ? paced_us_ : sim_.utime() + kUnpacedChunkUs;
   announce_pause(paced && pace_.holding());
   while (sim_.utime() < std::min(target, end)) {
     if (devices_) {

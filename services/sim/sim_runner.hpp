@@ -86,6 +86,10 @@ class SimRunner {
   std::vector<TruthSample> truth_;
   StepOutput out_;
   SimPace pace_;
+  // The simulated time the pace has reached. The physics runs in whole steps and may be up to
+  // one step beyond it; pacing from the physics' time instead would add that overshoot at
+  // every call and run fast whenever a call's share of time is under one step.
+  int64_t paced_us_ = 0;
   int64_t next_clock_us_ = 0;
   int64_t next_truth_us_ = 0;
   int64_t next_script_us_ = 0;

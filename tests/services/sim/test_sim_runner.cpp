@@ -140,6 +140,20 @@ TEST(SimRunner, PacedSimulatedTimeFollowsTheWallClockTimesTheSpeed) {
   EXPECT_DOUBLE_EQ(sink.clocks.back().second, 4.0);
 }
 
+// The service calls advance() about every millisecond, more often than one physics step
+// (5 ms) of simulated time: the steps must not run ahead of the pace.
+TEST(SimRunner, CallsMoreOftenThanAPhysicsStepKeepThePace) {
+  for (const double speed : {1.0, 2.5, 10.0}) {
+    Simulation simulation(open_space(), circle_script(20.0));
+    Recorded sink;
+    RunnerOptions options = unpaced(0.0);
+    options.speed = speed;
+    SimRunner runner(simulation, options, sink);
+    for (int64_t wall = 0; wall <= 1'000'000; wall += 1'300) ASSERT_TRUE(runner.advance(wall));
+    EXPECT_NEAR(static_cast<double>(simulation.utime()), speed * 1e6, 10'000.0) << speed << "x";
+  }
+}
+
 TEST(SimRunner, InLockstepTimeStandsStillAheadOfTheStackAndTheClockSaysSo) {
   Simulation simulation(open_space(), circle_script(5.0));
   Recorded sink;
