@@ -38,3 +38,10 @@ slamnav_add_bench(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE slamnav_planner slamnav_mapper slamnav_sim)
 slamnav_add_bench(bench_controller bench_controller.cpp)
 target_link_libraries(bench_controller PRIVATE slamnav_controller)
+slamnav_add_bench(bench_bridge bench_bridge.cpp)
+target_include_directories(bench_bridge PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(bench_bridge PRIVATE slamnav_bridge)
+target_compile_definitions(bench_bridge PRIVATE SLAMNAV_BIN_DIR="$<TARGET_FILE_DIR:slamnav-bridge>"
+  SLAMNAV_ROOT="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_bridge slamnav-bridge slamnav-sim slamnav-mapper slamnav-planner
+  slamnav-controller slamnav-lidar slamnav-base)

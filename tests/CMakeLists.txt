@@ -39,7 +39,7 @@ set(help_cases
   "bridge=--listen,${service_options}"
   "offline=--method,--input,--format,--out" "run-summary=--log,--map,--out" "lcm-relay=--a,--b,--drop"
   "base-calibrate=straight,spin" "eval=relations,ate,rpe,make-relations,compare,map-distances"
-  "log=convert,poses" "nav=explore,go,follow,stop,wait"
+  "log=convert,poses,mcap" "nav=explore,go,follow,stop,wait"
   "eval:relations=--trajectory,--relations,--json" "eval:rpe=--distances" "log:convert=--input,--format"
   "nav:explore=--strategy" "nav:wait=--timeout" "base-calibrate:spin=--turns")
 # A bad value is refused as a bad option is.

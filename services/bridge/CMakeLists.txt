@@ -6,7 +6,9 @@ add_library(slamnav_bridge
   client_queue.cpp
   bridge_server.cpp
   bridge_config.cpp
-  live_view.cpp)
+  live_view.cpp
+  mcap_writer.cpp
+  mcap_export.cpp)
 slamnav_set_warnings(slamnav_bridge)
 target_include_directories(slamnav_bridge PUBLIC ${PROJECT_SOURCE_DIR}/services)
 # websocketpp on Debian's standalone asio, not Boost.

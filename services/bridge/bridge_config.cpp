@@ -46,7 +46,11 @@ BridgeServerConfig server_config(const BridgeConfig& config) {
 }
 
 LiveViewConfig view_config(const BridgeConfig& config) {
-  return {config.max_map_rate, config.max_map_cells};
+  LiveViewConfig view;
+  view.max_map_rate = config.max_map_rate;
+  view.max_stream_rate = config.max_stream_rate;
+  view.max_map_cells = config.max_map_cells;
+  return view;
 }
 
 }  // namespace slamnav::bridge

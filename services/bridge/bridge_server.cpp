@@ -69,7 +69,10 @@ struct BridgeServer::Impl {
   Server server;
   std::thread thread;
   std::unique_ptr<asio::steady_timer> flush_timer;
+  bool flush_armed = false;
   std::map<Handle, ClientState, std::owner_less<Handle>> clients;  // server thread only
+  std::map<uint32_t, std::pair<uint64_t, std::string>> latest;     // latest_only channels
+  std::map<uint32_t, std::atomic<int>> subscribers;                // keys fixed at construction
   std::atomic<uint64_t> frames_sent{0};
   std::atomic<uint64_t> frames_dropped{0};
   std::atomic<uint64_t> protocol_errors{0};
@@ -112,7 +115,10 @@ struct BridgeServer::Impl {
   }
 
   void close(Handle h) {
-    clients.erase(h);
+    const auto it = clients.find(h);
+    if (it == clients.end()) return;
+    for (const auto& [channel, sub] : it->second.subscription_of_channel) --subscribers.at(channel);
+    clients.erase(it);
     client_count = clients.size();
   }
 
@@ -145,6 +151,7 @@ struct BridgeServer::Impl {
       for (uint32_t id : request.ids) {
         const auto sub = client.channel_of_subscription.find(id);
         if (sub == client.channel_of_subscription.end()) continue;
+        --subscribers.at(sub->second);
         client.subscription_of_channel.erase(sub->second);
         client.channel_of_subscription.erase(sub);
       }
@@ -169,6 +176,12 @@ struct BridgeServer::Impl {
     }
     client.channel_of_subscription[s.id] = s.channel_id;
     client.subscription_of_channel[s.channel_id] = s.id;
+    ++subscribers.at(s.channel_id);
+    const auto newest = latest.find(s.channel_id);
+    if (newest == latest.end()) return;
+    client.queue.push(
+        {s.channel_id, message_data(s.id, newest->second.first, newest->second.second)}, true);
+    flush(h, client);
   }
 
   void handle_publication(ClientState& client, ClientMessage message) {
@@ -182,6 +195,7 @@ struct BridgeServer::Impl {
 
   void deliver(uint32_t channel_id, uint64_t time_ns, const std::string& payload) {
     const bool latest_only = channels.at(channel_id).latest_only;
+    if (latest_only) latest[channel_id] = {time_ns, payload};
     for (auto& [h, client] : clients) {
       const auto sub = client.subscription_of_channel.find(channel_id);
       if (sub == client.subscription_of_channel.end()) continue;
@@ -190,8 +204,10 @@ struct BridgeServer::Impl {
       frames_dropped += client.queue.dropped() - dropped_before;
       flush(h, client);
     }
+    count_queued_bytes();
   }
 
+  // Sends what the socket and the budget allow; what is left is retried by the timer.
   void flush(Handle h, ClientState& client) {
     std::error_code ec;
     const auto con = server.get_con_from_hdl(h, ec);
@@ -203,19 +219,30 @@ struct BridgeServer::Impl {
       con->send(frame->bytes, websocketpp::frame::opcode::binary);
       ++frames_sent;
     }
+    if (!client.queue.empty()) arm_flush_timer();
+  }
+
+  // The timer runs only while some client has a backlog: an idle bridge does not wake up.
+  void arm_flush_timer() {
+    if (flush_armed) return;
+    flush_armed = true;
+    flush_timer->expires_after(kFlushPeriod);
+    flush_timer->async_wait([this](const std::error_code& ec) {
+      flush_armed = false;
+      if (!ec) flush_all();
+    });
   }
 
   void flush_all() {
-    uint64_t queued = 0;
-    for (auto& [h, client] : clients) {
+    for (auto& [h, client] : clients)
       if (!client.queue.empty()) flush(h, client);
-      queued += client.queue.queued_bytes();
-    }
+    count_queued_bytes();
+  }
+
+  void count_queued_bytes() {
+    uint64_t queued = 0;
+    for (const auto& [h, client] : clients) queued += client.queue.queued_bytes();
     queued_bytes = queued;
-    flush_timer->expires_after(kFlushPeriod);
-    flush_timer->async_wait([this](const std::error_code& ec) {
-      if (!ec) flush_all();
-    });
   }
 
   void serve_page(Handle h) {
@@ -241,7 +268,10 @@ BridgeServer::BridgeServer(BridgeServerConfig config, std::vector<ServerChannel>
                            std::function<void(ClientPublication)> on_publication)
     : impl_(std::make_unique<Impl>()) {
   impl_->config = std::move(config);
-  for (auto& c : channels) impl_->channels.emplace(c.channel.id, std::move(c));
+  for (auto& c : channels) {
+    impl_->subscribers[c.channel.id] = 0;
+    impl_->channels.emplace(c.channel.id, std::move(c));
+  }
   impl_->on_publication = std::move(on_publication);
 }
 
@@ -264,7 +294,6 @@ void BridgeServer::start() {
   s.server.start_accept(ec);
   if (ec) throw std::runtime_error("bridge: cannot accept on " + address + ": " + ec.message());
   s.flush_timer = std::make_unique<asio::steady_timer>(s.server.get_io_service());
-  s.flush_all();
   s.thread = std::thread([&s] { s.server.run(); });
 }
 
@@ -282,6 +311,11 @@ void BridgeServer::publish(uint32_t channel_id, uint64_t time_ns, std::string pa
              [s = impl_.get(), channel_id, time_ns, payload = std::move(payload)] {
                s->deliver(channel_id, time_ns, payload);
              });
+}
+
+bool BridgeServer::has_subscribers(uint32_t channel_id) const {
+  const auto it = impl_->subscribers.find(channel_id);
+  return it != impl_->subscribers.end() && it->second > 0;
 }
 
 BridgeStats BridgeServer::stats() const {

@@ -27,7 +27,9 @@ struct BridgeServerConfig {
 
 struct ServerChannel {
   Channel channel;
-  bool latest_only = false;  // a queued frame is replaced by a newer one (maps)
+  // A queued frame is replaced by a newer one, and the newest is kept for (and sent to) a
+  // client that subscribes later: maps, which may not change again for a long time.
+  bool latest_only = false;
 };
 
 // A message a client published on one of its advertised channels.
@@ -62,6 +64,8 @@ class BridgeServer {
 
   // From any thread: the payload goes to every client subscribed to the channel.
   void publish(uint32_t channel_id, uint64_t time_ns, std::string payload);
+  // From any thread: whether some client is subscribed to the channel now.
+  bool has_subscribers(uint32_t channel_id) const;
   BridgeStats stats() const;
 
  private:

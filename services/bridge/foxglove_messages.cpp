@@ -1,7 +1,10 @@
 #include "bridge/foxglove_messages.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -192,6 +195,18 @@ std::vector<double> finite_numbers(const json& message, const char* key) {
   return values;
 }
 
+// The message as text with `raw` (JSON text made by hand) as the value of `key`. The two big
+// fields, a map's base64 and a scan's ranges, are written directly: nlohmann's serialiser
+// spends most of the bridge's time escaping the one and printing the other's doubles.
+std::string dump_with_raw(json message, const char* key, const std::string& raw) {
+  message[key] = nullptr;
+  std::string text = message.dump();
+  const std::string placeholder = std::string("\"") + key + "\":null";
+  const auto at = text.find(placeholder);
+  text.replace(at + placeholder.size() - 4, 4, raw);
+  return text;
+}
+
 }  // namespace
 
 std::string schema_of(const std::string& schema_name) {
@@ -210,21 +225,22 @@ std::string schema_of(const std::string& schema_name) {
   return it->second().dump();
 }
 
-nlohmann::json grid_message(const OccupancyMap& map, int64_t utime) {
+std::string grid_payload(const OccupancyMap& map, int64_t utime) {
   const GridGeometry& g = map.geometry();
   const auto& cells = map.cells();
-  return {{"timestamp", timestamp(utime)},
-          {"frame_id", kMapFrame},
-          {"pose", pose(g.origin().x(), g.origin().y(), 0.0)},
-          {"column_count", g.width()},
-          {"cell_size", {{"x", g.resolution()}, {"y", g.resolution()}}},
-          {"row_stride", g.width()},
-          {"cell_stride", 1},
-          {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", kNumericInt8}}})},
-          {"data", base64(cells.data(), cells.size())}};
+  const json message = {
+      {"timestamp", timestamp(utime)},
+      {"frame_id", kMapFrame},
+      {"pose", pose(g.origin().x(), g.origin().y(), 0.0)},
+      {"column_count", g.width()},
+      {"cell_size", {{"x", g.resolution()}, {"y", g.resolution()}}},
+      {"row_stride", g.width()},
+      {"cell_stride", 1},
+      {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", kNumericInt8}}})}};
+  return dump_with_raw(message, "data", '"' + base64(cells.data(), cells.size()) + '"');
 }
 
-nlohmann::json laser_scan_message(const laser_scan_t& scan) {
+std::string laser_scan_payload(const laser_scan_t& scan) {
   const size_t n = std::min(scan.ranges.size(), scan.angles.size());
   double start = INFINITY;
   double end = -INFINITY;
@@ -233,9 +249,9 @@ nlohmann::json laser_scan_message(const laser_scan_t& scan) {
     start = std::min(start, static_cast<double>(scan.angles[i]));
     end = std::max(end, static_cast<double>(scan.angles[i]));
   }
-  json ranges = json::array();
+  std::vector<float> bins;
   if (start <= end) {
-    std::vector<json> bins(n, nullptr);
+    bins.assign(n, NAN);
     const double step = n > 1 ? (end - start) / static_cast<double>(n - 1) : 1.0;
     for (size_t i = 0; i < n; ++i) {
       const float r = scan.ranges[i];
@@ -245,17 +261,25 @@ nlohmann::json laser_scan_message(const laser_scan_t& scan) {
       const auto bin = static_cast<size_t>(std::lround((scan.angles[i] - start) / step));
       bins[std::min(bin, n - 1)] = r;
     }
-    ranges = std::move(bins);
   } else {
     start = end = 0.0;
   }
-  return {{"timestamp", timestamp(scan.utime)},
-          {"frame_id", kBaseFrame},
-          {"pose", pose(scan.sensor_x, scan.sensor_y, scan.sensor_theta)},
-          {"start_angle", start},
-          {"end_angle", end},
-          {"ranges", std::move(ranges)},
-          {"intensities", json::array()}};
+  std::string ranges = "[";
+  for (size_t i = 0; i < bins.size(); ++i) {
+    if (i > 0) ranges += ',';
+    if (std::isnan(bins[i]))
+      ranges += "null";
+    else
+      fmt::format_to(std::back_inserter(ranges), "{:.3f}", bins[i]);
+  }
+  ranges += ']';
+  const json message = {{"timestamp", timestamp(scan.utime)},
+                        {"frame_id", kBaseFrame},
+                        {"pose", pose(scan.sensor_x, scan.sensor_y, scan.sensor_theta)},
+                        {"start_angle", start},
+                        {"end_angle", end},
+                        {"intensities", json::array()}};
+  return dump_with_raw(message, "ranges", ranges);
 }
 
 nlohmann::json pose_in_frame(int64_t utime, const Pose2& p, const std::string& frame) {

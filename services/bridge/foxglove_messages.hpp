@@ -27,13 +27,13 @@ inline constexpr const char* kBaseFrame = "base_link";
 // this file does not define.
 std::string schema_of(const std::string& schema_name);
 
-// foxglove.Grid: one int8 field "occupancy" (0 free .. 100 occupied, -1 unknown, as ROS's
-// OccupancyGrid), rows along +y from the map's origin.
-nlohmann::json grid_message(const OccupancyMap& map, int64_t utime);
-// foxglove.LaserScan in base_link at the sensor's mount. Foxglove's scan has evenly spaced
-// angles; each sample goes to the nearest of nsamples bins between the first and last
-// angle, and a bin with no valid sample is null.
-nlohmann::json laser_scan_message(const laser_scan_t& scan);
+// foxglove.Grid, as JSON text: one int8 field "occupancy" (0 free .. 100 occupied, -1
+// unknown, as ROS's OccupancyGrid), rows along +y from the map's origin.
+std::string grid_payload(const OccupancyMap& map, int64_t utime);
+// foxglove.LaserScan, as JSON text, in base_link at the sensor's mount. Foxglove's scan has
+// evenly spaced angles; each sample goes to the nearest of nsamples bins between the first
+// and last angle, and a bin with no valid sample is null. Ranges to the millimetre.
+std::string laser_scan_payload(const laser_scan_t& scan);
 nlohmann::json pose_in_frame(int64_t utime, const Pose2& pose, const std::string& frame);
 nlohmann::json path_message(const path_t& path);
 // foxglove.FrameTransforms: map -> odom -> base_link at utime.

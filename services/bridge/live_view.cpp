@@ -1,5 +1,6 @@
 #include "bridge/live_view.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "bridge/foxglove_messages.hpp"
@@ -37,37 +38,46 @@ std::vector<ServerChannel> live_view_channels() {
                   "slamnav.navigation_status_t")};
 }
 
-LiveView::LiveView(LiveViewConfig config, Sink sink) : config_(config), sink_(std::move(sink)) {
+LiveView::LiveView(LiveViewConfig config, LiveViewPort port)
+    : config_(config), port_(std::move(port)) {
   visual_.channel_id = kMapVisualChannel;
   pathing_.channel_id = kMapPathingChannel;
 }
 
-void LiveView::on_map(const occupancy_grid_t& msg, double now_s) {
+void LiveView::on_map(const occupancy_grid_t& msg) {
   if (static_cast<int64_t>(msg.width) * msg.height > config_.max_map_cells)
     throw std::invalid_argument("occupancy_grid_t of " + std::to_string(msg.width) + " x " +
                                 std::to_string(msg.height) + " cells is over max_map_cells (" +
                                 std::to_string(config_.max_map_cells) + ")");
   if (msg.kind == "visual")
-    offer_map(visual_, msg, now_s);
+    offer_map(visual_, msg);
   else if (msg.kind == "pathing")
-    offer_map(pathing_, msg, now_s);
+    offer_map(pathing_, msg);
   else
     throw std::invalid_argument("occupancy_grid_t kind '" + msg.kind +
                                 "' is neither visual nor pathing");
 }
 
-void LiveView::offer_map(MapSlot& slot, const occupancy_grid_t& msg, double now_s) {
+void LiveView::offer_map(MapSlot& slot, const occupancy_grid_t& msg) {
   slot.pending = msg;
-  if (now_s - slot.last_sent_s >= 1.0 / config_.max_map_rate) send_map(slot, now_s);
+  if (map_due(slot)) send_map(slot);
 }
 
-void LiveView::tick(double now_s) {
+bool LiveView::map_due(MapSlot& slot) {
+  const double now = port_.now_s();
+  if (slot.credited_s)
+    slot.credit =
+        std::min(kMapBurst, slot.credit + (now - *slot.credited_s) * config_.max_map_rate);
+  slot.credited_s = now;
+  return slot.credit >= 1.0;
+}
+
+void LiveView::tick() {
   for (MapSlot* slot : {&visual_, &pathing_})
-    if (slot->pending && now_s - slot->last_sent_s >= 1.0 / config_.max_map_rate)
-      send_map(*slot, now_s);
+    if (slot->pending && map_due(*slot)) send_map(*slot);
 }
 
-void LiveView::send_map(MapSlot& slot, double now_s) {
+void LiveView::send_map(MapSlot& slot) {
   const occupancy_grid_t msg = std::move(*slot.pending);
   slot.pending.reset();
   const OccupancyMap map = from_message(msg);
@@ -76,15 +86,26 @@ void LiveView::send_map(MapSlot& slot, double now_s) {
     ++maps_unchanged_;
     return;
   }
-  send(slot.channel_id, msg.utime, grid_message(map, msg.utime).dump());
+  send(slot.channel_id, msg.utime, grid_payload(map, msg.utime));
   slot.last_cells = map.cells();
   slot.last_geometry = std::move(geometry);
-  slot.last_sent_s = now_s;
+  slot.credit -= 1.0;
   ++maps_sent_;
 }
 
+bool LiveView::stream_due(uint32_t channel_id) {
+  if (!port_.wanted(channel_id)) return false;
+  const double now = port_.now_s();
+  const auto last = last_streamed_s_.find(channel_id);
+  if (last != last_streamed_s_.end() && now - last->second < 1.0 / config_.max_stream_rate)
+    return false;
+  last_streamed_s_[channel_id] = now;
+  return true;
+}
+
 void LiveView::on_scan(const laser_scan_t& msg) {
-  send(kScanChannel, msg.utime, laser_scan_message(msg).dump());
+  if (!stream_due(kScanChannel)) return;
+  send(kScanChannel, msg.utime, laser_scan_payload(msg));
 }
 
 void LiveView::on_odometry(const wheel_odometry_t& msg) {
@@ -92,6 +113,7 @@ void LiveView::on_odometry(const wheel_odometry_t& msg) {
 }
 
 void LiveView::on_pose(const pose_estimate_t& msg) {
+  if (!stream_due(kPoseChannel)) return;
   const Pose2 map_from_base(msg.x, msg.y, msg.theta);
   send(kPoseChannel, msg.utime, pose_in_frame(msg.utime, map_from_base, kMapFrame).dump());
   // Without odometry the odom frame is the map frame.
@@ -106,27 +128,31 @@ void LiveView::on_path(const path_t& msg) {
 }
 
 void LiveView::on_landmarks(const landmarks_t& msg) {
+  if (!stream_due(kLandmarksChannel)) return;
   send(kLandmarksChannel, msg.utime, landmarks_scene(msg).dump());
 }
 
 void LiveView::on_ground_truth(const ground_truth_t& msg) {
+  if (!stream_due(kGroundTruthChannel)) return;
   send(kGroundTruthChannel, msg.utime,
        pose_in_frame(msg.utime, {msg.x, msg.y, msg.theta}, kMapFrame).dump());
 }
 
 void LiveView::on_service_status(const service_status_t& msg) {
+  if (!port_.wanted(kServiceStatusChannel)) return;
   send(kServiceStatusChannel, msg.utime,
        service_status_message(msg).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 void LiveView::on_navigation_status(const navigation_status_t& msg) {
+  if (!port_.wanted(kNavigationStatusChannel)) return;
   send(kNavigationStatusChannel, msg.utime,
        navigation_status_message(msg).dump(-1, ' ', false,
                                            nlohmann::json::error_handler_t::replace));
 }
 
 void LiveView::send(uint32_t channel_id, int64_t utime, const std::string& payload) {
-  sink_(channel_id, static_cast<uint64_t>(std::max<int64_t>(utime, 0)) * 1000, payload);
+  port_.send(channel_id, static_cast<uint64_t>(std::max<int64_t>(utime, 0)) * 1000, payload);
 }
 
 }  // namespace slamnav::bridge

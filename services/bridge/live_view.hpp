@@ -1,16 +1,23 @@
 #pragma once
 // What slamnav-bridge publishes, and when: each LCM message becomes a JSON payload on the
-// channel of its topic (docs/view.md lists them). Maps go out only when they changed and at
-// most max_map_rate times a second of wall time, the newest one when the period is over
-// (tick); scans, poses and statuses as they come. Transforms map -> odom -> base_link come
-// with each pose estimate, from the odometry at the estimate's time.
+// channel of its topic (docs/view.md lists them). Maps go out only when they changed, on
+// average at most max_map_rate times a second of wall time with bursts of two (a map that
+// comes a little early is not held back a period); one over that waits, superseded by any
+// newer one, and tick() sends it once the rate allows. Scans, poses (with their transforms), ground
+// truth and landmarks go out as they come up to max_stream_rate a second each (a simulation at 10x
+// would otherwise send ten times what a screen can show), the rest as they come; nothing is
+// converted for a channel no client is subscribed to, except the maps (the server keeps the newest
+// for a client that subscribes later). Transforms map -> odom -> base_link come with each pose
+// estimate, from the odometry at the estimate's time.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "bridge/bridge_server.hpp"
+#include "slamnav/common/channels.hpp"
 #include "slamnav/common/odometry_buffer.hpp"
 #include "slamnav/ground_truth_t.hpp"
 #include "slamnav/landmarks_t.hpp"
@@ -26,6 +33,7 @@ namespace slamnav::bridge {
 
 struct LiveViewConfig {
   double max_map_rate = 1.0;           // map frames per second of wall time, per map
+  double max_stream_rate = 20.0;       // scan, pose, ground truth, landmark frames per second
   int64_t max_map_cells = 25'000'000;  // a bigger grid is refused before it is decoded
 };
 
@@ -45,14 +53,20 @@ enum ChannelId : uint32_t {
 };
 std::vector<ServerChannel> live_view_channels();
 
+// Where the payloads go, and the clock the rate limits run on: a steady wall clock, as the
+// limits are about the network and the screen, not the robot's time.
+struct LiveViewPort {
+  std::function<void(uint32_t channel_id, uint64_t time_ns, std::string payload)> send;
+  std::function<bool(uint32_t channel_id)> wanted;  // some client is subscribed
+  std::function<double()> now_s;
+};
+
 class LiveView {
  public:
-  using Sink = std::function<void(uint32_t channel_id, uint64_t time_ns, std::string payload)>;
-  LiveView(LiveViewConfig config, Sink sink);
+  LiveView(LiveViewConfig config, LiveViewPort port);
 
-  // `now_s`: seconds on a steady wall clock (rate limits are about the network, not the
-  // robot's time). Each throws std::invalid_argument for a message it cannot show.
-  void on_map(const occupancy_grid_t& msg, double now_s);
+  // Each throws std::invalid_argument for a message it cannot show.
+  void on_map(const occupancy_grid_t& msg);
   void on_scan(const laser_scan_t& msg);
   void on_pose(const pose_estimate_t& msg);
   void on_odometry(const wheel_odometry_t& msg);
@@ -62,7 +76,7 @@ class LiveView {
   void on_service_status(const service_status_t& msg);
   void on_navigation_status(const navigation_status_t& msg);
   // Sends a map held back by the rate limit once its period is over.
-  void tick(double now_s);
+  void tick();
 
   uint64_t maps_sent() const { return maps_sent_; }
   uint64_t maps_unchanged() const { return maps_unchanged_; }
@@ -73,19 +87,41 @@ class LiveView {
     std::vector<uint8_t> last_cells;  // with its geometry, what was sent last
     std::string last_geometry;
     std::optional<occupancy_grid_t> pending;
-    double last_sent_s = -1e300;
+    double credit = kMapBurst;  // maps that may go out now (a token bucket)
+    std::optional<double> credited_s;
   };
-  void offer_map(MapSlot& slot, const occupancy_grid_t& msg, double now_s);
-  void send_map(MapSlot& slot, double now_s);
+  static constexpr double kMapBurst = 2.0;
+  void offer_map(MapSlot& slot, const occupancy_grid_t& msg);
+  bool map_due(MapSlot& slot);
+  void send_map(MapSlot& slot);
+  // Whether a streamed channel's message goes out now (wanted, and its period is over).
+  bool stream_due(uint32_t channel_id);
   void send(uint32_t channel_id, int64_t utime, const std::string& payload);
 
   LiveViewConfig config_;
-  Sink sink_;
+  LiveViewPort port_;
+  std::map<uint32_t, double> last_streamed_s_;
   MapSlot visual_;
   MapSlot pathing_;
   OdometryBuffer odometry_;
   uint64_t maps_sent_ = 0;
   uint64_t maps_unchanged_ = 0;
 };
+
+// The LCM channels the view shows, each with the method it goes to: f(channel, &LiveView::on_x)
+// for each. One list for the service's subscriptions and the MCAP export.
+template <class F>
+void for_each_input(F&& f) {
+  f(channels::kMapVisual, &LiveView::on_map);
+  f(channels::kMapPathing, &LiveView::on_map);
+  f(channels::kLidarScan, &LiveView::on_scan);
+  f(channels::kWheelOdometry, &LiveView::on_odometry);
+  f(channels::kPoseEstimate, &LiveView::on_pose);
+  f(channels::kPath, &LiveView::on_path);
+  f(channels::kLandmarks, &LiveView::on_landmarks);
+  f(channels::kGroundTruth, &LiveView::on_ground_truth);
+  f(channels::kServiceStatus, &LiveView::on_service_status);
+  f(channels::kNavigationStatus, &LiveView::on_navigation_status);
+}
 
 }  // namespace slamnav::bridge

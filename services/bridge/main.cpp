@@ -32,21 +32,12 @@ class BridgeService {
         server_(slamnav::bridge::server_config(config), slamnav::bridge::live_view_channels(),
                 [this](ClientPublication p) { publications_.push(std::move(p)); }),
         view_(slamnav::bridge::view_config(config),
-              [this](uint32_t id, uint64_t ns, std::string payload) {
-                server_.publish(id, ns, std::move(payload));
-              }) {
-    namespace ch = slamnav::channels;
-    using slamnav::bridge::LiveView;
-    node_.subscribe<slamnav::occupancy_grid_t>(ch::kMapVisual, this, &BridgeService::on_map);
-    node_.subscribe<slamnav::occupancy_grid_t>(ch::kMapPathing, this, &BridgeService::on_map);
-    node_.subscribe(ch::kLidarScan, &view_, &LiveView::on_scan);
-    node_.subscribe(ch::kWheelOdometry, &view_, &LiveView::on_odometry);
-    node_.subscribe(ch::kPoseEstimate, &view_, &LiveView::on_pose);
-    node_.subscribe(ch::kPath, &view_, &LiveView::on_path);
-    node_.subscribe(ch::kLandmarks, &view_, &LiveView::on_landmarks);
-    node_.subscribe(ch::kGroundTruth, &view_, &LiveView::on_ground_truth);
-    node_.subscribe(ch::kServiceStatus, &view_, &LiveView::on_service_status);
-    node_.subscribe(ch::kNavigationStatus, &view_, &LiveView::on_navigation_status);
+              {[this](uint32_t id, uint64_t ns, std::string payload) {
+                 server_.publish(id, ns, std::move(payload));
+               },
+               [this](uint32_t id) { return server_.has_subscribers(id); }, steady_seconds}) {
+    slamnav::bridge::for_each_input(
+        [this](const char* channel, auto method) { node_.subscribe(channel, &view_, method); });
     node_.watch_fd(publications_.fd(), [this] { publish_commands(); });
     node_.every(1.0, [this] { update_detail(); });
     server_.start();
@@ -58,14 +49,12 @@ class BridgeService {
 
   // The map rate limit runs on the wall clock, between LCM messages.
   int run() {
-    while (node_.spin_once(20)) view_.tick(steady_seconds());
+    while (node_.spin_once(20)) view_.tick();
     server_.stop();
     return 0;
   }
 
  private:
-  void on_map(const slamnav::occupancy_grid_t& msg) { view_.on_map(msg, steady_seconds()); }
-
   void publish_commands() {
     for (const ClientPublication& p : publications_.take_all()) {
       try {

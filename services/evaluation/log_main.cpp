@@ -4,9 +4,13 @@
 //   live services.
 // slamnav-log poses --input run.lcm [--channel POSE_ESTIMATE] --out trajectory.txt
 //   The pose_estimate_t messages of a recorded run as a trajectory file (t x y theta).
+// slamnav-log mcap --input run.lcm --out run.mcap
+//   A recorded run as MCAP with the live view's topics and schemas (docs/view.md), for
+//   Foxglove and Lichtblick.
 #include <spdlog/spdlog.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include "bridge/mcap_export.hpp"
 #include "readers.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_codec.hpp"
@@ -72,7 +76,7 @@ void convert_dataset(const std::string& input, const std::string& format, const 
 
 int main(int argc, char** argv) {
   return slamnav::run_guarded("slamnav-log", [&] {
-    CLI::App app{"Convert real datasets to LCM logs"};
+    CLI::App app{"Convert real datasets to LCM logs, and LCM logs to trajectories or MCAP"};
     app.require_subcommand(1);
     std::string input, out, format = "auto";
     auto* convert = app.add_subcommand("convert", "dataset -> LCM log");
@@ -86,9 +90,20 @@ int main(int argc, char** argv) {
     poses->add_option("--input", input)->required();
     poses->add_option("--channel", channel, "default POSE_ESTIMATE");
     poses->add_option("--out", out)->required();
+    auto* mcap = app.add_subcommand("mcap", "LCM log -> MCAP file for Foxglove (docs/view.md)");
+    mcap->add_option("--input", input)->required();
+    mcap->add_option("--out", out)->required();
     slamnav::parse_options(app, argc, argv);
     if (poses->parsed()) {
       write_poses(input, channel, out);
+    } else if (mcap->parsed()) {
+      const auto s = slamnav::bridge::export_to_mcap(input, out);
+      spdlog::info(
+          "{}: {} events, {} messages written to {} ({} undecodable, {} on other channels)", input,
+          s.events, s.messages, out, s.undecodable, s.ignored);
+      if (s.undecodable > 0)
+        spdlog::warn("{}: {} events on the view's channels could not be shown", input,
+                     s.undecodable);
     } else {
       convert_dataset(input, format, out);
     }

@@ -80,6 +80,8 @@ class ChildProcess {
     return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
   }
   // True until the child has exited; after that wait() returns its code at once.
+  pid_t pid() const { return pid_; }
+
   bool running() {
     if (pid_ < 0 || exited_) return false;
     const pid_t r = waitpid(pid_, &status_, WNOHANG);

@@ -7,6 +7,7 @@
 #include "bridge/live_view.hpp"
 #include "foxglove_client.hpp"
 #include "raw_socket.hpp"
+#include "slamnav/common/grid_message.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "wait_for.hpp"
 
@@ -74,6 +75,105 @@ TEST_F(BridgeServerTest, AClientIsToldTheServerAndItsChannelsAndGetsOnlyWhatItSu
   ASSERT_TRUE(wait_for([&] { return client.frames().size() == 2; }, 10.0));
   EXPECT_EQ(client.frames()[1].subscription_id, 41u);
   EXPECT_EQ(server->stats().clients, 1u);
+}
+
+TEST_F(BridgeServerTest, AClientSubscribingLaterGetsTheNewestMapAtOnceAndIsCounted) {
+  start();
+  FoxgloveClient first(url());
+  ASSERT_TRUE(first.wait_open());
+  first.subscribe_all();
+  ASSERT_TRUE(first.sync());
+  EXPECT_TRUE(server->has_subscribers(kMapVisualChannel));
+  server->publish(kMapVisualChannel, 1, R"({"map":1})");
+  server->publish(kMapVisualChannel, 2, R"({"map":2})");
+  server->publish(kServiceStatusChannel, 3, R"({"status":1})");
+  ASSERT_TRUE(wait_for([&] { return first.frames().size() == 3; }, 10.0));
+
+  FoxgloveClient later(url());
+  ASSERT_TRUE(later.wait_open());
+  later.subscribe_all();
+  ASSERT_TRUE(wait_for([&] { return later.frames().size() == 1; }, 10.0));
+  ASSERT_TRUE(later.sync());
+  const auto frames = later.frames();
+  ASSERT_EQ(frames.size(), 1u);  // the newest map; a status is not kept
+  EXPECT_EQ(frames[0].subscription_id, static_cast<uint32_t>(kMapVisualChannel));
+  EXPECT_EQ(json::parse(frames[0].payload)["map"], 2);
+}
+
+TEST_F(BridgeServerTest, NobodyIsSubscribedOnceTheOnlyClientHasLeft) {
+  start();
+  {
+    FoxgloveClient client(url());
+    ASSERT_TRUE(client.wait_open());
+    client.subscribe_all();
+    ASSERT_TRUE(client.sync());
+    EXPECT_TRUE(server->has_subscribers(kScanChannel));
+  }
+  EXPECT_TRUE(wait_for([&] { return !server->has_subscribers(kScanChannel); }, 10.0));
+  EXPECT_FALSE(server->has_subscribers(999));
+}
+
+// Each LCM message type through the live view and the server to a client subscribed to every
+// advertised channel: one payload arrives on each, in its schema.
+TEST_F(BridgeServerTest, EveryChannelCarriesItsMessageInItsSchemaToASubscribedClient) {
+  start();
+  LiveView view({}, {[&](uint32_t id, uint64_t ns, std::string p) { server->publish(id, ns, p); },
+                     [&](uint32_t id) { return server->has_subscribers(id); }, [] { return 0.0; }});
+  FoxgloveClient client(url());
+  ASSERT_TRUE(client.wait_open());
+  const auto ids = client.channels_by_topic();
+  client.subscribe_all();
+  ASSERT_TRUE(client.sync());
+
+  OccupancyMap map(GridGeometry(0.05, {0.0, 0.0}, 8, 8), kCellFree);
+  view.on_map(to_message(map, "visual", 1));
+  view.on_map(to_message(map, "pathing", 1));
+  laser_scan_t scan{};
+  scan.range_max = 10.0f;
+  scan.nsamples = 2;
+  scan.ranges = {1.0f, 2.0f};
+  scan.angles = {0.0f, 1.0f};
+  scan.quality = {0, 0};
+  view.on_scan(scan);
+  pose_estimate_t pose{};
+  pose.x = 1.5;
+  view.on_pose(pose);
+  path_t path{};
+  path.npoints = 2;
+  path.x = {0.0, 1.0};
+  path.y = {0.0, 2.0};
+  view.on_path(path);
+  landmarks_t landmarks{};
+  landmarks.nlandmarks = 1;
+  landmarks.ids = {7};
+  landmarks.x = {3.0};
+  landmarks.y = {4.0};
+  landmarks.covariance = {{0.1, 0.0, 0.1}};
+  view.on_landmarks(landmarks);
+  ground_truth_t truth{};
+  truth.x = 2.0;
+  view.on_ground_truth(truth);
+  service_status_t status{};
+  status.name = "mapper";
+  status.state = service_status_t::STATE_OK;
+  view.on_service_status(status);
+  navigation_status_t nav{};
+  nav.stage = navigation_status_t::STAGE_EXPLORING;
+  view.on_navigation_status(nav);
+
+  ASSERT_TRUE(wait_for([&] { return client.frames().size() == ids.size(); }, 10.0))
+      << client.frames().size() << " of " << ids.size();
+  const auto first = [&](const char* topic) { return client.payloads(ids.at(topic)).at(0); };
+  EXPECT_EQ(first("MAP_VISUAL")["column_count"], 8);
+  EXPECT_EQ(first("MAP_PATHING")["column_count"], 8);
+  EXPECT_EQ(first("LIDAR_SCAN")["ranges"].size(), 2u);
+  EXPECT_DOUBLE_EQ(first("POSE_ESTIMATE")["pose"]["position"]["x"], 1.5);
+  EXPECT_EQ(first("TF")["transforms"].size(), 2u);
+  EXPECT_EQ(first("PATH")["poses"].size(), 2u);
+  EXPECT_DOUBLE_EQ(first("LANDMARKS")["entities"][0]["spheres"][0]["pose"]["position"]["y"], 4.0);
+  EXPECT_DOUBLE_EQ(first("GROUND_TRUTH")["pose"]["position"]["x"], 2.0);
+  EXPECT_EQ(first("SERVICE_STATUS")["state_name"], "ok");
+  EXPECT_EQ(first("NAVIGATION_STATUS")["stage_name"], "exploring");
 }
 
 TEST_F(BridgeServerTest, AClientThatDoesNotSpeakTheProtocolIsRefused) {

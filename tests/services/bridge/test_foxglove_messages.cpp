@@ -5,27 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "base64.hpp"
+
 namespace slamnav::bridge {
 namespace {
 
 using nlohmann::json;
-
-std::vector<uint8_t> from_base64(const std::string& text) {
-  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::vector<uint8_t> out;
-  uint32_t bits = 0;
-  int count = 0;
-  for (char c : text) {
-    if (c == '=') break;
-    bits = (bits << 6) | static_cast<uint32_t>(alphabet.find(c));
-    count += 6;
-    if (count >= 8) {
-      count -= 8;
-      out.push_back(static_cast<uint8_t>((bits >> count) & 0xff));
-    }
-  }
-  return out;
-}
 
 double yaw_of(const json& q) {
   return 2.0 * std::atan2(q["z"].get<double>(), q["w"].get<double>());
@@ -48,7 +33,7 @@ TEST(FoxgloveMessages, AGridCarriesEveryCellAtItsPlaceWithUnknownAsMinusOne) {
   OccupancyMap map(GridGeometry(0.05, {-1.0, 2.0}, 7, 3), kCellUnknown);
   map.at({2, 1}) = kCellOccupied;
   map.at({0, 0}) = kCellFree;
-  const json grid = grid_message(map, 1'500'000);
+  const json grid = json::parse(grid_payload(map, 1'500'000));
   EXPECT_EQ(grid["frame_id"], "map");
   EXPECT_EQ(grid["timestamp"]["sec"], 1);
   EXPECT_EQ(grid["timestamp"]["nsec"], 500'000'000);
@@ -57,7 +42,8 @@ TEST(FoxgloveMessages, AGridCarriesEveryCellAtItsPlaceWithUnknownAsMinusOne) {
   EXPECT_DOUBLE_EQ(grid["pose"]["position"]["x"], -1.0);
   EXPECT_DOUBLE_EQ(grid["pose"]["position"]["y"], 2.0);
   EXPECT_DOUBLE_EQ(grid["cell_size"]["x"], 0.05);
-  const auto cells = from_base64(grid["data"]);
+  const std::string decoded = testing::decode_base64(grid["data"]);
+  const std::vector<uint8_t> cells(decoded.begin(), decoded.end());
   ASSERT_EQ(cells.size(), 21u);
   EXPECT_EQ(cells, map.cells());
   EXPECT_EQ(cells[1 * 7 + 2], kCellOccupied);  // row 1 is the second row from the origin
@@ -79,8 +65,8 @@ laser_scan_t scan_of(std::vector<float> angles, std::vector<float> ranges) {
 }
 
 TEST(FoxgloveMessages, AScanIsBinnedOnEvenAnglesAndInvalidRangesAreNull) {
-  const json m = laser_scan_message(
-      scan_of({-1.0f, -0.49f, 0.0f, 0.52f, 1.0f}, {1.0f, 2.0f, NAN, 50.0f, 3.0f}));
+  const json m = json::parse(laser_scan_payload(
+      scan_of({-1.0f, -0.49f, 0.0f, 0.52f, 1.0f}, {1.0f, 2.0f, NAN, 50.0f, 3.0f})));
   EXPECT_EQ(m["frame_id"], "base_link");
   EXPECT_DOUBLE_EQ(m["pose"]["position"]["x"], 0.2);
   EXPECT_FLOAT_EQ(m["start_angle"].get<float>(), -1.0f);
@@ -95,7 +81,7 @@ TEST(FoxgloveMessages, AScanIsBinnedOnEvenAnglesAndInvalidRangesAreNull) {
 }
 
 TEST(FoxgloveMessages, AScanWithNoFiniteAngleIsAnEmptyScan) {
-  const json m = laser_scan_message(scan_of({NAN, NAN}, {1.0f, 1.0f}));
+  const json m = json::parse(laser_scan_payload(scan_of({NAN, NAN}, {1.0f, 1.0f})));
   EXPECT_TRUE(m["ranges"].empty());
 }
 

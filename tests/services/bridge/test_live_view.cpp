@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <set>
+
 #include "slamnav/common/grid_message.hpp"
 
 namespace slamnav::bridge {
@@ -17,12 +19,24 @@ struct Sent {
   json payload;
 };
 
+LiveViewConfig test_config() {
+  LiveViewConfig config;
+  config.max_map_rate = 1.0;
+  config.max_stream_rate = 10.0;
+  config.max_map_cells = 1'000'000;
+  return config;
+}
+
 class LiveViewTest : public ::testing::Test {
  protected:
-  LiveView view{LiveViewConfig{1.0, 1'000'000}, [this](uint32_t c, uint64_t ns, std::string p) {
-                  sent.push_back({c, ns, json::parse(p)});
-                }};
+  double now = 0.0;
+  std::set<uint32_t> unwanted;
   std::vector<Sent> sent;
+  LiveView view{test_config(),
+                {[this](uint32_t c, uint64_t ns, std::string p) {
+                   sent.push_back({c, ns, json::parse(p)});
+                 },
+                 [this](uint32_t c) { return unwanted.count(c) == 0; }, [this] { return now; }}};
 
   std::vector<Sent> on(uint32_t channel) const {
     std::vector<Sent> out;
@@ -39,25 +53,44 @@ occupancy_grid_t map_message(int64_t utime, uint8_t first_cell,
   return to_message(map, kind, utime);
 }
 
-TEST_F(LiveViewTest, AMapGoesOutAtMostOncePerPeriodAndTheNewestWhenThePeriodIsOver) {
-  view.on_map(map_message(1, 10), 0.0);
-  view.on_map(map_message(2, 20), 0.3);
-  view.on_map(map_message(3, 30), 0.6);
-  view.tick(0.9);
-  ASSERT_EQ(on(kMapVisualChannel).size(), 1u);
-  view.tick(1.0);
+TEST_F(LiveViewTest, MapsGoOutAtTheRateWithBurstsOfTwoAndTheNewestWhenTheRateAllows) {
+  view.on_map(map_message(1, 10));
+  now = 0.1;
+  view.on_map(map_message(2, 20));  // a little early: the burst lets it through
+  now = 0.3;
+  view.on_map(map_message(3, 30));
+  now = 0.6;
+  view.on_map(map_message(4, 40));
+  view.tick();
+  ASSERT_EQ(on(kMapVisualChannel).size(), 2u);
+  now = 1.0;  // one credit again after 1 s at 1 Hz (0.9 s refilled since 0.1 plus 0.1 left)
+  view.tick();
   const auto maps = on(kMapVisualChannel);
-  ASSERT_EQ(maps.size(), 2u);
+  ASSERT_EQ(maps.size(), 3u);
   EXPECT_EQ(maps[0].time_ns, 1000u);
-  EXPECT_EQ(maps[1].time_ns, 3000u);  // the map of 2 was superseded while it waited
-  view.tick(5.0);
-  EXPECT_EQ(on(kMapVisualChannel).size(), 2u);  // nothing new: nothing sent
+  EXPECT_EQ(maps[1].time_ns, 2000u);
+  EXPECT_EQ(maps[2].time_ns, 4000u);  // the map of 3 was superseded while it waited
+  now = 5.0;
+  view.tick();
+  EXPECT_EQ(on(kMapVisualChannel).size(), 3u);  // nothing new: nothing sent
+}
+
+TEST_F(LiveViewTest, OverAMinuteOfMapsAtTenASecondAtMostTheRatePlusTheBurstGoOut) {
+  for (int i = 0; i < 600; ++i) {
+    now = i * 0.1;
+    view.on_map(map_message(i, static_cast<uint8_t>(i % 100)));
+    view.tick();
+  }
+  const size_t maps = on(kMapVisualChannel).size();
+  EXPECT_LE(maps, 62u);  // 60 s at 1 Hz plus the burst of two
+  EXPECT_GE(maps, 59u);
 }
 
 TEST_F(LiveViewTest, AnUnchangedMapIsNotSentAgainAndTheTwoMapsHaveTheirOwnChannels) {
-  view.on_map(map_message(1, 10), 0.0);
-  view.on_map(map_message(2, 10), 2.0);
-  view.on_map(map_message(3, 10, "pathing"), 2.0);
+  view.on_map(map_message(1, 10));
+  now = 2.0;
+  view.on_map(map_message(2, 10));
+  view.on_map(map_message(3, 10, "pathing"));
   EXPECT_EQ(on(kMapVisualChannel).size(), 1u);
   EXPECT_EQ(on(kMapPathingChannel).size(), 1u);
   EXPECT_EQ(view.maps_unchanged(), 1u);
@@ -74,12 +107,12 @@ TEST_F(LiveViewTest, AGridOverTheCellLimitOrOfAnUnknownKindIsRefused) {
   huge.ndata = 4;
   huge.data.assign(4, 0);
   try {
-    view.on_map(huge, 0.0);
+    view.on_map(huge);
     FAIL() << "a 20000 x 20000 grid was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("max_map_cells"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(view.on_map(map_message(1, 0, "costmap"), 0.0), std::invalid_argument);
+  EXPECT_THROW(view.on_map(map_message(1, 0, "costmap")), std::invalid_argument);
   EXPECT_TRUE(sent.empty());
 }
 
@@ -102,6 +135,20 @@ TEST_F(LiveViewTest, APoseComesWithTheTransformsFromTheOdometryAtItsTime) {
   const json& map_to_odom = tf[0].payload["transforms"][0]["translation"];
   EXPECT_NEAR(map_to_odom["x"].get<double>(), 4.5, 1e-9);  // odometry at 0.05 s: x = 0.5
   EXPECT_NEAR(map_to_odom["y"].get<double>(), 5.0, 1e-9);
+}
+
+TEST_F(LiveViewTest, ScansGoOutAtMostAtTheStreamRateAndNotAtAllWhenNoClientWantsThem) {
+  laser_scan_t scan{};
+  for (int i = 0; i < 100; ++i) {  // 100 scans over 1 s: a simulation at 10x
+    now = i * 0.01;
+    scan.utime = i;
+    view.on_scan(scan);
+  }
+  EXPECT_EQ(on(kScanChannel).size(), 10u);  // 10 a second
+  unwanted.insert(kScanChannel);
+  now = 10.0;
+  view.on_scan(scan);
+  EXPECT_EQ(on(kScanChannel).size(), 10u);
 }
 
 TEST(LiveViewChannels, EveryChannelHasItsOwnIdTopicAndASchema) {

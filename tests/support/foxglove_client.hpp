@@ -27,10 +27,12 @@ class FoxgloveClient {
     client_.set_close_handler([this](websocketpp::connection_hdl) { closed_ = true; });
     client_.set_message_handler([this](websocketpp::connection_hdl, Client::message_ptr m) {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (m->get_opcode() == websocketpp::frame::opcode::text)
+      if (m->get_opcode() == websocketpp::frame::opcode::text) {
         texts_.push_back(nlohmann::json::parse(m->get_payload()));
-      else
-        frames_.push_back(bridge::parse_message_data(m->get_payload()));
+        return;
+      }
+      frames_.push_back(bridge::parse_message_data(m->get_payload()));
+      arrivals_us_.push_back(monotonic_us());
     });
     std::error_code ec;
     connection_ = client_.get_connection(url, ec);
@@ -108,6 +110,11 @@ class FoxgloveClient {
     std::lock_guard<std::mutex> lock(mutex_);
     return frames_;
   }
+  // When each frame arrived (monotonic_us), in the order of frames().
+  std::vector<int64_t> frame_arrivals_us() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return arrivals_us_;
+  }
   // The payloads (as JSON) that arrived on subscription `id`.
   std::vector<nlohmann::json> payloads(uint32_t id) {
     std::vector<nlohmann::json> out;
@@ -124,6 +131,7 @@ class FoxgloveClient {
   std::mutex mutex_;
   std::vector<nlohmann::json> texts_;
   std::vector<bridge::MessageData> frames_;
+  std::vector<int64_t> arrivals_us_;
   std::atomic<bool> opened_{false};
   std::atomic<bool> failed_{false};
   std::atomic<bool> closed_{false};
