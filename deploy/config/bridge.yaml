@@ -2,6 +2,7 @@
 # Units SI; see docs/view.md for what each key does.
 listen: 127.0.0.1:8765
 max_map_rate: 1
+max_stream_rate: 20
 max_map_cells: 25000000
 client_queue_kb: 8192
 client_bandwidth_kbps: 8000
