@@ -1,21 +1,12 @@
 #include "bridge/foxglove_protocol.hpp"
 
+#include "bridge/little_endian.hpp"
+
 namespace slamnav::bridge {
 
 using nlohmann::json;
 
 namespace {
-
-void put_le(std::string& out, uint64_t value, int bytes) {
-  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
-}
-
-uint64_t get_le(const std::string& in, size_t at, int bytes) {
-  uint64_t value = 0;
-  for (int i = 0; i < bytes; ++i)
-    value |= static_cast<uint64_t>(static_cast<uint8_t>(in[at + i])) << (8 * i);
-  return value;
-}
 
 const json& field(const json& object, const char* key, const char* where) {
   const auto it = object.find(key);
@@ -70,6 +61,15 @@ Channel client_channel(const json& object) {
   channel.schema = string_field(object, "schema", "advertise", false);
   channel.schema_encoding = string_field(object, "schemaEncoding", "advertise", false);
   return channel;
+}
+
+void check_binary_header(const std::string& bytes, size_t header_bytes, uint8_t expected_opcode) {
+  if (bytes.size() < header_bytes)
+    throw ProtocolError("binary message of " + std::to_string(bytes.size()) +
+                        " bytes is shorter than its header");
+  const auto opcode = static_cast<uint8_t>(bytes[0]);
+  if (opcode != expected_opcode)
+    throw ProtocolError("binary opcode " + std::to_string(opcode) + " is not supported here");
 }
 
 }  // namespace
@@ -144,22 +144,12 @@ ClientRequest parse_client_text(const std::string& text) {
 }
 
 ClientMessage parse_client_binary(const std::string& bytes) {
-  if (bytes.size() < kClientDataHeaderBytes)
-    throw ProtocolError("binary message of " + std::to_string(bytes.size()) +
-                        " bytes is shorter than its header");
-  const auto opcode = static_cast<uint8_t>(bytes[0]);
-  if (opcode != kOpClientMessageData)
-    throw ProtocolError("binary opcode " + std::to_string(opcode) + " is not supported");
+  check_binary_header(bytes, kClientDataHeaderBytes, kOpClientMessageData);
   return {static_cast<uint32_t>(get_le(bytes, 1, 4)), bytes.substr(kClientDataHeaderBytes)};
 }
 
 MessageData parse_message_data(const std::string& bytes) {
-  if (bytes.size() < kMessageDataHeaderBytes)
-    throw ProtocolError("binary message of " + std::to_string(bytes.size()) +
-                        " bytes is shorter than its header");
-  const auto opcode = static_cast<uint8_t>(bytes[0]);
-  if (opcode != kOpMessageData)
-    throw ProtocolError("binary opcode " + std::to_string(opcode) + " is not Message Data");
+  check_binary_header(bytes, kMessageDataHeaderBytes, kOpMessageData);
   return {static_cast<uint32_t>(get_le(bytes, 1, 4)), get_le(bytes, 5, 8),
           bytes.substr(kMessageDataHeaderBytes)};
 }

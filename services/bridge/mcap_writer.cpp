@@ -2,15 +2,13 @@
 
 #include <stdexcept>
 
+#include "bridge/little_endian.hpp"
+
 namespace slamnav::bridge::mcap {
 
 namespace {
 
-// The format's primitives, little-endian: integers, and strings and byte arrays prefixed by
-// their uint32 length.
-void put_le(std::string& out, uint64_t value, int bytes) {
-  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
-}
+// Strings and byte arrays: prefixed by their uint32 length.
 void put_string(std::string& out, const std::string& s) {
   put_le(out, s.size(), 4);
   out += s;

@@ -30,12 +30,14 @@ class HeadlessBrowser {
     char dir_template[] = "/tmp/slamnav-chromium-XXXXXX";
     if (!mkdtemp(dir_template)) throw std::runtime_error("mkdtemp failed");
     profile_dir_ = dir_template;
-    // The flags of a browser on a machine with no network beyond loopback and no display.
+    // The flags of a browser on a machine with no network beyond loopback and no display. Its
+    // own chatter (no D-Bus here) goes to /dev/null, not into the test's log.
     browser_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-        kChromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-        "--no-first-run", "--disable-background-networking", "--disable-component-update",
-        "--disable-sync", "--hide-scrollbars", "--force-device-scale-factor=1",
-        "--remote-debugging-port=0", "--user-data-dir=" + profile_dir_,
+        "/bin/sh", "-c", "exec \"$0\" \"$@\" >/dev/null 2>&1", kChromium, "--headless",
+        "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync",
+        "--hide-scrollbars", "--force-device-scale-factor=1", "--remote-debugging-port=0",
+        "--user-data-dir=" + profile_dir_,
         "--window-size=" + std::to_string(width) + "," + std::to_string(height), "about:blank"});
     std::string endpoint;
     if (!wait_for([&] { return read_endpoint(endpoint); }, 30.0))
@@ -46,8 +48,8 @@ class HeadlessBrowser {
   ~HeadlessBrowser() {
     client_.stop();
     if (thread_.joinable()) thread_.join();
-    browser_.reset();
-    std::system(("rm -rf " + profile_dir_).c_str());
+    browser_->stop(SIGTERM);  // lets its helper processes end before the profile goes
+    std::system(("rm -rf " + profile_dir_ + " 2>/dev/null").c_str());
   }
 
   // Opens `url` in a new tab and attaches to it.
