@@ -8,7 +8,8 @@ slamnav_add_gtest(test_common
   test_files_and_figures.cpp
   test_lcm_node.cpp
   test_lcm_types.cpp
-  test_lcm_convert.cpp)
+  test_lcm_convert.cpp
+  test_lcm_sizes.cpp)
 
 slamnav_add_gtest(test_lcm_multiprocess test_lcm_multiprocess.cpp)
 target_compile_definitions(test_lcm_multiprocess PRIVATE

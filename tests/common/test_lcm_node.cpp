@@ -77,6 +77,27 @@ TEST(LcmNode, UndecodableBytesAreCountedNotDelivered) {
   EXPECT_EQ(last.name, "test");
 }
 
+// A well-formed message but for a string length of 0: lcm-gen's decoder threw, and the loop
+// reported "handler failed: basic_string::_M_replace", naming neither channel nor type
+// (cmake/FixLcmCpp.cmake).
+TEST(LcmNode, AStringOfLengthZeroIsUndecodableAndTheLoopGoesOn) {
+  slamnav::LcmNode node("test", "memq://");
+  Receiver receiver;
+  node.subscribe("CMD", &receiver, &Receiver::on_command);
+  slamnav::velocity_command_t good{};
+  good.v = 0.5;
+  good.source = "teleop";
+  std::vector<uint8_t> bad(static_cast<size_t>(good.getEncodedSize()));
+  good.encode(bad.data(), 0, static_cast<int>(bad.size()));
+  const size_t source_length_at = 8 + 8 + 8 + 8;  // fingerprint, utime, v, omega
+  for (int i = 0; i < 4; ++i) bad[source_length_at + i] = 0;
+  node.lcm().publish("CMD", bad.data(), static_cast<unsigned int>(bad.size()));
+  node.publish("CMD", good);
+  ASSERT_TRUE(spin_until(node, [&] { return !receiver.speeds.empty(); }));
+  EXPECT_EQ(receiver.speeds, std::vector<double>{0.5});
+  EXPECT_NE(node.last_error().find("velocity_command_t"), std::string::npos) << node.last_error();
+}
+
 TEST(LcmNode, TimersFollowTheSimulatorClock) {
   slamnav::LcmNode node("test", "memq://");
   std::vector<int64_t> fired;

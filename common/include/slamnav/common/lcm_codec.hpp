@@ -8,11 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "slamnav/common/lcm_sizes.hpp"
+
 namespace slamnav {
 
-// Decodes `size` bytes into `msg`; false unless they are exactly one valid message.
+// Decodes `size` bytes into `msg`; false unless they are exactly one valid message. Array
+// lengths the bytes could not hold are refused before anything is allocated (lcm_sizes.hpp).
 template <class Msg>
 bool decode_exact(const void* data, int64_t size, Msg& msg) {
+  if (size < 0 || size > INT32_MAX || !lcm_sizes::declared_arrays_fit(data, size, msg))
+    return false;
   return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
 }
 
