@@ -7,6 +7,7 @@ add_library(slamnav_bridge
   bridge_server.cpp
   bridge_config.cpp
   live_view.cpp
+  frontier_clusters.cpp
   mcap_writer.cpp
   mcap_export.cpp)
 slamnav_set_warnings(slamnav_bridge)

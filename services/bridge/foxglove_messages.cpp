@@ -299,21 +299,43 @@ nlohmann::json frame_transforms(int64_t utime, const Pose2& map_from_odom,
                                       transform(utime, kOdomFrame, kBaseFrame, odom_from_base)})}};
 }
 
-nlohmann::json landmarks_scene(const landmarks_t& landmarks) {
+namespace {
+
+struct Rgb {
+  double r, g, b;
+};
+
+// A SceneUpdate of one entity: a sphere of `size` (m) at each point, in the map frame.
+json spheres_scene(const char* id, int64_t utime, const std::vector<Eigen::Vector2d>& points,
+                   double size, Rgb color) {
   json spheres = json::array();
-  const size_t n = std::min(landmarks.x.size(), landmarks.y.size());
-  for (size_t i = 0; i < n; ++i) {
-    spheres.push_back({{"pose", pose(landmarks.x[i], landmarks.y[i], 0.0)},
-                       {"size", {{"x", 0.15}, {"y", 0.15}, {"z", 0.15}}},
-                       {"color", {{"r", 1.0}, {"g", 0.5}, {"b", 0.0}, {"a", 1.0}}}});
+  for (const auto& p : points) {
+    spheres.push_back({{"pose", pose(p.x(), p.y(), 0.0)},
+                       {"size", {{"x", size}, {"y", size}, {"z", size}}},
+                       {"color", {{"r", color.r}, {"g", color.g}, {"b", color.b}, {"a", 1.0}}}});
   }
-  json entity = {{"timestamp", timestamp(landmarks.utime)},
+  json entity = {{"timestamp", timestamp(utime)},
                  {"frame_id", kMapFrame},
-                 {"id", "landmarks"},
+                 {"id", id},
                  {"lifetime", {{"sec", 0}, {"nsec", 0}}},
                  {"frame_locked", false},
                  {"spheres", std::move(spheres)}};
   return {{"deletions", json::array()}, {"entities", json::array({std::move(entity)})}};
+}
+
+}  // namespace
+
+nlohmann::json landmarks_scene(const landmarks_t& landmarks) {
+  std::vector<Eigen::Vector2d> points;
+  const size_t n = std::min(landmarks.x.size(), landmarks.y.size());
+  for (size_t i = 0; i < n; ++i) points.emplace_back(landmarks.x[i], landmarks.y[i]);
+  return spheres_scene("landmarks", landmarks.utime, points, 0.15, {1.0, 0.5, 0.0});
+}
+
+nlohmann::json frontiers_scene(const std::vector<FrontierCluster>& clusters, int64_t utime) {
+  std::vector<Eigen::Vector2d> points;
+  for (const auto& c : clusters) points.push_back(c.centroid);
+  return spheres_scene("frontiers", utime, points, 0.25, {0.0, 0.7, 0.8});
 }
 
 nlohmann::json service_status_message(const service_status_t& s) {

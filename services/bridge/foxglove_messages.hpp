@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bridge/frontier_clusters.hpp"
 #include "slamnav/common/occupancy_map.hpp"
 #include "slamnav/common/pose2.hpp"
 #include "slamnav/landmarks_t.hpp"
@@ -41,6 +42,8 @@ nlohmann::json frame_transforms(int64_t utime, const Pose2& map_from_odom,
                                 const Pose2& odom_from_base);
 // foxglove.SceneUpdate: one entity "landmarks" with a sphere per landmark.
 nlohmann::json landmarks_scene(const landmarks_t& landmarks);
+// foxglove.SceneUpdate: one entity "frontiers" with a sphere at each cluster's centroid.
+nlohmann::json frontiers_scene(const std::vector<FrontierCluster>& clusters, int64_t utime);
 nlohmann::json service_status_message(const service_status_t& status);
 nlohmann::json navigation_status_message(const navigation_status_t& status);
 

@@ -25,17 +25,18 @@ std::string geometry_key(const occupancy_grid_t& msg) {
 }  // namespace
 
 std::vector<ServerChannel> live_view_channels() {
-  return {channel(kMapVisualChannel, channels::kMapVisual, "foxglove.Grid", true),
-          channel(kMapPathingChannel, channels::kMapPathing, "foxglove.Grid", true),
-          channel(kScanChannel, channels::kLidarScan, "foxglove.LaserScan", true),
-          channel(kPoseChannel, channels::kPoseEstimate, "foxglove.PoseInFrame"),
-          channel(kTransformsChannel, "TF", "foxglove.FrameTransforms"),
-          channel(kPathChannel, channels::kPath, "foxglove.PosesInFrame", true),
-          channel(kLandmarksChannel, channels::kLandmarks, "foxglove.SceneUpdate", true),
-          channel(kGroundTruthChannel, channels::kGroundTruth, "foxglove.PoseInFrame", true),
-          channel(kServiceStatusChannel, channels::kServiceStatus, "slamnav.service_status_t"),
-          channel(kNavigationStatusChannel, channels::kNavigationStatus,
-                  "slamnav.navigation_status_t")};
+  return {
+      channel(kMapVisualChannel, channels::kMapVisual, "foxglove.Grid", true),
+      channel(kMapPathingChannel, channels::kMapPathing, "foxglove.Grid", true),
+      channel(kScanChannel, channels::kLidarScan, "foxglove.LaserScan", true),
+      channel(kPoseChannel, channels::kPoseEstimate, "foxglove.PoseInFrame"),
+      channel(kTransformsChannel, "TF", "foxglove.FrameTransforms"),
+      channel(kPathChannel, channels::kPath, "foxglove.PosesInFrame", true),
+      channel(kLandmarksChannel, channels::kLandmarks, "foxglove.SceneUpdate", true),
+      channel(kGroundTruthChannel, channels::kGroundTruth, "foxglove.PoseInFrame", true),
+      channel(kServiceStatusChannel, channels::kServiceStatus, "slamnav.service_status_t"),
+      channel(kNavigationStatusChannel, channels::kNavigationStatus, "slamnav.navigation_status_t"),
+      channel(kFrontiersChannel, "FRONTIERS", "foxglove.SceneUpdate", true)};
 }
 
 LiveView::LiveView(LiveViewConfig config, LiveViewPort port)
@@ -87,6 +88,9 @@ void LiveView::send_map(MapSlot& slot) {
     return;
   }
   send(slot.channel_id, msg.utime, grid_payload(map, msg.utime));
+  if (slot.channel_id == kMapPathingChannel)
+    send(kFrontiersChannel, msg.utime,
+         frontiers_scene(frontier_clusters(map, config_.min_frontier_cells), msg.utime).dump());
   slot.last_cells = map.cells();
   slot.last_geometry = std::move(geometry);
   slot.credit -= 1.0;

@@ -35,6 +35,7 @@ struct LiveViewConfig {
   double max_map_rate = 1.0;           // map frames per second of wall time, per map
   double max_stream_rate = 20.0;       // scan, pose, ground truth, landmark frames per second
   int64_t max_map_cells = 25'000'000;  // a bigger grid is refused before it is decoded
+  int min_frontier_cells = 5;          // smaller frontier clusters are not shown
 };
 
 // The channel ids the bridge advertises; each topic is the LCM channel's name, "TF" the
@@ -50,6 +51,7 @@ enum ChannelId : uint32_t {
   kGroundTruthChannel,
   kServiceStatusChannel,
   kNavigationStatusChannel,
+  kFrontiersChannel,
 };
 std::vector<ServerChannel> live_view_channels();
 

@@ -81,6 +81,13 @@ class HeadlessBrowser {
         seconds);
   }
 
+  // A left click at a point of the viewport (CSS pixels), as a user's: press, then release.
+  void click(double x, double y) {
+    for (const char* type : {"mousePressed", "mouseReleased"})
+      call("Input.dispatchMouseEvent",
+           {{"type", type}, {"x", x}, {"y", y}, {"button", "left"}, {"clickCount", 1}});
+  }
+
   // A PNG of the viewport.
   std::string screenshot() {
     const auto r = call("Page.captureScreenshot", {{"format", "png"}});

@@ -12,7 +12,8 @@ const TRAIL_STEP_M = 0.05;
 const TRAIL_MAX_POINTS = 20000;
 const ROBOT_RADIUS_M = 0.3;
 const COLORS = { unknown: "#a3a8ad", robot: "#1565c0", scan: "#e53935", path: "#1e88e5",
-                 goal: "#43a047", trail: "#fb8c00", landmark: "#ff6f00", truth: "#6a1b9a" };
+                 goal: "#43a047", trail: "#fb8c00", landmark: "#ff6f00", truth: "#6a1b9a",
+                 frontier: "#00acc1" };
 
 const canvas = document.getElementById("map");
 const ctx = canvas.getContext("2d");
@@ -22,7 +23,7 @@ const encoder = new TextEncoder();
 const state = {
   topics: new Map(),  // subscription id (= channel id) -> topic
   map: null,          // { image, originX, originY, width, height, resolution, known }
-  scan: null, pose: null, truth: null, path: [], landmarks: [], trail: [],
+  scan: null, pose: null, truth: null, path: [], landmarks: [], frontiers: [], trail: [],
   services: new Map(), navigation: null, mapsDrawn: 0,
 };
 // The world point at the canvas centre and pixels per metre; `user` once panned or zoomed.
@@ -124,6 +125,10 @@ function decodeGrid(grid) {
                     minY: origin.y + known.minY * res, maxY: origin.y + (known.maxY + 1) * res } };
 }
 
+function spheresOf(scene) {
+  return scene.entities.flatMap((e) => e.spheres.map((s) => poseOf(s.pose)));
+}
+
 function addToTrail(pose) {
   const last = state.trail[state.trail.length - 1];
   if (last && Math.hypot(pose.x - last.x, pose.y - last.y) < TRAIL_STEP_M) return;
@@ -145,9 +150,8 @@ const HANDLERS = {
   },
   GROUND_TRUTH: (message) => { state.truth = poseOf(message.pose); },
   PATH: (message) => { state.path = message.poses.map(poseOf); },
-  LANDMARKS: (scene) => {
-    state.landmarks = scene.entities.flatMap((e) => e.spheres.map((s) => poseOf(s.pose)));
-  },
+  LANDMARKS: (scene) => { state.landmarks = spheresOf(scene); },
+  FRONTIERS: (scene) => { state.frontiers = spheresOf(scene); },
   SERVICE_STATUS: (status) => {
     state.services.set(status.name + "@" + status.host, status);
     renderServices();
@@ -263,6 +267,7 @@ function draw() {
   const goal = state.path[state.path.length - 1];
   if (goal) dot(goal.x, goal.y, 6, COLORS.goal);
   state.landmarks.forEach((l) => dot(l.x, l.y, 4, COLORS.landmark));
+  state.frontiers.forEach((f) => dot(f.x, f.y, 5, COLORS.frontier));
   drawScan();
   if (state.truth) drawRobot(state.truth, COLORS.truth, false);
   if (state.pose) drawRobot(state.pose, COLORS.robot, true);

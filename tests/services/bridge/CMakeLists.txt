@@ -1,5 +1,6 @@
 slamnav_add_gtest(test_bridge test_foxglove_protocol.cpp test_foxglove_messages.cpp
-  test_client_queue.cpp test_live_view.cpp test_bridge_server.cpp test_mcap.cpp)
+  test_client_queue.cpp test_live_view.cpp test_bridge_server.cpp test_mcap.cpp
+  test_frontier_clusters.cpp)
 target_link_libraries(test_bridge PRIVATE slamnav_bridge)
 
 # A bad listen address is one line naming the key, before anything binds.

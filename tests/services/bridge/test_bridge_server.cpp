@@ -174,6 +174,7 @@ TEST_F(BridgeServerTest, EveryChannelCarriesItsMessageInItsSchemaToASubscribedCl
   EXPECT_DOUBLE_EQ(first("GROUND_TRUTH")["pose"]["position"]["x"], 2.0);
   EXPECT_EQ(first("SERVICE_STATUS")["state_name"], "ok");
   EXPECT_EQ(first("NAVIGATION_STATUS")["stage_name"], "exploring");
+  EXPECT_EQ(first("FRONTIERS")["entities"][0]["id"], "frontiers");  // with the pathing map
 }
 
 TEST_F(BridgeServerTest, AClientThatDoesNotSpeakTheProtocolIsRefused) {

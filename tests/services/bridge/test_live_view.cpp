@@ -162,7 +162,7 @@ TEST(LiveViewChannels, EveryChannelHasItsOwnIdTopicAndASchema) {
   }
   EXPECT_EQ(ids.size(), channels.size());
   EXPECT_EQ(topics.size(), channels.size());
-  EXPECT_EQ(*ids.rbegin(), static_cast<uint32_t>(kNavigationStatusChannel));
+  EXPECT_EQ(*ids.rbegin(), static_cast<uint32_t>(kFrontiersChannel));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/pose2.hpp"
 #include "slamnav/ground_truth_t.hpp"
+#include "slamnav/navigation_command_t.hpp"
 #include "slamnav/service_status_t.hpp"
 #include "test_lcm_url.hpp"
 
@@ -41,7 +42,7 @@ bool dark_near(const cv::Mat& image, int x, int y, int radius) {
   return false;
 }
 
-TEST(LiveViewPage, TheMapsWallsAreDarkWhereTheWorldHasThemAndTheRobotIsWhereItStands) {
+TEST(LiveViewPage, TheMapsWallsAreDarkWhereTheWorldHasThemTheRobotIsWhereItStandsAndAClickSendsGo) {
   const std::string bin = SLAMNAV_BIN_DIR;
   const std::string url = loopback_lcm_url();
   LcmNode node("test", url);
@@ -114,6 +115,18 @@ TEST(LiveViewPage, TheMapsWallsAreDarkWhereTheWorldHasThemAndTheRobotIsWhereItSt
   EXPECT_NEAR(robot.r, 0x15, 40);
   EXPECT_NEAR(robot.g, 0x65, 40);
   EXPECT_NEAR(robot.b, 0xc0, 40);
+
+  // A click on the free floor sends `go` there, through the bridge, as navigation_command_t.
+  std::vector<navigation_command_t> commands;
+  node.subscribe<navigation_command_t>(
+      channels::kNavigationCommand, [&](const navigation_command_t& c) { commands.push_back(c); });
+  browser.click(points[5][0].get<double>(), points[5][1].get<double>());
+  const int64_t command_deadline = monotonic_us() + 10'000'000;
+  while (commands.empty() && monotonic_us() < command_deadline) node.spin_once(20);
+  ASSERT_EQ(commands.size(), 1u) << "the click sent no command";
+  EXPECT_EQ(commands[0].command, +navigation_command_t::COMMAND_GO_TO);
+  EXPECT_NEAR(commands[0].x, 2.0, 0.05);  // within a pixel or two of (2, 1.5)
+  EXPECT_NEAR(commands[0].y, 1.5, 0.05);
   EXPECT_EQ(bridge.stop(SIGTERM), 0);
   EXPECT_EQ(mapper.stop(SIGTERM), 0);
   sim.stop(SIGTERM);
