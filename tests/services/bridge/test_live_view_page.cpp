@@ -42,7 +42,7 @@ bool dark_near(const cv::Mat& image, int x, int y, int radius) {
   return false;
 }
 
-TEST(LiveViewPage, TheMapsWallsAreDarkWhereTheWorldHasThemTheRobotIsWhereItStandsAndAClickSendsGo) {
+TEST(LiveViewPage, WallsAndRobotWhereTheWorldHasThemAClickSendsGoAndItReconnects) {
   const std::string bin = SLAMNAV_BIN_DIR;
   const std::string url = loopback_lcm_url();
   LcmNode node("test", url);
@@ -127,7 +127,19 @@ TEST(LiveViewPage, TheMapsWallsAreDarkWhereTheWorldHasThemTheRobotIsWhereItStand
   EXPECT_EQ(commands[0].command, +navigation_command_t::COMMAND_GO_TO);
   EXPECT_NEAR(commands[0].x, 2.0, 0.05);  // within a pixel or two of (2, 1.5)
   EXPECT_NEAR(commands[0].y, 1.5, 0.05);
+
+  // Without its bridge the page says so, and it reconnects to a new one on the same port.
   EXPECT_EQ(bridge.stop(SIGTERM), 0);
+  EXPECT_TRUE(browser.wait_until(
+      "!slamnavView.connected && "
+      "document.getElementById('connection').textContent.startsWith('disconnected')",
+      10.0));
+  const int draws_before = browser.evaluate("slamnavView.mapsDrawn").get<int>();
+  ChildProcess again(
+      with({bin + "/slamnav-bridge", "--listen", "127.0.0.1:" + std::to_string(bridge_port)}));
+  EXPECT_TRUE(browser.wait_until(
+      "slamnavView.connected && slamnavView.mapsDrawn > " + std::to_string(draws_before), 30.0));
+  EXPECT_EQ(again.stop(SIGTERM), 0);
   EXPECT_EQ(mapper.stop(SIGTERM), 0);
   sim.stop(SIGTERM);
 }
