@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "planner/navigator.hpp"
+#include "slamnav/common/channels.hpp"
 #include "status/status_board.hpp"
 
 namespace slamnav::bridge {
@@ -394,6 +395,16 @@ navigation_command_t navigation_command_from_json(const nlohmann::json& message,
     throw std::invalid_argument("'waypoints_x' and 'waypoints_y' differ in length");
   msg.nwaypoints = static_cast<int32_t>(msg.waypoints_x.size());
   return msg;
+}
+
+navigation_command_t command_from_client(const std::string& topic, const std::string& payload,
+                                         int64_t utime) {
+  if (topic != channels::kNavigationCommand)
+    throw std::invalid_argument(std::string("clients may publish only on ") +
+                                channels::kNavigationCommand);
+  const json message = json::parse(payload, nullptr, false);
+  if (message.is_discarded()) throw std::invalid_argument("the payload is not JSON");
+  return navigation_command_from_json(message, utime);
 }
 
 std::string base64(const uint8_t* data, size_t size) {

@@ -51,6 +51,11 @@ nlohmann::json navigation_status_message(const navigation_status_t& status);
 // theta, use_theta, strategy, waypoints_x, waypoints_y). Throws std::invalid_argument naming
 // the field that is missing, of the wrong type, not finite, or an unknown command.
 navigation_command_t navigation_command_from_json(const nlohmann::json& message, int64_t utime);
+// What a client published on `topic`, as the command to send: clients may publish only on
+// NAVIGATION_COMMAND. Throws std::invalid_argument for another topic, a payload that is not
+// JSON, or a command navigation_command_from_json refuses.
+navigation_command_t command_from_client(const std::string& topic, const std::string& payload,
+                                         int64_t utime);
 
 // Standard base64 (RFC 4648), as JSON carries Foxglove's bytes fields.
 std::string base64(const uint8_t* data, size_t size);

@@ -58,13 +58,8 @@ class BridgeService {
   void publish_commands() {
     for (const ClientPublication& p : publications_.take_all()) {
       try {
-        if (p.topic != slamnav::channels::kNavigationCommand)
-          throw std::invalid_argument("clients may publish only on " +
-                                      std::string(slamnav::channels::kNavigationCommand));
-        const auto json = nlohmann::json::parse(p.payload, nullptr, false);
-        if (json.is_discarded()) throw std::invalid_argument("the payload is not JSON");
-        node_.publish(p.topic,
-                      slamnav::bridge::navigation_command_from_json(json, node_.now_utime()));
+        node_.publish(slamnav::channels::kNavigationCommand,
+                      slamnav::bridge::command_from_client(p.topic, p.payload, node_.now_utime()));
       } catch (const std::exception& e) {
         node_.report_error("a client's message on '" + p.topic + "' was refused: " + e.what());
       }

@@ -150,5 +150,12 @@ TEST(FoxgloveMessages, ABadCommandIsRefusedNamingTheField) {
   refused({{"command", 1}, {"use_theta", 1}}, "'use_theta'");
 }
 
+TEST(FoxgloveMessages, AClientMayPublishOnlyCommandsAndOnlyAsJson) {
+  EXPECT_EQ(command_from_client("NAVIGATION_COMMAND", R"({"command": 0})", 5).utime, 5);
+  EXPECT_THROW(command_from_client("VELOCITY_COMMAND", R"({"command": 0})", 5),
+               std::invalid_argument);
+  EXPECT_THROW(command_from_client("NAVIGATION_COMMAND", "{command: 0", 5), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace slamnav::bridge
