@@ -1,5 +1,5 @@
-# The live view's library: Foxglove WebSocket protocol, messages as JSON, the server (no LCM
-# transport; it converts the generated LCM types).
+# The live view's library: Foxglove WebSocket protocol, messages as JSON, the server, MCAP (no LCM
+# transport: it converts the generated LCM types and reads LCM log files).
 add_library(slamnav_bridge
   foxglove_protocol.cpp
   foxglove_messages.cpp
