@@ -35,6 +35,29 @@ occupancy_grid_t to_message(const OccupancyMap& map, const std::string& kind, in
   return msg;
 }
 
+namespace {
+
+// zlib cannot expand data by more than about 1032:1 (RFC 1950/1951: a 258-byte match per
+// 2 bits at best), so a grid claiming more cells than that from its bytes is refused before
+// its cells are allocated.
+constexpr int64_t kZlibMaxRatio = 1032;
+constexpr int64_t kZlibOverheadBytes = 64;
+
+void check_size_before_allocating(const occupancy_grid_t& msg) {
+  const int64_t cells = static_cast<int64_t>(msg.width) * msg.height;
+  const auto bytes = static_cast<int64_t>(msg.data.size());
+  if (msg.encoding == occupancy_grid_t::ENCODING_RAW && bytes != cells)
+    throw std::invalid_argument("occupancy_grid_t: raw data is not width * height bytes");
+  if (msg.encoding == occupancy_grid_t::ENCODING_ZLIB &&
+      cells > (bytes + kZlibOverheadBytes) * kZlibMaxRatio) {
+    throw std::invalid_argument("occupancy_grid_t: " + std::to_string(msg.width) + " x " +
+                                std::to_string(msg.height) + " cells cannot come from " +
+                                std::to_string(bytes) + " bytes of zlib data");
+  }
+}
+
+}  // namespace
+
 OccupancyMap from_message(const occupancy_grid_t& msg) {
   if (msg.width <= 0 || msg.height <= 0 || !(msg.resolution > 0.0f)) {
     throw std::invalid_argument("occupancy_grid_t: size " + std::to_string(msg.width) + " x " +
@@ -43,6 +66,7 @@ OccupancyMap from_message(const occupancy_grid_t& msg) {
   }
   if (msg.ndata != static_cast<int32_t>(msg.data.size()))
     throw std::invalid_argument("occupancy_grid_t: ndata disagrees with data");
+  check_size_before_allocating(msg);
   OccupancyMap map(
       GridGeometry(msg.resolution, {msg.origin_x, msg.origin_y}, msg.width, msg.height),
       kCellUnknown);

@@ -9,7 +9,8 @@ slamnav_add_gtest(test_common
   test_lcm_node.cpp
   test_lcm_types.cpp
   test_lcm_convert.cpp
-  test_lcm_sizes.cpp)
+  test_lcm_sizes.cpp
+  test_grid_message.cpp)
 
 slamnav_add_gtest(test_lcm_multiprocess test_lcm_multiprocess.cpp)
 target_compile_definitions(test_lcm_multiprocess PRIVATE
