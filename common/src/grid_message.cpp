@@ -72,9 +72,7 @@ OccupancyMap from_message(const occupancy_grid_t& msg) {
       kCellUnknown);
   auto& cells = map.cells();
   if (msg.encoding == occupancy_grid_t::ENCODING_RAW) {
-    if (msg.data.size() != cells.size())
-      throw std::invalid_argument("occupancy_grid_t: raw data is not width * height bytes");
-    cells = msg.data;
+    cells = msg.data;  // its size was checked before the allocation
   } else if (msg.encoding == occupancy_grid_t::ENCODING_ZLIB) {
     uLongf size = static_cast<uLongf>(cells.size());
     const int rc =

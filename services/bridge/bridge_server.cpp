@@ -12,6 +12,8 @@
 #include <websocketpp/server.hpp>
 
 #include "bridge/client_queue.hpp"
+#include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace slamnav::bridge {
 
@@ -22,10 +24,6 @@ using Handle = websocketpp::connection_hdl;
 
 // How often queued frames are retried for clients whose socket or budget was full.
 constexpr auto kFlushPeriod = std::chrono::milliseconds(20);
-
-double steady_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 struct ClientState {
   explicit ClientState(const BridgeServerConfig& c)
@@ -212,7 +210,7 @@ struct BridgeServer::Impl {
     std::error_code ec;
     const auto con = server.get_con_from_hdl(h, ec);
     if (ec) return;
-    const double now = steady_seconds();
+    const double now = to_seconds(monotonic_us());
     while (con->get_buffered_amount() < config.client_in_flight_bytes) {
       auto frame = client.queue.pop(now);
       if (!frame) break;

@@ -4,8 +4,6 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
-
 #include "bridge/bridge_config.hpp"
 #include "bridge/bridge_server.hpp"
 #include "bridge/foxglove_messages.hpp"
@@ -13,16 +11,14 @@
 #include "bridge/wakeup_queue.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_node.hpp"
+#include "slamnav/common/process_stats.hpp"
 #include "slamnav/common/service.hpp"
+#include "slamnav/common/time_units.hpp"
 
 namespace {
 
 using slamnav::bridge::BridgeConfig;
 using slamnav::bridge::ClientPublication;
-
-double steady_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // Wires LCM to the live view and the server, and the clients' commands back to LCM.
 class BridgeService {
@@ -35,7 +31,8 @@ class BridgeService {
               {[this](uint32_t id, uint64_t ns, std::string payload) {
                  server_.publish(id, ns, std::move(payload));
                },
-               [this](uint32_t id) { return server_.has_subscribers(id); }, steady_seconds}) {
+               [this](uint32_t id) { return server_.has_subscribers(id); },
+               [] { return slamnav::to_seconds(slamnav::monotonic_us()); }}) {
     slamnav::bridge::for_each_input(
         [this](const char* channel, auto method) { node_.subscribe(channel, &view_, method); });
     node_.watch_fd(publications_.fd(), [this] { publish_commands(); });

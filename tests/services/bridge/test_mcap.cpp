@@ -149,14 +149,7 @@ TEST(McapWriter, AFileThatCannotBeCreatedIsNamed) {
 
 template <class Msg>
 void log_event(lcm::LogFile& log, const std::string& channel, int64_t utime, const Msg& msg) {
-  std::vector<uint8_t> buffer(msg.getEncodedSize());
-  msg.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
-  lcm::LogEvent e{};
-  e.timestamp = utime;
-  e.channel = channel;
-  e.datalen = static_cast<int32_t>(buffer.size());
-  e.data = buffer.data();
-  log.writeEvent(&e);
+  write_log_event(log, channel, utime, msg, "run.lcm");
 }
 
 TEST(McapExport, ARecordedRunBecomesTheLiveViewsTopicsWithItsTimesAndBadEventsAreCounted) {
