@@ -16,10 +16,11 @@ ServerChannel channel(ChannelId id, const char* topic, const char* schema_name,
   return {{id, topic, "json", schema_name, schema_of(schema_name), "jsonschema"}, latest_only};
 }
 
-std::string geometry_key(const occupancy_grid_t& msg) {
-  return std::to_string(msg.resolution) + " " + std::to_string(msg.origin_x) + " " +
-         std::to_string(msg.origin_y) + " " + std::to_string(msg.width) + " " +
-         std::to_string(msg.height);
+// A map is the same as the last one sent when its geometry, encoding and encoded bytes are: the
+// comparison is made before decoding, so an unchanged map costs no decompression.
+bool same_map(const occupancy_grid_t& a, const occupancy_grid_t& b) {
+  return a.resolution == b.resolution && a.origin_x == b.origin_x && a.origin_y == b.origin_y &&
+         a.width == b.width && a.height == b.height && a.encoding == b.encoding && a.data == b.data;
 }
 
 }  // namespace
@@ -73,26 +74,36 @@ bool LiveView::map_due(MapSlot& slot) {
   return slot.credit >= 1.0;
 }
 
+std::optional<double> LiveView::seconds_until_map_due() const {
+  std::optional<double> soonest;
+  const double now = port_.now_s();
+  for (const MapSlot* slot : {&visual_, &pathing_}) {
+    if (!slot->pending || !slot->credited_s) continue;
+    const double due = *slot->credited_s + (1.0 - slot->credit) / config_.max_map_rate;
+    const double wait = std::max(0.0, due - now);
+    soonest = std::min(soonest.value_or(wait), wait);
+  }
+  return soonest;
+}
+
 void LiveView::tick() {
   for (MapSlot* slot : {&visual_, &pathing_})
     if (slot->pending && map_due(*slot)) send_map(*slot);
 }
 
 void LiveView::send_map(MapSlot& slot) {
-  const occupancy_grid_t msg = std::move(*slot.pending);
+  occupancy_grid_t msg = std::move(*slot.pending);
   slot.pending.reset();
-  const OccupancyMap map = from_message(msg);
-  std::string geometry = geometry_key(msg);
-  if (map.cells() == slot.last_cells && geometry == slot.last_geometry) {
+  if (slot.last_sent && same_map(msg, *slot.last_sent)) {
     ++maps_unchanged_;
     return;
   }
+  const OccupancyMap map = from_message(msg);
   send(slot.channel_id, msg.utime, grid_payload(map, msg.utime));
   if (slot.channel_id == kMapPathingChannel)
     send(kFrontiersChannel, msg.utime,
          frontiers_scene(frontier_clusters(map, config_.min_frontier_cells), msg.utime).dump());
-  slot.last_cells = map.cells();
-  slot.last_geometry = std::move(geometry);
+  slot.last_sent = std::move(msg);
   slot.credit -= 1.0;
   ++maps_sent_;
 }

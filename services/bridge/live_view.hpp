@@ -79,6 +79,9 @@ class LiveView {
   void on_navigation_status(const navigation_status_t& msg);
   // Sends a map held back by the rate limit once its period is over.
   void tick();
+  // How long until tick() has a held-back map to send (none: no map is held back), so the
+  // caller need not wake up to ask.
+  std::optional<double> seconds_until_map_due() const;
 
   uint64_t maps_sent() const { return maps_sent_; }
   uint64_t maps_unchanged() const { return maps_unchanged_; }
@@ -86,8 +89,7 @@ class LiveView {
  private:
   struct MapSlot {
     uint32_t channel_id = 0;
-    std::vector<uint8_t> last_cells;  // with its geometry, what was sent last
-    std::string last_geometry;
+    std::optional<occupancy_grid_t> last_sent;
     std::optional<occupancy_grid_t> pending;
     double credit = kMapBurst;  // maps that may go out now (a token bucket)
     std::optional<double> credited_s;

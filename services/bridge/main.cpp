@@ -4,6 +4,10 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include <climits>
+#include <cmath>
+#include <optional>
+
 #include "bridge/bridge_config.hpp"
 #include "bridge/bridge_server.hpp"
 #include "bridge/foxglove_messages.hpp"
@@ -44,14 +48,20 @@ class BridgeService {
     node_.set_state(slamnav::service_status_t::STATE_OK);
   }
 
-  // The map rate limit runs on the wall clock, between LCM messages.
+  // The map rate limit runs on the wall clock, between LCM messages: the loop wakes up for a
+  // held-back map when it is due, and otherwise only for messages and the node's own timers.
   int run() {
-    while (node_.spin_once(20)) view_.tick();
+    while (node_.spin_once(wait_ms())) view_.tick();
     server_.stop();
     return 0;
   }
 
  private:
+  int wait_ms() const {
+    const std::optional<double> due_s = view_.seconds_until_map_due();
+    return due_s ? static_cast<int>(std::ceil(*due_s * 1000.0)) : INT_MAX;
+  }
+
   void publish_commands() {
     for (const ClientPublication& p : publications_.take_all()) {
       try {

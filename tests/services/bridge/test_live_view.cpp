@@ -63,8 +63,12 @@ TEST_F(LiveViewTest, MapsGoOutAtTheRateWithBurstsOfTwoAndTheNewestWhenTheRateAll
   view.on_map(map_message(4, 40));
   view.tick();
   ASSERT_EQ(on(kMapVisualChannel).size(), 2u);
+  ASSERT_TRUE(view.seconds_until_map_due().has_value());
+  EXPECT_NEAR(*view.seconds_until_map_due(), 0.4, 1e-9);  // 0.6 credits at 0.6 s, 1 Hz
   now = 1.0;  // one credit again after 1 s at 1 Hz (0.9 s refilled since 0.1 plus 0.1 left)
+  EXPECT_NEAR(*view.seconds_until_map_due(), 0.0, 1e-9);
   view.tick();
+  EXPECT_FALSE(view.seconds_until_map_due().has_value());  // nothing held back
   const auto maps = on(kMapVisualChannel);
   ASSERT_EQ(maps.size(), 3u);
   EXPECT_EQ(maps[0].time_ns, 1000u);
