@@ -410,19 +410,23 @@ navigation_command_t command_from_client(const std::string& topic, const std::st
 std::string base64(const uint8_t* data, size_t size) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((size + 2) / 3 * 4);
+  // Written through a pointer into a string sized once, not appended a character at a time: a
+  // map's half megabyte is encoded every second.
+  std::string out((size + 2) / 3 * 4, '=');
+  char* o = out.data();
   size_t i = 0;
-  for (; i + 2 < size; i += 3) {
+  for (; i + 2 < size; i += 3, o += 4) {
     const uint32_t v = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
-    for (int shift = 18; shift >= 0; shift -= 6) out.push_back(kAlphabet[(v >> shift) & 0x3f]);
+    o[0] = kAlphabet[v >> 18];
+    o[1] = kAlphabet[(v >> 12) & 0x3f];
+    o[2] = kAlphabet[(v >> 6) & 0x3f];
+    o[3] = kAlphabet[v & 0x3f];
   }
   if (i < size) {
     const uint32_t v = (data[i] << 16) | (i + 1 < size ? data[i + 1] << 8 : 0);
-    out.push_back(kAlphabet[(v >> 18) & 0x3f]);
-    out.push_back(kAlphabet[(v >> 12) & 0x3f]);
-    out.push_back(i + 1 < size ? kAlphabet[(v >> 6) & 0x3f] : '=');
-    out.push_back('=');
+    o[0] = kAlphabet[v >> 18];
+    o[1] = kAlphabet[(v >> 12) & 0x3f];
+    if (i + 1 < size) o[2] = kAlphabet[(v >> 6) & 0x3f];
   }
   return out;
 }

@@ -38,9 +38,11 @@ std::vector<FrontierCluster> frontier_clusters(const OccupancyMap& map, int min_
   const GridGeometry& g = map.geometry();
   std::vector<bool> seen(map.cells().size(), false);
   std::vector<FrontierCluster> clusters;
+  const auto& cells = map.cells();
   for (size_t i = 0; i < seen.size(); ++i) {
+    if (seen[i] || cells[i] != kCellFree) continue;  // most cells, without finding their cell
     const Cell c = g.cell_of_index(i);
-    if (seen[i] || !planner::is_frontier(map, c)) continue;
+    if (!planner::is_frontier(map, c)) continue;
     FrontierCluster cluster = flood(map, c, seen);
     if (cluster.cells >= min_cells) clusters.push_back(cluster);
   }
