@@ -8,7 +8,8 @@ namespace slamnav::sim {
 
 void render_world(const std::string& path, const World& world,
                   const std::vector<TruthSample>& truth, double pixels_per_m) {
-  const auto [lo, hi] = world.bounds();
+  const auto bounds = world.bounds();
+  const Eigen::Vector2d lo = bounds.first, hi = bounds.second;  // clang 14 cannot capture bindings
   const int margin = 10;
   const int width = static_cast<int>((hi.x() - lo.x()) * pixels_per_m) + 2 * margin;
   const int height = static_cast<int>((hi.y() - lo.y()) * pixels_per_m) + 2 * margin;

@@ -132,5 +132,5 @@ TEST(ScanStreamParser, MutatedCapsulesAreNeverDecoded) {
 }
 
 TEST(ScanStreamParser, RejectsNonScanAnswerType) {
-  EXPECT_THROW(ScanStreamParser(ans::kHealth), std::invalid_argument);
+  EXPECT_THROW(ScanStreamParser{ans::kHealth}, std::invalid_argument);
 }
