@@ -33,6 +33,7 @@ add_library(slamnav_node
   src/grid_message.cpp
   src/lcm_node.cpp
   src/lcm_convert.cpp
+  src/lcm_log.cpp
   src/lcm_sizes.cpp
   src/serial_baud.cpp
   src/serial_port.cpp

@@ -9,6 +9,7 @@
 #include "bridge/live_view.hpp"
 #include "bridge/mcap_writer.hpp"
 #include "slamnav/common/lcm_codec.hpp"
+#include "slamnav/common/lcm_log.hpp"
 
 namespace slamnav::bridge {
 
@@ -44,8 +45,7 @@ LiveViewConfig unlimited() {
 }  // namespace
 
 McapExportStats export_to_mcap(const std::string& lcm_log, const std::string& mcap_path) {
-  lcm::LogFile log(lcm_log, "r");
-  if (!log.good()) throw std::runtime_error(lcm_log + ": cannot open as an LCM log");
+  LcmLogReader log(lcm_log);
   mcap::Writer writer(mcap_path, "", "slamnav-log");
   std::map<uint32_t, uint16_t> mcap_channel;  // live view channel id -> MCAP channel id
   for (const ServerChannel& c : live_view_channels()) {
@@ -63,7 +63,7 @@ McapExportStats export_to_mcap(const std::string& lcm_log, const std::string& mc
   port.now_s = [&] { return static_cast<double>(log_time_ns) * 1e-9; };
   LiveView view(unlimited(), port);
   const auto by_channel = inputs();
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
+  while (const lcm::LogEvent* e = log.next()) {
     ++stats.events;
     log_time_ns = static_cast<uint64_t>(std::max<int64_t>(e->timestamp, 0)) * 1000;
     const auto in = by_channel.find(e->channel);
@@ -81,6 +81,7 @@ McapExportStats export_to_mcap(const std::string& lcm_log, const std::string& mc
     throw std::runtime_error(lcm_log + ": no LCM event could be read (empty or not an LCM log)");
   writer.close();
   stats.messages = writer.messages();
+  stats.damage_note = log.damage_note();
   return stats;
 }
 

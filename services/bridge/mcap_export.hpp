@@ -13,6 +13,7 @@ struct McapExportStats {
   uint64_t messages = 0;     // written to the MCAP file
   uint64_t undecodable = 0;  // events on a known channel that are not its type, or refused
   uint64_t ignored = 0;      // events on channels the view does not show
+  std::string damage_note;   // where a damaged or truncated log stopped ("": read to its end)
 };
 
 // Throws std::runtime_error naming the file when the log cannot be read (or holds no event)

@@ -2,26 +2,34 @@
 // wheel_odometry_t on WHEEL_ODOMETRY, in the order and with the times they were recorded.
 #include <lcm/lcm-cpp.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "readers.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
+#include "slamnav/common/lcm_log.hpp"
 #include "slamnav/laser_scan_t.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
 
 namespace slamnav::eval {
 
 Dataset read_lcm_log(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw ReadError(path + ": cannot open as an LCM log");
+  std::optional<LcmLogReader> opened;
+  try {
+    opened.emplace(path);
+  } catch (const std::runtime_error& e) {
+    throw ReadError(e.what());
+  }
+  LcmLogReader& log = *opened;
   Dataset d;
   d.source = path;
   d.format = "lcm";
   size_t index = 0;
-  for (const lcm::LogEvent* ev = log.readNextEvent(); ev != nullptr; ev = log.readNextEvent()) {
+  for (const lcm::LogEvent* ev = log.next(); ev != nullptr; ev = log.next()) {
     ++index;
     ++d.report.lines;
     if (ev->channel == channels::kLidarScan) {
@@ -46,6 +54,10 @@ Dataset read_lcm_log(const std::string& path) {
         d.report.skip(path, index, "event on WHEEL_ODOMETRY is not a valid wheel_odometry_t");
         continue;
       }
+      if (!std::isfinite(msg.x) || !std::isfinite(msg.y) || !std::isfinite(msg.theta)) {
+        d.report.skip(path, index, "event on WHEEL_ODOMETRY has a non-finite pose");
+        continue;
+      }
       Event e;
       e.kind = Event::Kind::kOdometry;
       e.utime = msg.utime;
@@ -56,6 +68,7 @@ Dataset read_lcm_log(const std::string& path) {
     }
   }
   if (index == 0) throw ReadError(path + ": an empty or damaged LCM log (no event could be read)");
+  if (log.damaged()) d.report.warnings.push_back(log.damage_note());
   return d;
 }
 

@@ -15,6 +15,7 @@
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
+#include "slamnav/common/lcm_log.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/pose_estimate_t.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
@@ -24,11 +25,10 @@ namespace {
 
 // The pose_estimate_t messages on `channel` of an LCM log as a trajectory file.
 void write_poses(const std::string& input, const std::string& channel, const std::string& out) {
-  lcm::LogFile log(input, "r");
-  if (!log.good()) throw std::runtime_error(input + ": cannot open the LCM log");
+  slamnav::LcmLogReader log(input);
   slamnav::eval::Trajectory t;
   size_t bad = 0, events = 0;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
+  while (const lcm::LogEvent* e = log.next()) {
     ++events;
     if (channel != e->channel) continue;
     slamnav::pose_estimate_t m;
@@ -46,6 +46,7 @@ void write_poses(const std::string& input, const std::string& channel, const std
                     input, channel, events, bad));
   }
   if (bad > 0) spdlog::warn("{}: {} messages on {} are not pose_estimate_t", input, bad, channel);
+  if (log.damaged()) spdlog::warn("{}", log.damage_note());
   slamnav::eval::write_trajectory(out, t);
 }
 
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
       if (s.undecodable > 0)
         spdlog::warn("{}: {} events on the view's channels could not be shown", input,
                      s.undecodable);
+      if (!s.damage_note.empty()) spdlog::warn("{}", s.damage_note);
     } else {
       convert_dataset(input, format, out);
     }

@@ -18,6 +18,7 @@
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/lcm_codec.hpp"
 #include "slamnav/common/lcm_convert.hpp"
+#include "slamnav/common/lcm_log.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/common/time_units.hpp"
 #include "slamnav/ground_truth_t.hpp"
@@ -40,10 +41,9 @@ struct Recorded {
 };
 
 Recorded read_log(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error(path + ": cannot open the LCM log");
+  LcmLogReader log(path);
   Recorded r;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
+  while (const lcm::LogEvent* e = log.next()) {
     const std::string ch = e->channel;
     if (ch == channels::kPoseEstimate) {
       pose_estimate_t m;
@@ -69,6 +69,7 @@ Recorded read_log(const std::string& path) {
       if (decode_exact(e->data, e->datalen, m)) r.cpu_pct[m.name] = m.cpu_pct;
     }
   }
+  if (log.damaged()) spdlog::warn("{}", log.damage_note());
   return r;
 }
 

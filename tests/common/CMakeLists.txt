@@ -10,6 +10,7 @@ slamnav_add_gtest(test_common
   test_lcm_types.cpp
   test_lcm_convert.cpp
   test_lcm_sizes.cpp
+  test_lcm_log.cpp
   test_grid_message.cpp)
 
 slamnav_add_gtest(test_lcm_multiprocess test_lcm_multiprocess.cpp)

@@ -8,6 +8,8 @@
 
 #include "evaluation/pose_graph.hpp"
 #include "evaluation/readers.hpp"
+#include "slamnav/common/lcm_codec.hpp"
+#include "slamnav/wheel_odometry_t.hpp"
 
 using namespace slamnav::eval;
 
@@ -302,4 +304,29 @@ TEST(CarmenReader, KeepsTheLogsOrderWhenItsClockGoesBack) {
   ASSERT_EQ(d.report.warnings.size(), 1u);
   EXPECT_NE(d.report.warnings[0].find("cannot be matched by time"), std::string::npos)
       << d.report.warnings[0];
+}
+
+TEST(LcmLogReader, ANonFiniteOdometryIsSkippedAndADamagedEndIsReported) {
+  const std::string path = temp_dir() + "/run.lcm";
+  {
+    lcm::LogFile log(path, "w");
+    for (int i = 0; i < 3; ++i) {
+      slamnav::wheel_odometry_t m{};
+      m.utime = 1'000'000 * (i + 1);
+      m.x = i == 1 ? NAN : 0.1 * i;
+      slamnav::write_log_event(log, "WHEEL_ODOMETRY", m.utime, m, path);
+    }
+  }
+  const auto whole = std::filesystem::file_size(path);
+  {
+    const Dataset d = read_lcm_log(path);
+    ASSERT_EQ(d.events.size(), 2u);
+    EXPECT_TRUE(has_problem(d, ":2", "non-finite pose"));
+    EXPECT_TRUE(d.report.warnings.empty());
+  }
+  std::filesystem::resize_file(path, whole - 3);
+  const Dataset d = read_lcm_log(path);
+  EXPECT_EQ(d.events.size(), 1u);
+  ASSERT_EQ(d.report.warnings.size(), 1u);
+  EXPECT_NE(d.report.warnings[0].find("truncated or damaged"), std::string::npos);
 }
