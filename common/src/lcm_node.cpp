@@ -116,8 +116,9 @@ void LcmNode::report_error(const std::string& message) {
 
 void LcmNode::report_decode_error(const std::string& channel, const char* type, uint32_t bytes) {
   ++error_count_;
-  last_error_ =
-      "channel " + channel + ": " + std::to_string(bytes) + " bytes that are not a valid " + type;
+  last_error_ = "channel " + channel + ": " + std::to_string(bytes) +
+                " bytes that are not a valid " + type +
+                " (or its utime is not within 0 .. 2100-01-01)";
   // A wrong sender floods: log the first and then every 100th.
   if (error_count_ == 1 || error_count_ % 100 == 0) {
     spdlog::warn("{} (errors so far: {})", last_error_, error_count_);

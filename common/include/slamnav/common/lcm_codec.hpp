@@ -6,19 +6,33 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "slamnav/common/lcm_sizes.hpp"
 
 namespace slamnav {
 
-// Decodes `size` bytes into `msg`; false unless they are exactly one valid message. Array
-// lengths the bytes could not hold are refused before anything is allocated (lcm_sizes.hpp).
+// The time stamps a message may carry: from 0 (a simulation's start) to 2100-01-01. Handlers
+// subtract them from each other, and one far outside (INT64_MIN, say) overflows the difference.
+inline constexpr int64_t kMaxUtime = 4'102'444'800'000'000;
+
+template <class Msg, class = void>
+struct has_utime : std::false_type {};
+template <class Msg>
+struct has_utime<Msg, std::void_t<decltype(std::declval<Msg>().utime)>> : std::true_type {};
+
+// Decodes `size` bytes into `msg`; false unless they are exactly one valid message with its
+// utime (if it has one) in 0 .. kMaxUtime. Array lengths the bytes could not hold are refused
+// before anything is allocated (lcm_sizes.hpp).
 template <class Msg>
 bool decode_exact(const void* data, int64_t size, Msg& msg) {
   if (size < 0 || size > INT32_MAX || !lcm_sizes::declared_arrays_fit(data, size, msg))
     return false;
-  return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+  if (msg.decode(data, 0, static_cast<int>(size)) != static_cast<int>(size)) return false;
+  if constexpr (has_utime<Msg>::value) return msg.utime >= 0 && msg.utime <= kMaxUtime;
+  return true;
 }
 
 // Appends `msg` to an LCM log on `channel` with event time `utime` (us). Throws
