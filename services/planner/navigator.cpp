@@ -61,7 +61,7 @@ void Navigator::begin(Stage stage, int64_t utime, const std::string& why) {
   failures_ = 0;
   no_target_since_.reset();
   new_command_ = true;
-  last_check_ = INT64_MIN;
+  last_check_.reset();
   set(stage, why);
 }
 
@@ -139,7 +139,7 @@ std::optional<PlannedPath> Navigator::on_pose(int64_t utime, const Pose2& pose) 
   // Without a map there is nothing to check: the command stays new, so the first pose after
   // the first map plans at once instead of a replan_period later.
   if (!grid_.has_map()) return std::nullopt;
-  if (!new_command_ && utime - last_check_ < to_microseconds(config_.replan_period))
+  if (!new_command_ && last_check_ && utime - *last_check_ < to_microseconds(config_.replan_period))
     return std::nullopt;
   last_check_ = utime;
   const bool was_new = new_command_;
@@ -260,7 +260,8 @@ int Navigator::excluded_radius_cells() const {
 // replaces it (the map grew, and the goal is worth less than when it was chosen).
 std::optional<PlannedPath> Navigator::better_viewpoint(int64_t utime) {
   if (exploration_ != Exploration::kGain || !viewpoint_ ||
-      utime - last_choice_utime_ < to_microseconds(config_.viewpoints.reselect_period))
+      (last_choice_utime_ &&
+       utime - *last_choice_utime_ < to_microseconds(config_.viewpoints.reselect_period)))
     return std::nullopt;
   last_choice_utime_ = utime;
   const Cell robot = grid_.map().geometry().world_to_cell(pose_->translation());

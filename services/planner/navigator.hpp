@@ -84,7 +84,8 @@ class Navigator {
   std::unique_ptr<Planner> planner_;
   NavigationStatus status_;
   std::optional<Pose2> pose_;
-  int64_t pose_utime_ = 0, command_utime_ = 0, last_check_ = INT64_MIN;
+  int64_t pose_utime_ = 0, command_utime_ = 0;
+  std::optional<int64_t> last_check_;  // none: check at the next pose
   std::vector<Eigen::Vector2d> path_;
   std::optional<Eigen::Vector2d> goal_;
   std::optional<Eigen::Vector2d>
@@ -102,7 +103,7 @@ class Navigator {
   std::optional<Cell> viewpoint_;                     // the "gain" strategy's current goal
   Exploration exploration_ = Exploration::kFrontier;  // config_.exploration, set by explore()
   std::optional<int64_t> no_target_since_;  // pose time since when no target was reachable
-  int64_t last_choice_utime_ = INT64_MIN;
+  std::optional<int64_t> last_choice_utime_;
 };
 
 }  // namespace slamnav::planner
