@@ -31,7 +31,9 @@ int64_t SparseCellStore::key_of(const Cell& c, int& local) const {
   const int bx = floor_div(c.col, block_cells_);
   const int by = floor_div(c.row, block_cells_);
   local = (c.row - by * block_cells_) * block_cells_ + (c.col - bx * block_cells_);
-  return (static_cast<int64_t>(bx) << 32) ^ static_cast<int64_t>(static_cast<uint32_t>(by));
+  // Shifted as unsigned: a negative block column shifted left is undefined behaviour in C++17.
+  const uint64_t key = (uint64_t{static_cast<uint32_t>(bx)} << 32) | static_cast<uint32_t>(by);
+  return static_cast<int64_t>(key);
 }
 
 const MapCell* SparseCellStore::find(const Cell& c) const {
