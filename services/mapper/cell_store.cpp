@@ -22,6 +22,13 @@ void CellBounds::include(const Cell& c) {
   max_row = std::max(max_row, c.row);
 }
 
+int64_t CellBounds::window_cells(int margin) const {
+  if (empty()) return 0;
+  const int64_t width = int64_t{max_col} - min_col + 1 + 2 * int64_t{margin};
+  const int64_t height = int64_t{max_row} - min_row + 1 + 2 * int64_t{margin};
+  return width * height;
+}
+
 SparseCellStore::SparseCellStore(int block_cells) : block_cells_(block_cells) {
   if (block_cells <= 0)
     throw std::invalid_argument("SparseCellStore: block size must be > 0 cells");

@@ -26,6 +26,8 @@ struct CellBounds {
   int min_col = 0, min_row = 0, max_col = -1, max_row = -1;  // inclusive; empty when max < min
   bool empty() const { return max_col < min_col || max_row < min_row; }
   void include(const Cell& c);
+  // Cells of the window over the bounds plus `margin` on each side (0 when empty).
+  int64_t window_cells(int margin = 0) const;
 };
 
 class CellStore {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
 
 namespace slamnav::mapper {
 
@@ -242,6 +244,12 @@ bool ScanMap::is_obstacle(const MapCell& cell) const {
   return !config_.ray_clearing || cell.log_odds > 0.0f;
 }
 
+std::string window_too_large(const CellBounds& b) {
+  return "the map's cells span " + std::to_string(int64_t{b.max_col} - b.min_col + 1) + " x " +
+         std::to_string(int64_t{b.max_row} - b.min_row + 1) + " cells, more than the " +
+         std::to_string(ScanMap::kMaxWindowCells) + " one drawn map may hold";
+}
+
 OccupancyMap ScanMap::visual_map(int margin) const {
   // Over the cells with evidence (the nearest field's cells reach further and hold none).
   CellBounds b;
@@ -250,6 +258,7 @@ OccupancyMap ScanMap::visual_map(int margin) const {
   });
   if (b.empty())
     return OccupancyMap(GridGeometry(config_.resolution, {0.0, 0.0}, 1, 1), kCellUnknown);
+  if (b.window_cells(margin) > kMaxWindowCells) throw std::runtime_error(window_too_large(b));
   const Cell first{b.min_col - margin, b.min_row - margin};
   const GridGeometry geometry(
       config_.resolution, {first.col * config_.resolution, first.row * config_.resolution},

@@ -6,6 +6,7 @@
 // nearest-neighbour query is one cell lookup.
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cell_store.hpp"
@@ -33,6 +34,9 @@ class ScanMap {
   const MapConfig& config() const { return config_; }
   double resolution() const { return config_.resolution; }
   static constexpr int kFarthestCell = 1 << 29;  // cell_of clamps to +-this
+  // The most cells a dense window of the map may hold: a 500 m x 500 m building at 5 cm, 100 MB.
+  // A map spread wider (stray cells 1000 km apart) cannot be drawn, and is not loaded.
+  static constexpr int64_t kMaxWindowCells = 100'000'000;
   Cell cell_of(const Eigen::Vector2d& p) const;
   // A cell at or beyond the clamp of cell_of (nothing is mapped there: integrate skips it, a
   // map file holding one is refused).
@@ -61,6 +65,7 @@ class ScanMap {
   // occupancy_grid_t values: visual = 0 free .. 100 obstacle (hit counts below the obstacle
   // threshold show as 100 * hits / obstacle_hits), 255 unknown; pathing = 100 within
   // robot_radius of an obstacle, else 0 where seen and 255 where not.
+  // Both throw std::runtime_error when the window would hold more than kMaxWindowCells.
   OccupancyMap visual_map(int margin = 0) const;
   OccupancyMap pathing_map(int margin = 0) const;
   const CellStore& cells() const { return *store_; }
@@ -90,5 +95,8 @@ class ScanMap {
   int nearest_reach_cells_;
   int normal_reach_cells_;
 };
+
+// Why a map whose cells span `bounds` is refused: wider than kMaxWindowCells can draw.
+std::string window_too_large(const CellBounds& bounds);
 
 }  // namespace slamnav::mapper

@@ -99,6 +99,7 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
                              " bytes (truncated or damaged)");
   }
   ScanMap map(config);
+  CellBounds bounds;  // checked as the cells come, before a wide map allocates its blocks
   for (uint64_t i = 0; i < cell_count; ++i) {
     const Cell c{r.get<int32_t>("a cell"), r.get<int32_t>("a cell")};
     const auto hits = r.get<uint16_t>("a cell");
@@ -109,6 +110,10 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
       throw std::runtime_error(path + ": cell " + std::to_string(i) + " at (" +
                                std::to_string(c.col) + ", " + std::to_string(c.row) +
                                ") lies beyond any map");
+    bounds.include(c);
+    if (bounds.window_cells() > kMaxWindowCells)
+      throw std::runtime_error(path + ": cell " + std::to_string(i) + ": " +
+                               window_too_large(bounds));
     if (MapCell* m = map.store_->get(c)) {
       m->hits = hits;
       m->log_odds = log_odds;
@@ -122,6 +127,10 @@ ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
     if (beyond_any_map(c))
       throw std::runtime_error(path + ": reference point " + std::to_string(i) +
                                " lies beyond any map");
+    bounds.include(c);
+    if (bounds.window_cells() > kMaxWindowCells)
+      throw std::runtime_error(path + ": reference point " + std::to_string(i) + ": " +
+                               window_too_large(bounds));
     if (MapCell* m = map.store_->get(c)) map.add_reference_point(c, *m, p);
   }
   r.expect(kEnd, "truncated (no end marker)");

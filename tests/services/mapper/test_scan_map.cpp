@@ -353,6 +353,22 @@ TEST(ScanMap, AMapFileWhoseCountsOrPlacesNoMapHasIsRefused) {
   refused("beyond any map");
   write_map_file(path, 1, {{20, 0}}, {{1e300, 0.0}});
   refused("beyond any map");
+  // Two cells 600 km apart: a window over both would be 12 million cells square.
+  write_map_file(path, 2, {{0, 0}, {12'000'000, 12'000'000}}, {});
+  refused("more than the 100000000 one drawn map may hold");
+  write_map_file(path, 1, {{0, 0}}, {{600'000.0, 600'000.0}});
+  refused("reference point 0: the map's cells span");
+}
+
+TEST(ScanMap, AMapSpreadWiderThanAWindowCanHoldIsNotDrawn) {
+  ScanMap map{MapConfig{}};
+  map.integrate({0.0, 0.0}, {{1.0, 0.0}}, true);
+  map.integrate({600'000.0, 600'000.0}, {{600'001.0, 600'000.0}}, true);
+  EXPECT_THROW(map.visual_map(), std::runtime_error);
+  EXPECT_THROW(map.pathing_map(), std::runtime_error);
+  ScanMap near{MapConfig{}};
+  near.integrate({0.0, 0.0}, {{1.0, 0.0}, {400.0, 0.0}}, true);
+  EXPECT_EQ(near.visual_map().geometry().width(), 8001);  // the sensor to 400 m at 5 cm: fine
 }
 
 }  // namespace
