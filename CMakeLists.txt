@@ -15,10 +15,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SLAMNAV_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(SLAMNAV_BUILD_TESTS "Build the tests" ON)
 option(SLAMNAV_BUILD_BENCH "Build the benchmarks" ON)
+option(SLAMNAV_FUZZ "Build the libFuzzer targets, everything under ASan and UBSan (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(SlamnavWarnings)
 include(SlamnavLcm)
+include(SlamnavSanitizers)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
@@ -42,6 +44,10 @@ if(SLAMNAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(SLAMNAV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(SLAMNAV_BUILD_BENCH)
