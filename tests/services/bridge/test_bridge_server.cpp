@@ -7,6 +7,7 @@
 #include "bridge/live_view.hpp"
 #include "foxglove_client.hpp"
 #include "raw_socket.hpp"
+#include "sanitizers.hpp"
 #include "slamnav/common/grid_message.hpp"
 #include "slamnav/common/process_stats.hpp"
 #include "wait_for.hpp"
@@ -259,6 +260,7 @@ TEST_F(BridgeServerTest, AClientThatNeverReadsDoesNotGrowTheBridge) {
   ASSERT_TRUE(reader.sync());
   ASSERT_TRUE(wait_for([&] { return server->stats().clients == 2; }, 10.0));
 
+  if (slamnav::testing::kUnderAddressSanitizer) GTEST_SKIP() << "resident memory under ASan";
   const double rss_before = resident_mb();
   const std::string map(256 << 10, 'm');
   const int frames = 400;  // 100 MB
