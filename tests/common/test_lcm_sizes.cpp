@@ -169,23 +169,19 @@ TEST(LcmSizes, MutatedStringsOfEveryKindNeverThrow) {
 
 TEST(LcmCodec, AUtimeOutsideZeroToTheYear2100IsRefused) {
   // Handlers subtract time stamps: INT64_MIN from a sender overflowed the planner's.
-  for (const int64_t utime : {INT64_MIN, int64_t{-1}, kMaxUtime + 1, INT64_MAX}) {
+  const auto decodes = [](int64_t utime) {
     velocity_command_t m{};
     m.utime = utime;
     m.source = "test";
     const auto bytes = encoded(m);
     velocity_command_t back{};
-    EXPECT_FALSE(decode_exact(bytes.data(), static_cast<int64_t>(bytes.size()), back)) << utime;
-  }
-  for (const int64_t utime : {int64_t{0}, int64_t{1'700'000'000'000'000}, kMaxUtime}) {
-    velocity_command_t m{};
-    m.utime = utime;
-    m.source = "test";
-    const auto bytes = encoded(m);
-    velocity_command_t back{};
-    EXPECT_TRUE(decode_exact(bytes.data(), static_cast<int64_t>(bytes.size()), back)) << utime;
-    EXPECT_EQ(back.utime, utime);
-  }
+    return decode_exact(bytes.data(), static_cast<int64_t>(bytes.size()), back) &&
+           back.utime == utime;
+  };
+  for (const int64_t utime : {INT64_MIN, int64_t{-1}, kMaxUtime + 1, INT64_MAX})
+    EXPECT_FALSE(decodes(utime)) << utime;
+  for (const int64_t utime : {int64_t{0}, int64_t{1'700'000'000'000'000}, kMaxUtime})
+    EXPECT_TRUE(decodes(utime)) << utime;
 }
 
 }  // namespace
