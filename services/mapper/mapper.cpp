@@ -310,7 +310,8 @@ void Mapper::judge(ScanUpdate& u) {
 
 void save_map_folder(const std::string& dir, const ScanMap& map, const Pose2& map_from_odom) {
   std::filesystem::create_directories(dir);
-  map.save_raw(dir + "/map.cells");
+  map.save_raw(dir + "/map.cells", map_from_odom);
+  // A copy to read: map.cells holds the map_from_odom that is loaded.
   write_text_atomically(dir + "/map_from_odom.txt", std::to_string(map_from_odom.x) + " " +
                                                         std::to_string(map_from_odom.y) + " " +
                                                         std::to_string(map_from_odom.theta) + "\n");
@@ -323,8 +324,9 @@ void Mapper::save(const std::string& dir) const {
 }
 
 bool Mapper::has_saved_map(const std::string& dir) {
-  return std::filesystem::exists(dir + "/map.cells") &&
-         std::filesystem::exists(dir + "/map_from_odom.txt");
+  const std::string cells = dir + "/map.cells";
+  return std::filesystem::exists(cells) &&
+         (ScanMap::raw_version(cells) == 2 || std::filesystem::exists(dir + "/map_from_odom.txt"));
 }
 
 void Mapper::check_map_folder(const std::string& dir) {
@@ -334,7 +336,7 @@ void Mapper::check_map_folder(const std::string& dir) {
     throw std::invalid_argument("map folder " + dir + " is a file, not a folder");
   const bool cells = fs::exists(dir + "/map.cells");
   const bool pose = fs::exists(dir + "/map_from_odom.txt");
-  if (cells == pose) return;
+  if (cells == pose || (cells && ScanMap::raw_version(dir + "/map.cells") == 2)) return;
   throw std::invalid_argument(
       "map folder " + dir + " holds " +
       (cells ? "map.cells but no map_from_odom.txt" : "map_from_odom.txt but no map.cells") +
@@ -343,8 +345,10 @@ void Mapper::check_map_folder(const std::string& dir) {
 }
 
 SavedMap load_map_folder(const std::string& dir, const MapConfig& config) {
-  ScanMap map = ScanMap::load_raw(dir + "/map.cells", config);
-  const std::string pose_file = dir + "/map_from_odom.txt";
+  std::optional<Pose2> held;
+  ScanMap map = ScanMap::load_raw(dir + "/map.cells", config, &held);
+  if (held) return {std::move(map), *held};
+  const std::string pose_file = dir + "/map_from_odom.txt";  // a version 1 save
   std::ifstream in(pose_file);
   Pose2 map_from_odom;
   if (!(in >> map_from_odom.x >> map_from_odom.y >> map_from_odom.theta)) {

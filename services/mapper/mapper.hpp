@@ -86,15 +86,16 @@ class Mapper {
   // map_T_odom after the last scan: where the odometry frame lies in the map.
   const Pose2& map_from_odom() const { return map_from_odom_; }
 
-  // Writes map.cells (raw state), map_from_odom.txt, visual.{png,yaml} and pathing.{png,yaml}
-  // into `dir`, each atomically.
+  // Writes map.cells (raw state and map_from_odom in one file), map_from_odom.txt (a copy to
+  // read), visual.{png,yaml} and pathing.{png,yaml} into `dir`, each atomically.
   void save(const std::string& dir) const;
   // Throws std::runtime_error when `dir` holds no complete saved map.
   static Mapper load(const std::string& dir, const MapperConfig& config);
   static bool has_saved_map(const std::string& dir);
-  // A map folder a service may save into: absent, empty, or holding a whole save. Throws
-  // std::invalid_argument naming the folder when it is a file, or holds one of map.cells and
-  // map_from_odom.txt without the other (a damaged save that would be overwritten).
+  // A map folder a service may save into: absent, empty, or holding a whole save (a version 2
+  // map.cells, or a version 1 one with map_from_odom.txt). Throws std::invalid_argument naming
+  // the folder when it is a file, or holds half a save (a damaged save that would be
+  // overwritten).
   static void check_map_folder(const std::string& dir);
 
   // The scan as points in the robot frame at the scan's start (range-filtered, deskewed).

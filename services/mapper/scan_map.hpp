@@ -6,6 +6,7 @@
 // nearest-neighbour query is one cell lookup.
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,10 +72,15 @@ class ScanMap {
   const CellStore& cells() const { return *store_; }
   size_t memory_bytes() const;
 
-  // Raw state (counts, evidence, reference points) for restarts: binary, atomic write.
-  void save_raw(const std::string& path) const;
-  // Throws std::runtime_error naming the file and what is wrong with it.
-  static ScanMap load_raw(const std::string& path, const MapConfig& config);
+  // Raw state (counts, evidence, reference points) for restarts, with where the odometry frame
+  // lies in the map: binary, one atomic write, so the two cannot come from different saves.
+  void save_raw(const std::string& path, const Pose2& map_from_odom) const;
+  // Throws std::runtime_error naming the file and what is wrong with it. Sets `map_from_odom`
+  // when the file holds it (version 2; version 1 files keep it in map_from_odom.txt beside).
+  static ScanMap load_raw(const std::string& path, const MapConfig& config,
+                          std::optional<Pose2>* map_from_odom = nullptr);
+  // The raw file's format version: 1, 2, or 0 for a file that is no scan map (or none).
+  static int raw_version(const std::string& path);
 
  private:
   void add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p);

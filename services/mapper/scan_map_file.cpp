@@ -1,7 +1,8 @@
 // ScanMap's raw file: what a restarted mapper needs to go on where it stopped.
-// Layout (little-endian): "SLAMNAV-SCANMAP 1\n", f64 resolution, u64 cell count, u64 point
-// count, then per cell i32 col, i32 row, u16 hits, f32 log-odds, then per reference point
-// f64 x, f64 y, then "END\n". Removed reference points are not saved.
+// Layout (little-endian): "SLAMNAV-SCANMAP 2\n", f64 resolution, f64 x, y, theta of
+// map_from_odom, u64 cell count, u64 point count, then per cell i32 col, i32 row, u16 hits,
+// f32 log-odds, then per reference point f64 x, f64 y, then "END\n". Removed reference points
+// are not saved. Version 1 is the same without map_from_odom (read, no longer written).
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -15,7 +16,9 @@
 namespace slamnav::mapper {
 namespace {
 
-constexpr char kMagic[] = "SLAMNAV-SCANMAP 1\n";
+constexpr char kMagicV1[] = "SLAMNAV-SCANMAP 1\n";
+constexpr char kMagicV2[] = "SLAMNAV-SCANMAP 2\n";
+constexpr size_t kMagicBytes = sizeof(kMagicV1) - 1;
 constexpr char kEnd[] = "END\n";
 constexpr uint64_t kCellBytes = 2 * sizeof(int32_t) + sizeof(uint16_t) + sizeof(float);
 constexpr uint64_t kPointBytes = 2 * sizeof(double);
@@ -46,7 +49,14 @@ struct Reader {
 
 }  // namespace
 
-void ScanMap::save_raw(const std::string& path) const {
+int ScanMap::raw_version(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string magic(kMagicBytes, '\0');
+  if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size()))) return 0;
+  return magic == kMagicV2 ? 2 : magic == kMagicV1 ? 1 : 0;
+}
+
+void ScanMap::save_raw(const std::string& path, const Pose2& map_from_odom) const {
   write_atomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
@@ -54,8 +64,11 @@ void ScanMap::save_raw(const std::string& path) const {
     store_->for_each([&](const Cell& c, const MapCell& m) {
       if (m.hits > 0 || m.log_odds != 0.0f) cells.emplace_back(c, m);
     });
-    out.write(kMagic, static_cast<std::streamsize>(std::strlen(kMagic)));
+    out.write(kMagicV2, static_cast<std::streamsize>(kMagicBytes));
     put(out, config_.resolution);
+    put(out, map_from_odom.x);
+    put(out, map_from_odom.y);
+    put(out, map_from_odom.theta);
     put(out, static_cast<uint64_t>(cells.size()));
     put(out, static_cast<uint64_t>(reference_size()));
     for (const auto& [c, m] : cells) {
@@ -74,11 +87,22 @@ void ScanMap::save_raw(const std::string& path) const {
   });
 }
 
-ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config) {
+ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config,
+                          std::optional<Pose2>* map_from_odom) {
   Reader r{std::ifstream(path, std::ios::binary), path};
   if (!r.in) throw std::runtime_error(path + ": cannot open");
-  r.expect(kMagic, "not a slamnav scan map (bad header)");
+  const int version = raw_version(path);
+  r.expect(version == 2 ? kMagicV2 : kMagicV1, "not a slamnav scan map (bad header)");
   const auto resolution = r.get<double>("the header");
+  if (version == 2) {
+    const auto x = r.get<double>("the header");  // one by one: argument order is unspecified
+    const auto y = r.get<double>("the header");
+    const auto theta = r.get<double>("the header");
+    const Pose2 pose(x, y, theta);
+    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+      throw std::runtime_error(path + ": its map_from_odom is not finite");
+    if (map_from_odom != nullptr) *map_from_odom = pose;
+  }
   if (std::abs(resolution - config.resolution) > 1e-9) {
     throw std::runtime_error(path + ": resolution " + std::to_string(resolution) +
                              " m differs from the config's " + std::to_string(config.resolution) +

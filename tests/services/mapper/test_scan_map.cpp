@@ -292,7 +292,7 @@ TEST(ScanMap, ATruncatedMapFileIsAClearError) {
   ScanMap map{MapConfig{}};
   map.integrate({0.0, 0.0}, {{1.0, 0.0}, {1.0, 0.5}}, true);
   const std::string path = dir.str() + "/map.cells";
-  map.save_raw(path);
+  map.save_raw(path, Pose2());
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 10);
   try {
     ScanMap::load_raw(path, MapConfig{});
@@ -358,6 +358,35 @@ TEST(ScanMap, AMapFileWhoseCountsOrPlacesNoMapHasIsRefused) {
   refused("more than the 100000000 one drawn map may hold");
   write_map_file(path, 1, {{0, 0}}, {{600'000.0, 600'000.0}});
   refused("reference point 0: the map's cells span");
+}
+
+// The map and the pose it resumes with are one file: a kill between two renames cannot pair a
+// new map with an old pose. A version 1 file (no pose) still loads with map_from_odom.txt.
+TEST(ScanMap, TheMapAndItsOdometryFrameAreOneFileAndOldFoldersStillLoad) {
+  TempDir dir;
+  ScanMap map{MapConfig{}};
+  map.integrate({0.0, 0.0}, {{1.0, 0.0}, {1.0, 0.5}}, true);
+  save_map_folder(dir.str(), map, Pose2(0.5, -0.25, 0.1));
+  EXPECT_EQ(ScanMap::raw_version(dir.str() + "/map.cells"), 2);
+  // A stale copy of the pose (or none) does not change what is loaded.
+  std::ofstream(dir.str() + "/map_from_odom.txt") << "9 9 0\n";
+  EXPECT_NEAR(load_map_folder(dir.str(), MapConfig{}).map_from_odom.x, 0.5, 1e-12);
+  std::filesystem::remove(dir.str() + "/map_from_odom.txt");
+  EXPECT_TRUE(Mapper::has_saved_map(dir.str()));
+  EXPECT_NO_THROW(Mapper::check_map_folder(dir.str()));
+  const SavedMap saved = load_map_folder(dir.str(), MapConfig{});
+  EXPECT_NEAR(saved.map_from_odom.y, -0.25, 1e-12);
+  EXPECT_NEAR(saved.map_from_odom.theta, 0.1, 1e-12);
+  EXPECT_EQ(saved.map.reference_size(), map.reference_size());
+
+  // Version 1: the same cells without the pose, which map_from_odom.txt holds.
+  write_map_file(dir.str() + "/map.cells", 1, {{20, 0}}, {{1.0, 0.0}});
+  EXPECT_EQ(ScanMap::raw_version(dir.str() + "/map.cells"), 1);
+  EXPECT_FALSE(Mapper::has_saved_map(dir.str()));
+  EXPECT_THROW(Mapper::check_map_folder(dir.str()), std::invalid_argument);
+  std::ofstream(dir.str() + "/map_from_odom.txt") << "1.5 2 0.25\n";
+  EXPECT_TRUE(Mapper::has_saved_map(dir.str()));
+  EXPECT_NEAR(load_map_folder(dir.str(), MapConfig{}).map_from_odom.x, 1.5, 1e-12);
 }
 
 TEST(ScanMap, AMapSpreadWiderThanAWindowCanHoldIsNotDrawn) {
