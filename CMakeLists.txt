@@ -50,6 +50,8 @@ if(SLAMNAV_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+include(SlamnavPackage)
+
 if(SLAMNAV_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

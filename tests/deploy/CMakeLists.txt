@@ -16,3 +16,6 @@ set_tests_properties(explore_small_room_over_a_lossy_link PROPERTIES TIMEOUT 300
 add_test(NAME deploy_profile_params_expand_and_unknown_ones_are_refused
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_profile_params.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
 set_tests_properties(deploy_profile_params_expand_and_unknown_ones_are_refused PROPERTIES TIMEOUT 60)
+add_test(NAME debian_package_holds_the_programs_and_runs_unpacked
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(debian_package_holds_the_programs_and_runs_unpacked PROPERTIES TIMEOUT 180)
