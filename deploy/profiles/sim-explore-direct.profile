@@ -13,4 +13,6 @@ param log_level warn
 mapper slamnav-mapper --config {mapper_config} --map-dir {run}/map --initial-pose {start} --log-level {log_level}
 planner slamnav-planner --config {planner_config} --explore --log-level {log_level}
 controller slamnav-controller --config {root}/deploy/config/controller.yaml --log-level {log_level}
+# The simulation runs once: started again it would begin the world anew.
+once sim
 sim    slamnav-sim --direct --config {scenario} --speed {speed} --max-lead 1 --max-lag 0.015 --duration {duration} --out {run}/sim --log-level {log_level}

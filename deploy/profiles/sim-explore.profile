@@ -10,6 +10,8 @@ param duration 1650
 param start $ slamnav-sim --config {scenario} --print-start --log-level warn
 param mapper_config {root}/deploy/config/mapper.yaml
 param log_level warn
+# The simulation runs once: started again it would begin the world anew.
+once sim
 sim    slamnav-sim --config {scenario} --devices {run}/devices --speed {speed} --max-lead 1 --max-lag 0.015 --duration {duration} --out {run}/sim --log-level info
 lidar  slamnav-lidar --config {root}/deploy/config/lidar.yaml --device {run}/devices/ttyUSB0 --log-level {log_level}
 base   slamnav-base --config {root}/deploy/config/base.yaml --device {run}/devices/ttyACM0 --log-level {log_level}

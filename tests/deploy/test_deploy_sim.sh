@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# deploy/slamnav start sim --record; all services report ok; stop leaves nothing running;
-# the recording holds scans from the real lidar service.
+# deploy/slamnav start sim --record; all services report ok; a service killed with SIGKILL is
+# started again by its supervisor and reports ok; stop leaves nothing running; the recording
+# holds scans from the real lidar service.
 set -uo pipefail
 root=$1
 bin=$2
@@ -21,16 +22,34 @@ done
 echo "$table"
 [ "$ok" = 1 ] || fail "not every service ok with scans flowing: '$states'"
 
+# SIGKILL the lidar driver: its supervisor starts it again, and it reads the emulated device.
+old=$(cat "$run/lidar.pid")
+kill -KILL "$old"
+restarted=""
+for _ in $(seq 100); do
+  new=$(cat "$run/lidar.pid" 2>/dev/null)
+  if [ -n "$new" ] && [ "$new" != "$old" ] && kill -0 "$new" 2>/dev/null; then restarted=$new; break; fi
+  sleep 0.1
+done
+[ -n "$restarted" ] || fail "the killed lidar service was not started again"
+grep -q "lidar exited with 137: restarting" "$run/lidar.log" || fail "the restart is not in lidar.log"
+ok=0
+for attempt in 1 2 3 4 5; do
+  table=$("$bin/slamnav-status" --lcm-url "$url" --once 2)
+  awk 'NR > 1 && $1 == "lidar" && $4 == "ok"' <<<"$table" | grep -q . && grep -q "scans=[1-9]" <<<"$table" && { ok=1; break; }
+done
+[ "$ok" = 1 ] || fail "the restarted lidar service is not ok with scans flowing"
+
 "$root/deploy/slamnav" stop "$run" || fail "stop"
 for name in sim lidar base mapper; do
   [ -s "$run/$name.log" ] || [ -e "$run/$name.log" ] || fail "no log for $name"
 done
-if ls "$run"/*.pid >/dev/null 2>&1; then fail "pid files left"; fi
+if ls "$run"/*.pid "$run"/*.supervisor >/dev/null 2>&1; then fail "pid files left"; fi
 for pid in $(pgrep -f -- "--lcm-url $url" || true); do fail "process $pid still running"; done
 [ -f "$run/sim/world.png" ] || fail "the simulator wrote no world.png on SIGTERM"
 [ -f "$run/map/visual.png" ] || fail "the mapper saved no map on SIGTERM"
 "$bin/slamnav-offline" --method odometry --input "$run/run.lcm" --out "$run/offline" --log-level warn || fail "offline"
 scans=$(grep -o '"scans": [0-9]*' "$run/offline/stats.json" | grep -o '[0-9]*$')
 [ "${scans:-0}" -gt 0 ] || fail "the recording holds no scans"
-echo "PASS: 4 services ok, stopped cleanly, $scans scans recorded"
+echo "PASS: 4 services ok, the killed lidar service restarted and ok, stopped cleanly, $scans scans recorded"
 rm -rf "$run"
