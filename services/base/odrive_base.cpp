@@ -35,6 +35,13 @@ void OdriveBase::connect() {
         client_->write(a + ".config.enable_watchdog", "1");
       }
       client_->write(a + ".controller.config.control_mode", "2");  // velocity control
+      // An error still latched (the watchdog of a driver that died, e.g. killed and started
+      // again by its supervisor) keeps the axis out of closed loop until it is cleared.
+      if (const auto latched = client_->read_number(a + ".error"); latched && *latched != 0.0) {
+        spdlog::warn("{} on {} had error 0x{:x} latched: cleared", a, config_.device,
+                     static_cast<unsigned long>(*latched));
+        client_->write(a + ".error", "0");
+      }
       client_->write(a + ".requested_state", std::to_string(kClosedLoopControl));
       const auto state = client_->read_number(a + ".current_state");
       if (!state || static_cast<int>(*state) != kClosedLoopControl) {

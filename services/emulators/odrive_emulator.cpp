@@ -77,6 +77,11 @@ int OdriveEmulator::axis_state(int axis) const {
   return axes_.at(static_cast<size_t>(axis)).state;
 }
 
+uint32_t OdriveEmulator::axis_error(int axis) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return axes_.at(static_cast<size_t>(axis)).error;
+}
+
 std::vector<VelocityCommandRecord> OdriveEmulator::velocity_commands() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return commands_;

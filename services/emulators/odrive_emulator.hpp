@@ -70,6 +70,7 @@ class OdriveEmulator {
   double position_turns(int axis) const;  // true position, not quantised
   double velocity_turns_s(int axis) const;
   int axis_state(int axis) const;
+  uint32_t axis_error(int axis) const;
   std::vector<VelocityCommandRecord> velocity_commands() const;
   // When the first `v` command for `axis` with exactly `turns_s` came after `after` (us).
   std::optional<int64_t> first_command_after(int axis, int64_t after, double turns_s) const;

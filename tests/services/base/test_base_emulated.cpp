@@ -261,3 +261,23 @@ TEST_F(BaseEmulated, AnAxisIdledByTheWatchdogIsClearedAndPutBackIntoClosedLoop) 
   EXPECT_TRUE(
       slamnav::testing::wait_for([&] { return std::abs(odrive.velocity_turns_s(0)) > 0.1; }, 2.0));
 }
+
+// A driver that died without idling the axes (SIGKILL) leaves the ODrive's watchdog error
+// latched: the driver started again in its place clears it and puts both axes in closed loop.
+TEST_F(BaseEmulated, ADriverStartedAfterOneThatDiedClearsTheLatchedWatchdogError) {
+  OdriveEmulator odrive(link);
+  config.odrive_watchdog = 0.1;
+  {
+    OdriveBase dead(config);
+    dead.connect();
+    dead.drive(0.1, 0.0);
+    ASSERT_TRUE(slamnav::testing::wait_for(
+        [&] { return odrive.axis_state(0) == 1 && odrive.axis_state(1) == 1; }, 2.0));
+    ASSERT_NE(odrive.axis_error(0), 0u);
+  }  // its port closes as a killed process's would
+  OdriveBase again(config);
+  again.connect();
+  EXPECT_EQ(odrive.axis_state(0), 8);
+  EXPECT_EQ(odrive.axis_state(1), 8);
+  EXPECT_EQ(odrive.axis_error(0), 0u);
+}
