@@ -148,6 +148,7 @@ void GraphMapper::restart_at(int id) {
 
 ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   ScanUpdate update = front_.on_scan(scan);
+  if (update.unplaced) return update;  // no node: it has no pose
   const int id = static_cast<int>(nodes_.size());
   Node node;
   node.local = update.pose;

@@ -123,6 +123,7 @@ class MapperService {
     const int64_t t0 = slamnav::monotonic_us();
     const auto update = mapper_.on_scan(scan);
     const double ms = static_cast<double>(slamnav::monotonic_us() - t0) / 1e3;
+    if (update.unplaced) return;  // no pose to publish before the first odometry
     publish_pose(update);
     if (update.status == TrackingStatus::kLost && last_status_ != TrackingStatus::kLost) {
       node_.report_error(fmt::format("lost: {} poor matches in a row (quality {:.2f})",

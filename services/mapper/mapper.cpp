@@ -52,7 +52,8 @@ Mapper::Mapper(const MapperConfig& config, ScanMap map, const Pose2& map_from_od
       map_(std::move(map)),
       matcher_(make_matcher(config.match)),
       odometry_(config.odometry_buffer),
-      map_from_odom_(map_from_odom) {}
+      map_from_odom_(map_from_odom),
+      frame_known_(map_.reference_size() > 0) {}
 
 ScanMap Mapper::swap_map(ScanMap map) {
   std::swap(map, map_);
@@ -160,6 +161,10 @@ bool Mapper::moved_since_anchor(const Pose2& odometry) const {
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
+  // A saved map knows where the odometry frame lies in it; before the first odometry a scan has
+  // no prior there (matched from the map's origin it went wrong, and the odometry frame was
+  // then moved to that wrong pose: a mapper restarted mid-run was lost for good).
+  if (frame_known_ && !odometry && !last_pose_) return waiting_for_odometry(scan);
   // Scans came before any odometry (a base that started late): the odometry frame starts
   // where the robot was then, not at the map's origin.
   if (odometry && last_pose_ && !last_odometry_) map_from_odom_ = *last_pose_ * odometry->inverse();
@@ -296,6 +301,15 @@ ScanUpdate Mapper::localise(const std::vector<Eigen::Vector2d>& points, const Po
     spdlog::debug("poor match: quality {:.2f} of {} covered points, jump {:.3f} m", m.fit.quality,
                   m.fit.covered, (m.pose.translation() - prior.translation()).norm());
   }
+  return u;
+}
+
+ScanUpdate Mapper::waiting_for_odometry(const LaserScan& scan) const {
+  ScanUpdate u;
+  u.utime = scan.utime;
+  u.pose = map_from_odom_;  // where the odometry frame starts: no better guess before odometry
+  u.status = TrackingStatus::kDegraded;
+  u.unplaced = true;
   return u;
 }
 

@@ -27,6 +27,7 @@ struct ScanUpdate {
   bool searched = false;   // ... from the prior search's pose, not the prior's (config.search)
   bool map_updated = false;
   bool odometry_refused = false;  // the odometry step was impossible: matched from the last pose
+  bool unplaced = false;          // a saved map's scan before any odometry: no pose to tell
   int poor_in_a_row = 0;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 1e-2;
 };
@@ -131,6 +132,8 @@ class Mapper {
                           bool prior_good, MatchResult& m);
   // Counts poor matches in a row and sets the status.
   void judge(ScanUpdate& update);
+  // A scan on a saved map before any odometry: not matched, nothing changed.
+  ScanUpdate waiting_for_odometry(const LaserScan& scan) const;
   void count(const ScanUpdate& update);
 
   MapperConfig config_;
@@ -143,6 +146,7 @@ class Mapper {
   std::optional<OdometryAnchor> anchor_;  // the last scan at which the odometry moved
   int64_t last_scan_utime_ = 0;
   int poor_in_a_row_ = 0;
+  bool frame_known_;  // a saved map: map_from_odom_ came with it
   TrackingCounts counts_;
 };
 

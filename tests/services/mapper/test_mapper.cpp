@@ -320,6 +320,36 @@ TEST(Mapper, ALoadedMapIsNotChangedWhenUpdatesAreOff) {
   EXPECT_EQ(localiser.map().reference_size(), before);
 }
 
+// A mapper restarted on its saved map gets a scan before the base's first odometry reaches it:
+// that scan is not matched (it has no prior in the map), and the odometry frame stays where the
+// save put it. It was matched from the map's origin and the frame moved there: lost for good.
+TEST(Mapper, AResumedMapperWaitsForOdometryBeforeItMatches) {
+  MapperConfig c;
+  Mapper mapper(c);
+  const auto office = sim::office_world();
+  mapper.on_odometry(0, Pose2());
+  mapper.on_scan(testing::scan_of(office, office.start));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("slamnav-resumed-" + std::to_string(::getpid()));
+  mapper.save(dir.string());
+  Mapper resumed = Mapper::load(dir.string(), c);
+  std::filesystem::remove_all(dir);
+  const size_t before = resumed.map().reference_size();
+  const Pose2 truth(0.3, 0.05, 0.02);  // in the map frame, odometry frame = map frame
+  const auto early =
+      resumed.on_scan(stamped(testing::scan_of(office, office.start * truth, 650, 0.005, 2), 1000));
+  EXPECT_EQ(early.status, TrackingStatus::kDegraded);
+  EXPECT_TRUE(early.unplaced);
+  EXPECT_EQ(resumed.map().reference_size(), before) << "an unplaced scan changed the map";
+  EXPECT_NEAR(resumed.map_from_odom().x, mapper.map_from_odom().x, 1e-9);
+  resumed.on_odometry(100000, truth);
+  const auto u = resumed.on_scan(
+      stamped(testing::scan_of(office, office.start * truth, 650, 0.005, 3), 100000));
+  EXPECT_EQ(u.status, TrackingStatus::kOk);
+  EXPECT_NEAR(u.pose.x, truth.x, 0.02);
+  EXPECT_NEAR(u.pose.y, truth.y, 0.02);
+}
+
 TEST(Mapper, NanAndOutOfRangeSamplesAreDropped) {
   MapperConfig c;
   Mapper mapper(c);
