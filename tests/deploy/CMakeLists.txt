@@ -19,3 +19,6 @@ set_tests_properties(deploy_profile_params_expand_and_unknown_ones_are_refused P
 add_test(NAME debian_package_holds_the_programs_and_runs_unpacked
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(debian_package_holds_the_programs_and_runs_unpacked PROPERTIES TIMEOUT 180)
+add_test(NAME chaos_small_room_services_killed_and_a_flood_of_bad_messages
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_chaos_small_room.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
+set_tests_properties(chaos_small_room_services_killed_and_a_flood_of_bad_messages PROPERTIES TIMEOUT 400)
