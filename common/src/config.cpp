@@ -41,6 +41,12 @@ void Loader::fail(const YAML::Node& where, const std::string& key,
 void Loader::finish() const {
   std::map<std::string, int> seen;  // key -> its first line
   for (const auto& entry : node_) {
+    // YAML allows a mapping or a list as a key ("? a: 1"); no field is named by one.
+    if (!entry.first.IsScalar())
+      throw ConfigError(
+          detail::mark_prefix(file_, entry.first) + ": a key under '" +
+          (prefix_.empty() ? std::string("the top level") : prefix_.substr(0, prefix_.size() - 1)) +
+          "' is a " + (entry.first.IsMap() ? "mapping" : "list") + ", not a name");
     const std::string key = entry.first.as<std::string>();
     // YAML takes the first of two equal keys: the second, often the edit meant to count, would
     // be dropped without a word.

@@ -95,6 +95,15 @@ TEST(Config, AKeyGivenTwiceIsRefusedWithBothLines) {
   EXPECT_NE(error_of("matcher: icp\nmatcher: icp-pcl\n").find("given twice"), std::string::npos);
 }
 
+// YAML allows a mapping or a list as a key; it escaped the loader as yaml-cpp's own conversion
+// error instead of a ConfigError naming the file and line (found by fuzzing).
+TEST(Config, AKeyThatIsAMappingOrAListIsRefusedWithItsLine) {
+  const std::string e = error_of("resolution: 0.05\nicp:\n  ? max_iterations: 5\n");
+  EXPECT_NE(e.find("mapper.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("a key under 'icp' is a mapping, not a name"), std::string::npos) << e;
+  EXPECT_NE(error_of("? [a, b]\n: 1\n").find("is a list, not a name"), std::string::npos);
+}
+
 TEST(Config, FailedCheckNamesKeyReasonAndValue) {
   const std::string e = error_of("\nicp:\n  max_distance: -1\n");
   EXPECT_NE(e.find("mapper.yaml:3"), std::string::npos) << e;
