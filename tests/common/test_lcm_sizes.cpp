@@ -175,9 +175,16 @@ TEST(LcmCodec, AUtimeOutsideZeroToTheYear2100IsRefused) {
     m.source = "test";
     const auto bytes = encoded(m);
     velocity_command_t back{};
-    return decode_exact(bytes.data(), static_cast<int64_t>(bytes.size()), back) &&
+    return decode_received(bytes.data(), static_cast<int64_t>(bytes.size()), back) &&
            back.utime == utime;
   };
+  // A recorded log keeps its own times, a broken clock's too.
+  velocity_command_t negative{};
+  negative.utime = -445'999;
+  negative.source = "log";
+  const auto bytes = encoded(negative);
+  velocity_command_t back{};
+  EXPECT_TRUE(decode_exact(bytes.data(), static_cast<int64_t>(bytes.size()), back));
   for (const int64_t utime : {INT64_MIN, int64_t{-1}, kMaxUtime + 1, INT64_MAX})
     EXPECT_FALSE(decodes(utime)) << utime;
   for (const int64_t utime : {int64_t{0}, int64_t{1'700'000'000'000'000}, kMaxUtime})

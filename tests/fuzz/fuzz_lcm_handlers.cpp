@@ -1,7 +1,7 @@
 // Malformed LCM traffic into the services: an input is a run of messages, each
 // [target byte][length, 2 bytes little-endian][payload]. The target picks a subscription of the
 // mapper (icp, graph and gmapping), landmark SLAM, planner, controller or bridge; the payload is
-// decoded as the node decodes it (decode_exact) and handed to the service's library as its main
+// decoded as the node decodes it (decode_received) and handed to the service's library as its main
 // hands it over. Exceptions are what the node reports for a bad message; anything else (a crash,
 // a sanitizer report, an allocation over the limit) is a finding. Each input starts every service
 // afresh, so a finding replays from its input alone.
@@ -131,7 +131,7 @@ Handler decoding(std::string name, F use) {
   return {std::move(name),
           [use](const uint8_t* data, size_t size) {
             Msg msg;
-            if (!slamnav::decode_exact(data, static_cast<int64_t>(size), msg)) return;
+            if (!slamnav::decode_received(data, static_cast<int64_t>(size), msg)) return;
             use(msg);
           },
           encoded(sample(static_cast<const Msg*>(nullptr)))};

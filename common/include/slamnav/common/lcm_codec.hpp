@@ -14,8 +14,10 @@
 
 namespace slamnav {
 
-// The time stamps a message may carry: from 0 (a simulation's start) to 2100-01-01. Handlers
-// subtract them from each other, and one far outside (INT64_MIN, say) overflows the difference.
+// The time stamps a live message may carry: from 0 (a simulation's start) to 2100-01-01.
+// Handlers subtract them from each other, and one far outside (INT64_MIN, say) overflows the
+// difference. Recorded logs are not held to it: a log with a broken clock (negative times in the
+// infinite-corridor log) is still data, read in its order.
 inline constexpr int64_t kMaxUtime = 4'102'444'800'000'000;
 
 template <class Msg, class = void>
@@ -23,14 +25,20 @@ struct has_utime : std::false_type {};
 template <class Msg>
 struct has_utime<Msg, std::void_t<decltype(std::declval<Msg>().utime)>> : std::true_type {};
 
-// Decodes `size` bytes into `msg`; false unless they are exactly one valid message with its
-// utime (if it has one) in 0 .. kMaxUtime. Array lengths the bytes could not hold are refused
-// before anything is allocated (lcm_sizes.hpp).
+// Decodes `size` bytes into `msg`; false unless they are exactly one valid message. Array
+// lengths the bytes could not hold are refused before anything is allocated (lcm_sizes.hpp).
 template <class Msg>
 bool decode_exact(const void* data, int64_t size, Msg& msg) {
   if (size < 0 || size > INT32_MAX || !lcm_sizes::declared_arrays_fit(data, size, msg))
     return false;
-  if (msg.decode(data, 0, static_cast<int>(size)) != static_cast<int>(size)) return false;
+  return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+}
+
+// decode_exact for live traffic (every subscription): also false unless the message's utime, if
+// it has one, lies in 0 .. kMaxUtime.
+template <class Msg>
+bool decode_received(const void* data, int64_t size, Msg& msg) {
+  if (!decode_exact(data, size, msg)) return false;
   if constexpr (has_utime<Msg>::value) return msg.utime >= 0 && msg.utime <= kMaxUtime;
   return true;
 }

@@ -38,7 +38,7 @@ class LcmNode {
     add_raw_subscription(channel, [this, channel,
                                    handler = std::move(handler)](const lcm::ReceiveBuffer* rbuf) {
       Msg msg;
-      if (!decode_exact(rbuf->data, rbuf->data_size, msg)) {
+      if (!decode_received(rbuf->data, rbuf->data_size, msg)) {
         report_decode_error(channel, Msg::getTypeName(), rbuf->data_size);
         return;
       }
