@@ -60,6 +60,26 @@ DepthImage from_message(const depth_image_t& msg) {
   return d;
 }
 
+depth_image_t to_message(const DepthImage& image) {
+  depth_image_t m{};
+  m.utime = image.utime;
+  m.camera = image.camera;
+  m.width = image.width;
+  m.height = image.height;
+  m.fx = image.fx;
+  m.fy = image.fy;
+  m.cx = image.cx;
+  m.cy = image.cy;
+  m.mount_x = image.mount_x;
+  m.mount_y = image.mount_y;
+  m.mount_z = image.mount_z;
+  m.mount_yaw = image.mount_yaw;
+  m.mount_pitch = image.mount_pitch;
+  m.size = static_cast<int32_t>(image.depth_mm.size());
+  m.depth_mm = image.depth_mm;
+  return m;
+}
+
 wheel_odometry_t to_message(const WheelOdometry& odometry) {
   wheel_odometry_t msg{};
   msg.utime = odometry.utime;

@@ -127,6 +127,12 @@ std::vector<Eigen::Vector2d> DepthLayer::obstacles() const {
   return out;
 }
 
+size_t DepthLayer::blocking_cells() const {
+  return static_cast<size_t>(std::count_if(evidence_.begin(), evidence_.end(), [&](const auto& kv) {
+    return kv.second.frames >= config_.hits;
+  }));
+}
+
 void DepthLayer::block(OccupancyMap& pathing, double robot_radius) const {
   const GridGeometry& g = pathing.geometry();
   const int reach = static_cast<int>(std::floor(robot_radius / g.resolution() + 1e-6));

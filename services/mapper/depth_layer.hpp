@@ -58,6 +58,7 @@ class DepthLayer {
   void add(const DepthImage& frame, const Pose2& pose);
   // The centres of the cells that block.
   std::vector<Eigen::Vector2d> obstacles() const;
+  size_t blocking_cells() const;
   // Blocks every cell of `pathing` within `robot_radius` of a blocking cell.
   void block(OccupancyMap& pathing, double robot_radius) const;
   size_t cells_with_evidence() const { return evidence_.size(); }

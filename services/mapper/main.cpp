@@ -182,7 +182,7 @@ class MapperService {
   std::string depth_detail() const {
     if (!config_.depth_obstacles.enabled) return "";
     return fmt::format(" depth frames {} ({} dropped), {} cells blocking", depth_.frames_used(),
-                       depth_.frames_dropped(), depth_.layer().obstacles().size());
+                       depth_.frames_dropped(), depth_.layer().blocking_cells());
   }
 
   void on_depth(const slamnav::depth_image_t& m) {

@@ -26,26 +26,13 @@ double vertical_hit(const Ray& ray, double s, double horizontal, double top) {
 }
 
 double segment_hit(const Ray& ray, const Segment& seg, double horizontal) {
-  const Eigen::Vector2d o = ray.origin.head<2>();
-  const Eigen::Vector2d d = ray.dir.head<2>() / horizontal;
-  const Eigen::Vector2d e = seg.b - seg.a;
-  const double denom = d.x() * e.y() - d.y() * e.x();
-  if (std::abs(denom) < 1e-12) return kNone;
-  const Eigen::Vector2d w = seg.a - o;
-  const double s = (w.x() * e.y() - w.y() * e.x()) / denom;
-  const double u = (w.x() * d.y() - w.y() * d.x()) / denom;
-  if (s <= 1e-9 || u < 0.0 || u > 1.0) return kNone;
-  return vertical_hit(ray, s, horizontal, World::kWallHeight);
+  const auto s = ray_segment(ray.origin.head<2>(), ray.dir.head<2>() / horizontal, seg);
+  return s ? vertical_hit(ray, *s, horizontal, World::kWallHeight) : kNone;
 }
 
 double circle_hit(const Ray& ray, const Circle& c, double horizontal, double top) {
-  const Eigen::Vector2d d = ray.dir.head<2>() / horizontal;
-  const Eigen::Vector2d oc = ray.origin.head<2>() - c.centre;
-  const double b = oc.dot(d);
-  const double disc = b * b - (oc.squaredNorm() - c.radius * c.radius);
-  if (disc < 0.0) return kNone;
-  const double s = -b - std::sqrt(disc);
-  return s > 1e-9 ? vertical_hit(ray, s, horizontal, top) : kNone;
+  const auto s = ray_circle(ray.origin.head<2>(), ray.dir.head<2>() / horizontal, c);
+  return s ? vertical_hit(ray, *s, horizontal, top) : kNone;
 }
 
 // The slab test: where the ray enters the box.
@@ -73,13 +60,17 @@ DepthCamera::DepthCamera(const DepthCameraConfig& config, int seed)
       rng_(static_cast<uint32_t>(seed) * 2654435761u + 29u),
       period_us_(std::llround(1e6 / config.rate)) {}
 
-DepthFrame DepthCamera::empty_frame() const {
-  DepthFrame f;
+DepthImage DepthCamera::empty_frame() const {
+  DepthImage f;
+  f.camera = "sim_depth";
   f.width = config_.width;
   f.height = config_.height;
   f.fx = f.fy = focal_;
   f.cx = 0.5 * config_.width;
   f.cy = 0.5 * config_.height;
+  f.mount_x = config_.mount_x;
+  f.mount_z = config_.mount_z;
+  f.mount_pitch = config_.mount_pitch;
   f.depth_mm.assign(static_cast<size_t>(f.width) * f.height, 0);
   return f;
 }
@@ -111,17 +102,17 @@ double DepthCamera::pixel_depth(const World& world, const Pose2& pose, const Cir
   return best >= config_.range_min && best <= config_.range_max ? best : 0.0;
 }
 
-DepthFrame DepthCamera::render(const World& world, const Pose2& pose, const Circle* person) const {
-  DepthFrame f = empty_frame();
+DepthImage DepthCamera::render(const World& world, const Pose2& pose, const Circle* person) const {
+  DepthImage f = empty_frame();
   for (int v = 0; v < f.height; ++v)
     for (int u = 0; u < f.width; ++u)
       f.depth_mm[static_cast<size_t>(v) * f.width + u] =
-          static_cast<uint16_t>(std::lround(1000.0 * pixel_depth(world, pose, person, u, v)));
+          static_cast<int16_t>(std::lround(1000.0 * pixel_depth(world, pose, person, u, v)));
   return f;
 }
 
 bool DepthCamera::sample(int64_t utime, const World& world, const Pose2& pose, const Circle* person,
-                         DepthFrame& out) {
+                         DepthImage& out) {
   if (utime < next_us_) return false;
   next_us_ = (next_us_ == 0 ? utime : next_us_) + period_us_;
   out = empty_frame();
@@ -132,7 +123,7 @@ bool DepthCamera::sample(int64_t utime, const World& world, const Pose2& pose, c
       if (z <= 0.0) continue;
       const double noisy = z + config_.noise * z * z * gauss_(rng_);
       out.depth_mm[static_cast<size_t>(v) * out.width + u] =
-          static_cast<uint16_t>(std::clamp(std::lround(1000.0 * noisy), 1L, 32767L));
+          static_cast<int16_t>(std::clamp(std::lround(1000.0 * noisy), 1L, 32767L));
     }
   }
   return true;

@@ -6,39 +6,31 @@
 // height): its frames see the floor and the solids only.
 #include <cstdint>
 #include <random>
-#include <vector>
 
 #include "sim_config.hpp"
+#include "slamnav/common/depth_image.hpp"
 #include "slamnav/common/pose2.hpp"
 #include "world.hpp"
 
 namespace slamnav::sim {
 
-struct DepthFrame {
-  int64_t utime = 0;
-  int width = 0;
-  int height = 0;
-  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;  // pixels
-  std::vector<uint16_t> depth_mm;                 // rows from the top; 0 = no return
-  uint16_t at(int u, int v) const { return depth_mm[static_cast<size_t>(v) * width + u]; }
-};
-
 class DepthCamera {
  public:
   DepthCamera(const DepthCameraConfig& config, int seed);
 
-  // True when a frame fell due at `utime` (then in `out`), seen from the robot at `pose`.
+  // True when a frame fell due at `utime` (then in `out`), seen from the robot at `pose`, as a
+  // camera driver would send it (the mount from the config).
   bool sample(int64_t utime, const World& world, const Pose2& pose, const Circle* person,
-              DepthFrame& out);
+              DepthImage& out);
   // The frame from `pose` without noise.
-  DepthFrame render(const World& world, const Pose2& pose, const Circle* person) const;
+  DepthImage render(const World& world, const Pose2& pose, const Circle* person) const;
   const DepthCameraConfig& config() const { return config_; }
 
  private:
   // The z-depth (m) of the first surface along pixel (u, v)'s ray, or 0 for none in range.
   double pixel_depth(const World& world, const Pose2& pose, const Circle* person, int u,
                      int v) const;
-  DepthFrame empty_frame() const;
+  DepthImage empty_frame() const;
 
   DepthCameraConfig config_;
   double focal_;

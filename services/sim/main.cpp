@@ -84,30 +84,10 @@ imu_t imu_message(const sim::ImuReading& r) {
   return m;
 }
 
-// A frame as a camera driver would send it: the camera's mount from the config.
-depth_image_t depth_message(const sim::DepthFrame& f, const sim::DepthCameraConfig& camera) {
-  depth_image_t m{};
-  m.utime = f.utime;
-  m.camera = "sim_depth";
-  m.width = f.width;
-  m.height = f.height;
-  m.fx = f.fx;
-  m.fy = f.fy;
-  m.cx = f.cx;
-  m.cy = f.cy;
-  m.mount_x = camera.mount_x;
-  m.mount_z = camera.mount_z;
-  m.mount_pitch = camera.mount_pitch;
-  m.size = static_cast<int32_t>(f.depth_mm.size());
-  m.depth_mm.assign(f.depth_mm.begin(), f.depth_mm.end());
-  return m;
-}
-
 // The runner's messages on LCM (and into the --log file with their own times).
 class LcmSimSink : public sim::SimSink {
  public:
-  LcmSimSink(LcmNode& node, const std::string& log_path, const sim::DepthCameraConfig& camera)
-      : node_(node), log_path_(log_path), camera_(camera) {
+  LcmSimSink(LcmNode& node, const std::string& log_path) : node_(node), log_path_(log_path) {
     if (log_path.empty()) return;
     log_ = std::make_unique<lcm::LogFile>(log_path, "w");
     if (!log_->good()) throw std::runtime_error(log_path + ": cannot create the LCM log");
@@ -117,9 +97,7 @@ class LcmSimSink : public sim::SimSink {
   }
   void scan(const LaserScan& scan) override { emit(channels::kLidarScan, to_message(scan)); }
   void imu(const sim::ImuReading& r) override { emit(channels::kImu, imu_message(r)); }
-  void depth(const sim::DepthFrame& f) override {
-    emit(channels::kDepthImage, depth_message(f, camera_));
-  }
+  void depth(const DepthImage& f) override { emit(channels::kDepthImage, to_message(f)); }
   void clock(int64_t utime, double speed) override {
     sim_clock_t c{};
     c.utime = utime;
@@ -157,7 +135,6 @@ class LcmSimSink : public sim::SimSink {
 
   LcmNode& node_;
   std::string log_path_;
-  sim::DepthCameraConfig camera_;
   std::unique_ptr<lcm::LogFile> log_;
 };
 
@@ -165,7 +142,7 @@ class LcmSimSink : public sim::SimSink {
 class SimService {
  public:
   SimService(sim::Simulation& simulation, LcmNode& node, const Options& options)
-      : sink_(node, options.log, simulation.config().depth_camera), omni_(simulation.omni()) {
+      : sink_(node, options.log), omni_(simulation.omni()) {
     if (!options.device_dir.empty()) {
       if (omni_)
         throw std::invalid_argument(

@@ -38,7 +38,7 @@ class SimSink {
   virtual void wheel_odometry(const WheelOdometry& state) = 0;
   virtual void scan(const LaserScan& scan) = 0;
   virtual void imu(const ImuReading& reading) = 0;
-  virtual void depth(const DepthFrame& /*frame*/) {}
+  virtual void depth(const DepthImage& /*frame*/) {}
   // speed 0: simulated time stands still (held for the stack, or run unpaced).
   virtual void clock(int64_t utime, double speed) = 0;
   virtual void truth(const TruthSample& sample, int collisions) = 0;

@@ -218,7 +218,7 @@ void Simulation::physics_step(double dt, StepOutput& out) {
     imu_v_ = v;
   }
   if (depth_camera_) {
-    DepthFrame frame;
+    DepthImage frame;
     if (depth_camera_->sample(utime_, world_, pose_, moving, frame))
       out.depth.push_back(std::move(frame));
   }

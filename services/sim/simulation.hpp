@@ -35,7 +35,7 @@ struct TruthSample {
 struct StepOutput {
   std::vector<EncoderReading> encoders;
   std::vector<ImuReading> imu;    // with imu.enabled
-  std::vector<DepthFrame> depth;  // with depth_camera.enabled
+  std::vector<DepthImage> depth;  // with depth_camera.enabled
   std::vector<LaserScan> scans;
   std::vector<TruthSample> truth;  // one per physics step
 };

@@ -15,7 +15,13 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-// Ray (origin, unit dir) against segment [a, b]: distance, if it hits.
+double point_segment(const Eigen::Vector2d& p, const Segment& s) {
+  const double t = std::clamp(segment_fraction(s.a, s.b, p), 0.0, 1.0);
+  return (p - (s.a + t * (s.b - s.a))).norm();
+}
+
+}  // namespace
+
 std::optional<double> ray_segment(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
                                   const Segment& s) {
   const Eigen::Vector2d e = s.b - s.a;
@@ -38,13 +44,6 @@ std::optional<double> ray_circle(const Eigen::Vector2d& o, const Eigen::Vector2d
   if (t <= 1e-9) return std::nullopt;
   return t;
 }
-
-double point_segment(const Eigen::Vector2d& p, const Segment& s) {
-  const double t = std::clamp(segment_fraction(s.a, s.b, p), 0.0, 1.0);
-  return (p - (s.a + t * (s.b - s.a))).norm();
-}
-
-}  // namespace
 
 void World::box(double x1, double y1, double x2, double y2) {
   wall(x1, y1, x2, y1);

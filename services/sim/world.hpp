@@ -34,6 +34,13 @@ struct Solid {
   Eigen::Vector3d max;
 };
 
+// Where a ray from `o` along the unit direction `d` first meets the segment or the circle, as a
+// distance along `d`, if it does.
+std::optional<double> ray_segment(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
+                                  const Segment& s);
+std::optional<double> ray_circle(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
+                                 const Circle& c);
+
 class World {
  public:
   // The hoverboard's RPLIDAR scans 0.30 m above the floor; the robot with its camera mast is

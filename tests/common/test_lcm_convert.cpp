@@ -74,3 +74,44 @@ TEST(LcmConvert, ACountThatDisagreesWithTheArraysIsRefusedNamingTheType) {
   command.nwaypoints = -1;
   EXPECT_THROW(waypoints_of(command), std::invalid_argument);
 }
+
+TEST(LcmConvert, ADepthImageSurvivesEncodingWithItsIntrinsicsAndMount) {
+  DepthImage d;
+  d.utime = 7'000'000;
+  d.camera = "sim_depth";
+  d.width = 3;
+  d.height = 2;
+  d.fx = 60.0;
+  d.fy = 61.0;
+  d.cx = 1.5;
+  d.cy = 1.0;
+  d.mount_x = 0.1;
+  d.mount_y = -0.02;
+  d.mount_z = 0.45;
+  d.mount_yaw = 0.05;
+  d.mount_pitch = 0.35;
+  d.depth_mm = {0, 1, 2000, 32767, 450, 0};
+  const depth_image_t msg = to_message(d);
+  EXPECT_EQ(msg.size, 6);
+  std::vector<uint8_t> bytes(static_cast<size_t>(msg.getEncodedSize()));
+  msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  depth_image_t decoded;
+  ASSERT_TRUE(decode_exact(bytes.data(), static_cast<uint32_t>(bytes.size()), decoded));
+  const DepthImage back = from_message(decoded);
+  EXPECT_EQ(back.utime, d.utime);
+  EXPECT_EQ(back.camera, d.camera);
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.height, 2);
+  EXPECT_EQ(back.fx, 60.0);
+  EXPECT_EQ(back.fy, 61.0);
+  EXPECT_EQ(back.cx, 1.5);
+  EXPECT_EQ(back.cy, 1.0);
+  EXPECT_EQ(back.mount_x, 0.1);
+  EXPECT_EQ(back.mount_y, -0.02);
+  EXPECT_EQ(back.mount_z, 0.45);
+  EXPECT_EQ(back.mount_yaw, 0.05);
+  EXPECT_EQ(back.mount_pitch, 0.35);
+  EXPECT_EQ(back.depth_mm, d.depth_mm);
+  EXPECT_EQ(back.at(2, 0), 2000);
+  EXPECT_EQ(back.at(0, 1), 32767);
+}

@@ -19,24 +19,11 @@ using slamnav::mapper::DepthLayerConfig;
 using slamnav::mapper::DepthObstacles;
 using slamnav::sim::DepthCamera;
 using slamnav::sim::DepthCameraConfig;
-using slamnav::sim::DepthFrame;
 using slamnav::sim::World;
 
 slamnav::DepthImage render(const World& world, const Pose2& pose,
                            const DepthCameraConfig& camera = {}) {
-  const DepthFrame frame = DepthCamera(camera, 1).render(world, pose, nullptr);
-  slamnav::DepthImage d;
-  d.width = frame.width;
-  d.height = frame.height;
-  d.fx = frame.fx;
-  d.fy = frame.fy;
-  d.cx = frame.cx;
-  d.cy = frame.cy;
-  d.mount_x = camera.mount_x;
-  d.mount_z = camera.mount_z;
-  d.mount_pitch = camera.mount_pitch;
-  d.depth_mm.assign(frame.depth_mm.begin(), frame.depth_mm.end());
-  return d;
+  return DepthCamera(camera, 1).render(world, pose, nullptr);
 }
 
 slamnav::DepthImage at(slamnav::DepthImage frame, int64_t utime) {
@@ -85,8 +72,10 @@ TEST(DepthLayer, TheLowBoxTheLidarMissesBlocksThePathingMapAroundItAfterTwoFrame
   DepthLayer layer(enabled(), 0.05);
   layer.add(r, robot);
   EXPECT_FALSE(blocks_near(layer, {2.6, 1.2}, {3.0, 1.6})) << "one frame is not enough";
+  EXPECT_EQ(layer.blocking_cells(), 0u);
   layer.add(r, robot);
   EXPECT_TRUE(blocks_near(layer, {2.6, 1.2}, {3.0, 1.6}));
+  EXPECT_EQ(layer.blocking_cells(), layer.obstacles().size());
   for (const auto& p : layer.obstacles()) {
     // Nothing between the robot and the box, nor on the floor beside it.
     EXPECT_FALSE(p.x() < 2.5 && p.x() > 1.6) << p.transpose();

@@ -55,7 +55,7 @@ TEST(DepthCamera, NoReturnBeyondItsRangeAndTheNoiseGrowsWithTheDepthsSquare) {
   config.noise = 0.004;
   for (const double depth : {1.0, 3.0}) {
     DepthCamera camera(config, 3);
-    slamnav::sim::DepthFrame frame;
+    slamnav::DepthImage frame;
     ASSERT_TRUE(camera.sample(1'000'000, wall_ahead(depth + 0.15), Pose2(), nullptr, frame));
     double sum = 0.0, squares = 0.0;
     int n = 0;

@@ -26,7 +26,7 @@ struct Recorded : SimSink {
   void wheel_odometry(const WheelOdometry& s) override { odometry.push_back(s); }
   void scan(const LaserScan& s) override { scans.push_back(s.utime); }
   void imu(const ImuReading& r) override { imu_utimes.push_back(r.utime); }
-  void depth(const DepthFrame& f) override { depth_utimes.push_back(f.utime); }
+  void depth(const DepthImage& f) override { depth_utimes.push_back(f.utime); }
   void clock(int64_t utime, double speed) override { clocks.emplace_back(utime, speed); }
   void truth(const TruthSample& s, int c) override {
     truths.push_back(s);

@@ -15,6 +15,7 @@ struct DepthImage {
   double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
   double mount_x = 0.0, mount_y = 0.0, mount_z = 0.0, mount_yaw = 0.0, mount_pitch = 0.0;
   std::vector<int16_t> depth_mm;  // width * height
+  int16_t at(int u, int v) const { return depth_mm[static_cast<size_t>(v) * width + u]; }
 };
 
 }  // namespace slamnav

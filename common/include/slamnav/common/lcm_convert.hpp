@@ -24,6 +24,7 @@ LaserScan from_message(const laser_scan_t& msg);
 
 // Field by field; whether the frame can be used is the consumer's to check.
 DepthImage from_message(const depth_image_t& msg);
+depth_image_t to_message(const DepthImage& image);
 
 wheel_odometry_t to_message(const WheelOdometry& odometry);
 WheelOdometry from_message(const wheel_odometry_t& msg);
