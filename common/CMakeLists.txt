@@ -7,6 +7,7 @@
 add_library(slamnav_core
   src/atomic_file.cpp
   src/config.cpp
+  src/depth_image.cpp
   src/diff_drive.cpp
   src/grid2.cpp
   src/logging.cpp

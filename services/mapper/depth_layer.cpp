@@ -14,39 +14,6 @@ constexpr double kThickness = 0.10;      // m, the least depth of what is seen
 
 }  // namespace
 
-std::string frame_problem(const DepthImage& f) {
-  const auto pixels = static_cast<long long>(f.depth_mm.size());
-  constexpr int kMaxSide = 4096;
-  if (f.width <= 0 || f.height <= 0 || f.width > kMaxSide || f.height > kMaxSide)
-    return fmt::format("{} x {} pixels (1 to {} each way)", f.width, f.height, kMaxSide);
-  if (pixels != static_cast<long long>(f.width) * f.height)
-    return fmt::format("{} depths for {} x {} pixels", pixels, f.width, f.height);
-  const double finite[] = {f.fx,      f.fy,      f.cx,        f.cy,         f.mount_x,
-                           f.mount_y, f.mount_z, f.mount_yaw, f.mount_pitch};
-  for (const double x : finite)
-    if (!std::isfinite(x)) return "an intrinsic or the mount is not a finite number";
-  if (f.fx < 1.0 || f.fy < 1.0)
-    return fmt::format("focal lengths {} and {} pixels (at least 1)", f.fx, f.fy);
-  if (f.cx < 0.0 || f.cx > f.width || f.cy < 0.0 || f.cy > f.height)
-    return fmt::format("principal point ({}, {}) off the image", f.cx, f.cy);
-  if (std::abs(f.mount_x) > 10.0 || std::abs(f.mount_y) > 10.0 || std::abs(f.mount_z) > 10.0)
-    return fmt::format("mounted at ({}, {}, {}) m, more than 10 m from the robot", f.mount_x,
-                       f.mount_y, f.mount_z);
-  return "";
-}
-
-Eigen::Vector3d depth_point(const DepthImage& f, int u, int v, double depth) {
-  // Optical frame (x right, y down, z forward) -> camera axes (x forward, y left, z up).
-  const double right = (u + 0.5 - f.cx) / f.fx * depth;
-  const double down = (v + 0.5 - f.cy) / f.fy * depth;
-  const double p = f.mount_pitch;  // looking down: forward tips towards -z
-  const double forward = depth * std::cos(p) - down * std::sin(p);
-  const double up = -depth * std::sin(p) - down * std::cos(p);
-  const double left = -right;
-  const double c = std::cos(f.mount_yaw), s = std::sin(f.mount_yaw);
-  return {f.mount_x + c * forward - s * left, f.mount_y + s * forward + c * left, f.mount_z + up};
-}
-
 DepthLayer::DepthLayer(const DepthLayerConfig& config, double resolution)
     : config_(config), resolution_(resolution) {}
 

@@ -41,20 +41,11 @@ struct DepthLayerConfig {
   }
 };
 
-// Why a frame cannot be used ("" when it can): sizes that disagree with its depths or exceed
-// 4096 x 4096, focal lengths under a pixel, a principal point off the image, a mount not
-// finite or more than 10 m from the robot. Outside bytes: checked before any pixel is read.
-std::string frame_problem(const DepthImage& frame);
-
-// Pixel (u, v) at z-depth `depth` (m) as a point in the robot's frame (x forward, y left, z up
-// from the floor): the pinhole model, the camera's pitch, yaw and mount.
-Eigen::Vector3d depth_point(const DepthImage& frame, int u, int v, double depth);
-
 class DepthLayer {
  public:
   DepthLayer(const DepthLayerConfig& config, double resolution);
 
-  // A frame that passed frame_problem, taken with the robot at `pose` in the map.
+  // A frame that passed depth_frame_problem, taken with the robot at `pose` in the map.
   void add(const DepthImage& frame, const Pose2& pose);
   // The centres of the cells that block.
   std::vector<Eigen::Vector2d> obstacles() const;
@@ -91,7 +82,7 @@ class DepthObstacles {
 
   DepthObstacles(const DepthLayerConfig& config, double resolution);
   void on_odometry(int64_t utime, const Pose2& odometry_pose);
-  // A frame that passed frame_problem.
+  // A frame that passed depth_frame_problem.
   void on_frame(DepthImage frame);
   // The robot's map pose at a scan's time: the frames up to it go into the layer.
   void on_pose(int64_t utime, const Pose2& map_pose);

@@ -187,7 +187,7 @@ class MapperService {
 
   void on_depth(const slamnav::depth_image_t& m) {
     slamnav::DepthImage frame = slamnav::from_message(m);
-    const std::string problem = slamnav::mapper::frame_problem(frame);
+    const std::string problem = slamnav::depth_frame_problem(frame);
     if (!problem.empty()) {
       // Once per kind of fault, not at the camera's rate.
       if (problem != last_depth_problem_)

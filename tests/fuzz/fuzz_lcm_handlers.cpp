@@ -304,7 +304,7 @@ struct Services {
     handlers.push_back(
         decoding<slamnav::depth_image_t>("mapper_depth", [this](const slamnav::depth_image_t& m) {
           slamnav::DepthImage frame = slamnav::from_message(m);
-          if (!slamnav::mapper::frame_problem(frame).empty()) return;
+          if (!slamnav::depth_frame_problem(frame).empty()) return;
           depth.on_frame(std::move(frame));
           depth.on_pose(m.utime, slamnav::Pose2(1.0, 2.0, 0.5));
         }));

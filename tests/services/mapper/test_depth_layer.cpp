@@ -53,7 +53,7 @@ TEST(DepthLayer, EveryPixelBackProjectsOntoTheWallOrTheFloorItWasRenderedFrom) {
     for (int u = 0; u < r.width; ++u) {
       const int16_t mm = r.depth_mm[static_cast<size_t>(v) * r.width + u];
       if (mm == 0) continue;
-      const Eigen::Vector3d p = slamnav::mapper::depth_point(r, u, v, mm / 1000.0);
+      const Eigen::Vector3d p = slamnav::depth_point(r, u, v, mm / 1000.0);
       const bool wall_hit = std::abs(p.x() - 2.15) < 0.01;
       const bool floor_hit = std::abs(p.z()) < 0.01;
       ASSERT_TRUE(wall_hit || floor_hit) << u << "," << v << ": " << p.transpose();
@@ -116,7 +116,7 @@ TEST(DepthLayer, ATableTopStaysWhileTheFloorUnderItIsSeen) {
   bool under_the_top_seen = false;
   for (int v = 0; v < r.height; ++v) {
     const int16_t mm = r.depth_mm[static_cast<size_t>(v) * r.width + 80];
-    const auto p = slamnav::mapper::depth_point(r, 80, v, mm / 1000.0);
+    const auto p = slamnav::depth_point(r, 80, v, mm / 1000.0);
     under_the_top_seen |= mm > 0 && std::abs(p.z()) < 0.01 && p.x() + robot.x > 1.6;
   }
   EXPECT_TRUE(under_the_top_seen) << "the camera sees the floor under the table";
@@ -124,11 +124,11 @@ TEST(DepthLayer, ATableTopStaysWhileTheFloorUnderItIsSeen) {
 
 TEST(DepthLayer, AFrameWhoseSizesIntrinsicsOrMountCannotBeUsedIsToldWhy) {
   const slamnav::DepthImage r = render(slamnav::sim::furniture_room_world(), Pose2());
-  EXPECT_EQ(slamnav::mapper::frame_problem(r), "");
+  EXPECT_EQ(slamnav::depth_frame_problem(r), "");
   auto problem = [&](auto change) {
     slamnav::DepthImage f = r;
     change(f);
-    return slamnav::mapper::frame_problem(f);
+    return slamnav::depth_frame_problem(f);
   };
   using F = slamnav::DepthImage;
   EXPECT_NE(problem([](F& f) { f.depth_mm.pop_back(); }).find("19199 depths for 160 x 120"),
