@@ -47,3 +47,5 @@ add_dependencies(bench_bridge slamnav-bridge slamnav-sim slamnav-mapper slamnav-
   slamnav-controller slamnav-lidar slamnav-base)
 slamnav_add_bench(bench_odometry bench_odometry.cpp)
 target_link_libraries(bench_odometry PRIVATE slamnav_odometry)
+slamnav_add_bench(bench_vo bench_vo.cpp)
+target_link_libraries(bench_vo PRIVATE slamnav_odometry slamnav_sim)
