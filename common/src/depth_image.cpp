@@ -42,8 +42,7 @@ Eigen::Isometry3d optical_to_robot(const DepthImage& f) {
 }
 
 Eigen::Vector3d depth_point(const DepthImage& f, int u, int v, double depth) {
-  const Eigen::Vector3d optical((u + 0.5 - f.cx) / f.fx * depth, (v + 0.5 - f.cy) / f.fy * depth,
-                                depth);
+  const Eigen::Vector3d optical((u - f.cx) / f.fx * depth, (v - f.cy) / f.fy * depth, depth);
   return optical_to_robot(f) * optical;
 }
 

@@ -66,8 +66,8 @@ DepthImage DepthCamera::empty_frame() const {
   f.width = config_.width;
   f.height = config_.height;
   f.fx = f.fy = focal_;
-  f.cx = 0.5 * config_.width;
-  f.cy = 0.5 * config_.height;
+  f.cx = 0.5 * (config_.width - 1);  // pixel centres at whole coordinates (OpenCV's)
+  f.cy = 0.5 * (config_.height - 1);
   f.mount_x = config_.mount_x;
   f.mount_z = config_.mount_z;
   f.mount_pitch = config_.mount_pitch;
@@ -79,8 +79,8 @@ double DepthCamera::pixel_depth(const World& world, const Pose2& pose, const Cir
                                 int v) const {
   // Optical frame (x right, y down, z forward) -> the camera's body axes (x forward, y left,
   // z up), pitched down, then turned with the robot.
-  const double right = (u + 0.5 - 0.5 * config_.width) / focal_;
-  const double down = (v + 0.5 - 0.5 * config_.height) / focal_;
+  const double right = (u - 0.5 * (config_.width - 1)) / focal_;
+  const double down = (v - 0.5 * (config_.height - 1)) / focal_;
   const double p = config_.mount_pitch;
   const double forward = std::cos(p) - down * std::sin(p);
   const double up = -std::sin(p) - down * std::cos(p);
