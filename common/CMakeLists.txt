@@ -33,6 +33,7 @@ slamnav_set_warnings(slamnav_map_io)
 target_link_libraries(slamnav_map_io PUBLIC slamnav::core PRIVATE opencv_core opencv_imgcodecs)
 
 add_library(slamnav_node
+  src/depth_frame_check.cpp
   src/grid_message.cpp
   src/i2c_bus.cpp
   src/lcm_node.cpp

@@ -14,6 +14,7 @@
 #include "mapper.hpp"
 #include "mapper_service_config.hpp"
 #include "slamnav/common/channels.hpp"
+#include "slamnav/common/depth_frame_check.hpp"
 #include "slamnav/common/grid_message.hpp"
 #include "slamnav/common/lcm_convert.hpp"
 #include "slamnav/common/lcm_node.hpp"
@@ -186,16 +187,7 @@ class MapperService {
   }
 
   void on_depth(const slamnav::depth_image_t& m) {
-    slamnav::DepthImage frame = slamnav::from_message(m);
-    const std::string problem = slamnav::depth_frame_problem(frame);
-    if (!problem.empty()) {
-      // Once per kind of fault, not at the camera's rate.
-      if (problem != last_depth_problem_)
-        node_.report_error("DEPTH_IMAGE from '" + m.camera + "' refused: " + problem);
-      last_depth_problem_ = problem;
-      return;
-    }
-    depth_.on_frame(std::move(frame));
+    if (auto frame = depth_check_.accept(m, node_)) depth_.on_frame(std::move(*frame));
   }
 
   void publish_pose(const slamnav::mapper::ScanUpdate& u) {
@@ -237,7 +229,7 @@ class MapperService {
   slamnav::LcmNode& node_;
   slamnav::OdometryStitcher odometry_;  // a restarted base driver's odometry continued
   slamnav::mapper::DepthObstacles depth_;
-  std::string last_depth_problem_;
+  slamnav::DepthFrameCheck depth_check_;
   int64_t last_publish_ = INT64_MIN / 2;
   int64_t last_save_ = 0;
   TrackingStatus last_status_ = TrackingStatus::kOk;
