@@ -14,8 +14,6 @@ namespace slamnav::odometry {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Depth in metres as ICP takes it, NaN where there is no return or it is out of range, and
 // the mask of the pixels it may use.
 void depth_in_metres(const DepthImage& f, const VisualOdometryConfig& c, cv::Mat& depth,
@@ -40,43 +38,78 @@ Eigen::Isometry3d to_isometry(const cv::Mat& rt) {
   return Eigen::Isometry3d(m);
 }
 
-bool finite(const cv::Vec3f& v) {
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+// The robot's planar motion as ICP's transform: the keyframe's optical points in the frame's.
+cv::Mat optical_rt(const Pose2& motion, const Eigen::Isometry3d& mount) {
+  Eigen::Isometry3d robot = Eigen::Isometry3d::Identity();
+  robot.translation() = Eigen::Vector3d(motion.x, motion.y, 0.0);
+  robot.linear() = Eigen::AngleAxisd(motion.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix4d m = (mount.inverse() * robot * mount).inverse().matrix();
+  cv::Mat rt(4, 4, CV_64FC1);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) rt.at<double>(r, c) = m(r, c);
+  return rt;
 }
 
-// The planar information per point of the frame's surfaces, over (x, y, theta): for a point p
-// with normal n in the robot's frame, a planar motion (dx, dy, dtheta) moves its point-to-plane
-// residual by J = [n_x, n_y, p_x n_y - p_y n_x]; H = mean of J^T J / (its noise relative to
-// residual_sigma)^2.
-Eigen::Matrix3d planar_information(const cv::Mat& cloud, const cv::Mat& normals,
-                                   const cv::Mat& mask, const Eigen::Isometry3d& mount,
-                                   long& points) {
-  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-  points = 0;
+// A point or normal of OpenCV's frame cache (3 or 4 floats a pixel, NaN where none).
+std::optional<Eigen::Vector3d> vector_at(const cv::Mat& m, int u, int v) {
+  const auto* p = m.ptr<float>(v) + static_cast<ptrdiff_t>(u) * m.channels();
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return std::nullopt;
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+// How the keyframe's surfaces fix the match: each keyframe point with a normal, moved by
+// `keyframe_to_frame` (ICP's result, optical frames) and projected into the frame, is an inlier
+// where it lands within 3 sigmas of the frame's depth (`depth` in metres, NaN where none;
+// sigma = residual_sigma times the depth's square beyond 1 m: the noise of a depth camera, and
+// so of its normals, grows with it). For an inlier p with normal n in the robot's frame, a
+// planar motion (dx, dy, dtheta) moves its point-to-plane residual by
+// J = [n_x, n_y, p_x n_y - p_y n_x]; H = the sum of J^T J / (sigma / residual_sigma)^2 over the
+// inliers, divided by all the keyframe's points. Only what both frames see counts: a wall at
+// the keyframe's edge that the turn took out of view fixes nothing.
+struct MatchFit {
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  // H, per keyframe point
+  long points = 0;                                        // the keyframe's, with normals
+  long inliers = 0;
+};
+
+MatchFit match_fit(const cv::rgbd::OdometryFrame& keyframe, const cv::Mat& depth,
+                   const DepthImage& frame, const Eigen::Isometry3d& keyframe_to_frame,
+                   const Eigen::Isometry3d& mount, double residual_sigma) {
+  const cv::Mat& cloud = keyframe.pyramidCloud[0];
+  const cv::Mat& normals = keyframe.pyramidNormals[0];
+  MatchFit fit;
   for (int v = 0; v < cloud.rows; ++v) {
     for (int u = 0; u < cloud.cols; ++u) {
-      if (!mask.at<uint8_t>(v, u)) continue;
-      const cv::Vec3f& pc = cloud.at<cv::Vec3f>(v, u);
-      const cv::Vec3f& nc = normals.at<cv::Vec3f>(v, u);
-      if (!finite(pc) || !finite(nc)) continue;
-      const Eigen::Vector3d p = mount * Eigen::Vector3d(pc[0], pc[1], pc[2]);
-      const Eigen::Vector3d n = mount.linear() * Eigen::Vector3d(nc[0], nc[1], nc[2]);
+      const auto point = vector_at(cloud, u, v);
+      const auto normal = vector_at(normals, u, v);
+      if (!point || !normal) continue;
+      ++fit.points;
+      const Eigen::Vector3d& optical = *point;
+
+      const Eigen::Vector3d q = keyframe_to_frame * optical;
+      if (q.z() <= 0.0) continue;
+      const auto pu = static_cast<int>(std::lround(frame.fx * q.x() / q.z() + frame.cx));
+      const auto pv = static_cast<int>(std::lround(frame.fy * q.y() / q.z() + frame.cy));
+      if (pu < 0 || pv < 0 || pu >= depth.cols || pv >= depth.rows) continue;
+      const float z = depth.at<float>(pv, pu);
+      const double noise = std::max(1.0, optical.z() * optical.z());
+      if (!std::isfinite(z) || std::abs(z - q.z()) > 3.0 * residual_sigma * noise) continue;
+      ++fit.inliers;
+      const Eigen::Vector3d p = mount * optical;
+      const Eigen::Vector3d n = mount.linear() * *normal;
       const Eigen::Vector3d j(n.x(), n.y(), p.x() * n.y() - p.y() * n.x());
-      // A depth camera's noise, and so its normals' and residuals', grows with the square of
-      // the depth: a point at 2 m says a sixteenth of what one at 1 m or nearer does.
-      const double z2 = std::max(1.0, static_cast<double>(pc[2]) * pc[2]);
-      h += j * j.transpose() / (z2 * z2);
-      ++points;
+      fit.information += j * j.transpose() / (noise * noise);
     }
   }
-  return points > 0 ? Eigen::Matrix3d(h / static_cast<double>(points)) : h;
+  if (fit.points > 0) fit.information /= static_cast<double>(fit.points);
+  return fit;
 }
 
 // The frame's information N_eff H / sigma^2 along the directions its surfaces fix (an
 // eigenvalue of H of at least min_information), nothing along the others, and the motion limits
-// as a prior (what ICP would accept anywhere), inverted: a direction the frame does not see
-// comes out as uncertain as the limits allow.
-Eigen::Matrix3d covariance_from(const Eigen::Matrix3d& information, long points,
+// over the frames since the keyframe as a prior (what ICP would accept anywhere), inverted: a
+// direction the frame does not see comes out as uncertain as the limits allow.
+Eigen::Matrix3d covariance_from(const Eigen::Matrix3d& information, long points, int frames,
                                 const VisualOdometryConfig& c) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(information);
   const double n = static_cast<double>(std::min<long>(points, c.independent_points));
@@ -85,9 +118,10 @@ Eigen::Matrix3d covariance_from(const Eigen::Matrix3d& information, long points,
     seen(i) =
         seen(i) >= c.min_information ? n * seen(i) / (c.residual_sigma * c.residual_sigma) : 0.0;
   Eigen::Matrix3d total = eig.eigenvectors() * seen.asDiagonal() * eig.eigenvectors().transpose();
-  total(0, 0) += 1.0 / (c.max_translation * c.max_translation);
-  total(1, 1) += 1.0 / (c.max_translation * c.max_translation);
-  total(2, 2) += 1.0 / (c.max_rotation * c.max_rotation);
+  const double reach = c.max_translation * frames, turn = c.max_rotation * frames;
+  total(0, 0) += 1.0 / (reach * reach);
+  total(1, 1) += 1.0 / (reach * reach);
+  total(2, 2) += 1.0 / (turn * turn);
   return total.inverse();
 }
 
@@ -122,10 +156,67 @@ PlanarMotion planar_motion(const Eigen::Isometry3d& optical_motion,
 }
 
 struct VisualOdometry::Impl {
-  cv::Ptr<cv::rgbd::ICPOdometry> icp;
-  cv::Ptr<cv::rgbd::OdometryFrame> previous;
-  DepthImage previous_header;  // its size, intrinsics, mount and time (no depths)
+  cv::Ptr<cv::rgbd::Odometry> icp;
+  cv::Ptr<cv::rgbd::OdometryFrame> keyframe;
+  DepthImage keyframe_header;  // its size, intrinsics, mount and time (no depths)
+  int64_t last_utime = 0;      // of the last frame
+  cv::Mat last_rt;             // the last frame's ICP result against the keyframe
+  Pose2 last_motion;           // and the robot's motion it meant
+  int frames_since_keyframe = 0;
+
+  void make_keyframe(const cv::Ptr<cv::rgbd::OdometryFrame>& frame, const DepthImage& header) {
+    keyframe = frame;
+    keyframe_header = header;
+    keyframe_header.depth_mm.clear();
+    last_rt = cv::Mat();
+    last_motion = Pose2();
+    frames_since_keyframe = 0;
+  }
+
+  // The frame against the keyframe: the robot's motion since it with its covariance, or none
+  // when the match is refused (counted by why).
+  std::optional<VisualIncrement> match(const DepthImage& frame, const cv::Mat& depth,
+                                       const cv::Ptr<cv::rgbd::OdometryFrame>& current,
+                                       const VisualOdometryConfig& c, VisualOdometryCounts& counts);
 };
+
+std::optional<VisualIncrement> VisualOdometry::Impl::match(
+    const DepthImage& frame, const cv::Mat& depth, const cv::Ptr<cv::rgbd::OdometryFrame>& current,
+    const VisualOdometryConfig& c, VisualOdometryCounts& counts) {
+  ++frames_since_keyframe;
+  cv::Mat rt;
+  cv::Ptr<cv::rgbd::OdometryFrame> dst = current;
+  if (!icp->compute(keyframe, dst, rt, last_rt)) {
+    ++counts.not_converged;
+    return std::nullopt;
+  }
+  const Eigen::Isometry3d mount = optical_to_robot(frame);
+  const PlanarMotion planar = planar_motion(to_isometry(rt).inverse(), mount);
+  if (std::abs(planar.height_change) > c.max_height_change || planar.tilt > c.max_tilt) {
+    ++counts.off_plane;
+    return std::nullopt;
+  }
+  const MatchFit fit = match_fit(*keyframe, depth, frame, to_isometry(rt), mount, c.residual_sigma);
+  if (fit.inliers < c.min_overlap * fit.points) {
+    ++counts.poor_overlap;
+    return std::nullopt;
+  }
+  // ICP slides freely along what the frames do not fix (along a wall it faces): the arc
+  // constraint, with the covariance that says which way is free, takes the slide out.
+  VisualIncrement out{keyframe_header.utime, frame.utime, planar.motion,
+                      covariance_from(fit.information, fit.inliers, frames_since_keyframe, c)};
+  if (c.lateral_sigma > 0.0) constrain_to_arc(out.motion, out.covariance, c.lateral_sigma);
+  // Along a corridor nothing fixes the distance: its slide is not a wrong match (its variance
+  // says so), a jump sideways or in the turn is.
+  const Pose2 jump = last_motion.inverse() * out.motion;
+  if (std::abs(jump.y) > c.max_translation || std::abs(jump.theta) > c.max_rotation) {
+    ++counts.not_converged;
+    return std::nullopt;
+  }
+  last_motion = out.motion;
+  last_rt = optical_rt(out.motion, mount);
+  return out;
+}
 
 VisualOdometry::VisualOdometry(const VisualOdometryConfig& config)
     : config_(config), impl_(std::make_unique<Impl>()) {}
@@ -140,59 +231,42 @@ bool same_camera(const DepthImage& a, const DepthImage& b) {
          a.mount_z == b.mount_z && a.mount_yaw == b.mount_yaw && a.mount_pitch == b.mount_pitch;
 }
 
-cv::Ptr<cv::rgbd::ICPOdometry> make_icp(const DepthImage& f, const VisualOdometryConfig& c) {
+cv::Ptr<cv::rgbd::Odometry> make_icp(const DepthImage& f, const VisualOdometryConfig& c) {
   const cv::Mat k = (cv::Mat_<float>(3, 3) << f.fx, 0, f.cx, 0, f.fy, f.cy, 0, 0, 1);
   auto icp = cv::rgbd::ICPOdometry::create(
       k, static_cast<float>(c.min_depth), static_cast<float>(c.max_depth),
       static_cast<float>(c.max_depth_diff), static_cast<float>(c.points_part));
-  icp->setMaxTranslation(c.max_translation);
-  icp->setMaxRotation(c.max_rotation * 180.0 / kPi);  // OpenCV's is in degrees
+  // Its own limits are checked on the planar motion below, after the arc constraint.
+  icp->setMaxTranslation(1e3);
+  icp->setMaxRotation(180.0);
   return icp;
 }
 
 }  // namespace
 
-std::optional<VisualIncrement> VisualOdometry::add(const DepthImage& frame) {
+VisualStep VisualOdometry::add(const DepthImage& frame) {
   ++counts_.frames;
   cv::Mat depth, mask;
   depth_in_metres(frame, config_, depth, mask);
   auto current = cv::rgbd::OdometryFrame::create(cv::Mat(), depth, mask);
   Impl& s = *impl_;
-  const bool continues = s.previous && same_camera(frame, s.previous_header) &&
-                         frame.utime > s.previous_header.utime &&
-                         to_seconds(frame.utime - s.previous_header.utime) <= config_.max_gap;
-  if (s.previous && !continues) ++counts_.restarts;
+  const bool continues = s.keyframe && same_camera(frame, s.keyframe_header) &&
+                         frame.utime > s.last_utime &&
+                         to_seconds(frame.utime - s.last_utime) <= config_.max_gap;
+  if (s.keyframe && !continues) ++counts_.restarts;
   if (!continues) s.icp = make_icp(frame, config_);
   s.icp->prepareFrameCache(current, cv::rgbd::OdometryFrame::CACHE_ALL);
-  std::optional<VisualIncrement> out;
-  if (continues) {
-    cv::Mat rt;
-    if (!s.icp->compute(s.previous, current, rt)) {
-      ++counts_.not_converged;
-    } else {
-      const Eigen::Isometry3d mount = optical_to_robot(frame);
-      const PlanarMotion planar = planar_motion(to_isometry(rt).inverse(), mount);
-      if (std::abs(planar.height_change) > config_.max_height_change ||
-          planar.tilt > config_.max_tilt) {
-        ++counts_.off_plane;
-      } else {
-        long points = 0;
-        const Eigen::Matrix3d information =
-            planar_information(s.previous->pyramidCloud[0], s.previous->pyramidNormals[0],
-                               s.previous->pyramidNormalsMask[0], mount, points);
-        Pose2 motion = planar.motion;
-        Eigen::Matrix3d covariance = covariance_from(information, points, config_);
-        if (config_.lateral_sigma > 0.0)
-          constrain_to_arc(motion, covariance, config_.lateral_sigma);
-        out = VisualIncrement{s.previous_header.utime, frame.utime, motion, covariance};
-        ++counts_.increments;
-      }
-    }
-  }
-  s.previous = current;
-  s.previous_header = frame;
-  s.previous_header.depth_mm.clear();
-  return out;
+  s.last_utime = frame.utime;
+  const auto increment =
+      continues ? s.match(frame, depth, current, config_, counts_) : std::nullopt;
+  const bool far_enough =
+      increment && (increment->motion.translation().norm() >= config_.keyframe_distance ||
+                    std::abs(increment->motion.theta) >= config_.keyframe_turn ||
+                    to_seconds(frame.utime - increment->from_utime) >= config_.keyframe_period);
+  if (increment && !far_enough) return VisualStep{increment->from_utime, std::nullopt};
+  s.make_keyframe(current, frame);
+  if (increment) ++counts_.increments;
+  return VisualStep{frame.utime, increment};
 }
 
 }  // namespace slamnav::odometry
