@@ -23,6 +23,13 @@ struct FusionConfig {
   // came within gyro_timeout s; with none the heading follows the wheels alone.
   double gate = 3.0;
   double gyro_timeout = 0.2;  // s
+  // With no gyro the heading is the wheels' turns summed, and its uncertainty grows by this
+  // much per reading while they move (their counts' noise: the simulator's encoder_noise of
+  // 0.5 mm per wheel on a 0.5 m base), so a visual turn weighs by how much better it is.
+  double wheel_turn_walk = 0.0014;  // rad per reading
+  // A visual turn this exact that the wheels contradict beyond the gate, with no gyro to ask,
+  // means a wheel slipped: it is used, and the slip counted.
+  double visual_trust_sigma = 0.005;  // rad
   template <class V>
   void visit(V& v) {
     v("gyro_sigma", gyro_sigma, config::in_range(1e-6, 10.0));
@@ -34,6 +41,8 @@ struct FusionConfig {
     v("standstill_turn_sigma", standstill_turn_sigma, config::in_range(1e-7, 1.0));
     v("gate", gate, config::in_range(1.0, 100.0));
     v("gyro_timeout", gyro_timeout, config::in_range(0.001, 10.0));
+    v("wheel_turn_walk", wheel_turn_walk, config::in_range(0.0, 1.0));
+    v("visual_trust_sigma", visual_trust_sigma, config::in_range(0.0, 1.0));
   }
 };
 

@@ -24,7 +24,7 @@ void OdometryEkf::add_wheels(const WheelOdometry& reading) {
     utime_ = reading.utime;
     x_ = reading.pose.x;
     y_ = reading.pose.y;
-    s_ << reading.pose.theta, 0.0, reading.pose.theta;
+    s_ << reading.pose.theta, 0.0, reading.pose.theta, reading.pose.theta;
     p_.setZero();
     p_(kBias, kBias) = config_.initial_bias_sigma * config_.initial_bias_sigma;
     return;
@@ -42,9 +42,11 @@ void OdometryEkf::add_wheels(const WheelOdometry& reading) {
   const double still = config_.standstill_speed * dt;
   const bool standing = std::abs(dl) <= still && std::abs(dr) <= still;
   if (gyro_recent(reading.utime)) {
-    update_turn(wheel_turn, standing);
+    const double sigma = standing ? config_.standstill_turn_sigma : config_.wheel_turn_sigma;
+    if (!update_turn(wheel_turn, kThetaAtWheels, sigma * sigma)) ++counts_.wheel_outliers;
   } else {
     s_(kTheta) = wrap_angle(s_(kTheta) + wheel_turn);  // the wheels alone
+    if (!standing) p_(kTheta, kTheta) += config_.wheel_turn_walk * config_.wheel_turn_walk;
   }
   // The distance driven, along the heading's midpoint over the increment.
   const double distance = (dl + dr) / 2.0;
@@ -52,7 +54,7 @@ void OdometryEkf::add_wheels(const WheelOdometry& reading) {
   x_ += distance * std::cos(mid);
   y_ += distance * std::sin(mid);
   speed_ = distance / dt;
-  move_clone();
+  move_clone(kThetaAtWheels);
 }
 
 void OdometryEkf::add_gyro(int64_t utime, double yaw_rate) {
@@ -61,6 +63,32 @@ void OdometryEkf::add_gyro(int64_t utime, double yaw_rate) {
   if (utime < utime_) ++counts_.late_readings;
   predict_to(utime);
   gyro_ = Gyro{std::max(utime, utime_), yaw_rate};
+}
+
+void OdometryEkf::add_frame(int64_t utime, const VisualStep& step) {
+  if (!started()) return;
+  if (utime < utime_) ++counts_.late_readings;
+  predict_to(utime);
+  const auto& increment = step.increment;
+  if (increment && keyframe_ && increment->from_utime == *keyframe_) {
+    const double turn = increment->motion.theta;
+    const double r = increment->covariance(2, 2);
+    if (update_turn(turn, kThetaAtFrame, r)) {
+      ++counts_.visual_turns;
+    } else if (!gyro_recent(utime) && std::sqrt(r) <= config_.visual_trust_sigma) {
+      // A slip since the keyframe: the heading is as uncertain as the disagreement.
+      const double nu = wrap_angle(turn - (s_(kTheta) - s_(kThetaAtFrame)));
+      p_(kTheta, kTheta) += nu * nu;
+      update_turn(turn, kThetaAtFrame, r);
+      ++counts_.visual_slips;
+    } else {
+      ++counts_.visual_outliers;
+    }
+  }
+  if (step.keyframe_utime == utime) {
+    move_clone(kThetaAtFrame);
+    keyframe_ = utime;
+  }
 }
 
 void OdometryEkf::predict_to(int64_t utime) {
@@ -82,28 +110,27 @@ void OdometryEkf::predict_to(int64_t utime) {
   p_ = f * p_ * f.transpose() + q;
 }
 
-void OdometryEkf::update_turn(double wheel_turn, bool standing) {
-  const double sigma = standing ? config_.standstill_turn_sigma : config_.wheel_turn_sigma;
-  const double r = sigma * sigma;
-  const Eigen::RowVector3d h(1.0, 0.0, -1.0);
-  const double nu = wrap_angle(wheel_turn - (s_(kTheta) - s_(kThetaAtWheels)));
+bool OdometryEkf::update_turn(double turn, Index clone, double r) {
+  Eigen::RowVector4d h = Eigen::RowVector4d::Zero();
+  h(kTheta) = 1.0;
+  h(clone) = -1.0;
+  const double nu = wrap_angle(turn - (s_(kTheta) - s_(clone)));
   const double s = h * p_ * h.transpose() + r;
-  if (nu * nu > config_.gate * config_.gate * s) {
-    ++counts_.wheel_outliers;
-    return;
-  }
-  const Eigen::Vector3d k = p_ * h.transpose() / s;
+  if (nu * nu > config_.gate * config_.gate * s) return false;
+  const State k = p_ * h.transpose() / s;
   s_ += k * nu;
   s_(kTheta) = wrap_angle(s_(kTheta));
   // Joseph form: stays symmetric and positive.
   const Covariance i_kh = Covariance::Identity() - k * h;
   p_ = i_kh * p_ * i_kh.transpose() + k * r * k.transpose();
+  return true;
 }
 
-void OdometryEkf::move_clone() {
-  s_(kThetaAtWheels) = s_(kTheta);
-  p_.row(kThetaAtWheels) = p_.row(kTheta);
-  p_.col(kThetaAtWheels) = p_.col(kTheta);
+void OdometryEkf::move_clone(Index clone) {
+  s_(clone) = s_(kTheta);
+  p_.row(clone) = p_.row(kTheta);
+  p_.col(clone) = p_.col(kTheta);
+  p_(clone, clone) = p_(kTheta, kTheta);
 }
 
 }  // namespace slamnav::odometry
