@@ -1,11 +1,11 @@
 // Malformed LCM traffic into the services: an input is a run of messages, each
 // [target byte][length, 2 bytes little-endian][payload]. The target picks a subscription of the
 // mapper (icp, graph, gmapping and hector, and its depth obstacles), landmark SLAM, planner,
-// controller, odometry fusion or bridge; the payload is decoded as the node decodes it
-// (decode_received) and handed to the service's library as its main hands it over. Exceptions are
-// what the node reports for a bad message; anything else (a crash, a sanitizer report, an
-// allocation over the limit) is a finding. Each input starts every service afresh, so a finding
-// replays from its input alone.
+// controller, odometry fusion (its visual odometry too) or bridge; the payload is decoded as the
+// node decodes it (decode_received) and handed to the service's library as its main hands it over.
+// Exceptions are what the node reports for a bad message; anything else (a crash, a sanitizer
+// report, an allocation over the limit) is a finding. Each input starts every service afresh, so a
+// finding replays from its input alone.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -25,6 +25,7 @@
 #include "mapper/hector.hpp"
 #include "mapper/mapper.hpp"
 #include "odometry/odometry_ekf.hpp"
+#include "odometry/visual_odometry.hpp"
 #include "planner/navigator.hpp"
 #include "slamnav/common/grid_message.hpp"
 #include "slamnav/common/lcm_codec.hpp"
@@ -215,6 +216,12 @@ struct method_argument<void (C::*)(const A&)> {
   using type = A;
 };
 
+slamnav::odometry::VisualOdometryConfig enabled_visual_odometry() {
+  slamnav::odometry::VisualOdometryConfig c;
+  c.enabled = true;
+  return c;
+}
+
 struct Services {
   slamnav::mapper::Mapper icp{slamnav::mapper::MapperConfig{}};
   slamnav::mapper::GraphMapper graph{slamnav::mapper::MapperConfig{},
@@ -228,6 +235,7 @@ struct Services {
                                         slamnav::planner::NavigatorConfig{}};
   slamnav::controller::Controller controller{slamnav::controller::ControllerConfig{}};
   slamnav::odometry::OdometryEkf fusion{slamnav::odometry::FusionConfig{}};
+  slamnav::odometry::VisualOdometry visual{enabled_visual_odometry()};
   slamnav::mapper::DepthObstacles depth{enabled_depth(), 0.05};
   slamnav::bridge::LiveView view{
       slamnav::bridge::LiveViewConfig{},
@@ -307,6 +315,13 @@ struct Services {
           if (!slamnav::depth_frame_problem(frame).empty()) return;
           depth.on_frame(std::move(frame));
           depth.on_pose(m.utime, slamnav::Pose2(1.0, 2.0, 0.5));
+        }));
+    // As slamnav-odometry's on_depth: the visual odometry and the filter.
+    handlers.push_back(
+        decoding<slamnav::depth_image_t>("odometry_depth", [this](const slamnav::depth_image_t& m) {
+          const slamnav::DepthImage frame = slamnav::from_message(m);
+          if (!slamnav::depth_frame_problem(frame).empty()) return;
+          fusion.add_frame(frame.utime, visual.add(frame));
         }));
   }
 };

@@ -11,7 +11,9 @@
 
 #include "service_under_sim.hpp"
 #include "slamnav/common/pose2.hpp"
+#include "slamnav/depth_image_t.hpp"
 #include "slamnav/ground_truth_t.hpp"
+#include "slamnav/service_status_t.hpp"
 #include "slamnav/wheel_odometry_t.hpp"
 #include "test_lcm_url.hpp"
 
@@ -58,4 +60,52 @@ TEST(OdometryService, FusesTheSimulatedWheelsAndGyroOnEveryWheelReading) {
               fused_error);
   EXPECT_LT(fused_error, 0.02);
   EXPECT_LT(fused_error, wheel_error);
+}
+
+// With visual odometry on and no IMU: the simulator's depth camera in the small room, a lap of
+// turns; the service's status counts the frames and the visual turns it used, and one malformed
+// frame (sent by the test mid-run) is refused with an error that names the channel.
+TEST(OdometryService, TakesTheDepthCamerasVisualTurnsAndRefusesAMalformedFrame) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("slamnav-odometry-vo-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "turns.yaml") << "world: small_room\nstart: [1.3, 1.5, 0.0]\nduration: 20\n"
+                                       "depth_camera: {enabled: true}\n"
+                                       "commands: [8.0, 0.2, 0.4, 4.0, 0.0, 0.0, 8.0, 0.0, -0.5]\n";
+  std::ofstream(dir / "odometry.yaml") << "visual_odometry: {enabled: true}\n";
+  const std::string url = slamnav::testing::loopback_lcm_url();
+  slamnav::LcmNode node("tester", url);
+  bool sent = false;
+  node.subscribe<slamnav::wheel_odometry_t>(slamnav::channels::kWheelOdometry, [&](const auto&) {
+    if (sent) return;
+    slamnav::depth_image_t bad{};
+    bad.camera = "broken";
+    bad.width = 0;
+    node.publish(slamnav::channels::kDepthImage, bad);
+    sent = true;
+  });
+  slamnav::service_status_t last{};
+  node.subscribe<slamnav::service_status_t>(slamnav::channels::kServiceStatus, [&](const auto& s) {
+    if (s.name == "odometry") last = s;
+  });
+  EXPECT_EQ(slamnav::testing::run_service_under_sim(
+                node, "odometry",
+                {SLAMNAV_BIN_DIR "/slamnav-odometry", "--config", (dir / "odometry.yaml").string()},
+                SLAMNAV_SIM_BIN, (dir / "turns.yaml").string(), url),
+            0);
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(sent);
+  std::printf("status: %s\n", last.detail.c_str());
+  EXPECT_GE(last.error_count, 1);
+  EXPECT_NE(last.last_error.find("DEPTH_IMAGE from 'broken' refused"), std::string::npos)
+      << last.last_error;
+  long frames = 0, used = 0;
+  const auto at = last.detail.find("depth frames ");
+  ASSERT_NE(at, std::string::npos) << last.detail;
+  ASSERT_EQ(std::sscanf(last.detail.c_str() + at, "depth frames %ld, visual turns: %ld used",
+                        &frames, &used),
+            2)
+      << last.detail;
+  EXPECT_GT(frames, 100) << "20 s at 10 Hz, less what the last status did not see";
+  EXPECT_GT(used, 10);
 }
