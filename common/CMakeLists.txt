@@ -19,6 +19,7 @@ add_library(slamnav_core
   src/odometry_stitcher.cpp
   src/laser_scan.cpp
   src/resampling.cpp
+  src/scan_hold.cpp
   src/process_stats.cpp)
 add_library(slamnav::core ALIAS slamnav_core)
 slamnav_set_warnings(slamnav_core)

@@ -6,6 +6,7 @@
 
 #include "slamnav/common/percentile.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/scan_hold.hpp"
 #include "slamnav/common/time_units.hpp"
 
 namespace slamnav::eval {
@@ -16,19 +17,25 @@ RunResult run_offline(const Dataset& dataset, OfflineMethod& method,
   const bool has_scans = dataset.scan_count() > 0;
   const int64_t start = monotonic_us();
   int64_t next_progress = start + 2'000'000;
+  // Scans wait for the odometry of their time as the services hold them (scan_hold.hpp).
+  ScanHold hold;
+  const auto handle = [&](const LaserScan& scan) {
+    const int64_t t0 = monotonic_us();
+    const Pose2 pose = method.on_scan(scan);
+    result.update_ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
+    result.trajectory.push_back({scan.utime, pose});
+  };
   for (size_t i = 0; i < dataset.events.size(); ++i) {
     const Event& e = dataset.events[i];
     const int64_t t0 = monotonic_us();
     switch (e.kind) {
       case Event::Kind::kOdometry:
         method.on_odometry(e.utime, e.odometry);
+        if (const auto scan = hold.on_odometry(e.utime)) handle(*scan);
         break;
-      case Event::Kind::kScan: {
-        const Pose2 pose = method.on_scan(e.scan);
-        result.update_ms.push_back(static_cast<double>(monotonic_us() - t0) / 1e3);
-        result.trajectory.push_back({e.utime, pose});
+      case Event::Kind::kScan:
+        for (const LaserScan& scan : hold.on_scan(e.scan)) handle(scan);
         break;
-      }
       case Event::Kind::kLandmarks: {
         const Pose2 pose = method.on_landmarks(e.utime, e.landmarks);
         if (!has_scans) {
@@ -43,6 +50,7 @@ RunResult run_offline(const Dataset& dataset, OfflineMethod& method,
       next_progress += 2'000'000;
     }
   }
+  if (const auto scan = hold.flush()) handle(*scan);
   if (const auto corrected = method.finish()) {
     if (corrected->size() != result.trajectory.size())
       throw std::logic_error("the method corrected " + std::to_string(corrected->size()) +

@@ -9,6 +9,7 @@
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/odometry_stitcher.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/scan_hold.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/landmarks_t.hpp"
 #include "slamnav/laser_scan_t.hpp"
@@ -27,24 +28,27 @@ class LandmarkService {
     node_.subscribe<slamnav::wheel_odometry_t>(
         config_.odometry_channel, [this](const slamnav::wheel_odometry_t& m) {
           tracker_.on_odometry(m.utime, odometry_.continued(slamnav::from_message(m)).pose);
+          if (const auto scan = hold_.on_odometry(m.utime)) on_scan(*scan);
         });
-    node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this,
-                                           &LandmarkService::on_scan);
+    node_.subscribe<slamnav::laser_scan_t>(
+        slamnav::channels::kLidarScan, [this](const slamnav::laser_scan_t& m) {
+          for (const auto& scan : hold_.on_scan(slamnav::from_message(m))) on_scan(scan);
+        });
   }
 
  private:
-  void on_scan(const slamnav::laser_scan_t& msg) {
+  void on_scan(const slamnav::LaserScan& scan) {
     const int64_t t0 = slamnav::monotonic_us();
-    const auto u = tracker_.on_scan(slamnav::from_message(msg));
+    const auto u = tracker_.on_scan(scan);
     const double ms = static_cast<double>(slamnav::monotonic_us() - t0) / 1e3;
     slamnav::PoseEstimate p;
-    p.utime = msg.utime;
+    p.utime = scan.utime;
     p.pose = u.estimate.pose;
     p.covariance = u.estimate.covariance;
     p.source = config_.landmarks.filter.method;
     p.match_quality = u.observations.empty() ? 0.0f : 1.0f;
     node_.publish(config_.pose_channel, slamnav::to_message(p));
-    node_.publish(slamnav::channels::kLandmarks, landmarks_message(msg.utime, u));
+    node_.publish(slamnav::channels::kLandmarks, landmarks_message(scan.utime, u));
     node_.set_detail(fmt::format("{} observations={} landmarks={} {:.3f} ms",
                                  config_.landmarks.filter.method, u.observations.size(),
                                  tracker_.landmarks().size(), ms));
@@ -75,6 +79,7 @@ class LandmarkService {
   LandmarkTracker tracker_;
   slamnav::LcmNode& node_;
   slamnav::OdometryStitcher odometry_;  // a restarted base driver's odometry continued
+  slamnav::ScanHold hold_;              // a scan waits for the odometry of its time
 };
 
 }  // namespace

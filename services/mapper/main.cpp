@@ -20,6 +20,7 @@
 #include "slamnav/common/lcm_node.hpp"
 #include "slamnav/common/odometry_stitcher.hpp"
 #include "slamnav/common/process_stats.hpp"
+#include "slamnav/common/scan_hold.hpp"
 #include "slamnav/common/service.hpp"
 #include "slamnav/common/time_units.hpp"
 #include "slamnav/laser_scan_t.hpp"
@@ -138,19 +139,24 @@ class MapperService {
           const auto pose = odometry_.continued(slamnav::from_message(m)).pose;
           mapper_.on_odometry(m.utime, pose);
           if (config_.depth_obstacles.enabled) depth_.on_odometry(m.utime, pose);
+          if (const auto scan = hold_.on_odometry(m.utime)) on_scan(*scan);
         });
     if (config_.depth_obstacles.enabled) {
       node_.subscribe<slamnav::depth_image_t>(slamnav::channels::kDepthImage, this,
                                               &MapperService::on_depth);
     }
-    node_.subscribe<slamnav::laser_scan_t>(slamnav::channels::kLidarScan, this,
-                                           &MapperService::on_scan);
-    node_.on_shutdown([this] { save(); });
+    node_.subscribe<slamnav::laser_scan_t>(
+        slamnav::channels::kLidarScan, [this](const slamnav::laser_scan_t& m) {
+          for (const auto& scan : hold_.on_scan(slamnav::from_message(m))) on_scan(scan);
+        });
+    node_.on_shutdown([this] {
+      if (const auto scan = hold_.flush()) on_scan(*scan);
+      save();
+    });
   }
 
  private:
-  void on_scan(const slamnav::laser_scan_t& msg) {
-    const slamnav::LaserScan scan = slamnav::from_message(msg);
+  void on_scan(const slamnav::LaserScan& scan) {
     const int64_t t0 = slamnav::monotonic_us();
     const auto update = mapper_.on_scan(scan);
     const double ms = static_cast<double>(slamnav::monotonic_us() - t0) / 1e3;
@@ -230,6 +236,7 @@ class MapperService {
   slamnav::OdometryStitcher odometry_;  // a restarted base driver's odometry continued
   slamnav::mapper::DepthObstacles depth_;
   slamnav::DepthFrameCheck depth_check_;
+  slamnav::ScanHold hold_;  // a scan waits for the odometry of its time
   int64_t last_publish_ = INT64_MIN / 2;
   int64_t last_save_ = 0;
   TrackingStatus last_status_ = TrackingStatus::kOk;

@@ -88,15 +88,13 @@ SearchWindow prior_search_window(const PriorSearchConfig& c, const Pose2& motion
 
 Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
                     const MapperConfig& config) {
-  const auto newest = odometry.newest();
-  if (!newest || scan.scan_duration <= 0.0f) return Pose2();
+  if (scan.scan_duration <= 0.0f) return Pose2();
   const auto duration_us = to_microseconds(static_cast<double>(scan.scan_duration));
-  const int64_t end = scan.utime + duration_us;
-  // A log read in order (one odometry reading per scan) has no odometry after the scan's start:
-  // take the motion over the same span before it (constant velocity).
-  const int64_t from = end <= newest->first ? scan.utime : scan.utime - duration_us;
-  const auto a = odometry.at(from);
-  const auto b = odometry.at(from + duration_us);
+  // The motion over the same span before the scan's start (constant velocity): the odometry up
+  // to the start is all a scan waits for (scan_hold.hpp), so what came after it on the wire
+  // cannot change the result, and a log read in order has no more anyway.
+  const auto a = odometry.at(scan.utime - duration_us);
+  const auto b = odometry.at(scan.utime);
   if (!a || !b) return Pose2();
   const Pose2 motion = between(*a, *b);
   return possible_odometry_step(motion, duration_us, config) ? motion : Pose2();

@@ -56,8 +56,8 @@ bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig
 // The prior search's window (config.search) for a prior `motion` away from the pose it starts
 // from: the base half-widths, growing with the step's length and turn, at most the maxima.
 SearchWindow prior_search_window(const PriorSearchConfig& config, const Pose2& motion);
-// The robot's motion from the scan's first sample to its last, from odometry; none when the
-// odometry's step there is impossible.
+// The robot's motion from the scan's first sample to its last, from the odometry's over the
+// same span before the scan's start; none when that step is impossible.
 Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
                     const MapperConfig& config);
 // The scan as points in the robot frame at the scan's start: range-filtered, deskewed with the

@@ -6,6 +6,7 @@ slamnav_add_gtest(test_common
   test_node_clock.cpp
   test_pose_extrapolator.cpp
   test_odometry_buffer.cpp
+  test_scan_hold.cpp
   test_files_and_figures.cpp
   test_lcm_node.cpp
   test_lcm_types.cpp

@@ -366,11 +366,14 @@ TEST(Mapper, NanAndOutOfRangeSamplesAreDropped) {
 TEST(Mapper, DeskewingUndoesTheMotionDuringARevolution) {
   MapperConfig c;
   Mapper mapper(c);
-  // Odometry: 0.2 m forward during the 0.1 s revolution. A sample at the end, 1 m ahead of the
-  // sensor then, is 1.2 m ahead of where the scan started.
+  // Odometry: 0.2 m forward in the 0.1 s before the revolution, so as much during it (constant
+  // velocity). A sample at the end, 1 m ahead of the sensor then, is 1.2 m ahead of where the
+  // scan started. What the odometry says after the scan's start is not waited for.
   mapper.on_odometry(0, Pose2());
   mapper.on_odometry(100000, Pose2(0.2, 0.0, 0.0));
+  mapper.on_odometry(200000, Pose2(0.9, 0.0, 0.0));
   LaserScan scan;
+  scan.utime = 100000;
   scan.scan_duration = 0.1f;
   scan.range_max = 25.0f;
   for (int i = 0; i < 10; ++i) scan.push_back(1.0f, 0.0f, 10);
