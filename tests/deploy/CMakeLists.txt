@@ -31,3 +31,6 @@ set_tests_properties(follow_wall_room_end_to_end PROPERTIES TIMEOUT 300)
 add_test(NAME furniture_room_depth_layer_avoids_what_the_lidar_misses
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_furniture_room_depth.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
 set_tests_properties(furniture_room_depth_layer_avoids_what_the_lidar_misses PROPERTIES TIMEOUT 300)
+add_test(NAME replay_on_fused_odometry_same_at_any_speed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_fused_odometry.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim>)
+set_tests_properties(replay_on_fused_odometry_same_at_any_speed PROPERTIES TIMEOUT 300)
