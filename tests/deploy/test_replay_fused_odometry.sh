@@ -7,7 +7,7 @@ set -uo pipefail
 root=$1
 bin=$2
 work=$(mktemp -d)
-port=$((21000 + $$ % 9000))
+port=$((21000 + ($$ + 4500) % 9000))
 url="udpm://239.255.76.67:$port?ttl=0"
 fail() { echo "FAIL: $*"; pkill -f -- "--lcm-url ${url//\?/\\?}" 2>/dev/null; rm -rf "$work"; exit 1; }
 
