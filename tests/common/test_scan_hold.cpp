@@ -80,7 +80,9 @@ TEST(ScanHold, WhateverTheRelaysDelayEachScanHasAllTheOdometryUpToItsTime) {
     int64_t latest = -1;
     std::vector<int64_t> handed;
     const auto check = [&](const LaserScan& s) {
-      if (latest >= 0) EXPECT_GE(latest, s.utime) << "seed " << seed << ": the scan at " << s.utime;
+      if (latest >= 0) {
+        EXPECT_GE(latest, s.utime) << "seed " << seed << ": the scan at " << s.utime;
+      }
       handed.push_back(s.utime);
     };
     for (const auto& a : arrivals) {
