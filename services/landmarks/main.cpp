@@ -34,6 +34,10 @@ class LandmarkService {
         slamnav::channels::kLidarScan, [this](const slamnav::laser_scan_t& m) {
           for (const auto& scan : hold_.on_scan(slamnav::from_message(m))) on_scan(scan);
         });
+    // The last scan is held until a later message: a replay ends without one.
+    node_.on_shutdown([this] {
+      if (const auto scan = hold_.flush()) on_scan(*scan);
+    });
   }
 
  private:

@@ -68,9 +68,9 @@ class OdometryService {
       const auto& v = visual_.counts();
       detail += fmt::format(
           "; depth frames {}, visual turns: {} used, {} gated, {} slips (refused: {} unmatched, "
-          "{} off the floor, {} poor overlap)",
+          "{} off the floor, {} poor overlap, {} jumps)",
           v.frames, c.visual_turns, c.visual_outliers, c.visual_slips, v.not_converged, v.off_plane,
-          v.poor_overlap);
+          v.poor_overlap, v.jumps);
     }
     node_.set_detail(detail);
   }

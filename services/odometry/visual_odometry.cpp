@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
 #include <opencv2/rgbd.hpp>
 
 #include "slamnav/common/time_units.hpp"
@@ -33,8 +34,7 @@ void depth_in_metres(const DepthImage& f, const VisualOdometryConfig& c, cv::Mat
 
 Eigen::Isometry3d to_isometry(const cv::Mat& rt) {
   Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = rt.at<double>(r, c);
+  cv::cv2eigen(rt, m);
   return Eigen::Isometry3d(m);
 }
 
@@ -44,9 +44,8 @@ cv::Mat optical_rt(const Pose2& motion, const Eigen::Isometry3d& mount) {
   robot.translation() = Eigen::Vector3d(motion.x, motion.y, 0.0);
   robot.linear() = Eigen::AngleAxisd(motion.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Matrix4d m = (mount.inverse() * robot * mount).inverse().matrix();
-  cv::Mat rt(4, 4, CV_64FC1);
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) rt.at<double>(r, c) = m(r, c);
+  cv::Mat rt;
+  cv::eigen2cv(m, rt);
   return rt;
 }
 
@@ -191,12 +190,14 @@ std::optional<VisualIncrement> VisualOdometry::Impl::match(
     return std::nullopt;
   }
   const Eigen::Isometry3d mount = optical_to_robot(frame);
-  const PlanarMotion planar = planar_motion(to_isometry(rt).inverse(), mount);
+  const Eigen::Isometry3d keyframe_in_frame = to_isometry(rt);
+  const PlanarMotion planar = planar_motion(keyframe_in_frame.inverse(), mount);
   if (std::abs(planar.height_change) > c.max_height_change || planar.tilt > c.max_tilt) {
     ++counts.off_plane;
     return std::nullopt;
   }
-  const MatchFit fit = match_fit(*keyframe, depth, frame, to_isometry(rt), mount, c.residual_sigma);
+  const MatchFit fit =
+      match_fit(*keyframe, depth, frame, keyframe_in_frame, mount, c.residual_sigma);
   if (fit.inliers < c.min_overlap * fit.points) {
     ++counts.poor_overlap;
     return std::nullopt;
@@ -210,7 +211,7 @@ std::optional<VisualIncrement> VisualOdometry::Impl::match(
   // says so), a jump sideways or in the turn is.
   const Pose2 jump = last_motion.inverse() * out.motion;
   if (std::abs(jump.y) > c.max_translation || std::abs(jump.theta) > c.max_rotation) {
-    ++counts.not_converged;
+    ++counts.jumps;
     return std::nullopt;
   }
   last_motion = out.motion;

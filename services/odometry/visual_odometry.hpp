@@ -94,6 +94,7 @@ struct VisualOdometryCounts {
   long not_converged = 0;  // ICP found no motion within the limits: the frame is the keyframe
   long off_plane = 0;      // a motion with height or tilt: refused, the frame is the keyframe
   long poor_overlap = 0;   // under min_overlap of the keyframe fits the frame: the same
+  long jumps = 0;          // sideways or in the turn beyond the limits from the last frame's
   long restarts = 0;       // a gap, a new size or intrinsics, time going back
 };
 
