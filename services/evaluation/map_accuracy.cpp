@@ -75,6 +75,40 @@ double crisp_share(const OccupancyMap& map) {
   return static_cast<double>(crisp) / static_cast<double>(occupied);
 }
 
+namespace {
+
+bool surface_within(const OccupancyMap& surfaces, const Eigen::Vector2d& p, double tolerance) {
+  const auto& g = surfaces.geometry();
+  const Cell centre = g.world_to_cell(p);
+  const int reach = static_cast<int>(std::ceil(tolerance / g.resolution()));
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const Cell c{centre.col + dc, centre.row + dr};
+      if (g.contains(c) && surfaces.at(c) == kCellOccupied &&
+          (g.cell_center(c) - p).norm() <= tolerance)
+        return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+double stray_obstacle_area(const OccupancyMap& map, const OccupancyMap& surfaces,
+                           double tolerance) {
+  if (!(tolerance > 0.0))
+    throw std::invalid_argument("stray obstacles: the tolerance must be positive");
+  const auto& g = map.geometry();
+  size_t occupied = 0, stray = 0;
+  for (size_t i = 0; i < map.cells().size(); ++i) {
+    if (map[i] != kCellOccupied) continue;
+    ++occupied;
+    if (!surface_within(surfaces, g.cell_center(g.cell_of_index(i)), tolerance)) ++stray;
+  }
+  if (occupied == 0) throw std::invalid_argument("stray obstacles: the map has no occupied cell");
+  return static_cast<double>(stray) * g.resolution() * g.resolution();
+}
+
 std::vector<FeatureSpan> read_spans(const std::string& path) {
   LineReader in(path);
   std::vector<FeatureSpan> spans;

@@ -46,6 +46,13 @@ double free_area_m2(const OccupancyMap& map);
 // std::invalid_argument when the map has no occupied cell.
 double crisp_share(const OccupancyMap& map);
 
+// Obstacles that are not there: the area (m²) of the map's occupied cells whose centre lies
+// farther than `tolerance` from the centre of every occupied cell of `surfaces` (the world's
+// own, e.g. the simulator's world_map), in the same frame. A walking person's trail left in
+// the map counts; a wall drawn a few centimetres off does not. Throws std::invalid_argument
+// when the map has no occupied cell or the tolerance is not positive.
+double stray_obstacle_area(const OccupancyMap& map, const OccupancyMap& surfaces, double tolerance);
+
 // Spans file: one span per line, "name x y direction_rad length_m" ('#' comments).
 std::vector<FeatureSpan> read_spans(const std::string& path);
 void write_spans(const std::string& path, const std::vector<FeatureSpan>& spans);

@@ -124,10 +124,17 @@ nlohmann::json accuracy_summary(const Recorded& r, const std::string& out) {
   return ate;
 }
 
-// The explored area of the final map and its spans against the world's.
+// A map cell farther than this from every surface of the world is an obstacle that is not
+// there: well beyond the few centimetres a mapped wall lies off, within the half metre a
+// walking person keeps from a wall.
+constexpr double kStrayTolerance = 0.2;  // m
+
+// The explored area of the final map, its spans against the world's and its obstacles that are
+// not in the world (the simulator's world_map, when it wrote one).
 void add_map_summary(nlohmann::json& j, const std::string& map_path, const std::string& sim_dir) {
   j["map_distance_error_max_m"] = nullptr;
   j["explored_area_m2"] = nullptr;
+  j["stray_obstacle_m2"] = nullptr;
   nlohmann::json spans = nlohmann::json::array();
   if (!map_path.empty()) {
     const OccupancyMap map = load_map(map_path);
@@ -141,6 +148,10 @@ void add_map_summary(nlohmann::json& j, const std::string& map_path, const std::
         if (e.measured) worst = std::max(worst, std::abs(e.error()));
       }
       j["map_distance_error_max_m"] = worst;
+      const std::string surfaces = sim_dir + "/world_map.yaml";
+      if (std::filesystem::exists(surfaces))
+        j["stray_obstacle_m2"] =
+            eval::stray_obstacle_area(map, load_map(surfaces), kStrayTolerance);
     }
   }
   j["map_distances"] = spans;
@@ -189,7 +200,7 @@ void write_markdown(const nlohmann::json& j, const std::string& path) {
   md << "# slamnav run\n\n| what | value |\n|---|---|\n";
   for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "exploring_s",
                         "distance_m", "paths", "replans", "planning_delay_s", "ate_m",
-                        "map_distance_error_max_m", "explored_area_m2"}) {
+                        "map_distance_error_max_m", "explored_area_m2", "stray_obstacle_m2"}) {
     md << "| " << k << " | " << j.at(k).dump() << " |\n";
   }
   md << "\n| service | CPU % of a core (mean) | at 1x | peak RSS (MB) |\n|---|---|---|---|\n";

@@ -28,6 +28,9 @@ PaceConfig pace_config(const RunnerOptions& options) {
 // handled between chunks.
 constexpr int64_t kUnpacedChunkUs = 100'000;
 
+// The world's surfaces at the mappers' 5 cm, for checking a final map against.
+constexpr double kSurfaceMapResolution = 0.05;
+
 }  // namespace
 
 SimRunner::SimRunner(Simulation& simulation, const RunnerOptions& options, SimSink& sink,
@@ -182,6 +185,7 @@ void SimRunner::write_outputs(const std::string& dir) const {
   for (const auto& s : truth_) t.push_back({kEpochUs + s.utime, s.pose});
   eval::write_trajectory(dir + "/ground_truth.txt", t);
   eval::write_spans(dir + "/spans.txt", sim_.world().spans);
+  save_map(sim_.world().surface_map(kSurfaceMapResolution), dir + "/world_map");
   std::ofstream json(dir + "/sim.json");
   json << summary_json();
   if (!json) throw std::runtime_error(dir + "/sim.json: cannot write");
@@ -191,7 +195,7 @@ void SimRunner::write_outputs(const std::string& dir) const {
         "simulated time not caught up",
         real_time_factor(), to_seconds(pace_.held_wall_us()), to_seconds(pace_.dropped_sim_us()));
   }
-  spdlog::info("wrote {}/world.png, ground_truth.txt, spans.txt, sim.json", dir);
+  spdlog::info("wrote {}/world.png, world_map.yaml, ground_truth.txt, spans.txt, sim.json", dir);
 }
 
 }  // namespace slamnav::sim

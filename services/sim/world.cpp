@@ -208,6 +208,41 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> World::bounds() const {
   return {lo, hi};
 }
 
+OccupancyMap World::surface_map(double resolution) const {
+  if (grid) {
+    OccupancyMap out = *grid;
+    for (auto& v : out.cells()) v = v == kCellFree ? kCellFree : kCellOccupied;
+    return out;
+  }
+  const auto [lo, hi] = bounds();
+  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);
+  const Eigen::Vector2d size = (hi - lo + 2.0 * margin) / resolution;
+  OccupancyMap out(GridGeometry(resolution, lo - margin, static_cast<int>(std::ceil(size.x())),
+                                static_cast<int>(std::ceil(size.y()))),
+                   kCellFree);
+  // Points a quarter cell apart along each surface mark every cell it passes through.
+  const auto mark_path = [&](const auto& point_at, double length) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * resolution))));
+    for (int i = 0; i <= steps; ++i) {
+      const Cell c = out.geometry().world_to_cell(point_at(static_cast<double>(i) / steps));
+      if (out.geometry().contains(c)) out.at(c) = kCellOccupied;
+    }
+  };
+  for (const auto& s : segments) {
+    mark_path([&](double t) -> Eigen::Vector2d { return s.a + t * (s.b - s.a); },
+              (s.b - s.a).norm());
+  }
+  for (const auto& c : circles) {
+    mark_path(
+        [&](double t) -> Eigen::Vector2d {
+          const double a = 2.0 * M_PI * t;
+          return c.centre + c.radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+        },
+        2.0 * M_PI * c.radius);
+  }
+  return out;
+}
+
 World office_world() {
   World w;
   w.name = "office";

@@ -83,6 +83,11 @@ class World {
   double clearance(const Eigen::Vector2d& p, const Circle* extra = nullptr) const;
   // Axis-aligned bounds of everything in the world: (min, max).
   std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const;
+  // What the LIDAR's plane can meet, as a grid of `resolution` with a metre of margin: the
+  // cells a wall or a pole passes through are occupied, the rest free (a loaded map's own
+  // cells, its unknown as walls). A mapper's final map is checked against it for obstacles
+  // that are not there (a walking person's trail).
+  OccupancyMap surface_map(double resolution) const;
 };
 
 // (a) office/lab like the thesis's test area: about 30 x 30 m, corridors, rooms with 0.9-1.2 m

@@ -81,6 +81,27 @@ TEST(MapAccuracy, CrispShareCountsWallsSeenFromOneSide) {
                std::invalid_argument);
 }
 
+TEST(MapAccuracy, StrayObstaclesAreTheOccupiedCellsFarFromEverySurface) {
+  const auto surfaces = room();
+  // The map: the same room on another grid (10 cm cells) with its x walls drawn 5 cm east
+  // (cell centres at x 0.05 and 4.05, y 0 and 3), so every wall is within the tolerance, and a
+  // person's trail of 7 cells across the room's middle.
+  OccupancyMap map(GridGeometry(0.1, {-1.0, -1.05}, 70, 60), kCellFree);
+  for (int col = 10; col <= 50; ++col) map.at({col, 10}) = map.at({col, 40}) = kCellOccupied;
+  for (int row = 10; row <= 40; ++row) map.at({10, row}) = map.at({50, row}) = kCellOccupied;
+  EXPECT_DOUBLE_EQ(eval::stray_obstacle_area(map, surfaces, 0.08), 0.0);
+  for (int col = 26; col <= 32; ++col) map.at({col, 25}) = kCellOccupied;
+  EXPECT_NEAR(eval::stray_obstacle_area(map, surfaces, 0.08), 7 * 0.01, 1e-12);
+  // A cell 0.1 m inside the south wall is stray only with a tolerance under that.
+  map.at({30, 11}) = kCellOccupied;
+  EXPECT_NEAR(eval::stray_obstacle_area(map, surfaces, 0.15), 7 * 0.01, 1e-12);
+  EXPECT_NEAR(eval::stray_obstacle_area(map, surfaces, 0.08), 8 * 0.01, 1e-12);
+  EXPECT_THROW(eval::stray_obstacle_area(map, surfaces, 0.0), std::invalid_argument);
+  EXPECT_THROW(eval::stray_obstacle_area(
+                   OccupancyMap(GridGeometry(0.05, {0, 0}, 10, 10), kCellFree), surfaces, 0.2),
+               std::invalid_argument);
+}
+
 TEST(OccupancyMapFiles, SaveThenLoadIsTheSameMap) {
   char pattern[] = "/tmp/slamnav-map-XXXXXX";
   const std::string stem = std::string(mkdtemp(pattern)) + "/office";

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/world.hpp"
@@ -118,4 +119,54 @@ TEST(World, AMapServerMapIsAWorldToo) {
   EXPECT_NEAR(*east, 5.0, 0.06) << "within a cell of the drawn wall";
   EXPECT_NEAR(w.clearance({1.0, 2.0}), 1.0, 0.06);
   EXPECT_THROW(load_world("/nonexistent/map.yaml"), std::runtime_error);
+}
+
+namespace {
+double surface_distance(const World& w, const Eigen::Vector2d& p) {
+  double best = 1e9;
+  for (const auto& s : w.segments) {
+    const Eigen::Vector2d ab = s.b - s.a;
+    const double t = std::clamp((p - s.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (s.a + t * ab - p).norm());
+  }
+  for (const auto& c : w.circles) best = std::min(best, (p - c.centre).norm() - c.radius);
+  return best;
+}
+}  // namespace
+
+TEST(World, TheSurfaceMapHoldsWhatTheLidarMeetsAndNothingBefore) {
+  // Oracle: the exact ray cast. Where a beam ends lies an occupied cell (within a cell's
+  // diagonal), and the beam's path crosses only free cells where it passes no surface within
+  // a cell (it may clip a door jamb's corner).
+  const World w = office_world();
+  const auto map = w.surface_map(0.05);
+  const auto& g = map.geometry();
+  const auto occupied_near = [&](const Eigen::Vector2d& p) {
+    const slamnav::Cell c = g.world_to_cell(p);
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const slamnav::Cell n{c.col + dc, c.row + dr};
+        if (g.contains(n) && map.at(n) == slamnav::kCellOccupied) return true;
+      }
+    }
+    return false;
+  };
+  int beams = 0;
+  for (const Eigen::Vector2d& from : {Eigen::Vector2d(2.0, 15.0), Eigen::Vector2d(11.0, 20.0),
+                                      Eigen::Vector2d(19.5, 8.0), Eigen::Vector2d(27.0, 25.0)}) {
+    for (double a = -M_PI; a < M_PI; a += 0.01) {
+      const auto hit = w.cast(from, a, 40.0);
+      ASSERT_TRUE(hit) << "the office is closed";
+      const Eigen::Vector2d d(std::cos(a), std::sin(a));
+      EXPECT_TRUE(occupied_near(from + *hit * d)) << from.transpose() << " " << a;
+      for (double t = 0.0; t < *hit; t += 0.02) {
+        const Eigen::Vector2d p = from + t * d;
+        if (surface_distance(w, p) < 0.05 * std::sqrt(2.0)) continue;
+        ASSERT_EQ(map.at(g.world_to_cell(p)), slamnav::kCellFree)
+            << from.transpose() << " " << a << " at " << t;
+      }
+      ++beams;
+    }
+  }
+  EXPECT_EQ(beams, 4 * 629);
 }
