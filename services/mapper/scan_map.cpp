@@ -27,6 +27,7 @@ ScanMap::ScanMap(const ScanMap& other)
       store_(other.store_->clone()),
       reference_(other.reference_),
       dirty_normals_(other.dirty_normals_),
+      alone_checks_(other.alone_checks_),
       removed_count_(other.removed_count_),
       reference_version_(other.reference_version_),
       nearest_reach_cells_(other.nearest_reach_cells_),
@@ -143,7 +144,7 @@ bool ScanMap::runs_along_own_surface(const MapCell& cell,
   constexpr double kGrazedSurfaceSine = 0.25;
   if (cell.own_point < 0) return false;
   const ReferencePoint& point = reference_[static_cast<size_t>(cell.own_point)];
-  if (point.removed || point.normal.isZero()) return false;
+  if (point.removed || point.alone || point.normal.isZero()) return false;
   return std::abs(beam_direction.dot(point.normal)) < kGrazedSurfaceSine;
 }
 
@@ -156,6 +157,22 @@ void ScanMap::lower_evidence(MapCell& cell) {
   point.removed = true;  // something that was here has moved away
   ++removed_count_;
   ++reference_version_;
+  // Only kept grazed walls ask whether a point still lies on a line.
+  if (config_.keep_grazed_walls) check_alone_near(cell_of(point.position));
+}
+
+void ScanMap::check_alone_near(const Cell& cell) {
+  const int n = normal_reach_cells_;
+  for (int dr = -n; dr <= n; ++dr) {
+    for (int dc = -n; dc <= n; ++dc) {
+      const MapCell* m = store_->find({cell.col + dc, cell.row + dr});
+      if (m == nullptr || m->own_point < 0) continue;
+      ReferencePoint& q = reference_[static_cast<size_t>(m->own_point)];
+      if (q.removed || q.alone_dirty) continue;
+      q.alone_dirty = true;
+      alone_checks_.push_back(m->own_point);
+    }
+  }
 }
 
 void ScanMap::add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p) {
@@ -206,12 +223,25 @@ void ScanMap::refresh_normals() {
     if (!p.normal_dirty) continue;
     compute_normal(p);
     p.normal_dirty = false;
+    p.alone = false;
   }
   dirty_normals_.clear();
+  for (const int32_t i : alone_checks_) {
+    ReferencePoint& p = reference_[static_cast<size_t>(i)];
+    if (!p.alone_dirty) continue;
+    p.alone = line_normal(p).isZero();
+    p.alone_dirty = false;
+  }
+  alone_checks_.clear();
 }
 
-// The normal of the line through the neighbours (principal axes of their scatter).
 void ScanMap::compute_normal(ReferencePoint& point) const {
+  point.normal = line_normal(point);
+}
+
+// The normal of the line through the neighbours (principal axes of their scatter); zero with
+// too few of them or no line.
+Eigen::Vector2d ScanMap::line_normal(const ReferencePoint& point) const {
   const Cell center = cell_of(point.position);
   const double reach2 = config_.normal_radius * config_.normal_radius;
   const int n = normal_reach_cells_;
@@ -229,14 +259,13 @@ void ScanMap::compute_normal(ReferencePoint& point) const {
       ++count;
     }
   }
-  point.normal.setZero();
-  if (count < 3) return;
+  if (count < 3) return Eigen::Vector2d::Zero();
   const Eigen::Vector2d mean = sum / count;
   const Eigen::Matrix2d cov = outer / count - mean * mean.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
   // A blob (both axes alike) has no line direction to trust.
-  if (eig.eigenvalues()(0) > 0.3 * eig.eigenvalues()(1)) return;
-  point.normal = eig.eigenvectors().col(0).normalized();
+  if (eig.eigenvalues()(0) > 0.3 * eig.eigenvalues()(1)) return Eigen::Vector2d::Zero();
+  return eig.eigenvectors().col(0).normalized();
 }
 
 bool ScanMap::is_obstacle(const MapCell& cell) const {
@@ -302,7 +331,7 @@ OccupancyMap ScanMap::pathing_map(int margin) const {
 
 size_t ScanMap::memory_bytes() const {
   return store_->memory_bytes() + reference_.capacity() * sizeof(ReferencePoint) +
-         dirty_normals_.capacity() * sizeof(int32_t);
+         (dirty_normals_.capacity() + alone_checks_.capacity()) * sizeof(int32_t);
 }
 
 }  // namespace slamnav::mapper

@@ -22,6 +22,10 @@ struct ReferencePoint {
   Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // unit; zero when too few neighbours
   bool removed = false;  // its cell was cleared by passing beams (a moved obstacle)
   bool normal_dirty = true;
+  // Its neighbours that made its line were cleared since its normal was computed: it lies on
+  // no surface now (the matcher keeps the normal until a new neighbour comes).
+  bool alone = false;
+  bool alone_dirty = false;
 };
 
 class ScanMap {
@@ -92,12 +96,16 @@ class ScanMap {
                        size_t i) const;
   bool runs_along_own_surface(const MapCell& cell, const Eigen::Vector2d& beam_direction) const;
   void lower_evidence(MapCell& cell);
+  // Queues the points near `cell` that used a point removed there for the alone check.
+  void check_alone_near(const Cell& cell);
+  Eigen::Vector2d line_normal(const ReferencePoint& point) const;
   void compute_normal(ReferencePoint& point) const;
 
   MapConfig config_;
   std::unique_ptr<CellStore> store_;
   std::vector<ReferencePoint> reference_;
   std::vector<int32_t> dirty_normals_;
+  std::vector<int32_t> alone_checks_;
   size_t removed_count_ = 0;
   uint64_t reference_version_ = 0;
   int nearest_reach_cells_;

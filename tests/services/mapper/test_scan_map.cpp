@@ -142,6 +142,42 @@ TEST(ScanMap, BeamsPassingAlongAWallsSurfaceLeaveItWhenGrazedWallsAreKept) {
   EXPECT_LT(wall_cells_left(true, {2.0, 0.3}, 4.0), 195) << "a steep beam clears the wall's cells";
 }
 
+TEST(ScanMap, ACellLeftAloneWhenItsSurfaceMovedAwayIsNoLongerAKeptWall) {
+  // A line of cells along row 30 (a person's side seen in passing looks the same), mapped
+  // head-on; then beams up through every cell but col 20 clear the rest. Col 20 is left alone:
+  // its neighbours are gone, so it lies on no line, and beams passing along row 30 clear it as
+  // they clear any point with no line normal (the matcher keeps its normal until new neighbours
+  // come, but the grazing rule asks again once neighbours are removed).
+  MapConfig config;
+  config.keep_grazed_walls = true;
+  ScanMap map{config};
+  for (int k = 0; k < 5; ++k) {
+    for (int col = 0; col <= 40; ++col)
+      map.integrate({center(col, 30).x(), 0.0}, {center(col, 30)}, true);
+  }
+  map.refresh_normals();
+  const auto occupied = [&](int col) {
+    return value_at(map.visual_map(), center(col, 30).x(), center(col, 30).y()) == kCellOccupied;
+  };
+  ASSERT_TRUE(occupied(10) && occupied(20) && occupied(30));
+  for (int k = 0; k < 15; ++k) {
+    for (int col = 0; col <= 40; ++col) {
+      if (col != 20) map.integrate({center(col, 30).x(), 0.0}, {center(col, 60)}, false);
+    }
+    map.refresh_normals();
+  }
+  ASSERT_FALSE(occupied(10) || occupied(19) || occupied(21) || occupied(30));
+  ASSERT_TRUE(occupied(20));
+  // Beams along row 30 from its west end, ending 2 m further on a surface across them.
+  std::vector<Eigen::Vector2d> along;
+  for (int i = -2; i <= 2; ++i) along.push_back({4.0, center(0, 30).y() + 0.005 * i});
+  for (int k = 0; k < 5; ++k) {
+    map.integrate({-0.5, center(0, 30).y()}, along, false);
+    map.refresh_normals();
+  }
+  EXPECT_FALSE(occupied(20)) << "beams along a lone cell clear it";
+}
+
 TEST(ScanMap, BeamsClippingAWallEndsCornerEraseItUnlessOnlyCellCoresAreCleared) {
   // A wall of cells along row 30 ending at x = 1.05 m (a door jamb), mapped head-on; then beams
   // pass diagonally just beyond its end, through the door, clipping the end cell's corner.
