@@ -26,12 +26,12 @@ slamnav_set_warnings(slamnav_core)
 target_include_directories(slamnav_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slamnav_core PUBLIC Eigen3::Eigen spdlog::spdlog yaml-cpp Threads::Threads)
 
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_package(ZLIB REQUIRED)
-add_library(slamnav_map_io src/occupancy_map.cpp)
+find_package(PNG REQUIRED)
+add_library(slamnav_map_io src/occupancy_map.cpp src/png_image.cpp)
 add_library(slamnav::map_io ALIAS slamnav_map_io)
 slamnav_set_warnings(slamnav_map_io)
-target_link_libraries(slamnav_map_io PUBLIC slamnav::core PRIVATE opencv_core opencv_imgcodecs)
+target_link_libraries(slamnav_map_io PUBLIC slamnav::core PRIVATE PNG::PNG)
 
 add_library(slamnav_node
   src/depth_frame_check.cpp

@@ -1,6 +1,7 @@
 #include "slamnav/common/occupancy_map.hpp"
 
 #include "slamnav/common/atomic_file.hpp"
+#include "slamnav/common/png_image.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +9,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,20 +45,19 @@ OccupancyMap load_map(const std::string& yaml_path) {
   const double free = yaml["free_thresh"] ? yaml["free_thresh"].as<double>() : 0.196;
 
   const auto image_path = (std::filesystem::path(yaml_path).parent_path() / image_name).string();
-  const cv::Mat image = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
-  if (image.empty()) throw std::runtime_error(image_path + ": cannot read the map image");
-  OccupancyMap map(GridGeometry(resolution, {origin[0], origin[1]}, image.cols, image.rows),
+  const GrayImage image = read_gray_image(image_path);
+  OccupancyMap map(GridGeometry(resolution, {origin[0], origin[1]}, image.width, image.height),
                    kCellUnknown);
-  for (int r = 0; r < image.rows; ++r) {
-    for (int c = 0; c < image.cols; ++c) {
-      const double value = image.at<uint8_t>(r, c) / 255.0;
+  for (int r = 0; r < image.height; ++r) {
+    for (int c = 0; c < image.width; ++c) {
+      const double value = image.pixels[static_cast<size_t>(r) * image.width + c] / 255.0;
       const double p = negate ? value : 1.0 - value;  // map_server: dark = occupied
       uint8_t cell = kCellUnknown;
       if (p > occupied)
         cell = kCellOccupied;
       else if (p < free)
         cell = kCellFree;
-      map.at({c, image.rows - 1 - r}) = cell;  // image row 0 is the top (largest y)
+      map.at({c, image.height - 1 - r}) = cell;  // image row 0 is the top (largest y)
     }
   }
   return map;
@@ -66,19 +65,20 @@ OccupancyMap load_map(const std::string& yaml_path) {
 
 void save_map(const OccupancyMap& map, const std::string& stem, const MapFileOptions& options) {
   const auto& g = map.geometry();
-  cv::Mat image(g.height(), g.width(), CV_8UC1);
+  std::vector<uint8_t> image(g.cell_count());
   for (int r = 0; r < g.height(); ++r) {
     for (int c = 0; c < g.width(); ++c) {
       const uint8_t cell = map.at({c, g.height() - 1 - r});
       // map_server's trinary look: occupied black, free white, unknown grey.
-      image.at<uint8_t>(r, c) =
+      image[static_cast<size_t>(r) * g.width() + c] =
           cell == kCellUnknown ? 205
                                : static_cast<uint8_t>(std::lround(255.0 * (1.0 - cell / 100.0)));
     }
   }
   const std::string png = stem + ".png";
   write_atomically(png, [&](const std::string& tmp) {
-    if (!cv::imwrite(tmp, image)) throw std::runtime_error(png + ": cannot write the map image");
+    write_png(tmp, g.width(), g.height(), PixelFormat::kGray, image.data(),
+              static_cast<size_t>(g.width()));
   });
   std::ostringstream yaml;
   yaml << "image: " << std::filesystem::path(png).filename().string() << "\n"

@@ -1,5 +1,5 @@
 find_package(ZLIB REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 # Readers of real logs, metrics and the offline runner.
 # Trajectory and map-accuracy files (the simulator writes them, the evaluation reads them).
@@ -24,7 +24,7 @@ slamnav_set_warnings(slamnav_evaluation)
 target_include_directories(slamnav_evaluation PUBLIC ${PROJECT_SOURCE_DIR}/services)
 # The LCM log reader decodes the messages (slamnav::node): a tool library, not an algorithm.
 target_link_libraries(slamnav_evaluation PUBLIC slamnav_trajectory_io slamnav::node nlohmann_json::nlohmann_json
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_core opencv_imgproc)
 
 # The methods by name: the evaluation tools plus every service's algorithm library.
 add_library(slamnav_offline_methods offline_methods.cpp)

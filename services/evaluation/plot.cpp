@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "slamnav/common/png_image.hpp"
 
 namespace slamnav::eval {
 
@@ -40,7 +41,7 @@ void write_trajectory_plot(const std::string& path, const Trajectory& estimate,
   cv::putText(image, "1 m", {kMargin + static_cast<int>(scale) + 5, kSize - 8},
               cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
   cv::putText(image, title, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
-  if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the plot");
+  write_png(path, image.cols, image.rows, PixelFormat::kBgr, image.data, image.step);
 }
 
 }  // namespace slamnav::eval

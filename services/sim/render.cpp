@@ -1,8 +1,9 @@
 #include "render.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "slamnav/common/png_image.hpp"
 
 namespace slamnav::sim {
 
@@ -28,7 +29,7 @@ void render_world(const std::string& path, const World& world,
     cv::line(image, px(truth[i - 1].pose.translation()), px(truth[i].pose.translation()),
              cv::Scalar(200, 60, 0), 1, cv::LINE_AA);
   }
-  if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the world image");
+  write_png(path, image.cols, image.rows, PixelFormat::kBgr, image.data, image.step);
 }
 
 }  // namespace slamnav::sim

@@ -13,7 +13,8 @@ slamnav_add_gtest(test_common
   test_lcm_convert.cpp
   test_lcm_sizes.cpp
   test_lcm_log.cpp
-  test_grid_message.cpp)
+  test_grid_message.cpp
+  test_png_image.cpp)
 
 slamnav_add_gtest(test_lcm_multiprocess test_lcm_multiprocess.cpp)
 target_compile_definitions(test_lcm_multiprocess PRIVATE
@@ -26,3 +27,4 @@ if(jar)
   add_test(NAME lcmtypes_jar_has_every_type
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_jar_types.sh ${jar} ${PROJECT_SOURCE_DIR}/lcmtypes)
 endif()
+target_link_libraries(test_common PRIVATE slamnav::map_io)

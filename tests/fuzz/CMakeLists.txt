@@ -16,6 +16,7 @@ slamnav_add_fuzzer(config slamnav_lidar slamnav_base slamnav_mapper slamnav_land
   slamnav_planner slamnav_controller slamnav_odometry slamnav_imu slamnav_bridge slamnav_sim
   slamnav_offline_methods)
 slamnav_add_fuzzer(map_folder slamnav_mapper)
+slamnav_add_fuzzer(map_image slamnav::map_io)
 slamnav_add_fuzzer(lcm_handlers slamnav_mapper slamnav_landmarks slamnav_planner
   slamnav_controller slamnav_odometry slamnav_bridge slamnav::node)
 slamnav_add_fuzzer(foxglove_client slamnav_bridge)
