@@ -161,18 +161,24 @@ void ScanMap::lower_evidence(MapCell& cell) {
   if (config_.keep_grazed_walls) check_alone_near(cell_of(point.position));
 }
 
-void ScanMap::check_alone_near(const Cell& cell) {
+template <class F>
+void ScanMap::for_each_point_near(const Cell& cell, F&& f) {
   const int n = normal_reach_cells_;
   for (int dr = -n; dr <= n; ++dr) {
     for (int dc = -n; dc <= n; ++dc) {
       const MapCell* m = store_->find({cell.col + dc, cell.row + dr});
-      if (m == nullptr || m->own_point < 0) continue;
-      ReferencePoint& q = reference_[static_cast<size_t>(m->own_point)];
-      if (q.removed || q.alone_dirty) continue;
-      q.alone_dirty = true;
-      alone_checks_.push_back(m->own_point);
+      if (m != nullptr && m->own_point >= 0) f(m->own_point);
     }
   }
+}
+
+void ScanMap::check_alone_near(const Cell& cell) {
+  for_each_point_near(cell, [&](int32_t i) {
+    ReferencePoint& q = reference_[static_cast<size_t>(i)];
+    if (q.removed || q.alone_dirty) return;
+    q.alone_dirty = true;
+    alone_checks_.push_back(i);
+  });
 }
 
 void ScanMap::add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p) {
@@ -197,17 +203,12 @@ void ScanMap::add_reference_point(const Cell& cell, MapCell& map_cell, const Eig
       }
     }
   }
-  const int n = normal_reach_cells_;
-  for (int dr = -n; dr <= n; ++dr) {
-    for (int dc = -n; dc <= n; ++dc) {
-      const MapCell* m = store_->find({cell.col + dc, cell.row + dr});
-      if (m == nullptr || m->own_point < 0) continue;
-      ReferencePoint& q = reference_[static_cast<size_t>(m->own_point)];
-      if (q.normal_dirty && m->own_point != index) continue;  // already queued
-      q.normal_dirty = true;
-      dirty_normals_.push_back(m->own_point);
-    }
-  }
+  for_each_point_near(cell, [&](int32_t i) {
+    ReferencePoint& q = reference_[static_cast<size_t>(i)];
+    if (q.normal_dirty && i != index) return;  // already queued
+    q.normal_dirty = true;
+    dirty_normals_.push_back(i);
+  });
 }
 
 const ReferencePoint* ScanMap::nearest(const Eigen::Vector2d& p) const {

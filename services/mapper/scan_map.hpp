@@ -96,6 +96,9 @@ class ScanMap {
                        size_t i) const;
   bool runs_along_own_surface(const MapCell& cell, const Eigen::Vector2d& beam_direction) const;
   void lower_evidence(MapCell& cell);
+  // Calls f(index) for the reference point of each cell within a normal's reach of `cell`.
+  template <class F>
+  void for_each_point_near(const Cell& cell, F&& f);
   // Queues the points near `cell` that used a point removed there for the alone check.
   void check_alone_near(const Cell& cell);
   Eigen::Vector2d line_normal(const ReferencePoint& point) const;
