@@ -43,6 +43,7 @@ person:
   speed: 1
   radius: 0.2
   yield_distance: 0
+  walk_distance: 0
 odometry_errors:
   enabled: false
   circumference_error: 0.005

@@ -115,6 +115,10 @@ struct PersonConfig {
   double speed = 1.0;             // m/s
   double radius = 0.2;            // m
   double yield_distance = 0.0;    // m between their edge and the robot's; 0 = never stop
+  // m walked along the path (back and forth) before they leave the world; 0 = they walk the
+  // whole run. A run whose final map should show what a person left behind, not where they
+  // are at its end, lets them leave.
+  double walk_distance = 0.0;
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
@@ -126,6 +130,7 @@ struct PersonConfig {
     v("speed", speed, config::in_range(0.0, 5.0));
     v("radius", radius, config::in_range(0.01, 2.0));
     v("yield_distance", yield_distance, config::in_range(0.0, 10.0));
+    v("walk_distance", walk_distance, config::in_range(0.0, 1e6));
   }
 };
 

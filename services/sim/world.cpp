@@ -409,6 +409,7 @@ std::optional<Circle> person_after(const PersonConfig& person, double walked,
                                    Eigen::Vector2d* heading) {
   if (heading) *heading = Eigen::Vector2d::Zero();
   if (!person.enabled || person.path.size() < 4) return std::nullopt;
+  if (person.walk_distance > 0.0 && walked > person.walk_distance) return std::nullopt;  // left
   std::vector<Eigen::Vector2d> points;
   for (size_t i = 0; i + 1 < person.path.size(); i += 2)
     points.emplace_back(person.path[i], person.path[i + 1]);

@@ -10,6 +10,9 @@ set_tests_properties(explore_small_room_end_to_end PROPERTIES TIMEOUT 300)
 add_test(NAME explore_small_room_mapper_killed_and_restarted
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_small_room.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim> kill-mapper)
 set_tests_properties(explore_small_room_mapper_killed_and_restarted PROPERTIES TIMEOUT 300)
+add_test(NAME explore_small_room_with_a_person_walking
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_small_room.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim> person)
+set_tests_properties(explore_small_room_with_a_person_walking PROPERTIES TIMEOUT 300)
 add_test(NAME explore_small_room_over_a_lossy_link
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_explore_small_room.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:slamnav-sim> lossy)
 set_tests_properties(explore_small_room_over_a_lossy_link PROPERTIES TIMEOUT 300)

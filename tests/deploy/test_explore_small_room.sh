@@ -7,7 +7,10 @@
 # With "lossy" the simulator is on a network of its own, joined to the services' by a relay
 # that drops 10 % of the messages each way: the run still completes. With "fused" the simulator
 # has an IMU, slamnav-odometry fuses it with the wheels, and the mapper and the controller take
-# FUSED_ODOMETRY: the run still completes.
+# FUSED_ODOMETRY: the run still completes. With "person" a person walks across the room and back
+# (waiting for the robot when it stands in their way) for 12 m and leaves: the run still
+# completes, and the final map holds nothing of them (stray_obstacle_m2: obstacles where no
+# wall is). In every mode the map's stray obstacles stay within 0.01 m² (four cells).
 set -uo pipefail
 root=$1
 bin=$2
@@ -26,6 +29,9 @@ fi
 fail() { echo "FAIL: $*"; pkill -f -- "--lcm-url ${url//\?/\\?}" 2>/dev/null; pkill -f -- "--b ${url//\?/\\?}" 2>/dev/null; rm -rf "$work"; exit 1; }
 
 printf 'world: small_room\nseed: 1\nduration: 300\n' > "$work/room.yaml"
+if [ "$mode" = person ]; then
+  printf 'person:\n  enabled: true\n  path: [2.4, 0.4, 2.4, 3.6, 5.4, 3.6]\n  speed: 0.8\n  radius: 0.2\n  yield_distance: 0.5\n  walk_distance: 12\n' >> "$work/room.yaml"
+fi
 mapper_config=$root/deploy/config/mapper.yaml
 controller_config=$root/deploy/config/controller.yaml
 if [ "$mode" = fused ]; then
@@ -82,11 +88,13 @@ fi
 json_number() { grep -o "\"$1\": [0-9.e-]*" "$work/summary.json" | awk '{print $2}'; }
 worst=$(json_number map_distance_error_max_m)
 awk -v w="$worst" 'BEGIN { exit !(w != "" && w <= 0.10 + 1e-9) }' || fail "map distance error $worst m > 0.10 m"
+stray=$(json_number stray_obstacle_m2)
+awk -v s="$stray" 'BEGIN { exit !(s != "" && s <= 0.01 + 1e-9) }' || fail "stray obstacles '$stray' m² > 0.01 m²"
 # The summary's exploring time ends before the run does (the drive back comes after it), and
 # the map holds most of the room's 24 m² as free.
 exploring=$(json_number exploring_s); duration=$(json_number duration_s); area=$(json_number explored_area_m2)
 awk -v e="$exploring" -v d="$duration" 'BEGIN { exit !(e != "" && e > 0 && e < d) }' ||
   fail "exploring time '$exploring' s is not within the run's $duration s"
 awk -v a="$area" 'BEGIN { exit !(a != "" && a >= 18 && a <= 24) }' || fail "explored area '$area' m² is not 18-24 m²"
-echo "PASS: the small room explored ($area m² free, in $exploring s), back at the start, no collision, map distances within $worst m"
+echo "PASS: the small room explored ($area m² free, in $exploring s), back at the start, no collision, map distances within $worst m, stray obstacles $stray m²"
 rm -rf "$work"

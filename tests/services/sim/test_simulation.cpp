@@ -220,6 +220,29 @@ TEST(Simulation, AWalkingPersonIsSeenWhereTheyAreAtEachScan) {
   EXPECT_NEAR(person_at(c.person, 3'000'000)->centre.y(), 3.5, 1e-9);
 }
 
+TEST(Simulation, APersonWhoHasWalkedTheirDistanceHasLeftAndNoBeamMeetsThem) {
+  SimConfig c = quiet();
+  c.person.enabled = true;
+  c.person.path = {3.0, 0.5, 3.0, 3.5};
+  c.person.speed = 1.0;
+  c.person.walk_distance = 4.0;  // north, and a metre back
+  ASSERT_TRUE(person_at(c.person, 3'900'000));
+  EXPECT_NEAR(person_at(c.person, 3'900'000)->centre.y(), 2.6, 1e-9);
+  EXPECT_FALSE(person_at(c.person, 4'100'000)) << "gone after 4 m";
+  const World w = small_room_world();
+  Simulation s(w, c);
+  const auto out = run(s, 6.0);
+  int met = 0, seen = 0;
+  for (const auto& scan : out.scans) {
+    if (scan.utime < 2'000'000)
+      seen += std::abs(scan.ranges[0] - *w.cast({1.0, 1.0}, 0.0, 25.0)) > 1e-5;
+    if (scan.utime < 4'200'000) continue;
+    met += std::abs(scan.ranges[0] - *w.cast({1.0, 1.0}, 0.0, 25.0)) > 1e-5;
+  }
+  EXPECT_GT(seen, 0) << "the east beam met them on their way north";
+  EXPECT_EQ(met, 0) << "the east beam meets only the wall once they have left";
+}
+
 TEST(Simulation, AYieldingPersonWaitsForTheRobotAheadAndWalksOnWhenItHasGone) {
   SimConfig c = quiet();
   c.start = {1.0, 2.0, M_PI / 2};  // facing north, in the person's way
