@@ -1,4 +1,4 @@
-# The demo's office as a real robot meets it: the person of office_explore_person.yaml walking
+# The demo's office as a real robot meets it: the demo's person (office_explore.yaml) walking
 # the corridor and two rooms, and realistic wheel odometry (the true wheels and wheelbase off
 # their nominal values, slips, feedback stalls; docs/simulator.md, "Odometry errors").
 # Used by scripts/explore-stats --scenario.
