@@ -30,10 +30,11 @@ int main(int argc, char** argv) {
     slamnav::init_logging("offline", log_level);
 
     const auto config = slamnav::config::load_file<slamnav::eval::OfflineConfig>(config_path);
-    // An unknown name is reported before a long read; the method is made for the log.
+    // An unknown name is reported before a long read. A log with a broken clock is the
+    // mapper's to find out (ClockCheck), as it does live.
     const auto& make_method = slamnav::eval::offline_method(method);
     auto dataset = slamnav::eval::read_dataset(input, format);
-    auto runner = make_method(slamnav::eval::adapted_to_log(config, dataset));
+    auto runner = make_method(config);
     if (runner->needs_scans() && dataset.scan_count() == 0) {
       throw std::runtime_error(input + ": no laser scans, and method " + method +
                                " localises by matching them");

@@ -170,15 +170,6 @@ const std::map<std::string, MethodFactory>& offline_methods() {
   return methods;
 }
 
-OfflineConfig adapted_to_log(OfflineConfig config, Dataset& dataset) {
-  if (!dataset.clock_broken()) return config;
-  config.mapper.odometry_min_dt = std::max(config.mapper.odometry_min_dt, kBrokenClockStepS);
-  dataset.report.warnings.push_back(
-      dataset.source + ": its clock is broken, so odometry steps are judged as at least " +
-      fmt::format("{:g}", config.mapper.odometry_min_dt) + " s apart (mapper.odometry_min_dt)");
-  return config;
-}
-
 std::string offline_method_names() {
   return config::join(config::names_of(offline_methods()));
 }

@@ -27,13 +27,6 @@ struct OfflineConfig {
   }
 };
 
-// The config adapted to the log: a log whose clock is broken (Dataset::clock_broken) says
-// nothing of how far apart its scans are, so the mapper judges each odometry step as at least
-// kBrokenClockStepS apart (only steps no robot makes between two scans, a wrapped counter or a
-// teleport, are refused) and a warning says so. Otherwise the config as it is.
-constexpr double kBrokenClockStepS = 10.0;
-OfflineConfig adapted_to_log(OfflineConfig config, Dataset& dataset);
-
 using MethodFactory = std::function<std::unique_ptr<OfflineMethod>(const OfflineConfig&)>;
 const std::map<std::string, MethodFactory>& offline_methods();
 // Both throw std::invalid_argument listing the known methods.

@@ -5,6 +5,7 @@ find_package(Ceres REQUIRED)
 # The ICP mapper's algorithms (no LCM): the service, the offline runner and the benches link it.
 add_library(slamnav_mapper
   cell_store.cpp
+  clock_check.cpp
   depth_layer.cpp
   scan_map.cpp
   scan_map_file.cpp

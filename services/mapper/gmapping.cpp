@@ -85,6 +85,7 @@ void GmappingMapper::for_each_particle(const F& f) {
 }
 
 ScanUpdate GmappingMapper::on_scan(const LaserScan& scan) {
+  if (clock_.on_scan(scan.utime)) report_clock(clock_);
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
   Pose2 step;
   if (odometry && last_odometry_) {
@@ -92,7 +93,7 @@ ScanUpdate GmappingMapper::on_scan(const LaserScan& scan) {
     // A scan stamped before the one before (carmen logs have some) is judged as repeated: the
     // odometry at its time still says how far the robot went.
     const int64_t dt_us = std::max<int64_t>(0, scan.utime - last_scan_utime_);
-    if (!possible_odometry_step(step, dt_us, config_)) {
+    if (!possible_odometry_step(step, dt_us, config_, clock_.broken())) {
       spdlog::warn("odometry step of {:.3f} m, {:.3f} rad is impossible: not used",
                    step.translation().norm(), step.theta);
       step = Pose2();
@@ -134,6 +135,7 @@ ScanUpdate GmappingMapper::on_scan(const LaserScan& scan) {
   }
   scans_.push_back({filter_counts_.updates - 1, since_update_});
   ScanUpdate u = scan_update(scan, prior, due);
+  if (clock_.broken()) ++counts_.clock_broken;
   if (u.matched) {
     ++counts_.matched;
   } else {

@@ -103,6 +103,7 @@ class GmappingMapper {
   std::vector<std::shared_ptr<const DrawnScan>> update_scans_;
   std::vector<ScanRecord> scans_;
   std::optional<Pose2> last_odometry_;
+  ClockCheck clock_;  // whether odometry steps can be judged by the scans' stamps
   int64_t last_scan_utime_ = 0;
   Pose2 since_update_;  // odometry motion since the last update
   Eigen::Vector3d motion_variance_ = Eigen::Vector3d::Zero();  // ... its noise, summed

@@ -31,7 +31,8 @@ std::map<std::string, long> to_map(const TrackingCounts& c) {
           {"scans_poor", c.poor},
           {"scans_lost", c.lost},
           {"odometry_refused", c.odometry_refused},
-          {"scans_searched", c.searched}};
+          {"scans_searched", c.searched},
+          {"scans_clock_broken", c.clock_broken}};
 }
 
 std::string to_string(const std::map<std::string, long>& counts) {
@@ -64,13 +65,27 @@ void Mapper::on_odometry(int64_t utime, const Pose2& odometry_pose) {
   odometry_.push(utime, odometry_pose);
 }
 
-bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config) {
-  const double dt = std::max(to_seconds(dt_us), config.odometry_min_dt);
+bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config,
+                            bool clock_broken) {
+  const double min_dt =
+      clock_broken ? std::max(config.odometry_min_dt, kBrokenClockStepS) : config.odometry_min_dt;
+  const double dt = std::max(to_seconds(dt_us), min_dt);
   const double distance = step.translation().norm();
   // A scan stamped a little before the last is jitter; one well before it, a clock that jumped.
-  return to_seconds(dt_us) > -config.odometry_min_dt && std::isfinite(distance) &&
-         std::isfinite(step.theta) && distance <= config.max_odometry_speed * dt &&
+  return to_seconds(dt_us) > -min_dt && std::isfinite(distance) && std::isfinite(step.theta) &&
+         distance <= config.max_odometry_speed * dt &&
          std::abs(wrap_angle(step.theta)) <= config.max_odometry_turn_rate * dt;
+}
+
+void report_clock(const ClockCheck& clock) {
+  if (clock.broken()) {
+    spdlog::warn(
+        "the scans' clock is broken (most of the last scans not later than the one before): "
+        "odometry steps are judged as at least {:g} s apart",
+        kBrokenClockStepS);
+  } else {
+    spdlog::info("the scans' clock goes forward again: odometry steps judged by it");
+  }
 }
 
 SearchWindow prior_search_window(const PriorSearchConfig& c, const Pose2& motion) {
@@ -97,7 +112,8 @@ Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
   const auto b = odometry.at(scan.utime);
   if (!a || !b) return Pose2();
   const Pose2 motion = between(*a, *b);
-  return possible_odometry_step(motion, duration_us, config) ? motion : Pose2();
+  // The span is the scan's own duration, not a difference of stamps: no clock to doubt.
+  return possible_odometry_step(motion, duration_us, config, false) ? motion : Pose2();
 }
 
 std::vector<Eigen::Vector2d> scan_points(const LaserScan& scan, const OdometryBuffer& odometry,
@@ -136,7 +152,7 @@ std::optional<Pose2> Mapper::odometry_prior(const LaserScan& scan, const Pose2& 
                                             const OdometryAnchor& from) const {
   const Pose2 step = between(from.odometry, odometry);
   const int64_t dt_us = scan.utime - from.utime;
-  if (!possible_odometry_step(step, dt_us, config_)) {
+  if (!possible_odometry_step(step, dt_us, config_, clock_.broken())) {
     spdlog::warn(
         "odometry step of {:.3f} m, {:.3f} rad in {:.3f} s is impossible "
         "(limits {} m/s, {} rad/s): matching from the last pose",
@@ -162,6 +178,7 @@ bool Mapper::moved_since_anchor(const Pose2& odometry) const {
 }
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
+  if (clock_.on_scan(scan.utime)) report_clock(clock_);
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
   // A saved map knows where the odometry frame lies in it; before the first odometry a scan has
   // no prior there (matched from the map's origin it went wrong, and the odometry frame was
@@ -222,6 +239,7 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
 }
 
 void Mapper::count(const ScanUpdate& update) {
+  if (clock_.broken()) ++counts_.clock_broken;
   if (update.odometry_refused) ++counts_.odometry_refused;
   if (update.searched) ++counts_.searched;
   if (update.recovered) {

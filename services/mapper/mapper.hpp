@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "clock_check.hpp"
 #include "mapper_config.hpp"
 #include "scan_map.hpp"
 #include "scan_matcher.hpp"
@@ -41,6 +42,7 @@ struct TrackingCounts {
   long lost = 0;              // poor scans with the status lost
   long odometry_refused = 0;  // scans whose odometry step was impossible
   long searched = 0;          // matched from the prior search's pose (config.search)
+  long clock_broken = 0;      // scans taken while the scans' clock was broken (ClockCheck)
   long scans() const { return matched + recovered + poor; }
 };
 // By name, as stats.json and SERVICE_STATUS give them.
@@ -51,8 +53,12 @@ std::string to_string(const TrackingCounts& counts);
 std::string to_string(const std::map<std::string, long>& counts);
 
 // Whether an odometry step over dt_us is one the robot can make (max_odometry_speed and
-// max_odometry_turn_rate over at least odometry_min_dt).
-bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config);
+// max_odometry_turn_rate over at least odometry_min_dt, or kBrokenClockStepS when the clock that
+// measured dt_us is broken).
+bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config,
+                            bool clock_broken);
+// Says so when a scan changed the verdict on the scans' clock.
+void report_clock(const ClockCheck& clock);
 // The prior search's window (config.search) for a prior `motion` away from the pose it starts
 // from: the base half-widths, growing with the step's length and turn, at most the maxima.
 SearchWindow prior_search_window(const PriorSearchConfig& config, const Pose2& motion);
@@ -148,6 +154,7 @@ class Mapper {
   std::optional<Pose2> last_pose_, last_odometry_;
   Pose2 last_step_;                       // between the last two scans' poses
   std::optional<OdometryAnchor> anchor_;  // the last scan at which the odometry moved
+  ClockCheck clock_;  // whether odometry steps can be judged by the scans' stamps
   int64_t last_scan_utime_ = 0;
   int poor_in_a_row_ = 0;
   bool frame_known_;  // a saved map: map_from_odom_ came with it

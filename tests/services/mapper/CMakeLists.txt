@@ -1,4 +1,5 @@
 slamnav_add_gtest(test_mapper
+  test_clock_check.cpp
   test_scan_matcher.cpp
   test_scan_map.cpp
   test_graph_optimizer.cpp
