@@ -44,6 +44,7 @@ person:
   radius: 0.2
   yield_distance: 0
   walk_distance: 0
+  give_way_after: 0
 odometry_errors:
   enabled: false
   circumference_error: 0.005

@@ -12,5 +12,6 @@ person:
   speed: 0.8
   radius: 0.25
   yield_distance: 0.5
+  give_way_after: 5  # s kept waiting in a doorway before they turn back
 odometry_errors:
   enabled: true

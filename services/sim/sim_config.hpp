@@ -108,7 +108,9 @@ struct CableConfig {
 // A person walking back and forth along a path (a moving obstacle the LIDAR sees as a
 // circle). With yield_distance 0 their position is a function of simulated time alone; else
 // they stop while the robot is within yield_distance ahead of them (they wait for it to pass,
-// as people in a corridor do) and walk on when it has.
+// as people in a corridor do) and walk on when it has. With give_way_after, one kept waiting
+// that long turns back and walks the other way: in a doorway a robot that waits for them to
+// pass would otherwise wait for ever.
 struct PersonConfig {
   bool enabled = false;
   std::vector<double> path = {};  // x1, y1, x2, y2, ... (m), at least two points
@@ -119,6 +121,7 @@ struct PersonConfig {
   // whole run. A run whose final map should show what a person left behind, not where they
   // are at its end, lets them leave.
   double walk_distance = 0.0;
+  double give_way_after = 0.0;  // s of waiting before they turn back; 0 = they wait for ever
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
@@ -131,6 +134,7 @@ struct PersonConfig {
     v("radius", radius, config::in_range(0.01, 2.0));
     v("yield_distance", yield_distance, config::in_range(0.0, 10.0));
     v("walk_distance", walk_distance, config::in_range(0.0, 1e6));
+    v("give_way_after", give_way_after, config::in_range(0.0, 1e6));
   }
 };
 

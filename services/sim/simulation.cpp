@@ -136,7 +136,8 @@ void Simulation::cross_cable(const Pose2& before, const Pose2& after) {
     slip_wheel(false, config_.cable.slip);
 }
 
-// The person walks on unless the robot stands within yield_distance ahead of them.
+// The person walks on unless the robot stands within yield_distance ahead of them; kept waiting
+// give_way_after, they turn back.
 void Simulation::walk_person(double dt) {
   const PersonConfig& p = config_.person;
   Eigen::Vector2d heading;
@@ -145,9 +146,19 @@ void Simulation::walk_person(double dt) {
   if (p.yield_distance > 0.0) {
     const Eigen::Vector2d to_robot = pose_.translation() - at->centre;
     const double gap = to_robot.norm() - at->radius - config_.robot.radius;
-    if (gap < p.yield_distance && to_robot.dot(heading) > 0.0) return;
+    if (gap < p.yield_distance && to_robot.dot(person_direction_ * heading) > 0.0) {
+      person_waited_ += dt;
+      if (p.give_way_after > 0.0 && person_waited_ >= p.give_way_after) {
+        person_direction_ = -person_direction_;
+        person_waited_ = 0.0;
+      }
+      return;
+    }
   }
-  person_walked_ += p.speed * dt;
+  person_waited_ = 0.0;
+  person_walked_ += person_direction_ * p.speed * dt;
+  person_distance_ += p.speed * dt;
+  if (p.walk_distance > 0.0 && person_distance_ > p.walk_distance) person_walked_ = NAN;  // left
 }
 
 Pose2 Simulation::drive_differential(double dt, double& dl, double& dr) {

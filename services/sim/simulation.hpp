@@ -96,7 +96,12 @@ class Simulation {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   Pose2 mount_;
   int64_t utime_ = 0;
-  double person_walked_ = 0.0, person_walked_before_ = 0.0;  // m, now and at the step's start
+  // Where the person is along their back-and-forth path (m; person_after), now and at the step's
+  // start: it counts down once they have turned back, and is NaN once they have left.
+  double person_walked_ = 0.0, person_walked_before_ = 0.0;
+  double person_direction_ = 1.0;  // +1 along the path, -1 after turning back
+  double person_distance_ = 0.0;   // m walked in all, both ways (walk_distance)
+  double person_waited_ = 0.0;     // s waited for the robot without a step
   int64_t physics_dt_us_;
   int64_t next_encoder_us_ = 0;
   int64_t encoder_period_us_;

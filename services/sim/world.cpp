@@ -409,15 +409,19 @@ std::optional<Circle> person_after(const PersonConfig& person, double walked,
                                    Eigen::Vector2d* heading) {
   if (heading) *heading = Eigen::Vector2d::Zero();
   if (!person.enabled || person.path.size() < 4) return std::nullopt;
-  if (person.walk_distance > 0.0 && walked > person.walk_distance) return std::nullopt;  // left
+  // Gone: they walked walk_distance (NaN: the simulation says they left).
+  if (!std::isfinite(walked) || (person.walk_distance > 0.0 && walked > person.walk_distance))
+    return std::nullopt;
   std::vector<Eigen::Vector2d> points;
   for (size_t i = 0; i + 1 < person.path.size(); i += 2)
     points.emplace_back(person.path[i], person.path[i + 1]);
   double length = 0.0;
   for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
   if (length <= 0.0) return Circle{points.front(), person.radius};
-  // Back and forth: the distance walked folded into [0, length].
+  // Back and forth: the distance walked folded into [0, length] (walked back past the start
+  // too: a person who turned back).
   double s = std::fmod(walked, 2.0 * length);
+  if (s < 0.0) s += 2.0 * length;
   const bool returning = s > length;
   if (returning) s = 2.0 * length - s;
   for (size_t i = 1; i < points.size(); ++i) {

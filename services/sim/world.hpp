@@ -122,8 +122,9 @@ World load_world(const std::string& name_or_path);
 // Where the walking person is at simulated time `utime` (us since the simulation started),
 // walking without stopping.
 std::optional<Circle> person_at(const PersonConfig& person, int64_t utime);
-// Where the person is after walking `walked` metres along their back-and-forth path, and the
-// direction they walk in there (unit; zero on a path of no length).
+// Where the person is after walking `walked` metres along their back-and-forth path (negative:
+// back past its start; NaN: gone), and the direction the path runs there (unit; zero on a path
+// of no length; a person who turned back walks against it).
 std::optional<Circle> person_after(const PersonConfig& person, double walked,
                                    Eigen::Vector2d* heading = nullptr);
 const char* builtin_world_names();

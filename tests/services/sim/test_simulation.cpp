@@ -272,6 +272,33 @@ TEST(Simulation, AYieldingPersonWaitsForTheRobotAheadAndWalksOnWhenItHasGone) {
   EXPECT_EQ(s.collisions(), 0);
 }
 
+// A robot that stands in their way (as one waiting for them to pass a door would): after
+// give_way_after of waiting the person turns back; without it they wait for ever.
+TEST(Simulation, APersonKeptWaitingTurnsBackAfterGiveWayAfter) {
+  SimConfig c = quiet();
+  c.start = {1.0, 2.0, M_PI / 2};
+  c.person.enabled = true;
+  c.person.path = {5.0, 2.0, 0.5, 2.0};  // west along y = 2, to the robot
+  c.person.speed = 1.0;
+  c.person.yield_distance = 0.5;
+  const World w = small_room_world();
+  const auto person_x_at = [&](double give_way_after, double seconds) {
+    SimConfig k = c;
+    k.person.give_way_after = give_way_after;
+    Simulation s(w, k);
+    StepOutput out;
+    for (int i = 0; i < static_cast<int>(seconds / 0.005); ++i) s.step(5000, out);
+    EXPECT_EQ(s.collisions(), 0);
+    const auto at = person_after(k.person, s.person_walked());
+    return at ? at->centre.x() : NAN;
+  };
+  // They stop with half a metre between them and the robot (x = 2.0) after 3 s of walking.
+  const double stop_x = 1.0 + c.robot.radius + 0.5 + c.person.radius;
+  EXPECT_NEAR(person_x_at(2.0, 4.5), stop_x, 0.02) << "waiting";
+  EXPECT_NEAR(person_x_at(2.0, 6.0), stop_x + 1.0, 0.02) << "2 s of waiting, then 1 s back east";
+  EXPECT_NEAR(person_x_at(0.0, 6.0), stop_x, 0.02) << "without give_way_after: still waiting";
+}
+
 TEST(Simulation, TheRobotNeverExceedsItsMaximumSpeed) {
   SimConfig c = quiet();
   c.start = {0, 0, 0};
