@@ -16,7 +16,7 @@ bool ClockCheck::on_scan(int64_t utime) {
   const int steps = static_cast<int>(not_forward_.size());
   const bool was = broken_;
   if (!broken_)
-    broken_ = not_forward_count_ >= kMinNotForward && 2 * not_forward_count_ > steps;
+    broken_ = 2 * not_forward_count_ > steps;
   else
     broken_ = 10 * not_forward_count_ > steps;
   return broken_ != was;

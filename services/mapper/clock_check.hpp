@@ -4,8 +4,10 @@
 // (belgioioso, freiburg-campus, infinite-corridor and orebro in shared/). Then an odometry step
 // judged against the time between its scans looks impossible, and a mapper that refuses such
 // steps ends far worse than its odometry. Broken: more than half of the last kWindow steps
-// between scans were not forward (at least kMinNotForward of them); working again once at most
-// a tenth were. A working clock's rare repeats (intel: 4 of 910 scans) stay far below that.
+// between scans were not forward (so a clock that stands still is found at its first step:
+// waiting for more let the first long steps be refused, and icp never recovered on orebro);
+// working again once at most a tenth were. A working clock's rare repeats (intel: 4 of 910
+// scans) stay far below that, but for a few scans when one comes first.
 // From the stamps alone, so a replay at any speed gives the offline result.
 #include <cstdint>
 #include <deque>
@@ -20,7 +22,6 @@ constexpr double kBrokenClockStepS = 10.0;
 class ClockCheck {
  public:
   static constexpr int kWindow = 100;
-  static constexpr int kMinNotForward = 5;
 
   // The next scan's stamp; true when the verdict changed with it.
   bool on_scan(int64_t utime);

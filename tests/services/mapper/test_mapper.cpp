@@ -243,13 +243,14 @@ TEST(Mapper, ImpossibleOdometryStepsAreRefusedAndTheRobotStaysLocalised) {
 }
 
 // A log whose clock stands still (every stamp the same, as orebro's and belgioioso's in
-// shared/): after a few short steps the robot goes 1.2 m between scans, as the carmen logs keep
-// them, a step the 0.2 s minimum would refuse. By then the clock is found broken and the steps
-// are taken; the scans judged so are counted.
+// shared/): the robot goes 1.2 m between scans, as the carmen logs keep them, a step the 0.2 s
+// minimum would refuse. The clock is found broken at its first step and the steps are taken;
+// the scans judged so are counted.
 TEST(Mapper, AClockThatStandsStillIsFoundBrokenAndTheOdometryStepsAreTaken) {
   MapperConfig c;
   Mapper mapper(c);
   const auto office = sim::office_world();
+  const Pose2 step(1.2, 0.0, 0.0);
   Pose2 truth = office.start;
   Pose2 odometry;
   ScanUpdate u;
@@ -258,13 +259,12 @@ TEST(Mapper, AClockThatStandsStillIsFoundBrokenAndTheOdometryStepsAreTaken) {
     mapper.on_odometry(0, odometry);
     u = mapper.on_scan(stamped(testing::scan_of(office, truth, 650, 0.008, i), 0));
     EXPECT_FALSE(u.odometry_refused) << "scan " << i;
-    const Pose2 step(i < ClockCheck::kMinNotForward ? 0.05 : 1.2, 0.0, 0.0);
     truth = truth * step;
     odometry = odometry * step;
   }
-  const Pose2 last = office.start.inverse() * (truth * Pose2(-1.2, 0.0, 0.0));
+  const Pose2 last = office.start.inverse() * (truth * step.inverse());
   EXPECT_LT((u.pose.translation() - last.translation()).norm(), 0.05);
-  EXPECT_EQ(mapper.counts().clock_broken, scans - ClockCheck::kMinNotForward);
+  EXPECT_EQ(mapper.counts().clock_broken, scans - 1);
 }
 
 TEST(Mapper, AScanEarlierThanTheLastIsNotMatchedFromItsOdometry) {
