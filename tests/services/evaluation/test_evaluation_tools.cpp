@@ -80,8 +80,7 @@ TEST(OfflineTool, ALogWithABrokenClockIsMappedFromItsOdometry) {
   const std::string out = temp_dir() + "/orebro";
   const auto r = run({kBin + "/slamnav-offline", "--method", "icp", "--input", log, "--out", out});
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("its clock is broken, so odometry steps are judged"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("the scans' clock is broken"), std::string::npos) << r.output;
   const auto by_index = [](slamnav::eval::Trajectory t) {
     for (size_t i = 0; i < t.size(); ++i) t[i].utime = static_cast<int64_t>(i);
     return t;

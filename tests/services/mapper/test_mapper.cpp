@@ -267,12 +267,16 @@ TEST(Mapper, AClockThatStandsStillIsFoundBrokenAndTheOdometryStepsAreTaken) {
   EXPECT_EQ(mapper.counts().clock_broken, scans - 1);
 }
 
+// On a clock that has gone forward so far (at the first step a clock that goes back is all it
+// has said: judged broken, ClockCheck).
 TEST(Mapper, AScanEarlierThanTheLastIsNotMatchedFromItsOdometry) {
   MapperConfig c;
   Mapper mapper(c);
   const auto office = sim::office_world();
-  mapper.on_odometry(1'000'000, Pose2());
-  mapper.on_scan(stamped(testing::scan_of(office, office.start), 1'000'000));
+  for (int64_t t = 600'000; t <= 1'000'000; t += 100'000) {
+    mapper.on_odometry(t, Pose2());
+    mapper.on_scan(stamped(testing::scan_of(office, office.start), t));
+  }
   // A clock that went back a second, with the odometry 0.05 m on: a step of no known length.
   mapper.on_odometry(0, Pose2(0.05, 0.0, 0.0));
   const auto u = mapper.on_scan(
