@@ -1,5 +1,7 @@
 #include "clock_check.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace slamnav::mapper {
 
 bool ClockCheck::on_scan(int64_t utime) {
@@ -19,7 +21,16 @@ bool ClockCheck::on_scan(int64_t utime) {
     broken_ = 2 * not_forward_count_ > steps;
   else
     broken_ = 10 * not_forward_count_ > steps;
-  return broken_ != was;
+  if (broken_ == was) return false;
+  if (broken_) {
+    spdlog::warn(
+        "the scans' clock is broken (most of the last scans not later than the one before): "
+        "odometry steps are judged as at least {:g} s apart",
+        kBrokenClockStepS);
+  } else {
+    spdlog::info("the scans' clock goes forward again: odometry steps judged by it");
+  }
+  return true;
 }
 
 }  // namespace slamnav::mapper

@@ -23,7 +23,7 @@ class ClockCheck {
  public:
   static constexpr int kWindow = 100;
 
-  // The next scan's stamp; true when the verdict changed with it.
+  // The next scan's stamp; true when the verdict changed with it (and then says so in the log).
   bool on_scan(int64_t utime);
   bool broken() const { return broken_; }
 

@@ -85,7 +85,7 @@ void GmappingMapper::for_each_particle(const F& f) {
 }
 
 ScanUpdate GmappingMapper::on_scan(const LaserScan& scan) {
-  if (clock_.on_scan(scan.utime)) report_clock(clock_);
+  clock_.on_scan(scan.utime);
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
   Pose2 step;
   if (odometry && last_odometry_) {

@@ -77,17 +77,6 @@ bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig
          std::abs(wrap_angle(step.theta)) <= config.max_odometry_turn_rate * dt;
 }
 
-void report_clock(const ClockCheck& clock) {
-  if (clock.broken()) {
-    spdlog::warn(
-        "the scans' clock is broken (most of the last scans not later than the one before): "
-        "odometry steps are judged as at least {:g} s apart",
-        kBrokenClockStepS);
-  } else {
-    spdlog::info("the scans' clock goes forward again: odometry steps judged by it");
-  }
-}
-
 SearchWindow prior_search_window(const PriorSearchConfig& c, const Pose2& motion) {
   const double d = motion.translation().norm();
   const double turn = std::abs(wrap_angle(motion.theta));
@@ -178,7 +167,7 @@ bool Mapper::moved_since_anchor(const Pose2& odometry) const {
 }
 
 ScanUpdate Mapper::on_scan(const LaserScan& scan) {
-  if (clock_.on_scan(scan.utime)) report_clock(clock_);
+  clock_.on_scan(scan.utime);
   const std::optional<Pose2> odometry = odometry_.at(scan.utime);
   // A saved map knows where the odometry frame lies in it; before the first odometry a scan has
   // no prior there (matched from the map's origin it went wrong, and the odometry frame was

@@ -57,8 +57,6 @@ std::string to_string(const std::map<std::string, long>& counts);
 // measured dt_us is broken).
 bool possible_odometry_step(const Pose2& step, int64_t dt_us, const MapperConfig& config,
                             bool clock_broken);
-// Says so when a scan changed the verdict on the scans' clock.
-void report_clock(const ClockCheck& clock);
 // The prior search's window (config.search) for a prior `motion` away from the pose it starts
 // from: the base half-widths, growing with the step's length and turn, at most the maxima.
 SearchWindow prior_search_window(const PriorSearchConfig& config, const Pose2& motion);

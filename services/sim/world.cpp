@@ -409,9 +409,7 @@ std::optional<Circle> person_after(const PersonConfig& person, double walked,
                                    Eigen::Vector2d* heading) {
   if (heading) *heading = Eigen::Vector2d::Zero();
   if (!person.enabled || person.path.size() < 4) return std::nullopt;
-  // Gone: they walked walk_distance (NaN: the simulation says they left).
-  if (!std::isfinite(walked) || (person.walk_distance > 0.0 && walked > person.walk_distance))
-    return std::nullopt;
+  if (!std::isfinite(walked)) return std::nullopt;  // gone (walk_distance)
   std::vector<Eigen::Vector2d> points;
   for (size_t i = 0; i + 1 < person.path.size(); i += 2)
     points.emplace_back(person.path[i], person.path[i + 1]);
@@ -438,7 +436,9 @@ std::optional<Circle> person_after(const PersonConfig& person, double walked,
 }
 
 std::optional<Circle> person_at(const PersonConfig& person, int64_t utime) {
-  return person_after(person, person.speed * to_seconds(utime));
+  const double walked = person.speed * to_seconds(utime);
+  if (person.walk_distance > 0.0 && walked > person.walk_distance) return std::nullopt;  // left
+  return person_after(person, walked);
 }
 
 const char* builtin_world_names() {

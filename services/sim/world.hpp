@@ -120,7 +120,7 @@ World map_world(const std::string& yaml_path);
 World load_world(const std::string& name_or_path);
 
 // Where the walking person is at simulated time `utime` (us since the simulation started),
-// walking without stopping.
+// walking without stopping; none once they have walked walk_distance.
 std::optional<Circle> person_at(const PersonConfig& person, int64_t utime);
 // Where the person is after walking `walked` metres along their back-and-forth path (negative:
 // back past its start; NaN: gone), and the direction the path runs there (unit; zero on a path
