@@ -43,6 +43,8 @@ void HectorMapper::on_odometry(int64_t, const Pose2& odometry_pose) {
 Pose2 HectorMapper::motion_over(int64_t duration_us) const {
   if (!config_.hector.constant_velocity || !last_ || !before_last_) return Pose2();
   const Pose2 step = between(before_last_->pose, last_->pose);
+  // A broken clock does not tell the time between scans: one scan's step per scan, as in order.
+  if (clock_.broken()) return step;
   const int64_t gap = last_->utime - before_last_->utime;
   const double f = gap > 0 && duration_us >= 0
                        ? std::min(kMaxExtrapolation, static_cast<double>(duration_us) / gap)
@@ -94,6 +96,7 @@ ScanUpdate HectorMapper::judge(const LaserScan& scan, const Pose2& prior,
   u.fit.covered = fit.points;
   u.matched = fit.points >= kMinFitPoints && fit.residual_rms <= config_.hector.max_residual;
   u.covariance = fit_covariance(fit);
+  if (clock_.broken()) ++counts_.clock_broken;
   poor_in_a_row_ = u.matched ? 0 : poor_in_a_row_ + 1;
   u.poor_in_a_row = poor_in_a_row_;
   u.status = u.matched                             ? TrackingStatus::kOk
@@ -114,6 +117,7 @@ ScanUpdate HectorMapper::on_scan(const LaserScan& scan) {
   // Not deskewed: with no odometry the motion during the revolution would come from the last
   // poses, and deskewing with them feeds back (tried: the pose estimates then oscillate).
   drawn.points = scan_points(scan, Pose2(), config_);
+  clock_.on_scan(scan.utime);
   const Pose2 start = prior(scan.utime);
   ScanUpdate u;
   if (pyramid_.empty()) {

@@ -3,7 +3,8 @@
 // odometry: each scan is matched into a pyramid of log-odds grids by Gauss-Newton from a
 // constant-velocity prior, and drawn into them once the pose moved far enough since the last
 // drawing. It never reads odometry (the last reading is kept only to save map_from_odom) and
-// has no loop closure. Time comes from the scans only.
+// has no loop closure. Time comes from the scans only, and from their order while their clock is
+// broken (ClockCheck).
 #include <map>
 #include <optional>
 #include <string>
@@ -48,7 +49,7 @@ class HectorMapper {
     std::vector<Eigen::Vector2d> points;
   };
   // The motion the last two scans' velocity predicts over `duration_us` (none without them or
-  // with constant_velocity off).
+  // with constant_velocity off; the last step once while the scans' clock is broken).
   Pose2 motion_over(int64_t duration_us) const;
   Pose2 prior(int64_t utime) const;
   bool update_due(const Pose2& pose) const;
@@ -64,6 +65,7 @@ class HectorMapper {
     Pose2 pose;
   };
   std::optional<Stamped> last_, before_last_;
+  ClockCheck clock_;  // whether the prior can scale the last step by the scans' stamps
   std::optional<Pose2> last_drawn_;
   std::vector<DrawnScan> drawn_;
   std::optional<ScanMap> live_map_;

@@ -169,3 +169,27 @@ TEST(HectorMapper, ALiveMapIsTheRenderedMapAndNoScansAreKeptBeside) {
   EXPECT_EQ(live.render().reference_size(), live.map().reference_size());
   EXPECT_EQ(live.render().reference_size(), kept.render().reference_size());
 }
+
+// A clock whose stamps come in threes (t, t, t, t + 3 periods, ...; as a log printing too few
+// digits) is broken, and each scan is matched from the last pose moved on by one step: scaling
+// the step by the stamps gave no motion to every third scan (a stamp repeated after a jump),
+// whose match then started a whole step behind where it ended.
+TEST(HectorMapper, ABrokenClocksScansAreMatchedFromOneStepOnEach) {
+  MapperConfig config;
+  HectorMapper mapper(config);
+  const auto world = slamnav::testing::ring_world();
+  const auto coarse = slamnav::testing::ring_path();
+  double prior_off = 0.0;  // the priors' distance from where their matches ended, summed
+  const size_t scans = 100;
+  for (size_t i = 0; i < scans; ++i) {
+    const Pose2 truth = slamnav::interpolate(coarse[i / 2], coarse[i / 2 + 1], (i % 2) / 2.0);
+    LaserScan scan = slamnav::testing::scan_of(world, truth, 650, 0.0);
+    scan.utime = 1'000'000 + static_cast<int64_t>(i / 3) * 300'000;
+    const auto u = mapper.on_scan(scan);
+    if (i >= 2) prior_off += (u.prior.translation() - u.pose.translation()).norm();
+  }
+  EXPECT_GT(mapper.counts().clock_broken, 90);
+  // The steps are 12.5 cm: a third of the priors a step behind is 4 cm on average.
+  EXPECT_LT(prior_off / (scans - 2), 0.015) << prior_off / (scans - 2);
+  EXPECT_EQ(mapper.counts().poor, 0);
+}
