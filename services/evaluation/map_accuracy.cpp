@@ -109,6 +109,31 @@ double stray_obstacle_area(const OccupancyMap& map, const OccupancyMap& surfaces
   return static_cast<double>(stray) * g.resolution() * g.resolution();
 }
 
+std::pair<OccupancyMap, double> without_obstacles_near(const OccupancyMap& map,
+                                                       const std::vector<Eigen::Vector2d>& centres,
+                                                       double reach, const OccupancyMap& surfaces,
+                                                       double tolerance) {
+  OccupancyMap out = map;
+  const auto& g = map.geometry();
+  const int cells = static_cast<int>(std::ceil(reach / g.resolution()));
+  size_t left_out = 0;
+  for (const auto& centre : centres) {
+    const Cell c = g.world_to_cell(centre);
+    for (int dr = -cells; dr <= cells; ++dr) {
+      for (int dc = -cells; dc <= cells; ++dc) {
+        const Cell n{c.col + dc, c.row + dr};
+        if (!g.contains(n) || out.at(n) != kCellOccupied ||
+            (g.cell_center(n) - centre).norm() > reach ||
+            surface_within(surfaces, g.cell_center(n), tolerance))
+          continue;
+        out.at(n) = kCellFree;
+        ++left_out;
+      }
+    }
+  }
+  return {out, static_cast<double>(left_out) * g.resolution() * g.resolution()};
+}
+
 std::vector<FeatureSpan> read_spans(const std::string& path) {
   LineReader in(path);
   std::vector<FeatureSpan> spans;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slamnav/common/occupancy_map.hpp"
@@ -52,6 +53,15 @@ double crisp_share(const OccupancyMap& map);
 // the map counts; a wall drawn a few centimetres off does not. Throws std::invalid_argument
 // when the map has no occupied cell or the tolerance is not positive.
 double stray_obstacle_area(const OccupancyMap& map, const OccupancyMap& surfaces, double tolerance);
+
+// The map with its occupied cells within `reach` of any of `centres` made free, but for those
+// within `tolerance` of a surface of `surfaces` (the world's: a wall the person walked beside
+// stays): a person in view when the map was saved is an obstacle that is there, not one left
+// behind, and not a wall. Returns the map and the area (m²) so left out.
+std::pair<OccupancyMap, double> without_obstacles_near(const OccupancyMap& map,
+                                                       const std::vector<Eigen::Vector2d>& centres,
+                                                       double reach, const OccupancyMap& surfaces,
+                                                       double tolerance);
 
 // Spans file: one span per line, "name x y direction_rad length_m" ('#' comments).
 std::vector<FeatureSpan> read_spans(const std::string& path);

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 
 #include "map_accuracy.hpp"
 #include "metrics.hpp"
@@ -129,17 +130,48 @@ nlohmann::json accuracy_summary(const Recorded& r, const std::string& out) {
 // walking person keeps from a wall.
 constexpr double kStrayTolerance = 0.2;  // m
 
+// Where the walking person was in the run's last kPersonRecentS (the simulator's
+// person_track.txt; none without it): in view when the map was saved, or so lately that too few
+// beams have passed through their cells since to clear them (nine passes undo a cell's hits).
+constexpr double kPersonRecentS = 5.0;
+// A map cell this close to one of those places, and not on a surface of the world, is the
+// person's: their radius (0.25-0.3 m) and the stray tolerance.
+constexpr double kPersonReach = 0.5;  // m
+
+std::vector<Eigen::Vector2d> person_at_the_end(const std::string& sim_dir, int64_t end_utime) {
+  const std::string path = sim_dir + "/person_track.txt";
+  std::vector<Eigen::Vector2d> centres;
+  if (!std::filesystem::exists(path)) return centres;
+  for (const auto& s : eval::read_trajectory(path))
+    if (s.utime >= end_utime - to_microseconds(kPersonRecentS))
+      centres.push_back(s.pose.translation());
+  return centres;
+}
+
 // The explored area of the final map, its spans against the world's and its obstacles that are
-// not in the world (the simulator's world_map, when it wrote one).
-void add_map_summary(nlohmann::json& j, const std::string& map_path, const std::string& sim_dir) {
+// not in the world (the simulator's world_map, when it wrote one). Spans and stray obstacles
+// leave out the cells of the person where they were at the end (person_obstacle_m2).
+void add_map_summary(nlohmann::json& j, const std::string& map_path, const std::string& sim_dir,
+                     int64_t end_utime) {
   j["map_distance_error_max_m"] = nullptr;
   j["explored_area_m2"] = nullptr;
   j["stray_obstacle_m2"] = nullptr;
+  j["person_obstacle_m2"] = nullptr;
   nlohmann::json spans = nlohmann::json::array();
   if (!map_path.empty()) {
-    const OccupancyMap map = load_map(map_path);
+    OccupancyMap map = load_map(map_path);
     j["explored_area_m2"] = eval::free_area_m2(map);
     if (!sim_dir.empty()) {
+      const std::string surfaces_path = sim_dir + "/world_map.yaml";
+      std::optional<OccupancyMap> surfaces;
+      if (std::filesystem::exists(surfaces_path)) surfaces = load_map(surfaces_path);
+      const auto person = person_at_the_end(sim_dir, end_utime);
+      if (surfaces && !person.empty()) {
+        auto [without, area] =
+            eval::without_obstacles_near(map, person, kPersonReach, *surfaces, kStrayTolerance);
+        map = std::move(without);
+        j["person_obstacle_m2"] = area;
+      }
       double worst = 0.0;
       for (const auto& e : eval::map_accuracy(map, eval::read_spans(sim_dir + "/spans.txt"))) {
         spans.push_back({{"name", e.name},
@@ -148,10 +180,8 @@ void add_map_summary(nlohmann::json& j, const std::string& map_path, const std::
         if (e.measured) worst = std::max(worst, std::abs(e.error()));
       }
       j["map_distance_error_max_m"] = worst;
-      const std::string surfaces = sim_dir + "/world_map.yaml";
-      if (std::filesystem::exists(surfaces))
-        j["stray_obstacle_m2"] =
-            eval::stray_obstacle_area(map, load_map(surfaces), kStrayTolerance);
+      if (surfaces)
+        j["stray_obstacle_m2"] = eval::stray_obstacle_area(map, *surfaces, kStrayTolerance);
     }
   }
   j["map_distances"] = spans;
@@ -198,9 +228,10 @@ nlohmann::json load_summary(const Recorded& r, double simulated_s) {
 void write_markdown(const nlohmann::json& j, const std::string& path) {
   std::ofstream md(path);
   md << "# slamnav run\n\n| what | value |\n|---|---|\n";
-  for (const char* k : {"completed", "stage_detail", "collisions", "duration_s", "exploring_s",
-                        "distance_m", "paths", "replans", "planning_delay_s", "ate_m",
-                        "map_distance_error_max_m", "explored_area_m2", "stray_obstacle_m2"}) {
+  for (const char* k :
+       {"completed", "stage_detail", "collisions", "duration_s", "exploring_s", "distance_m",
+        "paths", "replans", "planning_delay_s", "ate_m", "map_distance_error_max_m",
+        "explored_area_m2", "stray_obstacle_m2", "person_obstacle_m2"}) {
     md << "| " << k << " | " << j.at(k).dump() << " |\n";
   }
   md << "\n| service | CPU % of a core (mean) | at 1x | peak RSS (MB) |\n|---|---|---|---|\n";
@@ -230,7 +261,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out);
     nlohmann::json j = navigation_summary(r);
     j["ate_m"] = accuracy_summary(r, out);
-    add_map_summary(j, map_path, sim_dir);
+    add_map_summary(j, map_path, sim_dir, r.truth.empty() ? 0 : r.truth.back().utime);
     j["load"] = load_summary(r, j.at("duration_s").get<double>());
     std::ofstream(out + "/summary.json") << j.dump(2) << "\n";
     write_markdown(j, out + "/summary.md");

@@ -152,6 +152,8 @@ void SimRunner::publish_clock_and_truth(const TruthSample& sample) {
     TruthSample stamped = sample;
     stamped.utime += kEpochUs;
     sink_.truth(stamped, sim_.collisions());
+    if (const auto person = sim_.person())
+      person_track_.push_back({stamped.utime, Pose2(person->centre.x(), person->centre.y(), 0.0)});
     next_truth_us_ += kTruthPeriodUs;
   }
 }
@@ -185,6 +187,7 @@ void SimRunner::write_outputs(const std::string& dir) const {
   for (const auto& s : truth_) t.push_back({kEpochUs + s.utime, s.pose});
   eval::write_trajectory(dir + "/ground_truth.txt", t);
   eval::write_spans(dir + "/spans.txt", sim_.world().spans);
+  if (!person_track_.empty()) eval::write_trajectory(dir + "/person_track.txt", person_track_);
   save_map(sim_.world().surface_map(kSurfaceMapResolution), dir + "/world_map");
   std::ofstream json(dir + "/sim.json");
   json << summary_json();
@@ -195,7 +198,8 @@ void SimRunner::write_outputs(const std::string& dir) const {
         "simulated time not caught up",
         real_time_factor(), to_seconds(pace_.held_wall_us()), to_seconds(pace_.dropped_sim_us()));
   }
-  spdlog::info("wrote {}/world.png, world_map.yaml, ground_truth.txt, spans.txt, sim.json", dir);
+  spdlog::info("wrote {}/world.png, world_map.yaml, ground_truth.txt, spans.txt, sim.json{}", dir,
+               person_track_.empty() ? "" : ", person_track.txt");
 }
 
 }  // namespace slamnav::sim

@@ -11,6 +11,7 @@
 #include "base/base_config.hpp"
 #include "base/odometry.hpp"
 #include "emulated_devices.hpp"
+#include "evaluation/dataset.hpp"
 #include "sim_pace.hpp"
 #include "simulation.hpp"
 
@@ -63,7 +64,8 @@ class SimRunner {
   // Direct mode without a script: the simulated motors follow the stack's commands.
   bool follows_commands() const { return devices_ == nullptr && script_.empty(); }
 
-  // world.png with the true trajectory, ground_truth.txt, spans.txt and sim.json into `dir`.
+  // world.png with the true trajectory, ground_truth.txt, spans.txt, sim.json and, with a
+  // walking person, person_track.txt (their centre, as a trajectory) into `dir`.
   void write_outputs(const std::string& dir) const;
   // sim.json's content: the world, duration, collisions, pacing and odometry errors.
   std::string summary_json() const;
@@ -86,6 +88,7 @@ class SimRunner {
   base::DiffDriveOdometry odometry_;
   std::vector<CommandStep> script_;
   std::vector<TruthSample> truth_;
+  eval::Trajectory person_track_;  // the walking person's centre at each truth sample (theta 0)
   StepOutput out_;
   SimPace pace_;
   // The simulated time the pace has reached. The physics runs in whole steps and may be up to

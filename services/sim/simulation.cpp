@@ -259,6 +259,10 @@ EncoderReading Simulation::encoder_reading() const {
   return r;
 }
 
+std::optional<Circle> Simulation::person() const {
+  return person_after(config_.person, person_walked_);
+}
+
 void Simulation::sample_lidar(const Pose2& from, const Pose2& to, int64_t t0, int64_t t1,
                               StepOutput& out) {
   const auto& l = config_.lidar;

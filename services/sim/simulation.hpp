@@ -71,6 +71,8 @@ class Simulation {
   Pose2 sensor_pose() const { return pose_ * mount_; }
   // Metres the walking person has walked along their path (PersonConfig).
   double person_walked() const { return person_walked_; }
+  // Where the walking person is now; none without one, or once they have left.
+  std::optional<Circle> person() const;
 
  private:
   void physics_step(double dt, StepOutput& out);

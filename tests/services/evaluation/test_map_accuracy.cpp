@@ -102,6 +102,27 @@ TEST(MapAccuracy, StrayObstaclesAreTheOccupiedCellsFarFromEverySurface) {
                std::invalid_argument);
 }
 
+// A person standing in view at the end: their cells within the reach of where they were are
+// made free and counted; a wall of the world within that reach, obstacles beyond it and the
+// rest of the map are left as they were.
+TEST(MapAccuracy, ThePersonsCellsAtTheEndAreLeftOutAndCounted) {
+  OccupancyMap surfaces(GridGeometry(0.05, {0.0, 0.0}, 120, 80), kCellFree);
+  for (int col = 0; col < 120; ++col) surfaces.at({col, 30}) = kCellOccupied;  // y 1.525
+  OccupancyMap map(GridGeometry(0.1, {0.0, 0.0}, 60, 40), kCellFree);
+  for (int col = 0; col < 60; ++col) map.at({col, 15}) = kCellOccupied;    // the wall, y 1.55
+  for (int row = 18; row <= 22; ++row) map.at({30, row}) = kCellOccupied;  // 5 cells at x 3.05
+  map.at({45, 20}) = kCellOccupied;  // a dot elsewhere, left behind earlier
+  const auto [without, area] =
+      eval::without_obstacles_near(map, {{3.0, 2.0}, {3.1, 2.05}}, 0.5, surfaces, 0.2);
+  EXPECT_NEAR(area, 5 * 0.01, 1e-12);
+  for (int row = 18; row <= 22; ++row) EXPECT_EQ(without.at({30, row}), kCellFree);
+  EXPECT_EQ(without.at({45, 20}), kCellOccupied);
+  for (int col = 0; col < 60; ++col) EXPECT_EQ(without.at({col, 15}), kCellOccupied);
+  const auto [unchanged, none] = eval::without_obstacles_near(map, {}, 0.5, surfaces, 0.2);
+  EXPECT_EQ(unchanged.cells(), map.cells());
+  EXPECT_DOUBLE_EQ(none, 0.0);
+}
+
 TEST(OccupancyMapFiles, SaveThenLoadIsTheSameMap) {
   char pattern[] = "/tmp/slamnav-map-XXXXXX";
   const std::string stem = std::string(mkdtemp(pattern)) + "/office";

@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "evaluation/trajectory_io.hpp"
 #include "sim/sim_runner.hpp"
 
 using namespace slamnav;
@@ -236,4 +238,35 @@ TEST(SimRunner, TheRunsFilesHoldTheTruthAndSimJsonSaysWhatHappened) {
   EXPECT_EQ(lines, static_cast<int>(2.0 * simulation.config().physics_rate));
   EXPECT_TRUE(std::ifstream(dir + "/world.png").good());
   EXPECT_TRUE(std::ifstream(dir + "/spans.txt").good());
+}
+
+// With a walking person the run's files hold their track, a centre per truth sample, ending
+// where they are when the run ends; a run without one writes none.
+TEST(SimRunner, TheRunsFilesHoldTheWalkingPersonsTrack) {
+  SimConfig config = circle_script(2.0);
+  config.person.enabled = true;
+  config.person.path = {3.0, -2.0, 3.0, 2.0};
+  config.person.speed = 1.0;
+  Simulation simulation(open_space(), config);
+  Recorded sink;
+  SimRunner runner(simulation, unpaced(2.0), sink);
+  run_to_end(runner);
+  char pattern[] = "/tmp/slamnav-sim-runner-XXXXXX";
+  const std::string dir = std::string(mkdtemp(pattern)) + "/out";
+  runner.write_outputs(dir);
+  const auto track = slamnav::eval::read_trajectory(dir + "/person_track.txt");
+  EXPECT_EQ(track.size(), sink.truths.size());
+  ASSERT_TRUE(simulation.person());
+  EXPECT_NEAR(track.front().pose.x, 3.0, 1e-9);
+  EXPECT_NEAR(track.front().pose.y, -2.0, 0.05);
+  // Two seconds at 1 m/s from (3, -2) towards (3, 2); the last sample within a truth period.
+  EXPECT_NEAR(track.back().pose.y, 0.0, 0.05);
+  EXPECT_LT((track.back().pose.translation() - simulation.person()->centre).norm(), 0.03);
+
+  Simulation alone(open_space(), circle_script(2.0));
+  Recorded quiet;
+  SimRunner without(alone, unpaced(2.0), quiet);
+  run_to_end(without);
+  without.write_outputs(dir + "-alone");
+  EXPECT_FALSE(std::filesystem::exists(dir + "-alone/person_track.txt"));
 }
