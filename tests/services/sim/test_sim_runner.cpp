@@ -216,14 +216,24 @@ TEST(SimRunner, InLockstepTimeStandsStillAheadOfTheStackAndTheClockSaysSo) {
   EXPECT_GT(simulation.utime(), held_at + 300'000);
 }
 
-TEST(SimRunner, TheRunsFilesHoldTheTruthAndSimJsonSaysWhatHappened) {
-  Simulation simulation(open_space(), circle_script(2.0));
-  Recorded sink;
+namespace {
+
+// The simulation run for two seconds, its files written into a new folder (returned).
+std::string run_and_write_outputs(Simulation& simulation, Recorded& sink) {
   SimRunner runner(simulation, unpaced(2.0), sink);
   run_to_end(runner);
   char pattern[] = "/tmp/slamnav-sim-runner-XXXXXX";
   const std::string dir = std::string(mkdtemp(pattern)) + "/out";
   runner.write_outputs(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(SimRunner, TheRunsFilesHoldTheTruthAndSimJsonSaysWhatHappened) {
+  Simulation simulation(open_space(), circle_script(2.0));
+  Recorded sink;
+  const std::string dir = run_and_write_outputs(simulation, sink);
   const auto json = nlohmann::json::parse(std::ifstream(dir + "/sim.json"));
   EXPECT_EQ(json.at("world"), "open");
   EXPECT_DOUBLE_EQ(json.at("duration_s").get<double>(), 2.0);
@@ -249,11 +259,7 @@ TEST(SimRunner, TheRunsFilesHoldTheWalkingPersonsTrack) {
   config.person.speed = 1.0;
   Simulation simulation(open_space(), config);
   Recorded sink;
-  SimRunner runner(simulation, unpaced(2.0), sink);
-  run_to_end(runner);
-  char pattern[] = "/tmp/slamnav-sim-runner-XXXXXX";
-  const std::string dir = std::string(mkdtemp(pattern)) + "/out";
-  runner.write_outputs(dir);
+  const std::string dir = run_and_write_outputs(simulation, sink);
   const auto track = slamnav::eval::read_trajectory(dir + "/person_track.txt");
   EXPECT_EQ(track.size(), sink.truths.size());
   ASSERT_TRUE(simulation.person());
@@ -265,8 +271,5 @@ TEST(SimRunner, TheRunsFilesHoldTheWalkingPersonsTrack) {
 
   Simulation alone(open_space(), circle_script(2.0));
   Recorded quiet;
-  SimRunner without(alone, unpaced(2.0), quiet);
-  run_to_end(without);
-  without.write_outputs(dir + "-alone");
-  EXPECT_FALSE(std::filesystem::exists(dir + "-alone/person_track.txt"));
+  EXPECT_FALSE(std::filesystem::exists(run_and_write_outputs(alone, quiet) + "/person_track.txt"));
 }
