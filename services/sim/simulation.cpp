@@ -197,8 +197,8 @@ void Simulation::physics_step(double dt, StepOutput& out) {
   Pose2 after = omni_ ? drive_omni(dt) : drive_differential(dt, dl, dr);
   person_walked_before_ = person_walked_;
   walk_person(dt);
-  const auto person = person_after(config_.person, person_walked_);
-  const Circle* moving = person ? &*person : nullptr;
+  const auto walking = person();
+  const Circle* moving = walking ? &*walking : nullptr;
   const double clearance_after = world_.clearance(after.translation(), moving);
   const bool touching = clearance_after < config_.robot.radius;
   if (touching && !in_collision_) ++collisions_;
