@@ -25,19 +25,22 @@ start_cpu_load() {
   trap "kill $hog 2>/dev/null || true" EXIT
 }
 
+# summary_line FILE: a run's figures from slamnav-run-summary's summary.json on one line:
+# completed (1 or 0) collisions duration distance paths planning_delay area exploring ate
+# map_error stray_obstacles ("null" where the run has none).
+summary_line() {
+  tr -d '\n ' < "$1" | awk -F'[,:{}]' '{
+    for (i = 1; i < NF; i++) v[$i] = $(i + 1)
+    print (v["\"completed\""] == "true"), v["\"collisions\""], v["\"duration_s\""], v["\"distance_m\""], v["\"paths\""], v["\"planning_delay_s\""], v["\"explored_area_m2\""], v["\"exploring_s\""], v["\"ate_m\""], v["\"map_distance_error_max_m\""], v["\"stray_obstacle_m2\""]
+  }'
+}
+
 # summarise_runs OUT CAP: the statistics over OUT/run-*/summary.json (slamnav-run-summary's)
 # into OUT/runs.txt (a line per run) and OUT/stats.txt (mean / max / min of each figure, the
 # collisions and how many runs completed within CAP simulated seconds), printed too.
 summarise_runs() {
   local out=$1 cap=$2
-  # One line per run: completed collisions duration distance paths planning_delay area exploring
-  # ate map_error stray_obstacles.
-  for f in "$out"/run-*/summary.json; do
-    tr -d '\n ' < "$f" | awk -F'[,:{}]' '{
-      for (i = 1; i < NF; i++) v[$i] = $(i + 1)
-      print (v["\"completed\""] == "true"), v["\"collisions\""], v["\"duration_s\""], v["\"distance_m\""], v["\"paths\""], v["\"planning_delay_s\""], v["\"explored_area_m2\""], v["\"exploring_s\""], v["\"ate_m\""], v["\"map_distance_error_max_m\""], v["\"stray_obstacle_m2\""]
-    }'
-  done > "$out/runs.txt"
+  for f in "$out"/run-*/summary.json; do summary_line "$f"; done > "$out/runs.txt"
   awk '
     # Over the runs that have the figure ("null": a run that never finished exploring).
     function stat(name, col, unit) {
