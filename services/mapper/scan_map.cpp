@@ -149,8 +149,11 @@ bool ScanMap::runs_along_own_surface(const MapCell& cell,
 }
 
 void ScanMap::lower_evidence(MapCell& cell) {
-  cell.log_odds = std::max(static_cast<float>(config_.log_odds_min),
-                           cell.log_odds + static_cast<float>(config_.log_odds_miss));
+  const auto floor = static_cast<float>(config_.log_odds_min);
+  cell.log_odds = std::max(floor, cell.log_odds + static_cast<float>(config_.log_odds_miss));
+  // Seen surely free: the hits before say nothing of what comes next. Counted over the cell's
+  // whole life, they let a person passing later make it an obstacle within three scans.
+  if (cell.log_odds <= floor) cell.hits = 0;
   if (cell.log_odds >= 0.0f || cell.own_point < 0) return;
   ReferencePoint& point = reference_[static_cast<size_t>(cell.own_point)];
   if (point.removed) return;

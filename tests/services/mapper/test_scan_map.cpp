@@ -84,6 +84,37 @@ TEST(ScanMap, BeamsClearAnObstacleThatMovedAway) {
   }
 }
 
+// A person walks through a cell that beams had long shown free: a few scans hit it, then beams
+// pass it again. The hits counted towards obstacle_hits are those since the cell was last surely
+// free, so such passes never add up to an obstacle, while something that stays (five hits in a
+// row) still is one.
+TEST(ScanMap, HitsBeforeACellWasSurelyFreeDoNotCountTowardsAnObstacle) {
+  ScanMap map{MapConfig{}};  // 5 hits; log-odds +0.85 per hit, -0.4 per pass, floor -2
+  const Eigen::Vector2d sensor{-1.0, 0.025};
+  const Eigen::Vector2d cell = center(0, 0), beyond = center(20, 0);
+  const auto value = [&] { return value_at(map.visual_map(), cell.x(), cell.y()); };
+  const auto pass = [&](int times) {
+    for (int i = 0; i < times; ++i) map.integrate(sensor, {beyond}, true);
+  };
+  const auto hit = [&](int times) {
+    for (int i = 0; i < times; ++i) map.integrate(sensor, {cell}, true);
+  };
+  pass(10);
+  ASSERT_EQ(value(), kCellFree);
+  for (int walk = 0; walk < 4; ++walk) {  // 12 hits in all, 3 at a time
+    hit(3);
+    EXPECT_NE(value(), kCellOccupied) << "pass " << walk;
+    pass(10);
+    EXPECT_EQ(value(), kCellFree) << "pass " << walk;
+  }
+  hit(5);
+  EXPECT_EQ(value(), kCellOccupied) << "it stayed";
+  // Evidence that is not yet sure freedom keeps the count: a wall cell a few beams cross.
+  pass(7);
+  ASSERT_EQ(value(), kCellFree);
+  hit(1);
+  EXPECT_EQ(value(), kCellOccupied);
+}
 TEST(ScanMap, BeamsMeetingAWallAtAGrazingAngleEraseItUnlessGrazedWallsAreKept) {
   // A wall along y = 1.525 (the cells of row 30), mapped head-on from below; then a sensor at
   // the origin sees its far part (x 10..20 m) at 4-9 degrees, beams a cell apart on the wall.
