@@ -2,8 +2,12 @@
 // MAP_PATHING every publish_period of scan time, and the map saved into map_dir. The config's
 // method picks the library: the icp Mapper, the GraphMapper, the GmappingMapper or the
 // HectorMapper (each with its live map).
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
@@ -151,9 +155,13 @@ class MapperService {
         });
     node_.on_shutdown([this] {
       if (const auto scan = hold_.flush()) on_scan(*scan);
-      save();
+      if (!save()) rescue();
     });
   }
+
+  // Whether the map is where map_dir says at the end (or nothing was to be saved): else the
+  // process exits 1.
+  bool map_kept() const { return !final_save_failed_; }
 
  private:
   void on_scan(const slamnav::LaserScan& scan) {
@@ -168,7 +176,9 @@ class MapperService {
                                      update.poor_in_a_row, update.fit.quality));
     }
     last_status_ = update.status;
-    node_.set_state(to_service_state(update.status));
+    node_.set_state(saving_fails_ && update.status == TrackingStatus::kOk
+                        ? slamnav::service_status_t::STATE_DEGRADED
+                        : to_service_state(update.status));
     if (scan.utime - last_publish_ >= slamnav::to_microseconds(config_.publish_period)) {
       publish_maps(scan.utime);
       last_publish_ = scan.utime;
@@ -220,12 +230,35 @@ class MapperService {
     node_.publish(slamnav::channels::kMapPathing, slamnav::to_message(pathing, "pathing", utime));
   }
 
-  void save() {
-    if (config_.map_dir.empty() || mapper_.map().reference_size() == 0) return;
+  // False when the save failed (reported; the service is degraded until a save succeeds).
+  bool save() {
+    if (config_.map_dir.empty() || mapper_.map().reference_size() == 0) return true;
     try {
       mapper_.save(config_.map_dir);
+      saving_fails_ = false;
+      return true;
     } catch (const std::exception& e) {
-      node_.report_error(std::string("saving the map failed: ") + e.what());
+      node_.report_error("saving the map into " + config_.map_dir + " failed: " + e.what());
+      saving_fails_ = true;
+      return false;
+    }
+  }
+
+  // The last save failed (the folder was removed, replaced by a file or its disk is full): the
+  // map goes beside it, or into the temporary folder, rather than being lost with the process.
+  void rescue() {
+    final_save_failed_ = true;
+    const std::string name = fmt::format("{}.unsaved-{}", config_.map_dir, ::getpid());
+    const std::string spare =
+        (std::filesystem::temp_directory_path() / std::filesystem::path(name).filename()).string();
+    for (const std::string& dir : {name, spare}) {
+      try {
+        mapper_.save(dir);
+        node_.report_error("the map is saved in " + dir + " instead of " + config_.map_dir);
+        return;
+      } catch (const std::exception& e) {
+        node_.report_error("saving the map into " + dir + " failed too: " + e.what());
+      }
     }
   }
 
@@ -239,8 +272,17 @@ class MapperService {
   slamnav::ScanHold hold_;  // a scan waits for the odometry of its time
   int64_t last_publish_ = INT64_MIN / 2;
   int64_t last_save_ = 0;
+  bool saving_fails_ = false;
+  bool final_save_failed_ = false;
   TrackingStatus last_status_ = TrackingStatus::kOk;
 };
+
+// The node's exit code, or 1 when the map could not be saved where it was asked to be.
+template <class M>
+int finish(slamnav::LcmNode& node, const MapperService<M>& service) {
+  const int code = node.run();
+  return service.map_kept() ? code : 1;
+}
 
 }  // namespace
 
@@ -269,18 +311,18 @@ int main(int argc, char** argv) {
     // A map to localise in is matched by icp whatever the method: that adds nothing to a graph.
     if (config.method == "graph" && config.load_map.empty()) {
       MapperService<GraphMapper> service(config, make_graph_mapper(config), "graph", node);
-      return node.run();
+      return finish(node, service);
     }
     if (config.method == "gmapping" && config.load_map.empty()) {
       MapperService<GmappingMapper> service(config, make_gmapping_mapper(config), "gmapping", node);
-      return node.run();
+      return finish(node, service);
     }
     if (config.method == "hector" && config.load_map.empty()) {
       MapperService<HectorMapper> service(config, make_hector_mapper(config), "hector", node);
-      return node.run();
+      return finish(node, service);
     }
     MapperService<Mapper> service(config, make_icp_mapper(config), config.mapper.match.matcher,
                                   node);
-    return node.run();
+    return finish(node, service);
   });
 }

@@ -12,7 +12,7 @@ target_link_libraries(test_mapper PRIVATE slamnav_mapper slamnav_sim slamnav_eva
 target_compile_definitions(test_mapper PRIVATE SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets")
 
 slamnav_add_gtest(test_mapper_service test_mapper_service.cpp)
-target_link_libraries(test_mapper_service PRIVATE slamnav::map_io)
+target_link_libraries(test_mapper_service PRIVATE slamnav::map_io slamnav_mapper)
 target_compile_definitions(test_mapper_service PRIVATE SLAMNAV_BIN_DIR="$<TARGET_FILE_DIR:slamnav-mapper>")
 add_dependencies(test_mapper_service slamnav-mapper slamnav-sim)
 

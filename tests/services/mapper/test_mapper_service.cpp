@@ -12,6 +12,7 @@
 #include <functional>
 
 #include "child_process.hpp"
+#include "mapper/mapper.hpp"
 #include "service_under_sim.hpp"
 #include "slamnav/common/channels.hpp"
 #include "slamnav/common/grid_message.hpp"
@@ -71,9 +72,11 @@ class MapperService : public ::testing::Test {
   // Runs the simulator to its end at 4x with a mapper beside it; returns what was heard.
   // `on_odometry` sees each WHEEL_ODOMETRY the simulator sends and may publish on `node`.
   using OdometryTap = std::function<void(slamnav::LcmNode&, const slamnav::wheel_odometry_t&)>;
-  Observed run(const std::string& url, const std::string& method, OdometryTap on_odometry = {}) {
+  // `more_config`: YAML lines added to the mapper's config.
+  Observed run(const std::string& url, const std::string& method, OdometryTap on_odometry = {},
+               const std::string& more_config = "", int exit_code = 0) {
     const auto config = dir_ / "mapper.yaml";
-    std::ofstream(config) << "method: " << method << "\n";
+    std::ofstream(config) << "method: " << method << "\n" << more_config;
     slamnav::LcmNode node("tester", url);
     Observed seen;
     node.subscribe<slamnav::ground_truth_t>(slamnav::channels::kGroundTruth,
@@ -98,7 +101,7 @@ class MapperService : public ::testing::Test {
                   {SLAMNAV_BIN_DIR "/slamnav-mapper", "--config", config.string(), "--map-dir",
                    (dir_ / "map").string()},
                   SLAMNAV_BIN_DIR "/slamnav-sim", (dir_ / "drive.yaml").string(), url),
-              0);
+              exit_code);
     return seen;
   }
 
@@ -206,6 +209,37 @@ TEST_F(MapperService, HalfASecondOfNanOdometryFromAPeerIsRefusedAndTheMapperGoes
   double x = NAN, y = NAN, theta = NAN;
   ASSERT_TRUE(saved >> x >> y >> theta) << "map_from_odom.txt holds no three numbers";
   EXPECT_TRUE(std::isfinite(x) && std::isfinite(y) && std::isfinite(theta));
+}
+
+// The map folder turns into a file while the mapper runs (2 s into the drive; it saves every
+// second): each save after fails, the mapper says so and is degraded, and at the end
+// it saves the map beside the folder and exits 1; the file is left as it was.
+TEST_F(MapperService, AMapFolderThatTurnsIntoAFileMidRunIsReportedAndTheMapSavedBesideIt) {
+  const auto folder = dir_ / "map";
+  int64_t first_utime = 0;
+  const Observed seen = run(
+      slamnav::testing::loopback_lcm_url(), "icp",
+      [&](slamnav::LcmNode&, const slamnav::wheel_odometry_t& o) {
+        if (first_utime == 0) first_utime = o.utime;
+        if (o.utime - first_utime < 2'000'000 || std::filesystem::is_regular_file(folder)) return;
+        std::filesystem::remove_all(folder);
+        std::ofstream(folder) << "not a folder\n";
+      },
+      "save_period: 1\n", 1);
+  ASSERT_TRUE(seen.status) << "no SERVICE_STATUS from the mapper";
+  EXPECT_EQ(seen.status->state, int8_t{slamnav::service_status_t::STATE_DEGRADED});
+  EXPECT_EQ(
+      seen.status->last_error.rfind("saving the map into " + folder.string() + " failed: ", 0), 0u)
+      << seen.status->last_error;
+  const auto rescued = dir_ / ("map.unsaved-" + std::to_string(seen.status->pid));
+  ASSERT_TRUE(std::filesystem::exists(rescued / "map.cells"));
+  EXPECT_GT(slamnav::mapper::load_map_folder(rescued.string(), slamnav::mapper::MapConfig{})
+                .map.reference_size(),
+            300u);
+  std::ifstream file(folder);
+  std::string text;
+  std::getline(file, text);
+  EXPECT_EQ(text, "not a folder");
 }
 
 void MapperService::expect_refuses_to_resume(const std::string& method) {
