@@ -15,6 +15,7 @@ add_library(slamnav_mapper
   prefilter.cpp
   graph_optimizer.cpp
   loop_search.cpp
+  graph_file.cpp
   graph_mapper.cpp
   patch_grid.cpp
   gmapping_matcher.cpp

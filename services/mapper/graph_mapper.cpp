@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <spdlog/spdlog.h>
 
@@ -67,6 +68,70 @@ Eigen::Matrix2d along_what_the_scan_fixes(const Eigen::Matrix3d& covariance, dou
          (sigma_xy * sigma_xy);
 }
 
+// The saved scans `ids` drawn at their global poses.
+ScanMap draw_saved(const SavedGraph& saved, const std::vector<int>& ids, const MapConfig& how) {
+  ScanMap map(how);
+  for (int id : ids) {
+    const auto& n = saved.nodes[static_cast<size_t>(id)];
+    draw_scan(map, n.global, n.sensor, n.points);
+  }
+  return map;
+}
+
+// What resuming a saved graph allocates, at most, before anything is drawn: the live map over
+// every inserted scan's reach, and each submap's search grid over its scans' reach. A resumed
+// graph may take this many bytes per byte of its file (a whole save takes a few: its scans'
+// points fill most of it), and at least kMinResumeBudgetBytes.
+constexpr uint64_t kResumeBytesPerFileByte = 64;
+constexpr uint64_t kMinResumeBudgetBytes = 256ull << 20;
+
+struct Extent {
+  Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300};
+  void include(const Eigen::Vector2d& p, double reach) {
+    lo = lo.cwiseMin(p - Eigen::Vector2d(reach, reach));
+    hi = hi.cwiseMax(p + Eigen::Vector2d(reach, reach));
+  }
+  // Cells of `size` m over it, one more each way for the edges.
+  double cells(double size) const {
+    if (lo.x() > hi.x()) return 0.0;
+    return (std::ceil((hi.x() - lo.x()) / size) + 1.0) *
+           (std::ceil((hi.y() - lo.y()) / size) + 1.0);
+  }
+};
+
+double reach_of(const SavedGraph::Node& n) {
+  double r = 0.0;
+  for (const auto& p : n.points) r = std::max(r, p.norm());
+  return r;
+}
+
+void check_resume_fits(const SavedGraph& saved, const MapperConfig& config,
+                       const std::string& path) {
+  const auto& g = config.graph;
+  Extent all;
+  for (const auto& n : saved.nodes)
+    if (n.inserted) all.include(n.global.translation(), reach_of(n));
+  // Sparse blocks cover whole metres: a cell's record per cell of every block.
+  double bytes = all.cells(1.0) * std::pow(std::ceil(1.0 / config.map.resolution), 2) *
+                 static_cast<double>(sizeof(MapCell));
+  for (const auto& s : saved.submaps) {
+    Extent grid;
+    for (int id : s.scan_ids) {
+      const auto& n = saved.nodes[static_cast<size_t>(id)];
+      grid.include(n.global.translation(), std::min(reach_of(n), g.loop_grid_reach) + 1.0);
+    }
+    bytes += grid.cells(g.loop_grid_resolution) * std::max(1, g.loop_levels);
+  }
+  const uint64_t budget =
+      std::max(kMinResumeBudgetBytes,
+               kResumeBytesPerFileByte * static_cast<uint64_t>(std::filesystem::file_size(path)));
+  if (bytes > static_cast<double>(budget))
+    throw std::runtime_error(path +
+                             ": its scans spread over more memory than a graph of its size " +
+                             "needs (" + std::to_string(static_cast<uint64_t>(bytes) >> 20) +
+                             " MB; at most " + std::to_string(budget >> 20) + " MB)");
+}
+
 }  // namespace
 
 std::map<std::string, long> to_map(const GraphCounts& c) {
@@ -90,7 +155,52 @@ GraphMapper::GraphMapper(const MapperConfig& config, SavedMap saved, LiveMap liv
   if (live == LiveMap::kOn) live_map_.emplace(*base_);
 }
 
+GraphMapper::GraphMapper(const MapperConfig& config, const SavedGraph& saved, LiveMap live)
+    : config_(config),
+      base_(std::make_shared<const ScanMap>(config.map)),
+      front_(front_end(config), draw_saved(saved, saved.window, config.map), saved.map_from_odom),
+      refiner_(make_matcher(config.match)),
+      window_(saved.window.begin(), saved.window.end()),
+      constraints_(saved.constraints),
+      path_(saved.path),
+      path_at_last_loop_(saved.path_at_last_loop) {
+  for (const auto& n : saved.nodes) {
+    Node node;
+    node.local = node.global = n.global;
+    node.sensor = n.sensor;
+    node.inserted = n.inserted;
+    for (const auto& p : n.points) node.reach = std::max(node.reach, p.norm());
+    node.points = std::make_shared<const std::vector<Eigen::Vector2d>>(n.points);
+    nodes_.push_back(std::move(node));
+  }
+  for (const auto& s : saved.submaps) {
+    Submap submap;
+    submap.origin = submap.global = s.global;
+    submap.first_scan = s.first_scan;
+    submap.path_at_start = s.path_at_start;
+    submap.scan_ids = s.scan_ids;
+    submap.map.emplace(draw(s.scan_ids, false, submap_config()));
+    live_.push_back(submaps_.size());
+    submaps_.push_back(std::move(submap));
+    finish_oldest_submap();
+    submaps_.back().path_at_end = s.path_at_end;
+  }
+  graph_counts_.submaps = static_cast<long>(submaps_.size());
+  if (!submaps_.empty()) resumed_from_ = submaps_.size() - 1;
+  if (live == LiveMap::kOn) {
+    live_map_.emplace(render());
+    for (auto& n : nodes_)
+      if (n.inserted) n.drawn = n.global;
+  }
+}
+
 GraphMapper GraphMapper::load(const std::string& dir, const MapperConfig& config, LiveMap live) {
+  const std::string graph = dir + "/graph.bin";
+  if (std::filesystem::exists(graph)) {
+    SavedGraph saved = load_graph(graph);
+    check_resume_fits(saved, config, graph);
+    return GraphMapper(config, saved, live);
+  }
   return GraphMapper(config, load_map_folder(dir, config.map), live);
 }
 
@@ -162,7 +272,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   const Pose2 to_global = local_to_global();
   node.global = to_global * node.local;
   nodes_.push_back(std::move(node));
-  if (submaps_.empty()) start_submap(id);
+  if (live_.empty()) start_submap(id);
   std::vector<size_t> into = {live_.front()};
   // Lost: nothing near matches any more. Start afresh from this scan; loops tie it back later.
   const bool lost = update.poor_in_a_row > 0 && update.poor_in_a_row % config_.lost_after == 0;
@@ -175,6 +285,10 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   }
   if (nodes_.back().inserted) draw_live(id);
   add_node_constraints(id, update, into);
+  if (resumed_from_) {
+    add_node_constraints(id, update, {*resumed_from_});
+    resumed_from_.reset();
+  }
   if (live_.size() == 2 && full(submaps_[live_.front()], 1.0)) finish_oldest_submap();
   if (!last_searched_path_ || path_ - *last_searched_path_ >= config_.graph.loop_spacing) {
     last_searched_path_ = path_;
@@ -435,7 +549,32 @@ ScanMap GraphMapper::render() const {
   return map;
 }
 
+SavedGraph GraphMapper::saved_graph() const {
+  SavedGraph g;
+  g.map_from_odom = local_to_global() * front_.map_from_odom();
+  g.path = path_;
+  g.path_at_last_loop = path_at_last_loop_;
+  for (const auto& n : nodes_) {
+    SavedGraph::Node s{n.local, n.global, n.sensor, n.inserted, {}};
+    if (n.inserted) s.points = *n.points;  // the others are drawn nowhere
+    g.nodes.push_back(std::move(s));
+  }
+  for (size_t i = 0; i < submaps_.size(); ++i) {
+    const Submap& s = submaps_[i];
+    const bool live = std::find(live_.begin(), live_.end(), i) != live_.end();
+    g.submaps.push_back({s.origin, s.global, s.first_scan, s.path_at_start,
+                         live ? path_ : s.path_at_end, s.scan_ids});
+  }
+  g.constraints = constraints_;
+  g.window.assign(window_.begin(), window_.end());
+  return g;
+}
+
 void GraphMapper::save(const std::string& dir) const {
+  std::filesystem::create_directories(dir);
+  // graph.bin holds all a resume reads (its own map_from_odom too), so a save killed between the
+  // files resumes from the newer graph; map.cells is then the older save's.
+  save_graph(dir + "/graph.bin", saved_graph());
   const Pose2 map_from_odom = local_to_global() * front_.map_from_odom();
   if (live_map_)
     save_map_folder(dir, *live_map_, map_from_odom);

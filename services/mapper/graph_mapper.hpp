@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "graph_file.hpp"
 #include "graph_optimizer.hpp"
 #include "loop_search.hpp"
 #include "mapper.hpp"
@@ -52,7 +53,12 @@ class GraphMapper {
   // Goes on from a saved map: the front end starts in it, and the live map and render() draw
   // the new scans on top of it; it is not a submap, so no loop closes into it.
   GraphMapper(const MapperConfig& config, SavedMap saved, LiveMap live);
-  // As Mapper::load, for the saved map in `dir`.
+  // Goes on with a saved graph: its scans at their optimised poses are the new local frame (so
+  // the front end's local map and every submap are drawn anew there), every submap is finished
+  // and searched for loops, and the first new scan is tied to the newest of them.
+  GraphMapper(const MapperConfig& config, const SavedGraph& saved, LiveMap live);
+  // As Mapper::load, for the saved map in `dir`: with the graph when the folder holds
+  // graph.bin, else on top of its map.
   static GraphMapper load(const std::string& dir, const MapperConfig& config, LiveMap live);
 
   void on_odometry(int64_t utime, const Pose2& odometry_pose);
@@ -71,9 +77,10 @@ class GraphMapper {
   // graph.redraw_tolerance (applied a number of scans later set by graph.redraw_rate); the
   // front end's local map otherwise.
   const ScanMap& map() const;
-  // map.cells, map_from_odom.txt and the visual and pathing maps, as Mapper::save: of the live
-  // map with LiveMap::kOn, of render() otherwise.
+  // graph.bin, then map.cells, map_from_odom.txt and the visual and pathing maps, as
+  // Mapper::save: of the live map with LiveMap::kOn, of render() otherwise.
   void save(const std::string& dir) const;
+  SavedGraph saved_graph() const;
 
   const TrackingCounts& counts() const { return front_.counts(); }
   const GraphCounts& graph_counts() const { return graph_counts_; }
@@ -163,6 +170,7 @@ class GraphMapper {
   std::optional<Redraw> redrawing_;
   int nodes_since_optimise_ = 0;
   bool loops_waiting_ = false;
+  std::optional<size_t> resumed_from_;  // the newest saved submap, until the first new scan
   GraphCounts graph_counts_;
 };
 

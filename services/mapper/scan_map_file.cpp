@@ -11,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "binary_file.hpp"
 #include "scan_map.hpp"
 #include "slamnav/common/atomic_file.hpp"
 
@@ -32,30 +33,6 @@ constexpr uint64_t kMinLoadBudgetBytes = 64ull << 20;
 // apart make a window the drawn and pathing maps fill. The pathing map holds the visual map,
 // the obstacle mask, the float distance transform and its work space: about 14 bytes.
 constexpr uint64_t kDrawnBytesPerWindowCell = 16;
-
-template <class T>
-void put(std::ofstream& out, const T& v) {
-  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-struct Reader {
-  std::ifstream in;
-  std::string path;
-  template <class T>
-  T get(const char* what) {
-    T v{};
-    if (!in.read(reinterpret_cast<char*>(&v), sizeof(T))) {
-      throw std::runtime_error(path + ": truncated (ends inside " + what + ")");
-    }
-    return v;
-  }
-  void expect(const char* text, const char* what) {
-    std::string got(std::strlen(text), '\0');
-    if (!in.read(got.data(), static_cast<std::streamsize>(got.size())) || got != text) {
-      throw std::runtime_error(path + ": " + what);
-    }
-  }
-};
 
 }  // namespace
 
@@ -99,7 +76,7 @@ void ScanMap::save_raw(const std::string& path, const Pose2& map_from_odom) cons
 
 ScanMap ScanMap::load_raw(const std::string& path, const MapConfig& config,
                           std::optional<Pose2>* map_from_odom) {
-  Reader r{std::ifstream(path, std::ios::binary), path};
+  BinaryReader r{std::ifstream(path, std::ios::binary), path};
   if (!r.in) throw std::runtime_error(path + ": cannot open");
   const int version = raw_version(path);
   r.expect(version == 2 ? kMagicV2 : kMagicV1, "not a slamnav scan map (bad header)");

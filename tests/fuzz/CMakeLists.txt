@@ -20,3 +20,4 @@ slamnav_add_fuzzer(map_image slamnav::map_io)
 slamnav_add_fuzzer(lcm_handlers slamnav_mapper slamnav_landmarks slamnav_planner
   slamnav_controller slamnav_odometry slamnav_bridge slamnav::node)
 slamnav_add_fuzzer(foxglove_client slamnav_bridge)
+slamnav_add_fuzzer(graph_file slamnav_mapper)

@@ -135,5 +135,94 @@ TEST(GraphMapper, AResumedMapperLocalisesInTheSavedMap) {
   EXPECT_GT(resumed.render().reference_size(), first.map().reference_size());
 }
 
+// Stopped half way round the ring and resumed from its save, the graph goes on with its scans
+// and submaps: the loop at the end closes into the submaps from before the restart and
+// straightens the path as in one run, where a resume on the flat map had nothing to close into.
+TEST(GraphMapper, AResumedGraphClosesTheLoopIntoTheSubmapsFromBeforeTheRestart) {
+  const auto truth = ring_path();
+  const auto odometry = odometry_of(truth, 0.02);
+  const size_t half = truth.size() / 2;
+  MapperConfig c = config();
+  c.graph.loop_solve_chi2 = 0.0;
+  GraphMapper first(c, LiveMap::kOn);
+  run(first, truth, odometry, 0, half);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("slamnav-graph-loop-" + std::to_string(::getpid()));
+  first.save(dir.string());
+  ASSERT_TRUE(std::filesystem::exists(dir / "graph.bin"));
+  GraphMapper resumed = GraphMapper::load(dir.string(), c, LiveMap::kOn);
+  std::filesystem::remove(dir / "graph.bin");
+  GraphMapper flat = GraphMapper::load(dir.string(), c, LiveMap::kOn);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(resumed.submap_count(), first.submap_count());
+  EXPECT_EQ(resumed.scan_poses().size(), half);
+  EXPECT_EQ(flat.submap_count(), 0u);
+  run(resumed, truth, odometry, half);
+  run(flat, truth, odometry, half);
+  resumed.finish();
+  flat.finish();
+  EXPECT_GE(resumed.graph_counts().loops_found, 10);
+  EXPECT_LE(flat.graph_counts().loops_found, 2) << "only its new submaps to close into";
+  const auto poses = resumed.scan_poses();
+  ASSERT_EQ(poses.size(), truth.size());
+  EXPECT_LT(worst_error(poses, truth), 0.15);
+}
+
+// What a save holds comes back as it was (points to float precision), and a file cut short
+// (at its start, in its header, its scans, its end) or naming a scan it does not hold is
+// refused with the file's name.
+TEST(GraphFile, ASavedGraphLoadsAsItWasAndADamagedOneIsRefused) {
+  const auto truth = ring_path();
+  GraphMapper graph(config());
+  run(graph, truth, odometry_of(truth, 0.02), 0, 80);
+  const SavedGraph saved = graph.saved_graph();
+  ASSERT_GT(saved.submaps.size(), 1u);
+  ASSERT_GT(saved.constraints.size(), saved.nodes.size());
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("slamnav-graph-file-" + std::to_string(::getpid()) + ".bin");
+  save_graph(path.string(), saved);
+  const SavedGraph loaded = load_graph(path.string());
+  ASSERT_EQ(loaded.nodes.size(), saved.nodes.size());
+  for (size_t i = 0; i < saved.nodes.size(); ++i) {
+    EXPECT_EQ(loaded.nodes[i].global.theta, saved.nodes[i].global.theta);
+    EXPECT_EQ(loaded.nodes[i].inserted, saved.nodes[i].inserted);
+    ASSERT_EQ(loaded.nodes[i].points.size(), saved.nodes[i].points.size());
+    for (size_t k = 0; k < saved.nodes[i].points.size(); ++k)
+      EXPECT_LT((loaded.nodes[i].points[k] - saved.nodes[i].points[k]).norm(), 1e-5);
+  }
+  ASSERT_EQ(loaded.submaps.size(), saved.submaps.size());
+  EXPECT_EQ(loaded.submaps.back().scan_ids, saved.submaps.back().scan_ids);
+  ASSERT_EQ(loaded.constraints.size(), saved.constraints.size());
+  EXPECT_EQ(loaded.constraints.back().from, saved.constraints.back().from);
+  EXPECT_EQ(loaded.constraints.back().information, saved.constraints.back().information);
+  EXPECT_EQ(loaded.window, saved.window);
+
+  const auto size = std::filesystem::file_size(path);
+  for (const uintmax_t cut :
+       {uintmax_t{0}, uintmax_t{10}, uintmax_t{60}, size / 3, size / 2, size - 5, size - 1}) {
+    std::filesystem::resize_file(path, cut);
+    try {
+      load_graph(path.string());
+      ADD_FAILURE() << "a file cut at " << cut << " of " << size << " bytes loaded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": ", 0), 0u) << e.what();
+    }
+    save_graph(path.string(), saved);
+  }
+  SavedGraph wrong = saved;
+  wrong.window.push_back(static_cast<int>(saved.nodes.size()));
+  save_graph(path.string(), wrong);
+  try {
+    load_graph(path.string());
+    ADD_FAILURE() << "a window naming a scan the file does not hold loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a local map scan is " +
+                                         std::to_string(saved.nodes.size()) + ", not one of"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace slamnav::mapper
