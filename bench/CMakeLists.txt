@@ -30,7 +30,7 @@ target_compile_definitions(bench_eval PRIVATE
   SLAMNAV_DOCS="${PROJECT_SOURCE_DIR}/docs")
 add_dependencies(bench_eval slamnav-offline slamnav-sim)
 slamnav_add_bench(bench_mapper bench_mapper.cpp)
-target_link_libraries(bench_mapper PRIVATE slamnav_mapper slamnav_sim slamnav_evaluation)
+target_link_libraries(bench_mapper PRIVATE slamnav_mapper slamnav_sim slamnav_evaluation slamnav_offline_methods)
 target_compile_definitions(bench_mapper PRIVATE SLAMNAV_DATASETS="${PROJECT_SOURCE_DIR}/../shared/datasets")
 slamnav_add_bench(bench_landmarks bench_landmarks.cpp)
 target_link_libraries(bench_landmarks PRIVATE slamnav_landmarks slamnav_sim)

@@ -14,6 +14,9 @@
 #include <random>
 
 #include "bench_support.hpp"
+#include "evaluation/odometry_noise.hpp"
+#include "evaluation/offline_methods.hpp"
+#include "evaluation/offline_runner.hpp"
 #include "evaluation/pose_graph.hpp"
 #include "evaluation/readers.hpp"
 #include "mapper/gmapping.hpp"
@@ -327,6 +330,27 @@ void graph_optimise(const std::string& datasets) {
   bench::report_figure("mapper.graph_optimise_ms", ms, "ms");
 }
 
+// The graph mapper's whole update per scan (front end, submaps, loop search; solves in the
+// background) over the real Intel log with the realistic odometry profile (seed 1), run as
+// `slamnav-offline --method graph` runs it: the time a scan takes, and the whole run.
+void graph_scan(const std::string& datasets) {
+  auto data = eval::read_dataset(datasets + "/carmen-corrected/intel-corrected.log.gz");
+  eval::OfflineConfig config;
+  config.odometry_noise.enabled = true;
+  config.odometry_noise.profile = "realistic";
+  eval::add_odometry_noise(data, config.odometry_noise);
+  const auto method = eval::make_offline_method("graph", config);
+  const auto run = eval::run_offline(data, *method);
+  std::printf(
+      "graph per scan (intel, realistic odometry, %zu scans): median %.2f ms, p95 %.2f ms, max "
+      "%.1f ms; %ld loops; %.2f s in all\n",
+      run.update_ms.size(), median(run.update_ms), percentile(run.update_ms, 0.95),
+      *std::max_element(run.update_ms.begin(), run.update_ms.end()),
+      run.counts.count("loops_found") ? run.counts.at("loops_found") : 0L, run.wall_s);
+  bench::report_figure("mapper.graph_scan_ms_p95", percentile(run.update_ms, 0.95), "ms");
+  bench::report_figure("mapper.graph_intel_s", run.wall_s, "s");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -339,6 +363,7 @@ int main(int argc, char** argv) {
   scan_total(rng);
   loop_search(datasets, rng);
   graph_optimise(datasets);
+  graph_scan(datasets);
   gmapping_update(rng);
   hector_scan(rng);
   return 0;
