@@ -23,6 +23,7 @@ mapper:
     robot_radius: 0.3
     ray_clearing: true
     keep_grazed_walls: true
+    traversed_radius: 0.15
     clear_cell_core: 0.5
     log_odds_hit: 0.85
     log_odds_miss: -0.4

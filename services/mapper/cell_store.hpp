@@ -16,6 +16,7 @@ namespace slamnav::mapper {
 
 struct MapCell {
   uint16_t hits = 0;        // beam ends seen in this cell (saturates)
+  bool traversed = false;   // the robot's body was here (ScanMap::integrate; not saved)
   float log_odds = 0.0f;    // occupancy evidence: hits raise it, beams passing lower it
   int32_t own_point = -1;   // the reference point this cell contributed (first seen here)
   int32_t nearest = -1;     // reference point nearest to this cell's centre, within reach

@@ -24,6 +24,11 @@ struct MapConfig {
   // a passing beam meets at less than about 14 degrees; it keeps long corridor walls
   // (docs/mapper.md, "Grazing beams", says where it helps and where not).
   bool keep_grazed_walls = false;
+  // m around the sensor at each scan: the robot's own body (as the mapper's range_min), where no
+  // wall can be. A beam passing such a cell lowers it even where keep_grazed_walls would keep it:
+  // a person walking ahead in a corridor leaves a row of hits along the robot's own lane, which
+  // the beams along the corridor only graze.
+  double traversed_radius = 0.15;
   // Cells: a beam lowers only the cells whose centre lies within this of it (0.5 = every cell
   // it crosses); less keeps thin wall ends (door jambs) that beams through a door clip
   // (docs/mapper.md, "Door jambs").
@@ -43,6 +48,7 @@ struct MapConfig {
     v("robot_radius", robot_radius, config::in_range(0.0, 5.0));
     v("ray_clearing", ray_clearing);
     v("keep_grazed_walls", keep_grazed_walls);
+    v("traversed_radius", traversed_radius, config::in_range(0.0, 5.0));
     v("clear_cell_core", clear_cell_core, config::in_range(0.0, 0.5));
     v("log_odds_hit", log_odds_hit, config::in_range(0.01, 10.0));
     v("log_odds_miss", log_odds_miss, config::in_range(-10.0, -0.01));

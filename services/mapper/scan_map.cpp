@@ -57,6 +57,7 @@ void ScanMap::integrate(const Eigen::Vector2d& sensor_origin,
                         const std::vector<Eigen::Vector2d>& points, bool add_reference) {
   const Cell origin = cell_of(sensor_origin);
   if (beyond_any_map(origin)) return;
+  mark_traversed(sensor_origin);
   const auto hit = static_cast<float>(config_.log_odds_hit);
   const auto most = static_cast<float>(config_.log_odds_max);
   for (size_t i = 0; i < points.size(); ++i) {
@@ -75,6 +76,19 @@ void ScanMap::integrate(const Eigen::Vector2d& sensor_origin,
     const bool has_point =
         cell->own_point >= 0 && !reference_[static_cast<size_t>(cell->own_point)].removed;
     if (!has_point && cell->log_odds > 0.0f) add_reference_point(end, *cell, p);
+  }
+}
+
+void ScanMap::mark_traversed(const Eigen::Vector2d& sensor_origin) {
+  const double r = config_.traversed_radius;
+  if (r <= 0.0) return;
+  const Cell lo = cell_of(sensor_origin - Eigen::Vector2d(r, r));
+  const Cell hi = cell_of(sensor_origin + Eigen::Vector2d(r, r));
+  for (int row = lo.row; row <= hi.row; ++row) {
+    for (int col = lo.col; col <= hi.col; ++col) {
+      if ((center_of({col, row}) - sensor_origin).norm() > r) continue;
+      if (MapCell* m = store_->get({col, row})) m->traversed = true;
+    }
   }
 }
 
@@ -129,7 +143,8 @@ void ScanMap::clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, co
     };
     const bool crossed = all_cells || beam_distance() <= core;
     MapCell* c = crossed ? store_->get(cell) : nullptr;
-    if (c != nullptr && !(config_.keep_grazed_walls && runs_along_own_surface(*c, direction)))
+    if (c == nullptr) return true;
+    if (!(config_.keep_grazed_walls && !c->traversed && runs_along_own_surface(*c, direction)))
       lower_evidence(*c);
     return true;
   });

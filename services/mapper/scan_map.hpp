@@ -90,6 +90,7 @@ class ScanMap {
 
  private:
   void add_reference_point(const Cell& cell, MapCell& map_cell, const Eigen::Vector2d& p);
+  void mark_traversed(const Eigen::Vector2d& sensor_origin);
   void clear_along(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cell& from,
                    const Cell& to, double keep);
   double grazing_reach(const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& points,

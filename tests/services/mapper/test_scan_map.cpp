@@ -173,6 +173,35 @@ TEST(ScanMap, BeamsPassingAlongAWallsSurfaceLeaveItWhenGrazedWallsAreKept) {
   EXPECT_LT(wall_cells_left(true, {2.0, 0.3}, 4.0), 195) << "a steep beam clears the wall's cells";
 }
 
+// A person walking behind the robot down its own lane leaves a row of hits that looks like a
+// wall along the corridor (row 30, x 0-10 m, mapped head-on); the beams along the corridor
+// only graze it, so keep_grazed_walls would keep it. Where the robot itself drove along that
+// row before, no wall can be: the same grazing beams clear it.
+TEST(ScanMap, GrazingBeamsClearARowOfHitsWhereTheRobotHadDriven) {
+  const auto row_cells_left = [](bool driven) {
+    MapConfig config;
+    config.keep_grazed_walls = true;
+    ScanMap map{config};
+    if (driven) {
+      for (int col = 0; col < 200; col += 2) map.integrate(center(col, 30), {}, true);
+    }
+    for (int k = 0; k < 5; ++k) {
+      for (int col = 0; col < 200; ++col)
+        map.integrate({center(col, 30).x(), 0.0}, {center(col, 30)}, true);
+    }
+    map.refresh_normals();
+    std::vector<Eigen::Vector2d> far;
+    for (int i = 0; i < 20; ++i) far.push_back({8.0, 1.8 + 0.05 * i});
+    for (int k = 0; k < 20; ++k) map.integrate({0.0, 1.2}, far, false);
+    int n = 0;
+    for (int col = 0; col < 200; ++col)
+      n += value_at(map.visual_map(), center(col, 30).x(), center(col, 30).y()) == kCellOccupied;
+    return n;
+  };
+  EXPECT_EQ(row_cells_left(false), 200) << "never driven: kept as a grazed wall";
+  EXPECT_LT(row_cells_left(true), 190) << "driven: the grazing beams clear it";
+}
+
 TEST(ScanMap, ACellLeftAloneWhenItsSurfaceMovedAwayIsNoLongerAKeptWall) {
   // A line of cells along row 30 (a person's side seen in passing looks the same), mapped
   // head-on; then beams up through every cell but col 20 clear the rest. Col 20 is left alone:
