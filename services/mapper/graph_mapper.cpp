@@ -99,9 +99,10 @@ struct Extent {
   }
 };
 
-double reach_of(const SavedGraph::Node& n) {
+// m, the farthest of a scan's points from the robot.
+double reach_of(const std::vector<Eigen::Vector2d>& points) {
   double r = 0.0;
-  for (const auto& p : n.points) r = std::max(r, p.norm());
+  for (const auto& p : points) r = std::max(r, p.norm());
   return r;
 }
 
@@ -110,7 +111,7 @@ void check_resume_fits(const SavedGraph& saved, const MapperConfig& config,
   const auto& g = config.graph;
   Extent all;
   for (const auto& n : saved.nodes)
-    if (n.inserted) all.include(n.global.translation(), reach_of(n));
+    if (n.inserted) all.include(n.global.translation(), reach_of(n.points));
   // Sparse blocks cover whole metres: a cell's record per cell of every block.
   double bytes = all.cells(1.0) * std::pow(std::ceil(1.0 / config.map.resolution), 2) *
                  static_cast<double>(sizeof(MapCell));
@@ -118,7 +119,7 @@ void check_resume_fits(const SavedGraph& saved, const MapperConfig& config,
     Extent grid;
     for (int id : s.scan_ids) {
       const auto& n = saved.nodes[static_cast<size_t>(id)];
-      grid.include(n.global.translation(), std::min(reach_of(n), g.loop_grid_reach) + 1.0);
+      grid.include(n.global.translation(), std::min(reach_of(n.points), g.loop_grid_reach) + 1.0);
     }
     bytes += grid.cells(g.loop_grid_resolution) * std::max(1, g.loop_levels);
   }
@@ -169,7 +170,7 @@ GraphMapper::GraphMapper(const MapperConfig& config, const SavedGraph& saved, Li
     node.local = node.global = n.global;
     node.sensor = n.sensor;
     node.inserted = n.inserted;
-    for (const auto& p : n.points) node.reach = std::max(node.reach, p.norm());
+    node.reach = reach_of(n.points);
     node.points = std::make_shared<const std::vector<Eigen::Vector2d>>(n.points);
     nodes_.push_back(std::move(node));
   }
@@ -263,7 +264,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   Node node;
   node.local = update.pose;
   auto points = std::make_shared<std::vector<Eigen::Vector2d>>(front_.scan_points(scan));
-  for (const auto& p : *points) node.reach = std::max(node.reach, p.norm());
+  node.reach = reach_of(*points);
   node.points = std::move(points);
   node.sensor = scan.sensor_pose.translation();
   node.inserted = update.map_updated;
