@@ -10,23 +10,19 @@ int floor_div(int a, int b) {
 }
 }  // namespace
 
-void CellBounds::include(const Cell& c) {
-  if (empty()) {
-    min_col = max_col = c.col;
-    min_row = max_row = c.row;
-    return;
-  }
-  min_col = std::min(min_col, c.col);
-  max_col = std::max(max_col, c.col);
-  min_row = std::min(min_row, c.row);
-  max_row = std::max(max_row, c.row);
-}
-
 int64_t CellBounds::window_cells(int margin) const {
   if (empty()) return 0;
   const int64_t width = int64_t{max_col} - min_col + 1 + 2 * int64_t{margin};
   const int64_t height = int64_t{max_row} - min_row + 1 + 2 * int64_t{margin};
   return width * height;
+}
+
+void CellStore::find_row(int row, int col_lo, int col_hi, const MapCell** out) const {
+  for (int col = col_lo; col <= col_hi; ++col) out[col - col_lo] = find({col, row});
+}
+
+void CellStore::get_row(int row, int col_lo, int col_hi, MapCell** out) {
+  for (int col = col_lo; col <= col_hi; ++col) out[col - col_lo] = get({col, row});
 }
 
 SparseCellStore::SparseCellStore(int block_cells) : block_cells_(block_cells) {
@@ -43,32 +39,58 @@ int64_t SparseCellStore::key_of(const Cell& c, int& local) const {
   return static_cast<int64_t>(key);
 }
 
+void SparseCellStore::remember(int64_t key, Block* block) const {
+  last_block_ = block;
+  const auto bx = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(key) >> 32));
+  const auto by = static_cast<int32_t>(static_cast<uint32_t>(key & 0xffffffff));
+  last_first_ = {bx * block_cells_, by * block_cells_};
+}
+
 const MapCell* SparseCellStore::find(const Cell& c) const {
+  if (const MapCell* cell = in_last_block(c)) return cell;
   int local = 0;
   const int64_t key = key_of(c, local);
-  if (key != last_key_) {
-    const auto it = blocks_.find(key);
-    if (it == blocks_.end()) return nullptr;
-    last_key_ = key;
-    last_block_ = it->second.get();
-  }
+  const auto it = blocks_.find(key);
+  if (it == blocks_.end()) return nullptr;
+  remember(key, it->second.get());
   return &last_block_->cells[static_cast<size_t>(local)];
 }
 
 MapCell* SparseCellStore::get(const Cell& c) {
+  bounds_.include(c);
+  if (MapCell* cell = in_last_block(c)) return cell;
   int local = 0;
   const int64_t key = key_of(c, local);
-  if (key != last_key_) {
-    auto& block = blocks_[key];
-    if (!block) {
-      block = std::make_unique<Block>();
-      block->cells.resize(static_cast<size_t>(block_cells_) * static_cast<size_t>(block_cells_));
-    }
-    last_key_ = key;
-    last_block_ = block.get();
+  auto& block = blocks_[key];
+  if (!block) {
+    block = std::make_unique<Block>();
+    block->cells.resize(static_cast<size_t>(block_cells_) * static_cast<size_t>(block_cells_));
   }
-  bounds_.include(c);
+  remember(key, block.get());
   return &last_block_->cells[static_cast<size_t>(local)];
+}
+
+int SparseCellStore::in_block_from(int col, int want) const {
+  return std::min(want, block_cells_ - (col - floor_div(col, block_cells_) * block_cells_));
+}
+
+void SparseCellStore::find_row(int row, int col_lo, int col_hi, const MapCell** out) const {
+  for (int col = col_lo; col <= col_hi;) {
+    const MapCell* first = find({col, row});
+    const int n = in_block_from(col, col_hi - col + 1);
+    for (int i = 0; i < n; ++i) out[col - col_lo + i] = first == nullptr ? nullptr : first + i;
+    col += n;
+  }
+}
+
+void SparseCellStore::get_row(int row, int col_lo, int col_hi, MapCell** out) {
+  for (int col = col_lo; col <= col_hi;) {
+    MapCell* first = get({col, row});
+    const int n = in_block_from(col, col_hi - col + 1);
+    for (int i = 0; i < n; ++i) out[col - col_lo + i] = first + i;
+    col += n;
+  }
+  bounds_.include({col_hi, row});
 }
 
 void SparseCellStore::for_each(const std::function<void(const Cell&, const MapCell&)>& f) const {

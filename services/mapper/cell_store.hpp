@@ -4,6 +4,7 @@
 //  - SparseCellStore: 1 x 1 m blocks in a hash map, created on first write; memory grows
 //    with the explored area (the thesis's 600 x 600 matrix could not grow).
 //  - DenseCellStore: one fixed window, as the thesis had; writes outside it are dropped.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -26,7 +27,17 @@ struct MapCell {
 struct CellBounds {
   int min_col = 0, min_row = 0, max_col = -1, max_row = -1;  // inclusive; empty when max < min
   bool empty() const { return max_col < min_col || max_row < min_row; }
-  void include(const Cell& c);
+  void include(const Cell& c) {
+    if (empty()) {
+      min_col = max_col = c.col;
+      min_row = max_row = c.row;
+      return;
+    }
+    min_col = std::min(min_col, c.col);
+    max_col = std::max(max_col, c.col);
+    min_row = std::min(min_row, c.row);
+    max_row = std::max(max_row, c.row);
+  }
   // Cells of the window over the bounds plus `margin` on each side (0 when empty).
   int64_t window_cells(int margin = 0) const;
 };
@@ -38,6 +49,10 @@ class CellStore {
   virtual const MapCell* find(const Cell& c) const = 0;
   // Creates the cell; nullptr when the store cannot hold it (outside a dense window).
   virtual MapCell* get(const Cell& c) = 0;
+  // Cells (col_lo, row) .. (col_hi, row) into out[0 .. col_hi - col_lo], as find() and get() give
+  // each: neighbourhood walks look a row up at once.
+  virtual void find_row(int row, int col_lo, int col_hi, const MapCell** out) const;
+  virtual void get_row(int row, int col_lo, int col_hi, MapCell** out);
   // Every cell that may have been written (a sparse store also visits the rest of its blocks).
   virtual void for_each(const std::function<void(const Cell&, const MapCell&)>& f) const = 0;
   // Cells ever written.
@@ -54,6 +69,9 @@ class SparseCellStore : public CellStore {
   explicit SparseCellStore(int block_cells);
   const MapCell* find(const Cell& c) const override;
   MapCell* get(const Cell& c) override;
+  // A block's row at a time.
+  void find_row(int row, int col_lo, int col_hi, const MapCell** out) const override;
+  void get_row(int row, int col_lo, int col_hi, MapCell** out) override;
   void for_each(const std::function<void(const Cell&, const MapCell&)>& f) const override;
   size_t memory_bytes() const override;
   std::unique_ptr<CellStore> clone() const override;
@@ -64,11 +82,22 @@ class SparseCellStore : public CellStore {
     std::vector<MapCell> cells;
   };
   int64_t key_of(const Cell& c, int& local) const;
+  // The cell in the last block looked up, when it holds c: no division, no hash.
+  MapCell* in_last_block(const Cell& c) const {
+    const auto col = static_cast<unsigned>(c.col - last_first_.col);
+    const auto row = static_cast<unsigned>(c.row - last_first_.row);
+    const auto n = static_cast<unsigned>(block_cells_);
+    if (last_block_ == nullptr || col >= n || row >= n) return nullptr;
+    return &last_block_->cells[row * n + col];
+  }
+  void remember(int64_t key, Block* block) const;
+  // Of the cells from (col, row) on along the row, how many lie in its block (at most `want`).
+  int in_block_from(int col, int want) const;
   int block_cells_;
   std::unordered_map<int64_t, std::unique_ptr<Block>> blocks_;
   // Scans walk along walls: most lookups hit the block of the one before.
-  mutable int64_t last_key_ = INT64_MIN;
   mutable Block* last_block_ = nullptr;
+  mutable Cell last_first_{0, 0};  // the last block's first cell
 };
 
 class DenseCellStore : public CellStore {

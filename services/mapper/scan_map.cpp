@@ -182,11 +182,11 @@ void ScanMap::lower_evidence(MapCell& cell) {
 template <class F>
 void ScanMap::for_each_point_near(const Cell& cell, F&& f) {
   const int n = normal_reach_cells_;
+  std::vector<const MapCell*> row(static_cast<size_t>(2 * n + 1));
   for (int dr = -n; dr <= n; ++dr) {
-    for (int dc = -n; dc <= n; ++dc) {
-      const MapCell* m = store_->find({cell.col + dc, cell.row + dr});
+    store_->find_row(cell.row + dr, cell.col - n, cell.col + n, row.data());
+    for (const MapCell* m : row)
       if (m != nullptr && m->own_point >= 0) f(m->own_point);
-    }
   }
 }
 
@@ -206,18 +206,30 @@ void ScanMap::add_reference_point(const Cell& cell, MapCell& map_cell, const Eig
   ++reference_version_;
   const double reach2 = config_.nearest_radius * config_.nearest_radius;
   const int r = nearest_reach_cells_;
+  const auto width = static_cast<size_t>(2 * r + 1);
+  std::vector<double> d2(width);
+  std::vector<MapCell*> row(width);
   for (int dr = -r; dr <= r; ++dr) {
+    // The row's cells within reach are one run: the distance grows either side of p.
+    int lo = r + 1, hi = -r - 1;
     for (int dc = -r; dc <= r; ++dc) {
-      const Cell c{cell.col + dc, cell.row + dr};
-      const double d2 = (center_of(c) - p).squaredNorm();
-      if (d2 > reach2) continue;
-      MapCell* m = store_->get(c);
+      d2[static_cast<size_t>(dc + r)] =
+          (center_of({cell.col + dc, cell.row + dr}) - p).squaredNorm();
+      if (d2[static_cast<size_t>(dc + r)] > reach2) continue;
+      lo = std::min(lo, dc);
+      hi = dc;
+    }
+    if (lo > hi) continue;
+    store_->get_row(cell.row + dr, cell.col + lo, cell.col + hi, row.data());
+    for (int dc = lo; dc <= hi; ++dc) {
+      MapCell* m = row[static_cast<size_t>(dc - lo)];
+      const double d = d2[static_cast<size_t>(dc + r)];
       if (m == nullptr) continue;
-      const bool replace = m->nearest < 0 || d2 < m->nearest_d2 ||
+      const bool replace = m->nearest < 0 || d < m->nearest_d2 ||
                            reference_[static_cast<size_t>(m->nearest)].removed;
       if (replace) {
         m->nearest = index;
-        m->nearest_d2 = static_cast<float>(d2);
+        m->nearest_d2 = static_cast<float>(d);
       }
     }
   }
@@ -267,9 +279,10 @@ Eigen::Vector2d ScanMap::line_normal(const ReferencePoint& point) const {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
   int count = 0;
+  std::vector<const MapCell*> row(static_cast<size_t>(2 * n + 1));
   for (int dr = -n; dr <= n; ++dr) {
-    for (int dc = -n; dc <= n; ++dc) {
-      const MapCell* m = store_->find({center.col + dc, center.row + dr});
+    store_->find_row(center.row + dr, center.col - n, center.col + n, row.data());
+    for (const MapCell* m : row) {
       if (m == nullptr || m->own_point < 0) continue;
       const ReferencePoint& q = reference_[static_cast<size_t>(m->own_point)];
       if (q.removed || (q.position - point.position).squaredNorm() > reach2) continue;

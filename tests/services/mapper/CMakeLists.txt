@@ -2,6 +2,7 @@ slamnav_add_gtest(test_mapper
   test_clock_check.cpp
   test_scan_matcher.cpp
   test_scan_map.cpp
+  test_cell_store.cpp
   test_graph_optimizer.cpp
   test_loop_search.cpp
   test_graph_mapper.cpp
