@@ -153,6 +153,7 @@ GraphMapper::GraphMapper(const MapperConfig& config, SavedMap saved, LiveMap liv
       base_(std::make_shared<const ScanMap>(saved.map)),
       front_(front_end(config), std::move(saved.map), saved.map_from_odom),
       refiner_(make_matcher(config.match)) {
+  start_next_local_map();
   if (live == LiveMap::kOn) live_map_.emplace(*base_);
 }
 
@@ -165,6 +166,7 @@ GraphMapper::GraphMapper(const MapperConfig& config, const SavedGraph& saved, Li
       constraints_(saved.constraints),
       path_(saved.path),
       path_at_last_loop_(saved.path_at_last_loop) {
+  start_next_local_map();
   for (const auto& n : saved.nodes) {
     Node node;
     node.local = node.global = n.global;
@@ -240,9 +242,39 @@ void GraphMapper::insert(int id) {
   // nothing older (and perhaps inconsistent) is in it.
   window_.push_back(id);
   if (static_cast<int>(window_.size()) > config_.graph.local_map_scans) window_.pop_front();
-  if (++inserted_since_redraw_ >= std::max(1, config_.graph.local_map_scans / 2)) {
-    front_.swap_map(draw({window_.begin(), window_.end()}, false, config_.map));
+  next_local_->to_draw.push_back(id);
+  draw_next_local_map(local_map_period() - ++inserted_since_redraw_);
+  if (inserted_since_redraw_ >= local_map_period()) {
+    front_.swap_map(std::move(next_local_->map));
     inserted_since_redraw_ = 0;
+    start_next_local_map();
+  }
+}
+
+int GraphMapper::local_map_period() const {
+  return std::max(1, config_.graph.local_map_scans / 2);
+}
+
+void GraphMapper::start_next_local_map() {
+  // The window when the map is due: the newest of today's that stay, then the inserts to come.
+  const size_t stay =
+      static_cast<size_t>(std::max(0, config_.graph.local_map_scans - local_map_period()));
+  const auto from =
+      window_.size() > stay ? window_.end() - static_cast<long>(stay) : window_.begin();
+  next_local_.emplace(NextLocalMap{ScanMap(config_.map), {from, window_.end()}});
+}
+
+void GraphMapper::draw_next_local_map(int inserts_left) {
+  auto& next = *next_local_;
+  // An even share of what is left, so that all of it is drawn by the insert it is due at.
+  const size_t share = inserts_left <= 0
+                           ? next.to_draw.size()
+                           : (next.to_draw.size() + static_cast<size_t>(inserts_left)) /
+                                 (static_cast<size_t>(inserts_left) + 1);
+  for (size_t i = 0; i < share; ++i) {
+    const Node& n = nodes_[static_cast<size_t>(next.to_draw.front())];
+    draw_scan(next.map, n.local, n.sensor, *n.points);
+    next.to_draw.pop_front();
   }
 }
 
@@ -254,6 +286,7 @@ void GraphMapper::restart_at(int id) {
   insert(id);
   front_.swap_map(draw({id}, false, config_.map));
   inserted_since_redraw_ = 0;
+  start_next_local_map();
   ++graph_counts_.restarts;
 }
 

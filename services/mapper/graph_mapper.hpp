@@ -110,6 +110,13 @@ class GraphMapper {
   void start_submap(int node);
   bool full(const Submap& submap, double share) const;
   void insert(int node);
+  // Inserts between the front end's local maps.
+  int local_map_period() const;
+  // The next local map, empty, with what it must hold when due still to draw.
+  void start_next_local_map();
+  // Some of what the next local map still lacks, so that the last of it is drawn
+  // `inserts_left` inserts from now.
+  void draw_next_local_map(int inserts_left);
   void restart_at(int node);
   void finish_oldest_submap();
   void add_node_constraints(int node, const ScanUpdate& update, const std::vector<size_t>& into);
@@ -148,6 +155,13 @@ class GraphMapper {
   std::vector<size_t> live_;  // the submaps scans go into, oldest first (at most two)
   std::deque<int> window_;    // the scans of the front end's local map
   int inserted_since_redraw_ = 0;
+  // The front end's next local map, drawn a share at each insert (a whole redraw at once held
+  // one scan in 30 for tens of ms): when due it is what drawing the window then would give.
+  struct NextLocalMap {
+    ScanMap map;
+    std::deque<int> to_draw;  // in order
+  };
+  std::optional<NextLocalMap> next_local_;
   std::optional<std::pair<size_t, ScanMap>> walls_;  // finished_walls' last drawing
   std::vector<Submap> submaps_;
   std::vector<Node> nodes_;
