@@ -185,7 +185,7 @@ GraphMapper::GraphMapper(const MapperConfig& config, const SavedGraph& saved, Li
     submap.map.emplace(draw(s.scan_ids, false, submap_config()));
     live_.push_back(submaps_.size());
     submaps_.push_back(std::move(submap));
-    finish_oldest_submap();
+    finish_oldest_submap(GridBuild::kNow);  // one thread, not one per saved submap
     submaps_.back().path_at_end = s.path_at_end;
   }
   graph_counts_.submaps = static_cast<long>(submaps_.size());
@@ -279,7 +279,7 @@ void GraphMapper::draw_next_local_map(int inserts_left) {
 }
 
 void GraphMapper::restart_at(int id) {
-  while (!live_.empty()) finish_oldest_submap();
+  while (!live_.empty()) finish_oldest_submap(GridBuild::kInBackground);
   nodes_[static_cast<size_t>(id)].inserted = true;
   start_submap(id);
   window_.clear();
@@ -323,7 +323,8 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
     add_node_constraints(id, update, {*resumed_from_});
     resumed_from_.reset();
   }
-  if (live_.size() == 2 && full(submaps_[live_.front()], 1.0)) finish_oldest_submap();
+  if (live_.size() == 2 && full(submaps_[live_.front()], 1.0))
+    finish_oldest_submap(GridBuild::kInBackground);
   if (!last_searched_path_ || path_ - *last_searched_path_ >= config_.graph.loop_spacing) {
     last_searched_path_ = path_;
     search_loops(id);
@@ -355,19 +356,32 @@ void GraphMapper::add_node_constraints(int id, const ScanUpdate& update,
   }
 }
 
-void GraphMapper::finish_oldest_submap() {
+void GraphMapper::finish_oldest_submap(GridBuild how) {
   Submap& done = submaps_[live_.front()];
-  const auto& g = config_.graph;
   std::vector<Eigen::Vector2d> scanned_from;
   for (int id : done.scan_ids)
     scanned_from.push_back(nodes_[static_cast<size_t>(id)].local.translation());
-  done.grid =
-      std::make_unique<SubmapSearchGrid>(*done.map, scanned_from, g.loop_grid_reach,
-                                         g.loop_grid_resolution, g.loop_levels, g.loop_score_sigma);
   done.centre = centre_of(*done.map);
-  done.map.reset();  // redrawn from its scans when a loop candidate needs checking
+  // The task owns the map and drops it: it is redrawn from its scans when a loop candidate
+  // needs checking.
+  auto build = [map = std::move(*done.map), scanned_from = std::move(scanned_from),
+                g = config_.graph]() {
+    return std::make_unique<SubmapSearchGrid>(map, scanned_from, g.loop_grid_reach,
+                                              g.loop_grid_resolution, g.loop_levels,
+                                              g.loop_score_sigma);
+  };
+  done.map.reset();
+  if (how == GridBuild::kNow)
+    done.grid = build();
+  else
+    done.grid_building = std::async(std::launch::async, std::move(build));
   done.path_at_end = path_;
   live_.erase(live_.begin());
+}
+
+const SubmapSearchGrid& GraphMapper::search_grid(Submap& submap) {
+  if (!submap.grid) submap.grid = submap.grid_building.get();
+  return *submap.grid;
 }
 
 LoopSearchWindow GraphMapper::window_for(const Submap& submap) const {
@@ -385,7 +399,7 @@ void GraphMapper::search_loops(int id) {
   std::vector<std::pair<double, size_t>> near;
   for (size_t s = 0; s < submaps_.size(); ++s) {
     // The submap finished last is tied to this scan through the chain of submaps already.
-    if (!submaps_[s].grid || path_ - submaps_[s].path_at_end < config_.graph.submap_length)
+    if (!submaps_[s].finished() || path_ - submaps_[s].path_at_end < config_.graph.submap_length)
       continue;
     const Eigen::Vector2d centre = submaps_[s].local_to_global().transform(submaps_[s].centre);
     const double d = (centre - node.global.translation()).norm();
@@ -402,12 +416,12 @@ void GraphMapper::search_loops(int id) {
 bool GraphMapper::try_loop(int id, size_t s) {
   const auto& g = config_.graph;
   const Node& node = nodes_[static_cast<size_t>(id)];
-  const Submap& submap = submaps_[s];
+  Submap& submap = submaps_[s];
   ++graph_counts_.loop_searches;
   // The scan's pose in the submap's drawing (local) frame, from the current global estimate.
   const Pose2 guess = submap.local_to_global().inverse() * node.global;
-  const auto found = submap.grid->search(evenly_thinned(*node.points, g.loop_points), guess,
-                                         window_for(submap), g.loop_min_score);
+  const auto found = search_grid(submap).search(evenly_thinned(*node.points, g.loop_points), guess,
+                                                window_for(submap), g.loop_min_score);
   if (!found.found) return false;
   const ScanMap& drawn = finished_walls(s);
   const MatchResult refined = refiner_->match(drawn, *node.points, found.pose);

@@ -98,11 +98,15 @@ class GraphMapper {
   struct Submap {
     Pose2 origin;  // local frame
     Pose2 global;
-    int first_scan = 0;                                // the scan that started it (its origin)
-    double path_at_start = 0.0, path_at_end = 0.0;     // m driven when it was started, finished
-    std::vector<int> scan_ids;                         // the scans inserted into it
-    std::optional<ScanMap> map;                        // drawn in the local frame, while live
-    std::unique_ptr<SubmapSearchGrid> grid;            // once finished
+    int first_scan = 0;                             // the scan that started it (its origin)
+    double path_at_start = 0.0, path_at_end = 0.0;  // m driven when it was started, finished
+    std::vector<int> scan_ids;                      // the scans inserted into it
+    std::optional<ScanMap> map;                     // drawn in the local frame, while live
+    std::unique_ptr<SubmapSearchGrid> grid;         // once finished and built
+    // Built in the background from its finish on: no loop search needs it before the robot
+    // has driven a submap's length further.
+    std::future<std::unique_ptr<SubmapSearchGrid>> grid_building;
+    bool finished() const { return grid || grid_building.valid(); }
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // of its reference points, local frame
     Pose2 local_to_global() const { return global * origin.inverse(); }
   };
@@ -118,7 +122,9 @@ class GraphMapper {
   // `inserts_left` inserts from now.
   void draw_next_local_map(int inserts_left);
   void restart_at(int node);
-  void finish_oldest_submap();
+  enum class GridBuild { kNow, kInBackground };
+  void finish_oldest_submap(GridBuild how);
+  const SubmapSearchGrid& search_grid(Submap& submap);
   void add_node_constraints(int node, const ScanUpdate& update, const std::vector<size_t>& into);
   void search_loops(int node);
   bool try_loop(int node, size_t submap);
