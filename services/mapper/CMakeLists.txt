@@ -16,6 +16,7 @@ add_library(slamnav_mapper
   graph_optimizer.cpp
   loop_search.cpp
   graph_file.cpp
+  submap_walls.cpp
   graph_mapper.cpp
   patch_grid.cpp
   gmapping_matcher.cpp

@@ -27,19 +27,6 @@ Eigen::Vector2d centre_of(const ScanMap& map) {
   return n ? Eigen::Vector2d(sum / static_cast<double>(n)) : sum;
 }
 
-struct ScanToDraw {
-  Pose2 pose;
-  Eigen::Vector2d sensor;
-  ScanPoints points;
-};
-
-void draw_scan(ScanMap& map, const Pose2& pose, const Eigen::Vector2d& sensor,
-               const std::vector<Eigen::Vector2d>& points) {
-  std::vector<Eigen::Vector2d> world;
-  transform_points(pose, points, world);
-  map.integrate(pose.transform(sensor), world, true);
-}
-
 // How far a scan's points move from `a` to `b`, at most: the translation, and the turn at the
 // farthest point.
 double moved_by(const Pose2& a, const Pose2& b, double reach) {
@@ -362,11 +349,12 @@ void GraphMapper::finish_oldest_submap(GridBuild how) {
   for (int id : done.scan_ids)
     scanned_from.push_back(nodes_[static_cast<size_t>(id)].local.translation());
   done.centre = centre_of(*done.map);
-  // The task owns the map and drops it: it is redrawn from its scans when a loop candidate
-  // needs checking.
+  // The task takes the map and frees it once the grid is built (a task's captures live as
+  // long as its future): it is redrawn from its scans when a loop candidate needs checking.
   auto build = [map = std::move(*done.map), scanned_from = std::move(scanned_from),
-                g = config_.graph]() {
-    return std::make_unique<SubmapSearchGrid>(map, scanned_from, g.loop_grid_reach,
+                g = config_.graph]() mutable {
+    const ScanMap drawn = std::move(map);
+    return std::make_unique<SubmapSearchGrid>(drawn, scanned_from, g.loop_grid_reach,
                                               g.loop_grid_resolution, g.loop_levels,
                                               g.loop_score_sigma);
   };
@@ -408,6 +396,7 @@ void GraphMapper::search_loops(int id) {
   std::sort(near.begin(), near.end());
   if (near.size() > static_cast<size_t>(config_.graph.loop_candidates))
     near.resize(static_cast<size_t>(config_.graph.loop_candidates));
+  for (const auto& [d, s] : near) walls_.prepare(s, scans_of(s));
   for (const auto& [d, s] : near) {
     if (try_loop(id, s)) break;
   }
@@ -423,7 +412,7 @@ bool GraphMapper::try_loop(int id, size_t s) {
   const auto found = search_grid(submap).search(evenly_thinned(*node.points, g.loop_points), guess,
                                                 window_for(submap), g.loop_min_score);
   if (!found.found) return false;
-  const ScanMap& drawn = finished_walls(s);
+  const ScanMap& drawn = walls_.walls(s, scans_of(s));
   const MatchResult refined = refiner_->match(drawn, *node.points, found.pose);
   const MatchQuality fit =
       evaluate_match(drawn, *node.points, refined.pose, config_.match.inlier_distance);
@@ -556,12 +545,15 @@ std::vector<Pose2> GraphMapper::scan_poses() const {
   return out;
 }
 
-const ScanMap& GraphMapper::finished_walls(size_t s) {
-  if (!walls_ || walls_->first != s) {
-    walls_.emplace(s, draw(submaps_[s].scan_ids, false, submap_config()));
-    walls_->second.refresh_normals();
-  }
-  return walls_->second;
+SubmapWalls::Scans GraphMapper::scans_of(size_t s) const {
+  return [this, s] {
+    std::vector<ScanToDraw> scans;
+    for (int id : submaps_[s].scan_ids) {
+      const Node& n = nodes_[static_cast<size_t>(id)];
+      scans.push_back({n.local, n.sensor, n.points});
+    }
+    return scans;
+  };
 }
 
 MapConfig GraphMapper::submap_config() const {

@@ -9,8 +9,10 @@
 // scan to each submap it was inserted into and, after a loop closure, to a finished submap.
 // Optimisation runs in a background thread: a solve started at scan k is applied at scan
 // k + optimise_lag (waiting for it only if it is not done by then), so results depend on the
-// scans alone and a replay equals the offline run at any speed. The front end always has
-// stall_aware_prior and the prior search on, as real odometry needs.
+// scans alone and a replay equals the offline run at any speed. A finished submap's search grid
+// and loop candidates' walls (SubmapWalls) are drawn in background threads too: what they hold
+// does not depend on when they are done, only whether a scan waits for them. The front end always
+// has stall_aware_prior and the prior search on, as real odometry needs.
 #include <deque>
 #include <future>
 #include <map>
@@ -23,10 +25,9 @@
 #include "graph_optimizer.hpp"
 #include "loop_search.hpp"
 #include "mapper.hpp"
+#include "submap_walls.hpp"
 
 namespace slamnav::mapper {
-
-using ScanPoints = std::shared_ptr<const std::vector<Eigen::Vector2d>>;
 
 // A background solve's outcome: every node's pose.
 struct SolveResult {
@@ -147,9 +148,8 @@ class GraphMapper {
   void draw_live(int node);
   // Submaps serve loop search and its ICP check only: walls, no ray clearing (it is what costs).
   MapConfig submap_config() const;
-  // Finished submap s's walls redrawn for a loop's ICP check; the last one drawn is kept, as
-  // consecutive scans mostly close loops into the same submap (finished submaps do not change).
-  const ScanMap& finished_walls(size_t s);
+  // What drawing finished submap s's walls takes (in its local frame).
+  SubmapWalls::Scans scans_of(size_t s) const;
   // Takes the front end's local frame to the global one (that of the oldest live submap).
   Pose2 local_to_global() const;
 
@@ -168,7 +168,8 @@ class GraphMapper {
     std::deque<int> to_draw;  // in order
   };
   std::optional<NextLocalMap> next_local_;
-  std::optional<std::pair<size_t, ScanMap>> walls_;  // finished_walls' last drawing
+  // The loop candidates' walls, kept for as many as one search tries.
+  SubmapWalls walls_{submap_config(), static_cast<size_t>(config_.graph.loop_candidates)};
   std::vector<Submap> submaps_;
   std::vector<Node> nodes_;
   std::vector<GraphConstraint> constraints_;
