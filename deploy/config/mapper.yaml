@@ -74,6 +74,9 @@ mapper:
     submap_scans: 40
     submap_length: 10
     local_map_scans: 60
+    insert_distance: 0.2
+    insert_angle: 0.0175
+    insert_period: 5
     loop_spacing: 0.5
     loop_search_radius: 15
     loop_candidates: 3

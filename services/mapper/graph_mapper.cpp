@@ -16,6 +16,11 @@ int submap_id(size_t index) {
   return -1 - static_cast<int>(index);
 }
 
+const ScanPoints& no_points() {
+  static const ScanPoints none = std::make_shared<const std::vector<Eigen::Vector2d>>();
+  return none;
+}
+
 Eigen::Vector2d centre_of(const ScanMap& map) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   size_t n = 0;
@@ -238,6 +243,14 @@ void GraphMapper::insert(int id) {
   }
 }
 
+bool GraphMapper::worth_inserting(const Pose2& local, int64_t utime) const {
+  if (!last_insert_) return true;
+  const auto& g = config_.graph;
+  const Pose2 step = between(last_insert_->pose, local);
+  return step.translation().norm() >= g.insert_distance || std::abs(step.theta) >= g.insert_angle ||
+         static_cast<double>(utime - last_insert_->utime) * 1e-6 >= g.insert_period;
+}
+
 int GraphMapper::local_map_period() const {
   return std::max(1, config_.graph.local_map_scans / 2);
 }
@@ -287,7 +300,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   node.reach = reach_of(*points);
   node.points = std::move(points);
   node.sensor = scan.sensor_pose.translation();
-  node.inserted = update.map_updated;
+  node.inserted = update.map_updated && worth_inserting(update.pose, update.utime);
   if (!nodes_.empty())
     path_ += (node.local.translation() - nodes_.back().local.translation()).norm();
   const Pose2 to_global = local_to_global();
@@ -304,6 +317,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
     insert(id);
     into = live_;
   }
+  if (nodes_.back().inserted) last_insert_ = {nodes_.back().local, update.utime};
   if (nodes_.back().inserted) draw_live(id);
   add_node_constraints(id, update, into);
   if (resumed_from_) {
@@ -316,6 +330,8 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
     last_searched_path_ = path_;
     search_loops(id);
   }
+  // Drawn nowhere, its points are not needed after its loop search.
+  if (!nodes_.back().inserted) nodes_.back().points = no_points();
   ++nodes_since_optimise_;
   if (redrawing_ && id >= redrawing_->apply_at) apply_redraw();
   if (solving_ && id - solving_->at_node >= config_.graph.optimise_lag) apply_solve();

@@ -114,6 +114,9 @@ class GraphMapper {
 
   void start_submap(int node);
   bool full(const Submap& submap, double share) const;
+  // The motion filter (GraphConfig::insert_distance): whether a matched scan at `local` goes
+  // into the submaps and the local map.
+  bool worth_inserting(const Pose2& local, int64_t utime) const;
   void insert(int node);
   // Inserts between the front end's local maps.
   int local_map_period() const;
@@ -161,6 +164,11 @@ class GraphMapper {
   std::vector<size_t> live_;  // the submaps scans go into, oldest first (at most two)
   std::deque<int> window_;    // the scans of the front end's local map
   int inserted_since_redraw_ = 0;
+  struct LastInsert {
+    Pose2 pose;  // local frame
+    int64_t utime = 0;
+  };
+  std::optional<LastInsert> last_insert_;
   // The front end's next local map, drawn a share at each insert (a whole redraw at once held
   // one scan in 30 for tens of ms): when due it is what drawing the window then would give.
   struct NextLocalMap {

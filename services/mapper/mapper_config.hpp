@@ -172,8 +172,16 @@ struct GraphConfig {
   // A submap is finished after this many scans or this much path, whichever comes first; the
   // next one starts at half of either, so every scan is in two submaps.
   int submap_scans = 40;
-  double submap_length = 10.0;       // m
-  int local_map_scans = 60;          // the front end matches against the last this many scans
+  double submap_length = 10.0;  // m
+  int local_map_scans = 60;     // the front end matches against the last this many scans
+  // A matched scan goes into the submaps and the local map (it is "inserted") once the robot
+  // has moved this far, turned this much or this long has passed since the last one inserted
+  // (Cartographer's motion filter, its defaults): a robot standing or creeping at 10 Hz would
+  // otherwise fill a submap every few seconds. The others stay graph nodes, without points.
+  // Zero distance inserts every matched scan.
+  double insert_distance = 0.2;      // m
+  double insert_angle = 0.0175;      // rad (1°)
+  double insert_period = 5.0;        // s
   double loop_spacing = 0.5;         // m of path between scans searched for loops
   double loop_search_radius = 15.0;  // m, finished submaps whose centre is nearer are searched
   int loop_candidates = 3;           // ... the nearest this many of them
@@ -222,6 +230,9 @@ struct GraphConfig {
     v("submap_scans", submap_scans, config::in_range(2, 100000));
     v("submap_length", submap_length, config::in_range(0.1, 10000.0));
     v("local_map_scans", local_map_scans, config::in_range(1, 100000));
+    v("insert_distance", insert_distance, config::in_range(0.0, 100.0));
+    v("insert_angle", insert_angle, config::in_range(0.0, 3.2));
+    v("insert_period", insert_period, config::in_range(0.0, 1e6));
     v("loop_spacing", loop_spacing, config::in_range(0.0, 1000.0));
     v("loop_search_radius", loop_search_radius, config::in_range(0.0, 1000.0));
     v("loop_candidates", loop_candidates, config::in_range(1, 1000));

@@ -71,6 +71,48 @@ TEST(GraphMapper, ReplayedTwiceGivesTheSamePoses) {
   }
 }
 
+// 20 s standing in the ring's corridor, then 2.5 m creeping at 5 cm a scan (a scan every 0.2 s).
+std::vector<Pose2> stand_then_creep() {
+  std::vector<Pose2> path(100, Pose2(-8.0, -5.0, 0.0));
+  for (int i = 1; i <= 50; ++i) path.emplace_back(-8.0 + 0.05 * i, -5.0, 0.0);
+  return path;
+}
+
+TEST(GraphMapper, StandingOrCreepingInsertsAScanPerPeriodOrDistance) {
+  const auto truth = stand_then_creep();
+  GraphMapper graph(config());
+  run(graph, truth, odometry_of(truth, 0.0));
+  const auto nodes = graph.saved_graph().nodes;
+  ASSERT_EQ(nodes.size(), truth.size());
+  std::vector<size_t> inserted;
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].inserted) inserted.push_back(i);
+  // Standing: the first scan and one every insert_period = 5 s (25 scans).
+  const std::vector<size_t> standing(inserted.begin(), inserted.begin() + 4);
+  EXPECT_EQ(standing, (std::vector<size_t>{0, 25, 50, 75}));
+  // Creeping: one every insert_distance = 0.2 m of matched path, so about 2.5 m / 0.2 m.
+  size_t creeping = 0;
+  for (size_t k = 1; k < inserted.size(); ++k) {
+    if (inserted[k] < 100) continue;
+    ++creeping;
+    const Pose2 step = between(nodes[inserted[k - 1]].local, nodes[inserted[k]].local);
+    const bool period_passed = inserted[k] - inserted[k - 1] >= 25;
+    EXPECT_TRUE(step.translation().norm() >= 0.19 || period_passed) << "scan " << inserted[k];
+  }
+  EXPECT_GE(creeping, 10u);
+  EXPECT_LE(creeping, 14u);
+  for (const auto& n : nodes) EXPECT_EQ(n.points.empty(), !n.inserted);
+}
+
+TEST(GraphMapper, WithNoInsertDistanceEveryMatchedScanIsInserted) {
+  const auto truth = stand_then_creep();
+  MapperConfig c = config();
+  c.graph.insert_distance = 0.0;
+  GraphMapper graph(c);
+  run(graph, truth, odometry_of(truth, 0.0));
+  for (const auto& n : graph.saved_graph().nodes) EXPECT_TRUE(n.inserted);
+}
+
 // Once round the ring on biased odometry, with a live map redrawn beyond `redraw_tolerance`,
 // and a solve for every loop (the ring's loops agree with the front end's poses).
 GraphMapper live_ring_run(double redraw_tolerance) {
