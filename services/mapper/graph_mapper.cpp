@@ -278,6 +278,39 @@ void GraphMapper::draw_next_local_map(int inserts_left) {
   }
 }
 
+void GraphMapper::place_poor_run_before(int matched) {
+  const std::vector<int> run = std::move(poor_run_);
+  poor_run_.clear();
+  if (run.empty() || !last_matched_) return;
+  const Node& a = nodes_[static_cast<size_t>(*last_matched_)];
+  const Node& b = nodes_[static_cast<size_t>(matched)];
+  const auto span = static_cast<double>(b.utime - a.utime);
+  if (!(span > 0.0)) return;  // a broken clock: no time to go by
+  const Pose2 to_global = b.global * b.local.inverse();
+  for (int id : run) {
+    Node& n = nodes_[static_cast<size_t>(id)];
+    const double t = std::clamp(static_cast<double>(n.utime - a.utime) / span, 0.0, 1.0);
+    n.local = interpolate(a.local, b.local, t);
+    n.global = to_global * n.local;
+    for (auto& c : constraints_)
+      if (c.to == id && !c.robust && c.from < 0)
+        c.measurement = between(submaps_[static_cast<size_t>(-1 - c.from)].origin, n.local);
+    if (solving_ && id <= solving_->at_node) placed_during_solve_.push_back(id);
+  }
+}
+
+void GraphMapper::place_again_after_solve() {
+  for (int id : placed_during_solve_) {
+    const auto c = std::find_if(constraints_.begin(), constraints_.end(), [&](const auto& k) {
+      return k.to == id && !k.robust && k.from < 0;
+    });
+    if (c != constraints_.end())
+      nodes_[static_cast<size_t>(id)].global =
+          submaps_[static_cast<size_t>(-1 - c->from)].global * c->measurement;
+  }
+  placed_during_solve_.clear();
+}
+
 void GraphMapper::restart_at(int id) {
   while (!live_.empty()) finish_oldest_submap(GridBuild::kInBackground);
   nodes_[static_cast<size_t>(id)].inserted = true;
@@ -300,6 +333,7 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   node.reach = reach_of(*points);
   node.points = std::move(points);
   node.sensor = scan.sensor_pose.translation();
+  node.utime = update.utime;
   node.inserted = update.map_updated && worth_inserting(update.pose, update.utime);
   if (!nodes_.empty())
     path_ += (node.local.translation() - nodes_.back().local.translation()).norm();
@@ -323,6 +357,15 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   if (resumed_from_) {
     add_node_constraints(id, update, {*resumed_from_});
     resumed_from_.reset();
+  }
+  if (lost) {
+    poor_run_.clear();
+    last_matched_.reset();
+  } else if (update.matched) {
+    place_poor_run_before(id);
+    last_matched_ = id;
+  } else {
+    poor_run_.push_back(id);
   }
   if (live_.size() == 2 && full(submaps_[live_.front()], 1.0))
     finish_oldest_submap(GridBuild::kInBackground);
@@ -499,6 +542,7 @@ void GraphMapper::apply_solve() {
   for (size_t n = 0; n < nodes_.size(); ++n) {
     nodes_[n].global = n <= last ? poses.at(static_cast<int>(n)) : correction * nodes_[n].global;
   }
+  place_again_after_solve();
   ++graph_counts_.optimisations;
   if (live_map_ && !redrawing_ && live_map_moved()) start_redraw();
 }

@@ -94,6 +94,7 @@ class GraphMapper {
     double reach = 0.0;  // m, the farthest point from the robot
     Eigen::Vector2d sensor = Eigen::Vector2d::Zero();
     bool inserted = false;
+    int64_t utime = 0;
     std::optional<Pose2> drawn;  // where it is in the live map
   };
   struct Submap {
@@ -126,6 +127,12 @@ class GraphMapper {
   // `inserts_left` inserts from now.
   void draw_next_local_map(int inserts_left);
   void restart_at(int node);
+  // The poor scans since the last matched one (their prior stood: after an odometry stall, the
+  // pose where the stall began) put where the matched scans either side say, by time.
+  void place_poor_run_before(int matched);
+  // A solve started before such a placement gives those scans their old poses: they follow
+  // their submap again.
+  void place_again_after_solve();
   enum class GridBuild { kNow, kInBackground };
   void finish_oldest_submap(GridBuild how);
   const SubmapSearchGrid& search_grid(Submap& submap);
@@ -169,6 +176,9 @@ class GraphMapper {
     int64_t utime = 0;
   };
   std::optional<LastInsert> last_insert_;
+  std::optional<int> last_matched_;  // the newest scan with a good match
+  std::vector<int> poor_run_;        // the poor scans after it
+  std::vector<int> placed_during_solve_;
   // The front end's next local map, drawn a share at each insert (a whole redraw at once held
   // one scan in 30 for tens of ms): when due it is what drawing the window then would give.
   struct NextLocalMap {

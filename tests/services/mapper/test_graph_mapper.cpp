@@ -71,6 +71,33 @@ TEST(GraphMapper, ReplayedTwiceGivesTheSamePoses) {
   }
 }
 
+// East through the test room at 5 cm a scan, 30 cm a scan from scan 19 to 22 (the odometry
+// stalls for scans 20 and 21 and catches up at 22), then 5 cm again.
+std::vector<Pose2> a_dash_through_a_stall() {
+  std::vector<Pose2> path;
+  double x = -1.7;
+  for (int i = 0; i < 40; ++i) {
+    path.emplace_back(x, -0.2, 0.0);
+    x += i >= 19 && i < 22 ? 0.3 : 0.05;
+  }
+  return path;
+}
+
+TEST(GraphMapper, ScansLeftPoorByAStallArePutBetweenTheMatchesEitherSide) {
+  const auto truth = a_dash_through_a_stall();
+  MapperConfig c = config();
+  // The stalled scans' matches jump too far and nothing wider looks: they are poor.
+  c.match.max_correction = 0.1;
+  c.recovery.enabled = false;
+  GraphMapper graph(c);
+  testing::drive(graph, testing::test_room(), truth, odometry_of(truth, 0.0, 20, 2));
+  graph.finish();
+  EXPECT_EQ(graph.counts().poor, 2);
+  const auto poses = graph.scan_poses();
+  for (size_t i = 20; i <= 21; ++i)  // at the stall's pose they would be 0.3 and 0.6 m off
+    EXPECT_LT((poses[i].translation() - truth[i].translation()).norm(), 0.05) << "scan " << i;
+}
+
 // 20 s standing in the ring's corridor, then 2.5 m creeping at 5 cm a scan (a scan every 0.2 s).
 std::vector<Pose2> stand_then_creep() {
   std::vector<Pose2> path(100, Pose2(-8.0, -5.0, 0.0));
