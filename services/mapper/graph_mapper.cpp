@@ -343,7 +343,10 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
   if (live_.empty()) start_submap(id);
   std::vector<size_t> into = {live_.front()};
   // Lost: nothing near matches any more. Start afresh from this scan; loops tie it back later.
-  const bool lost = update.poor_in_a_row > 0 && update.poor_in_a_row % config_.lost_after == 0;
+  // Not while the odometry stands: a stalled odometry that catches up gives a good prior again,
+  // and the poor scans meanwhile are put between the matches either side.
+  const bool lost = update.poor_in_a_row > 0 && update.poor_in_a_row % config_.lost_after == 0 &&
+                    !update.odometry_stood;
   if (lost) {
     restart_at(id);
     into = live_;

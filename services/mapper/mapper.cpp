@@ -207,6 +207,7 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
   judge(update);
   update.utime = scan.utime;
   update.odometry_refused = refused;
+  update.odometry_stood = stood;
   if (config_.update_map &&
       (update.matched || map_.reference_size() < static_cast<size_t>(config_.match.min_points))) {
     const Eigen::Vector2d origin = update.pose.transform(scan.sensor_pose.translation());

@@ -28,6 +28,7 @@ struct ScanUpdate {
   bool searched = false;   // ... from the prior search's pose, not the prior's (config.search)
   bool map_updated = false;
   bool odometry_refused = false;  // the odometry step was impossible: matched from the last pose
+  bool odometry_stood = false;    // the odometry stood since the last scan: matched from there
   bool unplaced = false;          // a saved map's scan before any odometry: no pose to tell
   int poor_in_a_row = 0;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 1e-2;

@@ -71,31 +71,51 @@ TEST(GraphMapper, ReplayedTwiceGivesTheSamePoses) {
   }
 }
 
-// East through the test room at 5 cm a scan, 30 cm a scan from scan 19 to 22 (the odometry
-// stalls for scans 20 and 21 and catches up at 22), then 5 cm again.
-std::vector<Pose2> a_dash_through_a_stall() {
+// East through the test room at 5 cm a scan, `dash` m a scan while the odometry stalls (from
+// scan 20 for `stalled` scans; it catches up at the next), then 5 cm again.
+std::vector<Pose2> a_dash_through_a_stall(double dash, int stalled) {
   std::vector<Pose2> path;
   double x = -1.7;
   for (int i = 0; i < 40; ++i) {
     path.emplace_back(x, -0.2, 0.0);
-    x += i >= 19 && i < 22 ? 0.3 : 0.05;
+    x += i >= 19 && i < 20 + stalled ? dash : 0.05;
   }
   return path;
 }
 
-TEST(GraphMapper, ScansLeftPoorByAStallArePutBetweenTheMatchesEitherSide) {
-  const auto truth = a_dash_through_a_stall();
+// Scans 20 .. 20 + stalled - 1 of a dash through a stall, matched with a short max_correction
+// and no wider search, so that they are poor; their final poses' largest error.
+double stalled_scans_error(double dash, int stalled, GraphMapper& graph) {
+  const auto truth = a_dash_through_a_stall(dash, stalled);
+  testing::drive(graph, testing::test_room(), truth, odometry_of(truth, 0.0, 20, stalled));
+  graph.finish();
+  const auto poses = graph.scan_poses();
+  double worst = 0.0;
+  for (size_t i = 20; i < static_cast<size_t>(20 + stalled); ++i)
+    worst = std::max(worst, (poses[i].translation() - truth[i].translation()).norm());
+  return worst;
+}
+
+MapperConfig poor_while_stalled() {
   MapperConfig c = config();
-  // The stalled scans' matches jump too far and nothing wider looks: they are poor.
   c.match.max_correction = 0.1;
   c.recovery.enabled = false;
-  GraphMapper graph(c);
-  testing::drive(graph, testing::test_room(), truth, odometry_of(truth, 0.0, 20, 2));
-  graph.finish();
+  return c;
+}
+
+TEST(GraphMapper, ScansLeftPoorByAStallArePutBetweenTheMatchesEitherSide) {
+  GraphMapper graph(poor_while_stalled());
+  // At the stall's pose they would be 0.3 and 0.6 m off.
+  EXPECT_LT(stalled_scans_error(0.3, 2, graph), 0.05);
   EXPECT_EQ(graph.counts().poor, 2);
-  const auto poses = graph.scan_poses();
-  for (size_t i = 20; i <= 21; ++i)  // at the stall's pose they would be 0.3 and 0.6 m off
-    EXPECT_LT((poses[i].translation() - truth[i].translation()).norm(), 0.05) << "scan " << i;
+}
+
+TEST(GraphMapper, ALongStallIsNoReasonToStartAfresh) {
+  GraphMapper graph(poor_while_stalled());
+  const double error = stalled_scans_error(0.1, 7, graph);
+  EXPECT_EQ(graph.counts().poor, 7);  // more than lost_after = 5
+  EXPECT_EQ(graph.graph_counts().restarts, 0);
+  EXPECT_LT(error, 0.05);
 }
 
 // 20 s standing in the ring's corridor, then 2.5 m creeping at 5 cm a scan (a scan every 0.2 s).
