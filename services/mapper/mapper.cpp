@@ -97,7 +97,10 @@ Pose2 motion_during(const LaserScan& scan, const OdometryBuffer& odometry,
   // The motion over the same span before the scan's start (constant velocity): the odometry up
   // to the start is all a scan waits for (scan_hold.hpp), so what came after it on the wire
   // cannot change the result, and a log read in order has no more anyway.
-  const auto a = odometry.at(scan.utime - duration_us);
+  int64_t start_us = 0;
+  // A damaged stamp or duration puts the start beyond any clock: nothing to deskew by.
+  if (__builtin_sub_overflow(scan.utime, duration_us, &start_us)) return Pose2();
+  const auto a = odometry.at(start_us);
   const auto b = odometry.at(scan.utime);
   if (!a || !b) return Pose2();
   const Pose2 motion = between(*a, *b);

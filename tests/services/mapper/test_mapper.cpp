@@ -17,6 +17,22 @@ LaserScan stamped(LaserScan scan, int64_t utime) {
   return scan;
 }
 
+// A damaged message: the span before the scan's start runs off the clock (a fuzzer found the
+// overflow). The points come undeskewed.
+TEST(Mapper, AScanStampedAtTheClocksStartIsNotDeskewed) {
+  LaserScan scan = testing::scan_of(testing::test_room(), Pose2(), 90);
+  scan.scan_duration = 0.1f;
+  OdometryBuffer odometry;
+  odometry.push(0, Pose2());
+  odometry.push(100'000, Pose2(0.1, 0.0, 0.2));
+  const MapperConfig config;
+  for (const int64_t utime : {std::numeric_limits<int64_t>::min(), int64_t{50'000}}) {
+    scan.utime = utime;
+    EXPECT_EQ(scan_points(scan, odometry, config).size(),
+              scan_points(scan, Pose2(), config).size());
+  }
+}
+
 TEST(Mapper, FiveBadMatchesInARowMeanLostAndAGoodOneRecovers) {
   MapperConfig c;
   Mapper mapper(c);
