@@ -16,6 +16,11 @@ int submap_id(size_t index) {
   return -1 - static_cast<int>(index);
 }
 
+// A scan's constraint to a submap it was inserted into (or matched in), not a loop's.
+bool ties_to_its_submap(const GraphConstraint& c, int scan) {
+  return c.to == scan && !c.robust && c.from < 0;
+}
+
 const ScanPoints& no_points() {
   static const ScanPoints none = std::make_shared<const std::vector<Eigen::Vector2d>>();
   return none;
@@ -293,7 +298,7 @@ void GraphMapper::place_poor_run_before(int matched) {
     n.local = interpolate(a.local, b.local, t);
     n.global = to_global * n.local;
     for (auto& c : constraints_)
-      if (c.to == id && !c.robust && c.from < 0)
+      if (ties_to_its_submap(c, id))
         c.measurement = between(submaps_[static_cast<size_t>(-1 - c.from)].origin, n.local);
     if (solving_ && id <= solving_->at_node) placed_during_solve_.push_back(id);
   }
@@ -301,9 +306,8 @@ void GraphMapper::place_poor_run_before(int matched) {
 
 void GraphMapper::place_again_after_solve() {
   for (int id : placed_during_solve_) {
-    const auto c = std::find_if(constraints_.begin(), constraints_.end(), [&](const auto& k) {
-      return k.to == id && !k.robust && k.from < 0;
-    });
+    const auto c = std::find_if(constraints_.begin(), constraints_.end(),
+                                [&](const auto& k) { return ties_to_its_submap(k, id); });
     if (c != constraints_.end())
       nodes_[static_cast<size_t>(id)].global =
           submaps_[static_cast<size_t>(-1 - c->from)].global * c->measurement;
@@ -354,8 +358,10 @@ ScanUpdate GraphMapper::on_scan(const LaserScan& scan) {
     insert(id);
     into = live_;
   }
-  if (nodes_.back().inserted) last_insert_ = {nodes_.back().local, update.utime};
-  if (nodes_.back().inserted) draw_live(id);
+  if (nodes_.back().inserted) {
+    last_insert_ = {nodes_.back().local, update.utime};
+    draw_live(id);
+  }
   add_node_constraints(id, update, into);
   if (resumed_from_) {
     add_node_constraints(id, update, {*resumed_from_});
@@ -571,7 +577,7 @@ void GraphMapper::start_redraw() {
                                                               config_.graph.redraw_rate)));
   redraw.map = std::async(std::launch::async, [scans = std::move(scans), base = base_] {
     ScanMap map = *base;
-    for (const auto& d : scans) draw_scan(map, d.pose, d.sensor, *d.points);
+    draw_scans(map, scans);
     return map;
   });
   redrawing_ = std::move(redraw);

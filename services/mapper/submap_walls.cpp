@@ -7,7 +7,7 @@ namespace {
 
 ScanMap draw_walls(const MapConfig& how, const std::vector<ScanToDraw>& scans) {
   ScanMap map(how);
-  for (const auto& d : scans) draw_scan(map, d.pose, d.sensor, *d.points);
+  draw_scans(map, scans);
   map.refresh_normals();
   return map;
 }
@@ -19,6 +19,10 @@ void draw_scan(ScanMap& map, const Pose2& pose, const Eigen::Vector2d& sensor,
   std::vector<Eigen::Vector2d> world;
   transform_points(pose, points, world);
   map.integrate(pose.transform(sensor), world, true);
+}
+
+void draw_scans(ScanMap& map, const std::vector<ScanToDraw>& scans) {
+  for (const auto& d : scans) draw_scan(map, d.pose, d.sensor, *d.points);
 }
 
 SubmapWalls::SubmapWalls(const MapConfig& how, size_t keep)

@@ -28,6 +28,8 @@ struct ScanToDraw {
 // A scan drawn into `map` at `pose` (its points are in the robot frame).
 void draw_scan(ScanMap& map, const Pose2& pose, const Eigen::Vector2d& sensor,
                const std::vector<Eigen::Vector2d>& points);
+// Each in turn.
+void draw_scans(ScanMap& map, const std::vector<ScanToDraw>& scans);
 
 class SubmapWalls {
  public:
