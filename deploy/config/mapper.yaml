@@ -74,7 +74,7 @@ mapper:
     submap_scans: 40
     submap_length: 10
     local_map_scans: 60
-    insert_distance: 0.2
+    insert_distance: 0
     insert_angle: 0.0175
     insert_period: 5
     loop_spacing: 0.5

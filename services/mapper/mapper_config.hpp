@@ -174,12 +174,12 @@ struct GraphConfig {
   int submap_scans = 40;
   double submap_length = 10.0;  // m
   int local_map_scans = 60;     // the front end matches against the last this many scans
-  // A matched scan goes into the submaps and the local map (it is "inserted") once the robot
-  // has moved this far, turned this much or this long has passed since the last one inserted
-  // (Cartographer's motion filter, its defaults): a robot standing or creeping at 10 Hz would
-  // otherwise fill a submap every few seconds. The others stay graph nodes, without points.
-  // Zero distance inserts every matched scan.
-  double insert_distance = 0.2;      // m
+  // A motion filter, off by default (insert_distance 0): a matched scan goes into the submaps
+  // and the local map (it is "inserted") only once the robot has moved this far, turned this
+  // much or this long has passed since the last one inserted; the others stay graph nodes,
+  // without points. Cartographer's 0.2 m / 1° / 5 s keep a robot standing or creeping at 10 Hz
+  // from filling a submap every few seconds, but tore a real log's map (docs/mapper.md).
+  double insert_distance = 0.0;      // m; 0 inserts every matched scan
   double insert_angle = 0.0175;      // rad (1°)
   double insert_period = 5.0;        // s
   double loop_spacing = 0.5;         // m of path between scans searched for loops

@@ -127,7 +127,9 @@ std::vector<Pose2> stand_then_creep() {
 
 TEST(GraphMapper, StandingOrCreepingInsertsAScanPerPeriodOrDistance) {
   const auto truth = stand_then_creep();
-  GraphMapper graph(config());
+  MapperConfig c = config();
+  c.graph.insert_distance = 0.2;
+  GraphMapper graph(c);
   run(graph, truth, odometry_of(truth, 0.0));
   const auto nodes = graph.saved_graph().nodes;
   ASSERT_EQ(nodes.size(), truth.size());
@@ -151,11 +153,9 @@ TEST(GraphMapper, StandingOrCreepingInsertsAScanPerPeriodOrDistance) {
   for (const auto& n : nodes) EXPECT_EQ(n.points.empty(), !n.inserted);
 }
 
-TEST(GraphMapper, WithNoInsertDistanceEveryMatchedScanIsInserted) {
+TEST(GraphMapper, ByDefaultEveryMatchedScanIsInserted) {
   const auto truth = stand_then_creep();
-  MapperConfig c = config();
-  c.graph.insert_distance = 0.0;
-  GraphMapper graph(c);
+  GraphMapper graph(config());  // insert_distance 0, the default
   run(graph, truth, odometry_of(truth, 0.0));
   for (const auto& n : graph.saved_graph().nodes) EXPECT_TRUE(n.inserted);
 }
