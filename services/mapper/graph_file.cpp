@@ -20,7 +20,9 @@ constexpr char kMagic[] = "SLAMNAV-GRAPH 1\n";
 constexpr char kEnd[] = "END\n";
 // No LIDAR sees farther, and no building is larger: beyond is damage.
 constexpr double kFarthestPoint = 1000.0;  // m from the robot
-constexpr double kFarthestPose = 1e6;      // m from the map's origin
+// The LIDAR sits on the robot: its beams start there. Farther out is damage.
+constexpr double kFarthestSensor = 10.0;  // m from the robot
+constexpr double kFarthestPose = 1e6;     // m from the map's origin
 constexpr uint64_t kPoseBytes = 3 * sizeof(double);
 constexpr uint64_t kPointBytes = 2 * sizeof(float);
 constexpr uint64_t kNodeBytes = 2 * kPoseBytes + 2 * sizeof(double) + 1 + sizeof(uint64_t);
@@ -90,6 +92,8 @@ SavedGraph::Node read_node(GraphReader& r, const std::string& name) {
   n.global = r.pose(name + "'s global pose");
   n.sensor.x() = r.number(name + "'s sensor");
   n.sensor.y() = r.number(name + "'s sensor");
+  if (!(n.sensor.norm() <= kFarthestSensor))
+    r.fail(name + "'s sensor is not within " + std::to_string(kFarthestSensor) + " m of the robot");
   n.inserted = r.get<uint8_t>(name) != 0;
   const uint64_t points = r.count(kPointBytes, name + "'s points");
   n.points.reserve(points);

@@ -103,12 +103,18 @@ double reach_of(const std::vector<Eigen::Vector2d>& points) {
   return r;
 }
 
+// m, how far from the robot a saved scan's beams run: from its sensor to its points.
+double beams_reach(const SavedGraph::Node& n) {
+  return n.points.empty() ? 0.0 : std::max(reach_of(n.points), n.sensor.norm());
+}
+
 void check_resume_fits(const SavedGraph& saved, const MapperConfig& config,
                        const std::string& path) {
   const auto& g = config.graph;
+  // Every scan with points, inserted or not: the front end's window draws them all.
   Extent all;
   for (const auto& n : saved.nodes)
-    if (n.inserted) all.include(n.global.translation(), reach_of(n.points));
+    if (!n.points.empty()) all.include(n.global.translation(), beams_reach(n));
   // Sparse blocks cover whole metres: a cell's record per cell of every block.
   double bytes = all.cells(1.0) * std::pow(std::ceil(1.0 / config.map.resolution), 2) *
                  static_cast<double>(sizeof(MapCell));

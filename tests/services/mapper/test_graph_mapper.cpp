@@ -310,6 +310,17 @@ TEST(GraphFile, ASavedGraphLoadsAsItWasAndADamagedOneIsRefused) {
               std::string::npos)
         << e.what();
   }
+  // The LIDAR's beams start at its sensor: one saved a thousand kilometres off the robot would
+  // have its beams cleared across the world.
+  SavedGraph far_sensor = saved;
+  far_sensor.nodes.back().sensor = Eigen::Vector2d(-3.1e6, 0.0);
+  save_graph(path.string(), far_sensor);
+  try {
+    load_graph(path.string());
+    ADD_FAILURE() << "a sensor 3 100 km from its robot loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'s sensor is not within"), std::string::npos) << e.what();
+  }
   std::filesystem::remove(path);
 }
 
