@@ -31,36 +31,55 @@ RangeScan make_range_scan(const Eigen::Vector2d& sensor, const std::vector<Eigen
 
 namespace {
 
+// Whether the mean beam end of cell c (read as `cell`) counts for a beam whose free cell lies
+// (fc, fr) cells from its end: occupied, with no cell before it that is known not to be free.
+bool counts_as_map_point(PatchGrid::Reader& before_cells, const Cell& c, const HitCell& cell,
+                         int fc, int fr, const ShareTest& share) {
+  if (!share.occupied(cell)) return false;
+  const HitCell* before_cell = before_cells.find({c.col + fc, c.row + fr});
+  return before_cell == nullptr || before_cell->visits == 0 || share.free(*before_cell);
+}
+
 // Squared distance from `end` to the nearest mean beam end in the kernel around its cell,
 // taking only occupied cells with a free cell before them (seen from the sensor's side);
 // negative when there is none.
 double nearest_mean_d2(const PatchGrid& grid, PatchGrid::Reader& cells,
                        PatchGrid::Reader& before_cells, const Eigen::Vector2d& end,
-                       const Eigen::Vector2d& before, const GmappingConfig& config) {
+                       const Eigen::Vector2d& before, int k, const ShareTest& share) {
   const Cell hit = grid.cell_of(end);
   const Cell free = grid.cell_of(before);
   const int fc = free.col - hit.col, fr = free.row - hit.row;
   double best = -1.0;
-  for (int dr = -config.kernel_size; dr <= config.kernel_size; ++dr) {
-    for (int dc = -config.kernel_size; dc <= config.kernel_size; ++dc) {
+  const auto consider = [&](const Cell& c, const HitCell& cell) {
+    if (!counts_as_map_point(before_cells, c, cell, fc, fr, share)) return;
+    const double d2 = (end - grid.mean_of(c, cell)).squaredNorm();
+    if (best < 0.0 || d2 < best) best = d2;
+  };
+  // Most kernels lie in one patch: its cells are then read by offset, with no lookup each.
+  constexpr int kLast = PatchGrid::kPatchCells - 1;
+  const int in_col = hit.col & kLast, in_row = hit.row & kLast;
+  if (in_col >= k && in_col <= kLast - k && in_row >= k && in_row <= kLast - k) {
+    const HitCell* patch = cells.patch_cells(hit);
+    if (patch == nullptr) return best;
+    const HitCell* centre = patch + PatchGrid::cell_slot(hit);
+    for (int dr = -k; dr <= k; ++dr) {
+      const HitCell* row = centre + dr * PatchGrid::kPatchCells;
+      for (int dc = -k; dc <= k; ++dc) consider({hit.col + dc, hit.row + dr}, row[dc]);
+    }
+    return best;
+  }
+  for (int dr = -k; dr <= k; ++dr) {
+    for (int dc = -k; dc <= k; ++dc) {
       const Cell c{hit.col + dc, hit.row + dr};
-      const HitCell* cell = cells.find(c);
-      if (cell == nullptr || !cell->occupied(config.occupied_share)) continue;
-      const HitCell* before_cell = before_cells.find({c.col + fc, c.row + fr});
-      if (before_cell != nullptr && before_cell->visits > 0 &&
-          !before_cell->free(config.occupied_share))
-        continue;
-      const double d2 = (end - grid.mean_of(c, *cell)).squaredNorm();
-      if (best < 0.0 || d2 < best) best = d2;
+      if (const HitCell* cell = cells.find(c)) consider(c, *cell);
     }
   }
   return best;
 }
 
-}  // namespace
-
-BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan,
-                  const GmappingConfig& config) {
+// fit_beams with the share test built once for many poses.
+BeamFit fit_with(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan,
+                 const GmappingConfig& config, const ShareTest& share) {
   BeamFit fit;
   const double score_k = -0.5 / (config.score_sigma * config.score_sigma);
   const double likelihood_k = -0.5 / (config.likelihood_sigma * config.likelihood_sigma);
@@ -69,7 +88,7 @@ BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& sca
   PatchGrid::Reader cells(grid), before_cells(grid);
   for (size_t i : scan.scored) {
     const double d2 = nearest_mean_d2(grid, cells, before_cells, r * scan.ends[i] + t,
-                                      r * scan.before[i] + t, config);
+                                      r * scan.before[i] + t, config.kernel_size, share);
     ++fit.beams;
     if (d2 < 0.0) {
       fit.log_likelihood += config.miss_log_likelihood;
@@ -82,21 +101,39 @@ BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& sca
   return fit;
 }
 
+}  // namespace
+
+BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan,
+                  const GmappingConfig& config) {
+  return fit_with(grid, pose, scan, config, ShareTest(config.occupied_share));
+}
+
 Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& scan,
                  const GmappingConfig& config) {
-  Climb climb{start, fit_beams(grid, start, scan, config), {}};
+  const ShareTest share(config.occupied_share);
+  Climb climb{start, fit_with(grid, start, scan, config, share), {}};
   climb.tried.push_back({start, climb.fit.log_likelihood});
   double linear = config.linear_step, angular = config.angular_step;
+  // The pose the climb last moved from: the step back to it, when it lands on it exactly, is
+  // not scored again.
+  Pose2 left = start;
+  BeamFit left_fit;
+  bool moved = false;
+  const auto same = [](const Pose2& a, const Pose2& b) {
+    return a.x == b.x && a.y == b.y && a.theta == b.theta;
+  };
   int refinement = 0;
   while (refinement < config.refinements) {
     const Pose2 from = climb.pose;
+    const BeamFit from_fit = climb.fit;
     const std::array<Pose2, 6> moves = {
         Pose2(from.x + linear, from.y, from.theta),  Pose2(from.x - linear, from.y, from.theta),
         Pose2(from.x, from.y + linear, from.theta),  Pose2(from.x, from.y - linear, from.theta),
         Pose2(from.x, from.y, from.theta + angular), Pose2(from.x, from.y, from.theta - angular)};
     bool improved = false;
     for (const auto& move : moves) {
-      const BeamFit fit = fit_beams(grid, move, scan, config);
+      const BeamFit fit =
+          moved && same(move, left) ? left_fit : fit_with(grid, move, scan, config, share);
       climb.tried.push_back({move, fit.log_likelihood});
       if (fit.score > climb.fit.score) {
         climb.fit = fit;
@@ -104,7 +141,11 @@ Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& sca
         improved = true;
       }
     }
-    if (!improved) {
+    if (improved) {
+      left = from;
+      left_fit = from_fit;
+      moved = true;
+    } else {
       ++refinement;
       linear *= 0.5;
       angular *= 0.5;
@@ -124,6 +165,7 @@ Pose2 best_start(const PatchGrid& grid, const Pose2& around, const RangeScan& sc
     sparse.scored.push_back(scan.scored[k]);
   const int nxy = static_cast<int>(config.recovery_window_xy / config.recovery_step_xy);
   const int nt = static_cast<int>(config.recovery_window_theta / config.recovery_step_theta);
+  const ShareTest share(config.occupied_share);
   Pose2 best = around;
   double best_score = -1.0;
   for (int t = -nt; t <= nt; ++t) {
@@ -132,7 +174,7 @@ Pose2 best_start(const PatchGrid& grid, const Pose2& around, const RangeScan& sc
         const Pose2 p(around.x + i * config.recovery_step_xy,
                       around.y + j * config.recovery_step_xy,
                       around.theta + t * config.recovery_step_theta);
-        const double score = fit_beams(grid, p, sparse, config).score;
+        const double score = fit_with(grid, p, sparse, config, share).score;
         if (score > best_score) {
           best_score = score;
           best = p;
@@ -196,20 +238,21 @@ bool register_scan(PatchGrid& grid, const Pose2& pose, const RangeScan& scan) {
   const Eigen::Vector2d sensor = pose.transform(scan.sensor);
   const Cell from = grid.cell_of(sensor);
   if (!grid.can_hold(from)) return false;
-  const auto visit = [&grid](const Cell& c) {
-    grid.visit(c);
+  PatchGrid::Writer cells(grid);
+  const auto visit = [&cells](const Cell& c) {
+    cells.visit(c);
     return true;
   };
   for (const auto& end : scan.ends) {
     const Eigen::Vector2d p = pose.transform(end);
     const Cell to = grid.cell_of(p);
     walk_line(from, to, visit);
-    grid.hit(to, p);
+    cells.hit(to, p);
   }
   for (const auto& end : scan.far_beams) {
     const Cell to = grid.cell_of(pose.transform(end));
     walk_line(from, to, visit);
-    grid.visit(to);
+    cells.visit(to);
   }
   return true;
 }

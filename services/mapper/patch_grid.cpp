@@ -10,14 +10,6 @@ int8_t to_offset(double cells) {
   return static_cast<int8_t>(std::clamp(std::lround(cells * 256.0), -127L, 127L));
 }
 
-void count_visit(HitCell& cell) {
-  if (cell.visits == UINT8_MAX) {  // halving both keeps the share of hits
-    cell.visits /= 2;
-    cell.hits /= 2;
-  }
-  ++cell.visits;
-}
-
 }  // namespace
 
 PatchGrid::PatchGrid(double resolution)
@@ -76,7 +68,7 @@ T& own(std::shared_ptr<T>& p) {
 
 }  // namespace
 
-HitCell* PatchGrid::writable(const Cell& c) {
+PatchGrid::Patch* PatchGrid::writable_patch(const Cell& c) {
   long slot = chunk_slot(c);
   if (slot < 0) {
     if (!can_hold(c)) return nullptr;
@@ -84,17 +76,18 @@ HitCell* PatchGrid::writable(const Cell& c) {
     slot = chunk_slot(c);
   }
   Chunk& chunk = own(chunks_[static_cast<size_t>(slot)]);
-  return &own(chunk.patches[patch_slot(c)]).cells[cell_slot(c)];
+  return &own(chunk.patches[patch_slot(c)]);
 }
 
 void PatchGrid::visit(const Cell& c) {
-  if (HitCell* cell = writable(c)) count_visit(*cell);
+  Writer(*this).visit(c);
 }
 
 void PatchGrid::hit(const Cell& c, const Eigen::Vector2d& p) {
-  HitCell* written = writable(c);
-  if (written == nullptr) return;
-  HitCell& cell = *written;
+  Writer(*this).hit(c, p);
+}
+
+void PatchGrid::count_hit(HitCell& cell, const Cell& c, const Eigen::Vector2d& p) const {
   count_visit(cell);
   ++cell.hits;
   const Eigen::Vector2d offset = (p - center_of(c)) / resolution_;

@@ -28,9 +28,28 @@ struct HitCell {
   double occupancy() const {
     return visits == 0 ? -1.0 : static_cast<double>(hits) / static_cast<double>(visits);
   }
-  // occupancy() > share, and occupancy() < share, without dividing (the matcher's inner loop).
-  bool occupied(double share) const { return visits > 0 && hits > share * visits; }
-  bool free(double share) const { return hits < share * visits; }
+};
+
+// occupancy() > share and occupancy() < share for one share, by a table over the visit counts:
+// the matcher's inner loop asks it of every cell around every beam end.
+class ShareTest {
+ public:
+  explicit ShareTest(double share) {
+    for (int v = 0; v <= UINT8_MAX; ++v) {
+      int h = 0;
+      while (h <= UINT8_MAX && !(h > share * v)) ++h;
+      occupied_from_[static_cast<size_t>(v)] = static_cast<uint16_t>(v == 0 ? UINT8_MAX + 1 : h);
+      h = 0;
+      while (h <= UINT8_MAX && h < share * v) ++h;
+      free_below_[static_cast<size_t>(v)] = static_cast<uint16_t>(h);
+    }
+  }
+  bool occupied(const HitCell& c) const { return c.hits >= occupied_from_[c.visits]; }
+  bool free(const HitCell& c) const { return c.hits < free_below_[c.visits]; }
+
+ private:
+  std::array<uint16_t, UINT8_MAX + 1> occupied_from_{};  // fewest hits that are occupied
+  std::array<uint16_t, UINT8_MAX + 1> free_below_{};     // fewest hits that are not free
 };
 
 class PatchGrid {
@@ -76,6 +95,12 @@ class PatchGrid {
       }
       return patch_ ? &patch_->cells[cell_slot(c)] : nullptr;
     }
+    // The cells of c's patch, row by row (kPatchCells a row), c itself at cell_slot(c); nullptr
+    // when that patch was never written. For a block of cells known to lie in one patch.
+    const HitCell* patch_cells(const Cell& c) {
+      find(c);
+      return patch_ ? patch_->cells.data() : nullptr;
+    }
 
    private:
     const PatchGrid& grid_;
@@ -93,6 +118,32 @@ class PatchGrid {
   void visit(const Cell& c);
   // A beam ended at `p`, in cell c.
   void hit(const Cell& c, const Eigen::Vector2d& p);
+  // visit() and hit() that remember the last patch they made the grid's own: a beam's cells run
+  // through few patches. Only while the grid is not copied (a copy would share that patch).
+  class Writer {
+   public:
+    explicit Writer(PatchGrid& grid) : grid_(grid) {}
+    void visit(const Cell& c) {
+      if (HitCell* cell = writable(c)) count_visit(*cell);
+    }
+    void hit(const Cell& c, const Eigen::Vector2d& p) {
+      if (HitCell* cell = writable(c)) grid_.count_hit(*cell, c, p);
+    }
+
+   private:
+    HitCell* writable(const Cell& c) {
+      const int pc = c.col >> kPatchBits, pr = c.row >> kPatchBits;
+      if (patch_ == nullptr || pc != patch_col_ || pr != patch_row_) {
+        patch_ = grid_.writable_patch(c);
+        patch_col_ = pc;
+        patch_row_ = pr;
+      }
+      return patch_ ? &patch_->cells[cell_slot(c)] : nullptr;
+    }
+    PatchGrid& grid_;
+    int patch_col_ = 0, patch_row_ = 0;
+    Patch* patch_ = nullptr;
+  };
 
   // Bytes of what this grid holds, each chunk and patch divided by the grids sharing it (so the
   // sum over particles is what they all take), plus its directory.
@@ -111,9 +162,17 @@ class PatchGrid {
     const Chunk* chunk = chunks_[static_cast<size_t>(slot)].get();
     return chunk ? chunk->patches[patch_slot(c)].get() : nullptr;
   }
-  // The cell, in a patch and chunk of this grid's own (created or copied if need be; the
+  // The cell's patch, in a chunk of this grid's own (created or copied if need be; the
   // directory grows to hold it); nullptr when it cannot hold it.
-  HitCell* writable(const Cell& c);
+  Patch* writable_patch(const Cell& c);
+  static void count_visit(HitCell& cell) {
+    if (cell.visits == UINT8_MAX) {  // halving both keeps the share of hits
+      cell.visits /= 2;
+      cell.hits /= 2;
+    }
+    ++cell.visits;
+  }
+  void count_hit(HitCell& cell, const Cell& c, const Eigen::Vector2d& p) const;
   // The directory's chunks [col0, col1) x [row0, row1) once grown to hold a chunk.
   struct Extent {
     int col0, row0, col1, row1;
@@ -136,10 +195,14 @@ class PatchGrid {
     return static_cast<size_t>(((c.row >> kPatchBits) & kMask) * kChunkPatches +
                                ((c.col >> kPatchBits) & kMask));
   }
+
+ public:
   static size_t cell_slot(const Cell& c) {
     constexpr int kMask = kPatchCells - 1;
     return static_cast<size_t>((c.row & kMask) * kPatchCells + (c.col & kMask));
   }
+
+ private:
   int to_cell(double v) const {
     constexpr int kFarthest = 1 << 29;
     const double c = v * inverse_resolution_;

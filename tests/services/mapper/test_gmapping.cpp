@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <set>
 #include <utility>
 
@@ -78,6 +79,118 @@ TEST(PatchGrid, ACellBeyondWhatTheDirectoryMayHoldIsLeftOut) {
   g.hit(near, {300.0, -300.0});
   ASSERT_NE(g.find(near), nullptr);
   EXPECT_EQ(g.find(near)->hits, 1);
+}
+
+TEST(ShareTest, AnswersAsTheShareOfHitsDoesForEveryCount) {
+  for (const double share : {0.0, 0.1, 0.25, 1.0 / 3.0, 0.5, 0.9, 1.0}) {
+    const ShareTest test(share);
+    for (int visits = 0; visits <= 255; ++visits) {
+      for (int hits = 0; hits <= visits; ++hits) {
+        HitCell c;
+        c.visits = static_cast<uint8_t>(visits);
+        c.hits = static_cast<uint8_t>(hits);
+        ASSERT_EQ(test.occupied(c), visits > 0 && hits > share * visits) << share << " " << hits;
+        ASSERT_EQ(test.free(c), hits < share * visits) << share << " " << hits << "/" << visits;
+      }
+    }
+  }
+}
+
+TEST(PatchGrid, AWriterIntoACopyLeavesTheOriginalAsItWas) {
+  PatchGrid a(0.05);
+  for (int col = -40; col < 40; ++col) a.hit({col, 3}, {col * 0.05 + 0.01, 0.16});
+  PatchGrid b = a;
+  PatchGrid::Writer into_b(b);
+  for (int col = -40; col < 40; ++col) {
+    into_b.visit({col, 3});
+    into_b.hit({col, 4}, {col * 0.05 + 0.01, 0.21});
+  }
+  for (int col = -40; col < 40; ++col) {
+    ASSERT_EQ(a.find({col, 3})->visits, 1) << col;
+    ASSERT_TRUE(a.find({col, 4}) == nullptr || a.find({col, 4})->visits == 0) << col;
+    ASSERT_EQ(b.find({col, 3})->visits, 2) << col;
+    ASSERT_EQ(b.find({col, 4})->hits, 1) << col;
+  }
+}
+
+// The likelihood field as its definition reads, cell by cell through find(): the nearest mean
+// beam end in the kernel, in an occupied cell whose cell before it (towards the sensor) is not
+// known to be occupied.
+BeamFit fit_by_definition(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan,
+                          const GmappingConfig& g) {
+  BeamFit fit;
+  const double share = g.occupied_share;
+  for (size_t i : scan.scored) {
+    const Eigen::Vector2d end = pose.transform(scan.ends[i]);
+    const Cell hit = grid.cell_of(end);
+    const Cell free = grid.cell_of(pose.transform(scan.before[i]));
+    double best = -1.0;
+    for (int dr = -g.kernel_size; dr <= g.kernel_size; ++dr) {
+      for (int dc = -g.kernel_size; dc <= g.kernel_size; ++dc) {
+        const Cell c{hit.col + dc, hit.row + dr};
+        const HitCell* cell = grid.find(c);
+        if (cell == nullptr || !(cell->visits > 0 && cell->hits > share * cell->visits)) continue;
+        const HitCell* before = grid.find({c.col + free.col - hit.col, c.row + free.row - hit.row});
+        if (before != nullptr && before->visits > 0 && !(before->hits < share * before->visits))
+          continue;
+        const double d2 = (end - grid.mean_of(c, *cell)).squaredNorm();
+        if (best < 0.0 || d2 < best) best = d2;
+      }
+    }
+    ++fit.beams;
+    if (best < 0.0) {
+      fit.log_likelihood += g.miss_log_likelihood;
+      continue;
+    }
+    ++fit.hits;
+    fit.score += std::exp(-0.5 * best / (g.score_sigma * g.score_sigma));
+    fit.log_likelihood += -0.5 * best / (g.likelihood_sigma * g.likelihood_sigma);
+  }
+  return fit;
+}
+
+// Kernels inside one patch are read by offset, the others cell by cell: at poses all over a
+// drawn room (patch edges everywhere), both agree with the definition.
+TEST(GmappingMatcher, TheFitIsTheLikelihoodFieldsDefinitionEverywhere) {
+  GmappingConfig g;
+  const auto world = test_room();
+  PatchGrid grid(0.05);
+  for (const Pose2& at : {Pose2(0.3, -0.2, 0.1), Pose2(-0.6, 0.4, 1.2), Pose2(0.9, 0.7, -2.0)})
+    register_scan(grid, at, range_scan_at(world, at, g));
+  const RangeScan scan = range_scan_at(world, Pose2(0.3, -0.2, 0.1), g);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> xy(-0.4, 0.4), turn(-0.3, 0.3);
+  int hits = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Pose2 pose(0.3 + xy(rng), -0.2 + xy(rng), 0.1 + turn(rng));
+    const BeamFit fit = fit_beams(grid, pose, scan, g);
+    const BeamFit truth = fit_by_definition(grid, pose, scan, g);
+    ASSERT_EQ(fit.hits, truth.hits) << k;
+    ASSERT_EQ(fit.beams, truth.beams);
+    ASSERT_DOUBLE_EQ(fit.score, truth.score) << k;
+    ASSERT_DOUBLE_EQ(fit.log_likelihood, truth.log_likelihood) << k;
+    hits += fit.hits;
+  }
+  EXPECT_GT(hits, 200 * 20) << "the poses should find walls";
+}
+
+// The climb does not score again the pose it stepped from: every pose it lists must carry the
+// likelihood that pose has.
+TEST(GmappingMatcher, EveryTriedPoseCarriesItsOwnLikelihood) {
+  GmappingConfig g;
+  const auto world = test_room();
+  PatchGrid grid(0.05);
+  const Pose2 truth(0.3, -0.2, 0.1);
+  register_scan(grid, truth, range_scan_at(world, truth, g));
+  const RangeScan scan = range_scan_at(world, truth, g);
+  size_t tried = 0;
+  for (const Pose2& start : {Pose2(0.42, -0.2, 0.1), Pose2(0.3, -0.31, 0.16)}) {
+    const Climb climb = hill_climb(grid, start, scan, g);
+    for (const auto& t : climb.tried)
+      ASSERT_EQ(t.log_likelihood, fit_beams(grid, t.pose, scan, g).log_likelihood);
+    tried += climb.tried.size();
+  }
+  EXPECT_GT(tried, 2 * 31u) << "each climb moves at least once before its five halvings";
 }
 
 TEST(GmappingMatcher, HillClimbFindsThePoseTheScanWasTakenAt) {
