@@ -81,6 +81,20 @@ TEST(PatchGrid, ACellBeyondWhatTheDirectoryMayHoldIsLeftOut) {
   EXPECT_EQ(g.find(near)->hits, 1);
 }
 
+// The test room drawn into a fresh grid from `at`, and the scan taken there.
+struct RoomSeen {
+  GmappingConfig g;
+  PatchGrid grid{0.05};
+  RangeScan scan;
+};
+RoomSeen room_seen_from(const Pose2& at) {
+  RoomSeen r;
+  const auto world = test_room();
+  register_scan(r.grid, at, range_scan_at(world, at, r.g));
+  r.scan = range_scan_at(world, at, r.g);
+  return r;
+}
+
 TEST(ShareTest, AnswersAsTheShareOfHitsDoesForEveryCount) {
   for (const double share : {0.0, 0.1, 0.25, 1.0 / 3.0, 0.5, 0.9, 1.0}) {
     const ShareTest test(share);
@@ -177,12 +191,7 @@ TEST(GmappingMatcher, TheFitIsTheLikelihoodFieldsDefinitionEverywhere) {
 // The climb does not score again the pose it stepped from: every pose it lists must carry the
 // likelihood that pose has.
 TEST(GmappingMatcher, EveryTriedPoseCarriesItsOwnLikelihood) {
-  GmappingConfig g;
-  const auto world = test_room();
-  PatchGrid grid(0.05);
-  const Pose2 truth(0.3, -0.2, 0.1);
-  register_scan(grid, truth, range_scan_at(world, truth, g));
-  const RangeScan scan = range_scan_at(world, truth, g);
+  const auto [g, grid, scan] = room_seen_from(Pose2(0.3, -0.2, 0.1));
   size_t tried = 0;
   for (const Pose2& start : {Pose2(0.42, -0.2, 0.1), Pose2(0.3, -0.31, 0.16)}) {
     const Climb climb = hill_climb(grid, start, scan, g);
@@ -194,12 +203,8 @@ TEST(GmappingMatcher, EveryTriedPoseCarriesItsOwnLikelihood) {
 }
 
 TEST(GmappingMatcher, HillClimbFindsThePoseTheScanWasTakenAt) {
-  GmappingConfig g;
-  const auto world = test_room();
-  PatchGrid grid(0.05);
   const Pose2 truth(0.3, -0.2, 0.1);
-  register_scan(grid, truth, range_scan_at(world, truth, g));
-  const RangeScan scan = range_scan_at(world, truth, g);
+  const auto [g, grid, scan] = room_seen_from(truth);
   for (const Pose2& off :
        {Pose2(0.08, 0.0, 0.0), Pose2(0.0, -0.07, 0.03), Pose2(-0.05, 0.05, -0.05)}) {
     const Pose2 start(truth.x + off.x, truth.y + off.y, truth.theta + off.theta);
