@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace slamnav::mapper {
 
@@ -108,17 +109,24 @@ BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& sca
   return fit_with(grid, pose, scan, config, ShareTest(config.occupied_share));
 }
 
+namespace {
+
+struct TriedFit {
+  Pose2 pose;
+  BeamFit fit;
+};
+
+}  // namespace
+
 Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& scan,
                  const GmappingConfig& config) {
   const ShareTest share(config.occupied_share);
   Climb climb{start, fit_with(grid, start, scan, config, share), {}};
   climb.tried.push_back({start, climb.fit.log_likelihood});
   double linear = config.linear_step, angular = config.angular_step;
-  // The pose the climb last moved from: the step back to it, when it lands on it exactly, is
-  // not scored again.
-  Pose2 left = start;
-  BeamFit left_fit;
-  bool moved = false;
+  // The pose the climb last moved from, and its fit: the step back to it, when it lands on it
+  // exactly, is not scored again.
+  std::optional<TriedFit> left;
   const auto same = [](const Pose2& a, const Pose2& b) {
     return a.x == b.x && a.y == b.y && a.theta == b.theta;
   };
@@ -133,7 +141,7 @@ Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& sca
     bool improved = false;
     for (const auto& move : moves) {
       const BeamFit fit =
-          moved && same(move, left) ? left_fit : fit_with(grid, move, scan, config, share);
+          left && same(move, left->pose) ? left->fit : fit_with(grid, move, scan, config, share);
       climb.tried.push_back({move, fit.log_likelihood});
       if (fit.score > climb.fit.score) {
         climb.fit = fit;
@@ -142,9 +150,7 @@ Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& sca
       }
     }
     if (improved) {
-      left = from;
-      left_fit = from_fit;
-      moved = true;
+      left = TriedFit{from, from_fit};
     } else {
       ++refinement;
       linear *= 0.5;
