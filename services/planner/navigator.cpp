@@ -182,7 +182,10 @@ std::optional<PlannedPath> Navigator::check(int64_t utime) {
 
 std::optional<PlannedPath> Navigator::check_exploring(int64_t utime, bool at_goal,
                                                       bool no_progress) {
-  if (goal_ && no_progress) {  // give this frontier up, take the next
+  // Heading back to the start while no target is reachable: look again at every check (the
+  // start is no frontier to give up).
+  const bool heading_back = no_target_since_.has_value();
+  if (goal_ && no_progress && !heading_back) {  // give this frontier up, take the next
     excluded_goals_.push_back(grid_.map().geometry().world_to_cell(*goal_));
     status_.detail = "gave up a frontier the robot could not reach";
     return next_exploration_goal();
@@ -193,8 +196,8 @@ std::optional<PlannedPath> Navigator::check_exploring(int64_t utime, bool at_goa
   // The target got seen (no longer a frontier, or no longer outside the grown map), or
   // reached, or the way there is blocked: the next one.
   const bool target_gone = goal_ && !still_a_target(grid_.map().geometry().world_to_cell(*goal_));
-  const bool blocked = goal_ && !at_goal && !target_gone && path_ahead_blocked();
-  if (!goal_ || at_goal || target_gone || blocked) {
+  const bool blocked = goal_ && !heading_back && !at_goal && !target_gone && path_ahead_blocked();
+  if (!goal_ || heading_back || at_goal || target_gone || blocked) {
     if (blocked) ++status_.replans;
     return next_exploration_goal();
   }
@@ -339,18 +342,28 @@ std::optional<PlannedPath> Navigator::exploration_target_found(std::optional<Pla
 
 std::optional<PlannedPath> Navigator::no_exploration_target(const std::string& why) {
   if (!no_target_since_) no_target_since_ = pose_utime_;
-  if (to_seconds(pose_utime_ - *no_target_since_) < config_.closed_after) {
-    status_.detail = why + " reachable now: holding before calling the area explored";
-    goal_.reset();
-    viewpoint_.reset();
-    failures_ = 0;
-    if (path_.empty()) return std::nullopt;
-    path_.clear();
-    return cleared_path();
-  }
+  if (to_seconds(pose_utime_ - *no_target_since_) < config_.closed_after)
+    return head_back_still_looking(why);
   no_target_since_.reset();
   set(Stage::kReturning, why + ": returning to the start");
   return plan_to(start_.value_or(pose_->translation()));
+}
+
+// The drive back to the start is owed once the area is closed, so it starts at once; the looking
+// goes on meanwhile, and a target that appears (the person walked on) is explored. Standing
+// still for the hold cost closed_after on every exploration.
+std::optional<PlannedPath> Navigator::head_back_still_looking(const std::string& why) {
+  status_.detail = why + " reachable now: heading back to the start, still looking";
+  viewpoint_.reset();
+  const Eigen::Vector2d home = start_.value_or(pose_->translation());
+  const bool on_the_way = goal_ && *goal_ == home && !path_.empty();
+  if (on_the_way) {
+    if (!path_ahead_blocked()) return std::nullopt;
+    ++status_.replans;
+  }
+  auto planned = plan_to(home);
+  failures_ = 0;  // a way home blocked now is no failure yet: it is planned again
+  return planned;
 }
 
 // True once per stall: the robot has not moved stuck_distance in stuck_after while it had a goal.

@@ -81,8 +81,10 @@ class Navigator {
   std::optional<PlannedPath> plan_to(const Eigen::Vector2d& goal);
   std::optional<PlannedPath> next_exploration_goal();
   std::optional<PlannedPath> exploration_target_found(std::optional<PlannedPath> planned);
-  // No exploration target is reachable: hold until none has been for closed_after, then return.
+  // No exploration target is reachable: head back to the start, still looking, until none has
+  // been for closed_after; then the area is closed (returning).
   std::optional<PlannedPath> no_exploration_target(const std::string& why);
+  std::optional<PlannedPath> head_back_still_looking(const std::string& why);
   std::optional<PlannedPath> better_viewpoint(int64_t utime);
   std::optional<PlannedPath> plan_to_viewpoint(const Viewpoint& v, int64_t utime);
   int excluded_radius_cells() const;

@@ -555,7 +555,7 @@ TEST(Navigator, APersonInTheOnlyDoorwayDoesNotEndTheExploration) {
       nav.on_pose(t, robot);
       ASSERT_EQ(nav.status().stage, Stage::kExploring) << "at " << t * 1e-6 << " s";
     }
-    EXPECT_NE(nav.status().detail.find("holding"), std::string::npos) << nav.status().detail;
+    EXPECT_NE(nav.status().detail.find("still looking"), std::string::npos) << nav.status().detail;
     nav.on_map(room_with_a_door(false));  // they walked on
     const auto path = nav.on_pose(t, robot);
     ASSERT_TRUE(path && path->found) << nav.status().detail;
@@ -563,6 +563,35 @@ TEST(Navigator, APersonInTheOnlyDoorwayDoesNotEndTheExploration) {
       return p.x() > 2.45;
     })) << "through the door";
     EXPECT_EQ(nav.status().stage, Stage::kExploring);
+  }
+}
+
+TEST(Navigator, WithNoTargetReachableTheRobotHeadsBackAtOnceAndTheAreaClosesAfterClosedAfter) {
+  for (const std::string strategy : {"frontier", "gain", "outside"}) {
+    SCOPED_TRACE(strategy);
+    NavigatorConfig config;
+    config.exploration = strategy;
+    config.viewpoints.sensor_range = 1.5;
+    config.closed_after = 4.0;
+    Navigator nav(PlannerConfig{}, config);
+    const Eigen::Vector2d start(0.6, 1.0);
+    nav.explore(0);
+    nav.on_map(room_with_a_door(false));
+    ASSERT_TRUE(nav.on_pose(0, Pose2(start.x(), start.y(), 0.0)));
+    nav.on_map(room_with_a_door(true));  // on the way to the door, someone steps into it
+    const auto back = nav.on_pose(500'000, Pose2(2.0, 1.0, 0.0));
+    ASSERT_TRUE(back && back->found) << nav.status().detail;
+    EXPECT_LT((back->points.back() - start).norm(), 0.1) << "the path leads to the start";
+    EXPECT_EQ(nav.status().stage, Stage::kExploring) << "still looking";
+    int64_t t = 500'000;
+    for (; t < 4'500'000; t += 500'000) {
+      nav.on_pose(t, Pose2(1.3, 1.0, 0.0));
+      ASSERT_EQ(nav.status().stage, Stage::kExploring) << "at " << t * 1e-6 << " s";
+    }
+    nav.on_pose(t, Pose2(1.0, 1.0, 0.0));
+    EXPECT_EQ(nav.status().stage, Stage::kReturning) << nav.status().detail;
+    nav.on_pose(t + 500'000, Pose2(start.x(), start.y(), 0.0));
+    EXPECT_EQ(nav.status().stage, Stage::kDone) << nav.status().detail;
   }
 }
 
