@@ -205,7 +205,7 @@ ScanUpdate Mapper::on_scan(const LaserScan& scan) {
     prior = config_.initial();
   }
   const auto points = scan_points(scan);
-  const PriorGuess guess{stood ? prior * last_step_ : prior, motion};
+  const PriorGuess guess{stood ? prior * last_step_ : prior, motion, stood};
   ScanUpdate update = localise(points, prior, guess, refused);
   judge(update);
   update.utime = scan.utime;
@@ -253,8 +253,10 @@ bool Mapper::good_match(const MatchResult& m, const Pose2& from) const {
 
 bool Mapper::replaced_by_search(const std::vector<Eigen::Vector2d>& points, const PriorGuess& guess,
                                 bool prior_good, MatchResult& m) {
+  // A standing odometry is as likely a stall as a stop: the prior's match has no head start.
+  const double min_gain = guess.stood ? 0.0 : config_.search.min_gain;
   // A match from the search could not gain enough over this one.
-  if (prior_good && m.fit.overlap + config_.search.min_gain > 1.0) return false;
+  if (prior_good && m.fit.overlap + min_gain >= 1.0) return false;
   const SearchWindow window = prior_search_window(config_.search, guess.motion);
   const Pose2 start = correlative_search(map_, points, guess.centre, window);
   const Pose2 off = between(m.pose, start);
@@ -268,7 +270,7 @@ bool Mapper::replaced_by_search(const std::vector<Eigen::Vector2d>& points, cons
                 wrap_angle(again.pose.theta - m.pose.theta));
   if (!good_match(again, guess.centre) || again.fit.overlap < config_.search.min_overlap)
     return false;
-  if (prior_good && again.fit.overlap < m.fit.overlap + config_.search.min_gain) return false;
+  if (prior_good && again.fit.overlap <= m.fit.overlap + min_gain) return false;
   m = again;
   return true;
 }

@@ -126,9 +126,11 @@ class Mapper {
   // The odometry differs from the anchor's (true when there is no anchor yet).
   bool moved_since_anchor(const Pose2& odometry) const;
   // Where the prior search looks: around `centre` (the prior; while the odometry stands, the
-  // last step repeated), over a window for a step of `motion`.
+  // last step repeated), over a window for a step of `motion`. `stood`: the prior is only the
+  // last pose (the odometry stands), no likelier than `centre`.
   struct PriorGuess {
     Pose2 centre, motion;
+    bool stood = false;
   };
   // Matches the scan from `prior` (and a wider search when that is poor); changes no state.
   ScanUpdate localise(const std::vector<Eigen::Vector2d>& points, const Pose2& prior,
