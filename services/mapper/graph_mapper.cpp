@@ -76,7 +76,8 @@ ScanMap draw_saved(const SavedGraph& saved, const std::vector<int>& ids, const M
 }
 
 // What resuming a saved graph allocates, at most, before anything is drawn: the live map over
-// every inserted scan's reach, and each submap's search grid over its scans' reach. A resumed
+// every inserted scan's reach, each submap's search grid over its scans' reach, and the largest
+// submap's own drawing (they are drawn one at a time, each freed once its grid is built). A resumed
 // graph may take this many bytes per byte of its file (a whole save takes a few: its scans'
 // points fill most of it), and at least kMinResumeBudgetBytes.
 constexpr uint64_t kResumeBytesPerFileByte = 64;
@@ -108,6 +109,12 @@ double beams_reach(const SavedGraph::Node& n) {
   return n.points.empty() ? 0.0 : std::max(reach_of(n.points), n.sensor.norm());
 }
 
+// Bytes of a sparse map over `e`: its blocks cover whole metres, a cell's record per cell.
+double map_bytes(const Extent& e, const MapConfig& map) {
+  return e.cells(1.0) * std::pow(std::ceil(1.0 / map.resolution), 2) *
+         static_cast<double>(sizeof(MapCell));
+}
+
 void check_resume_fits(const SavedGraph& saved, const MapperConfig& config,
                        const std::string& path) {
   const auto& g = config.graph;
@@ -115,17 +122,19 @@ void check_resume_fits(const SavedGraph& saved, const MapperConfig& config,
   Extent all;
   for (const auto& n : saved.nodes)
     if (!n.points.empty()) all.include(n.global.translation(), beams_reach(n));
-  // Sparse blocks cover whole metres: a cell's record per cell of every block.
-  double bytes = all.cells(1.0) * std::pow(std::ceil(1.0 / config.map.resolution), 2) *
-                 static_cast<double>(sizeof(MapCell));
+  double bytes = map_bytes(all, config.map);
+  double largest_drawing = 0.0;
   for (const auto& s : saved.submaps) {
-    Extent grid;
+    Extent grid, drawn;
     for (int id : s.scan_ids) {
       const auto& n = saved.nodes[static_cast<size_t>(id)];
       grid.include(n.global.translation(), std::min(reach_of(n.points), g.loop_grid_reach) + 1.0);
+      if (!n.points.empty()) drawn.include(n.global.translation(), beams_reach(n));
     }
     bytes += grid.cells(g.loop_grid_resolution) * std::max(1, g.loop_levels);
+    largest_drawing = std::max(largest_drawing, map_bytes(drawn, config.map));
   }
+  bytes += largest_drawing;
   const uint64_t budget =
       std::max(kMinResumeBudgetBytes,
                kResumeBytesPerFileByte * static_cast<uint64_t>(std::filesystem::file_size(path)));
