@@ -33,6 +33,18 @@ inline sim::World test_room() {
   return w;
 }
 
+// A 40 x 2 m corridor with nothing on its walls: along it only its end walls tell where a scan
+// is, and only the west one is within the LIDAR's 25 m from the west half.
+inline sim::World bare_corridor() {
+  sim::World w;
+  w.name = "bare_corridor";
+  w.wall(-20.0, -1.0, 20.0, -1.0);
+  w.wall(20.0, -1.0, 20.0, 1.0);
+  w.wall(20.0, 1.0, -20.0, 1.0);
+  w.wall(-20.0, 1.0, -20.0, -1.0);
+  return w;
+}
+
 // A hall of 24 x 16 m with a few pillars: far walls, as in the carmen logs' halls.
 inline sim::World hall() {
   sim::World w;

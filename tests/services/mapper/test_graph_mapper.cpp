@@ -58,18 +58,6 @@ TEST(GraphMapper, AStalledOdometryDoesNotCountATurnTwice) {
     EXPECT_LT(std::abs(wrap_angle(poses[i].theta - truth[i].theta)), 0.05) << "scan " << i;
 }
 
-// A 40 x 2 m corridor with nothing on its walls: along it only its end walls tell where a scan
-// is, and only the west one is within the LIDAR's 25 m from the west half.
-sim::World bare_corridor() {
-  sim::World w;
-  w.name = "bare_corridor";
-  w.wall(-20.0, -1.0, 20.0, -1.0);
-  w.wall(20.0, -1.0, 20.0, 1.0);
-  w.wall(20.0, 1.0, -20.0, 1.0);
-  w.wall(-20.0, 1.0, -20.0, -1.0);
-  return w;
-}
-
 // East along the bare corridor's centre line from x = -16, `step` m a scan, `scans` scans.
 std::vector<Pose2> east_along_the_corridor(double step, int scans) {
   std::vector<Pose2> path;
@@ -83,7 +71,8 @@ std::vector<Pose2> east_along_the_corridor(double step, int scans) {
 TEST(GraphMapper, AStallInABareCorridorIsMatchedWhereTheRobotWentOn) {
   const auto truth = east_along_the_corridor(0.5, 20);
   GraphMapper graph(config());
-  const auto poses = testing::drive(graph, bare_corridor(), truth, odometry_of(truth, 0.0, 10, 4));
+  const auto poses =
+      testing::drive(graph, testing::bare_corridor(), truth, odometry_of(truth, 0.0, 10, 4));
   // Where the odometry stood they would be 0.5 .. 2 m off; the bare corridor lets even
   // well-fed matches slide a little (0.06 m at scan 9).
   for (size_t i = 10; i < 14; ++i)
@@ -95,7 +84,8 @@ TEST(GraphMapper, AStopInABareCorridorStaysWhereTheRobotStopped) {
   auto truth = east_along_the_corridor(0.5, 10);
   truth.insert(truth.end(), 10, truth.back());
   GraphMapper graph(config());
-  const auto poses = testing::drive(graph, bare_corridor(), truth, odometry_of(truth, 0.0));
+  const auto poses =
+      testing::drive(graph, testing::bare_corridor(), truth, odometry_of(truth, 0.0));
   for (size_t i = 10; i < truth.size(); ++i)
     EXPECT_LT((poses[i].translation() - truth[i].translation()).norm(), 0.1) << "scan " << i;
 }

@@ -540,13 +540,18 @@ OccupancyMap room_with_a_door(bool person) {
   return map;
 }
 
+// The doorway tests' settings: `strategy`, a short sensor range for the small room.
+NavigatorConfig door_config(const std::string& strategy) {
+  NavigatorConfig config;
+  config.exploration = strategy;
+  config.viewpoints.sensor_range = 1.5;
+  return config;
+}
+
 TEST(Navigator, APersonInTheOnlyDoorwayDoesNotEndTheExploration) {
   for (const std::string strategy : {"frontier", "gain", "outside"}) {
     SCOPED_TRACE(strategy);
-    NavigatorConfig config;
-    config.exploration = strategy;
-    config.viewpoints.sensor_range = 1.5;
-    Navigator nav(PlannerConfig{}, config);
+    Navigator nav(PlannerConfig{}, door_config(strategy));
     const Pose2 robot(1.0, 1.0, 0.0);
     nav.explore(0);
     nav.on_map(room_with_a_door(true));
@@ -569,9 +574,7 @@ TEST(Navigator, APersonInTheOnlyDoorwayDoesNotEndTheExploration) {
 TEST(Navigator, WithNoTargetReachableTheRobotHeadsBackAtOnceAndTheAreaClosesAfterClosedAfter) {
   for (const std::string strategy : {"frontier", "gain", "outside"}) {
     SCOPED_TRACE(strategy);
-    NavigatorConfig config;
-    config.exploration = strategy;
-    config.viewpoints.sensor_range = 1.5;
+    NavigatorConfig config = door_config(strategy);
     config.closed_after = 4.0;
     Navigator nav(PlannerConfig{}, config);
     const Eigen::Vector2d start(0.6, 1.0);
