@@ -356,6 +356,13 @@ std::optional<PlannedPath> Navigator::head_back_still_looking(const std::string&
   status_.detail = why + " reachable now: heading back to the start, still looking";
   viewpoint_.reset();
   const Eigen::Vector2d home = start_.value_or(pose_->translation());
+  if ((pose_->translation() - home).norm() <= config_.goal_tolerance) {  // there: stand
+    goal_.reset();
+    failures_ = 0;
+    if (path_.empty()) return std::nullopt;
+    path_.clear();
+    return cleared_path();
+  }
   const bool on_the_way = goal_ && *goal_ == home && !path_.empty();
   if (on_the_way) {
     if (!path_ahead_blocked()) return std::nullopt;

@@ -557,7 +557,8 @@ TEST(Navigator, APersonInTheOnlyDoorwayDoesNotEndTheExploration) {
     nav.on_map(room_with_a_door(true));
     int64_t t = 0;
     for (; t < 6'000'000; t += 500'000) {
-      nav.on_pose(t, robot);
+      const auto out = nav.on_pose(t, robot);
+      ASSERT_FALSE(out && out->found) << "at the start it stands, at " << t * 1e-6 << " s";
       ASSERT_EQ(nav.status().stage, Stage::kExploring) << "at " << t * 1e-6 << " s";
     }
     EXPECT_NE(nav.status().detail.find("still looking"), std::string::npos) << nav.status().detail;
