@@ -253,7 +253,9 @@ bool Mapper::good_match(const MatchResult& m, const Pose2& from) const {
 
 bool Mapper::replaced_by_search(const std::vector<Eigen::Vector2d>& points, const PriorGuess& guess,
                                 bool prior_good, MatchResult& m) {
-  // A standing odometry is as likely a stall as a stop: the prior's match has no head start.
+  // The search's match replaces the prior's only with an overlap larger by more than min_gain
+  // (one rule, ties kept). A standing odometry is as likely a stall as a stop: there the prior's
+  // match has no head start, and any larger overlap wins.
   const double min_gain = guess.stood ? 0.0 : config_.search.min_gain;
   // A match from the search could not gain enough over this one.
   if (prior_good && m.fit.overlap + min_gain >= 1.0) return false;

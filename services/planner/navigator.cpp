@@ -346,7 +346,11 @@ std::optional<PlannedPath> Navigator::no_exploration_target(const std::string& w
     return head_back_still_looking(why);
   no_target_since_.reset();
   set(Stage::kReturning, why + ": returning to the start");
-  return plan_to(start_.value_or(pose_->translation()));
+  return plan_to(home());
+}
+
+Eigen::Vector2d Navigator::home() const {
+  return start_.value_or(pose_->translation());
 }
 
 // The drive back to the start is owed once the area is closed, so it starts at once; the looking
@@ -355,20 +359,19 @@ std::optional<PlannedPath> Navigator::no_exploration_target(const std::string& w
 std::optional<PlannedPath> Navigator::head_back_still_looking(const std::string& why) {
   status_.detail = why + " reachable now: heading back to the start, still looking";
   viewpoint_.reset();
-  const Eigen::Vector2d home = start_.value_or(pose_->translation());
-  if ((pose_->translation() - home).norm() <= config_.goal_tolerance) {  // there: stand
+  if ((pose_->translation() - home()).norm() <= config_.goal_tolerance) {  // there: stand
     goal_.reset();
     failures_ = 0;
     if (path_.empty()) return std::nullopt;
     path_.clear();
     return cleared_path();
   }
-  const bool on_the_way = goal_ && *goal_ == home && !path_.empty();
+  const bool on_the_way = goal_ && *goal_ == home() && !path_.empty();
   if (on_the_way) {
     if (!path_ahead_blocked()) return std::nullopt;
     ++status_.replans;
   }
-  auto planned = plan_to(home);
+  auto planned = plan_to(home());
   failures_ = 0;  // a way home blocked now is no failure yet: it is planned again
   return planned;
 }

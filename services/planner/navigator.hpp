@@ -85,6 +85,7 @@ class Navigator {
   // been for closed_after; then the area is closed (returning).
   std::optional<PlannedPath> no_exploration_target(const std::string& why);
   std::optional<PlannedPath> head_back_still_looking(const std::string& why);
+  Eigen::Vector2d home() const;  // where exploring began, or here before it began
   std::optional<PlannedPath> better_viewpoint(int64_t utime);
   std::optional<PlannedPath> plan_to_viewpoint(const Viewpoint& v, int64_t utime);
   int excluded_radius_cells() const;
