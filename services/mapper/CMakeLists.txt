@@ -7,6 +7,7 @@ add_library(slamnav_mapper
   cell_store.cpp
   clock_check.cpp
   depth_layer.cpp
+  drawing_tally.cpp
   scan_map.cpp
   scan_map_file.cpp
   point_to_line_icp.cpp
@@ -16,6 +17,7 @@ add_library(slamnav_mapper
   graph_optimizer.cpp
   loop_search.cpp
   graph_file.cpp
+  graph_resume.cpp
   submap_walls.cpp
   graph_mapper.cpp
   patch_grid.cpp

@@ -34,9 +34,18 @@ int64_t SparseCellStore::key_of(const Cell& c, int& local) const {
   const int bx = floor_div(c.col, block_cells_);
   const int by = floor_div(c.row, block_cells_);
   local = (c.row - by * block_cells_) * block_cells_ + (c.col - bx * block_cells_);
+  return block_key(bx, by);
+}
+
+int64_t SparseCellStore::block_key(int bx, int by) {
   // Shifted as unsigned: a negative block column shifted left is undefined behaviour in C++17.
   const uint64_t key = (uint64_t{static_cast<uint32_t>(bx)} << 32) | static_cast<uint32_t>(by);
   return static_cast<int64_t>(key);
+}
+
+size_t SparseCellStore::block_bytes(int block_cells) {
+  return sizeof(Block) + static_cast<size_t>(block_cells * block_cells) * sizeof(MapCell) +
+         32;  // + the hash node
 }
 
 void SparseCellStore::remember(int64_t key, Block* block) const {
@@ -107,9 +116,7 @@ void SparseCellStore::for_each(const std::function<void(const Cell&, const MapCe
 }
 
 size_t SparseCellStore::memory_bytes() const {
-  const size_t per_block =
-      sizeof(Block) + static_cast<size_t>(block_cells_ * block_cells_) * sizeof(MapCell);
-  return blocks_.size() * (per_block + 32);  // + the hash node
+  return blocks_.size() * block_bytes(block_cells_);
 }
 
 DenseCellStore::DenseCellStore(int first_col, int first_row, int size)

@@ -76,6 +76,10 @@ class SparseCellStore : public CellStore {
   size_t memory_bytes() const override;
   std::unique_ptr<CellStore> clone() const override;
   size_t block_count() const { return blocks_.size(); }
+  // The key of block (bx, by), the block of cells [bx * block_cells, (bx + 1) * block_cells) x ...
+  static int64_t block_key(int bx, int by);
+  // Bytes each block takes (its cells, its record and its hash node).
+  static size_t block_bytes(int block_cells);
 
  private:
   struct Block {

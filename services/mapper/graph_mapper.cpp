@@ -1,5 +1,6 @@
 #include "graph_mapper.hpp"
 
+#include "graph_resume.hpp"
 #include "prefilter.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -75,74 +76,11 @@ ScanMap draw_saved(const SavedGraph& saved, const std::vector<int>& ids, const M
   return map;
 }
 
-// What resuming a saved graph allocates, at most, before anything is drawn: the live map over
-// every inserted scan's reach, each submap's search grid over its scans' reach, and the largest
-// submap's own drawing (they are drawn one at a time, each freed once its grid is built). A resumed
-// graph may take this many bytes per byte of its file (a whole save takes a few: its scans'
-// points fill most of it), and at least kMinResumeBudgetBytes.
-constexpr uint64_t kResumeBytesPerFileByte = 64;
-constexpr uint64_t kMinResumeBudgetBytes = 256ull << 20;
-
-struct Extent {
-  Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300};
-  void include(const Eigen::Vector2d& p, double reach) {
-    lo = lo.cwiseMin(p - Eigen::Vector2d(reach, reach));
-    hi = hi.cwiseMax(p + Eigen::Vector2d(reach, reach));
-  }
-  // Cells of `size` m over it, one more each way for the edges.
-  double cells(double size) const {
-    if (lo.x() > hi.x()) return 0.0;
-    return (std::ceil((hi.x() - lo.x()) / size) + 1.0) *
-           (std::ceil((hi.y() - lo.y()) / size) + 1.0);
-  }
-};
-
 // m, the farthest of a scan's points from the robot.
 double reach_of(const std::vector<Eigen::Vector2d>& points) {
   double r = 0.0;
   for (const auto& p : points) r = std::max(r, p.norm());
   return r;
-}
-
-// m, how far from the robot a saved scan's beams run: from its sensor to its points.
-double beams_reach(const SavedGraph::Node& n) {
-  return n.points.empty() ? 0.0 : std::max(reach_of(n.points), n.sensor.norm());
-}
-
-// Bytes of a sparse map over `e`: its blocks cover whole metres, a cell's record per cell.
-double map_bytes(const Extent& e, const MapConfig& map) {
-  return e.cells(1.0) * std::pow(std::ceil(1.0 / map.resolution), 2) *
-         static_cast<double>(sizeof(MapCell));
-}
-
-void check_resume_fits(const SavedGraph& saved, const MapperConfig& config,
-                       const std::string& path) {
-  const auto& g = config.graph;
-  // Every scan with points, inserted or not: the front end's window draws them all.
-  Extent all;
-  for (const auto& n : saved.nodes)
-    if (!n.points.empty()) all.include(n.global.translation(), beams_reach(n));
-  double bytes = map_bytes(all, config.map);
-  double largest_drawing = 0.0;
-  for (const auto& s : saved.submaps) {
-    Extent grid, drawn;
-    for (int id : s.scan_ids) {
-      const auto& n = saved.nodes[static_cast<size_t>(id)];
-      grid.include(n.global.translation(), std::min(reach_of(n.points), g.loop_grid_reach) + 1.0);
-      if (!n.points.empty()) drawn.include(n.global.translation(), beams_reach(n));
-    }
-    bytes += grid.cells(g.loop_grid_resolution) * std::max(1, g.loop_levels);
-    largest_drawing = std::max(largest_drawing, map_bytes(drawn, config.map));
-  }
-  bytes += largest_drawing;
-  const uint64_t budget =
-      std::max(kMinResumeBudgetBytes,
-               kResumeBytesPerFileByte * static_cast<uint64_t>(std::filesystem::file_size(path)));
-  if (bytes > static_cast<double>(budget))
-    throw std::runtime_error(path +
-                             ": its scans spread over more memory than a graph of its size " +
-                             "needs (" + std::to_string(static_cast<uint64_t>(bytes) >> 20) +
-                             " MB; at most " + std::to_string(budget >> 20) + " MB)");
 }
 
 }  // namespace
@@ -641,9 +579,7 @@ SubmapWalls::Scans GraphMapper::scans_of(size_t s) const {
 }
 
 MapConfig GraphMapper::submap_config() const {
-  MapConfig c = config_.map;
-  c.ray_clearing = false;
-  return c;
+  return submap_drawing(config_.map);
 }
 
 ScanMap GraphMapper::draw(const std::vector<int>& ids, bool global, const MapConfig& how) const {

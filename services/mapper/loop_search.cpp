@@ -21,25 +21,16 @@ double angular_step(const std::vector<Eigen::Vector2d>& points, double resolutio
 SubmapSearchGrid::SubmapSearchGrid(const ScanMap& map, const std::vector<Eigen::Vector2d>& near,
                                    double reach, double resolution, int levels, double sigma)
     : resolution_(resolution) {
-  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-  const double reach2 = reach * reach;
-  for (const auto& r : map.reference()) {
-    if (r.removed) continue;
-    const bool close = std::any_of(near.begin(), near.end(), [&](const Eigen::Vector2d& n) {
-      return (n - r.position).squaredNorm() <= reach2;
-    });
-    if (!close) continue;
-    lo = lo.cwiseMin(r.position);
-    hi = hi.cwiseMax(r.position);
-  }
-  if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
-  // Below the lowest scoring cell, a coarse window starting outside can still reach in: pad by
-  // the coarsest window, so that every cell outside the grid truly bounds zero.
-  const double margin = map.config().nearest_radius;
-  const double pad = (1 << (std::max(1, levels) - 1)) * resolution_;
-  origin_ = lo - Eigen::Vector2d(margin + pad, margin + pad);
-  cols_ = static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * margin + pad) / resolution_)) + 1;
-  rows_ = static_cast<int>(std::ceil((hi.y() - lo.y() + 2 * margin + pad) / resolution_)) + 1;
+  std::vector<const ReferencePoint*> kept;
+  for (const auto& r : map.reference())
+    if (!r.removed) kept.push_back(&r);
+  const Box box = box_near(
+      kept, [](const ReferencePoint* r) -> const Eigen::Vector2d& { return r->position; }, near,
+      reach);
+  const Shape shape = shape_over(box, map.config().nearest_radius, resolution_, levels);
+  origin_ = shape.origin;
+  cols_ = shape.cols;
+  rows_ = shape.rows;
   std::vector<uint8_t> base(static_cast<size_t>(cols_) * rows_, 0);
   for (int row = 0; row < rows_; ++row) {
     for (int col = 0; col < cols_; ++col) {
@@ -64,6 +55,47 @@ SubmapSearchGrid::SubmapSearchGrid(const ScanMap& map, const std::vector<Eigen::
     }
     levels_.push_back(std::move(next));
   }
+}
+
+template <class Points, class Position>
+SubmapSearchGrid::Box SubmapSearchGrid::box_near(const Points& points, Position&& position,
+                                                 const std::vector<Eigen::Vector2d>& near,
+                                                 double reach) {
+  Box box;
+  const double reach2 = reach * reach;
+  for (const auto& point : points) {
+    const Eigen::Vector2d& p = position(point);
+    const bool close = std::any_of(near.begin(), near.end(), [&](const Eigen::Vector2d& n) {
+      return (n - p).squaredNorm() <= reach2;
+    });
+    if (!close) continue;
+    box.lo = box.lo.cwiseMin(p);
+    box.hi = box.hi.cwiseMax(p);
+  }
+  return box;
+}
+
+SubmapSearchGrid::Shape SubmapSearchGrid::shape_over(Box box, double margin, double resolution,
+                                                     int levels) {
+  if (box.lo.x() > box.hi.x()) box.lo = box.hi = Eigen::Vector2d::Zero();
+  // Below the lowest scoring cell, a coarse window starting outside can still reach in: pad by
+  // the coarsest window, so that every cell outside the grid truly bounds zero.
+  const double pad = (1 << (std::max(1, levels) - 1)) * resolution;
+  const Eigen::Vector2d size = box.hi - box.lo;
+  Shape s;
+  s.origin = box.lo - Eigen::Vector2d(margin + pad, margin + pad);
+  s.cols = static_cast<int>(std::ceil((size.x() + 2 * margin + pad) / resolution)) + 1;
+  s.rows = static_cast<int>(std::ceil((size.y() + 2 * margin + pad) / resolution)) + 1;
+  return s;
+}
+
+double SubmapSearchGrid::bytes_over(const std::vector<Eigen::Vector2d>& points,
+                                    const std::vector<Eigen::Vector2d>& near, double reach,
+                                    double margin, double resolution, int levels) {
+  const Box box = box_near(
+      points, [](const Eigen::Vector2d& p) -> const Eigen::Vector2d& { return p; }, near, reach);
+  const Shape shape = shape_over(box, margin, resolution, levels);
+  return static_cast<double>(shape.cols) * shape.rows * std::max(1, levels);
 }
 
 int SubmapSearchGrid::at(int level, int col, int row) const {

@@ -10,6 +10,7 @@
 //    their bound cannot beat the best exact score found. The result is the exact maximum of the
 //    mean point score over the window's grid of translations and rotations.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -47,11 +48,31 @@ class SubmapSearchGrid {
   double score(const std::vector<Eigen::Vector2d>& points, const Pose2& pose) const;
   size_t memory_bytes() const;
 
+  // The bytes of the grid over a map whose reference points are among `points` (map frame),
+  // with the other arguments as the constructor's (`margin`: the map's nearest_radius), at
+  // most: a resume counts the grids it will build.
+  static double bytes_over(const std::vector<Eigen::Vector2d>& points,
+                           const std::vector<Eigen::Vector2d>& near, double reach, double margin,
+                           double resolution, int levels);
+
  private:
   struct Candidate {
     int rotation = 0, dx = 0, dy = 0, level = 0;  // translation offsets in cells
     double bound = 0.0;
   };
+  struct Box {
+    Eigen::Vector2d lo{1e300, 1e300}, hi{-1e300, -1e300};  // empty when lo > hi
+  };
+  // The box of the points within `reach` of any of `near`.
+  template <class Points, class Position>
+  static Box box_near(const Points& points, Position&& position,
+                      const std::vector<Eigen::Vector2d>& near, double reach);
+  // Where a grid over `box` lies, padded so that every cell outside it truly bounds zero.
+  struct Shape {
+    Eigen::Vector2d origin;  // map-frame position of cell (0, 0)'s lower corner
+    int cols = 0, rows = 0;
+  };
+  static Shape shape_over(Box box, double margin, double resolution, int levels);
   struct Rotated {
     std::vector<Eigen::Vector2i> cells;  // the points' cells at the guess translation
     double theta = 0.0;

@@ -17,9 +17,12 @@ ScanMap::ScanMap(const MapConfig& config)
     const int size = static_cast<int>(std::ceil(config.dense_size / config.resolution));
     store_ = std::make_unique<DenseCellStore>(-size / 2, -size / 2, size);
   } else {
-    store_ = std::make_unique<SparseCellStore>(
-        std::max(1, static_cast<int>(std::lround(1.0 / config.resolution))));
+    store_ = std::make_unique<SparseCellStore>(block_cells(config));
   }
+}
+
+int ScanMap::block_cells(const MapConfig& config) {
+  return std::max(1, static_cast<int>(std::lround(1.0 / config.resolution)));
 }
 
 ScanMap::ScanMap(const ScanMap& other)

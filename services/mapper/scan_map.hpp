@@ -43,6 +43,8 @@ class ScanMap {
   // A map spread wider (stray cells 1000 km apart) cannot be drawn, and is not loaded.
   static constexpr int64_t kMaxWindowCells = 100'000'000;
   Cell cell_of(const Eigen::Vector2d& p) const;
+  // Cells along each side of a sparse store's blocks (1 m).
+  static int block_cells(const MapConfig& config);
   // A cell at or beyond the clamp of cell_of (nothing is mapped there: integrate skips it, a
   // map file holding one is refused).
   static bool beyond_any_map(const Cell& c);

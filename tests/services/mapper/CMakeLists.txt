@@ -3,6 +3,7 @@ slamnav_add_gtest(test_mapper
   test_scan_matcher.cpp
   test_scan_map.cpp
   test_cell_store.cpp
+  test_drawing_tally.cpp
   test_submap_walls.cpp
   test_graph_optimizer.cpp
   test_loop_search.cpp

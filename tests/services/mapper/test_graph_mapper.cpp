@@ -356,11 +356,11 @@ TEST(GraphFile, ASavedGraphLoadsAsItWasAndADamagedOneIsRefused) {
   std::filesystem::remove(path);
 }
 
-// Resuming draws every saved submap in turn, each beside the live map: one whose scans lie far
-// apart is drawn as wide as the whole map. A file that moves one scan 90 m off is refused before
-// anything is drawn, naming itself (counting the live map and the search grids alone, it fitted
-// within its 256 MB); the file as saved loads.
-TEST(GraphFile, AResumeThatWouldDrawASubmapWiderThanItsFileAllowsIsRefused) {
+// Resuming builds every saved submap's search grid, a dense grid over its scans' walls: one
+// whose scans lie far apart makes it as wide. A file that moves one scan 5 km off is refused
+// before anything is drawn, naming itself (its maps alone, sparse, would fit); the file as
+// saved loads.
+TEST(GraphFile, AResumeWhoseSubmapSpreadsWiderThanItsFileAllowsIsRefused) {
   const auto truth = ring_path();
   GraphMapper graph(config());
   run(graph, truth, odometry_of(truth, 0.02), 0, 80);
@@ -373,11 +373,11 @@ TEST(GraphFile, AResumeThatWouldDrawASubmapWiderThanItsFileAllowsIsRefused) {
   EXPECT_NO_THROW(GraphMapper::load(dir.string(), config(), LiveMap::kOff));
   const int moved = saved.submaps.back().scan_ids.front();
   ASSERT_FALSE(saved.nodes[static_cast<size_t>(moved)].points.empty());
-  saved.nodes[static_cast<size_t>(moved)].global = Pose2(90.0, 90.0, 0.0);
+  saved.nodes[static_cast<size_t>(moved)].global = Pose2(5000.0, 5000.0, 0.0);
   save_graph(file, saved);
   try {
     GraphMapper::load(dir.string(), config(), LiveMap::kOff);
-    ADD_FAILURE() << "a submap with a scan 90 m off the others loaded";
+    ADD_FAILURE() << "a submap with a scan 5 km off the others loaded";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind(file + ": its scans spread over more memory", 0), 0u)
         << e.what();

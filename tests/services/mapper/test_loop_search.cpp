@@ -66,5 +66,22 @@ TEST(LoopSearch, NoPoseOfTheWindowBeatsTheReportedOne) {
       EXPECT_LE(grid.score(points, Pose2(0.2 + dx, dy, best.pose.theta)), best.score + 1e-12);
 }
 
+// A resume counts the grids it will build from the scans' points: never less than a grid takes,
+// and within a cell each side (a reference point is its cell's first point, not its outermost).
+TEST(SubmapSearchGrid, ItsBytesCountedFromTheScansPointsBoundWhatItTakes) {
+  Fixture f;
+  const auto points = f.points_at(Pose2(), 10000);  // the map frame is the robot's at `first`
+  const double margin = f.mapper.map().config().nearest_radius;
+  for (double reach : {10.0, 2.0}) {
+    const SubmapSearchGrid grid(f.mapper.map(), {Eigen::Vector2d::Zero()}, reach, 0.05, 6, 0.05);
+    const double counted =
+        SubmapSearchGrid::bytes_over(points, {Eigen::Vector2d::Zero()}, reach, margin, 0.05, 6);
+    const auto taken = static_cast<double>(grid.memory_bytes());
+    EXPECT_GE(counted, taken) << "reach " << reach;
+    const double side = std::sqrt(taken / 6.0);
+    EXPECT_LE(counted, 6.0 * (side + 2.0) * (side + 2.0)) << "reach " << reach;
+  }
+}
+
 }  // namespace
 }  // namespace slamnav::mapper
