@@ -15,11 +15,16 @@ MapConfig sparse(MapConfig how) {
 
 }  // namespace
 
-DrawingTally::DrawingTally(const MapConfig& how)
+DrawingTally::DrawingTally(const MapConfig& how, size_t max_blocks)
     : how_(how),
       geometry_(sparse(how)),
       block_cells_(ScanMap::block_cells(how)),
-      nearest_reach_cells_(static_cast<int>(std::ceil(how.nearest_radius / how.resolution))) {}
+      nearest_reach_cells_(static_cast<int>(std::ceil(how.nearest_radius / how.resolution))),
+      max_blocks_(max_blocks) {}
+
+void DrawingTally::count(int bx, int by) {
+  if (!full()) blocks_.insert(SparseCellStore::block_key(bx, by));
+}
 
 int DrawingTally::block_of(int cell) const {
   return cell >= 0 ? cell / block_cells_ : -((-cell + block_cells_ - 1) / block_cells_);
@@ -39,8 +44,7 @@ void DrawingTally::add_disk(const Eigen::Vector2d& centre, int reach_cells, doub
   for (int by = block_of(lo.row); by <= block_of(hi.row); ++by) {
     for (int bx = block_of(lo.col); bx <= block_of(hi.col); ++bx) {
       const Cell c{nearest(bx, at.col, lo.col, hi.col), nearest(by, at.row, lo.row, hi.row)};
-      if ((geometry_.center_of(c) - centre).squaredNorm() <= radius2)
-        blocks_.insert(SparseCellStore::block_key(bx, by));
+      if ((geometry_.center_of(c) - centre).squaredNorm() <= radius2) count(bx, by);
     }
   }
 }
@@ -51,13 +55,13 @@ void DrawingTally::add_beam(const Cell& from, const Cell& to) {
   const auto in_blocks = [&](const Cell& c) {
     return Eigen::Vector2d((c.col + 0.5) / block_cells_, (c.row + 0.5) / block_cells_);
   };
-  const auto count = [&](const Cell& block) {
-    blocks_.insert(SparseCellStore::block_key(block.col, block.row));
-    return true;
+  const auto counted = [&](const Cell& block) {
+    count(block.col, block.row);
+    return !full();
   };
   walk_cells_crossed(
-      in_blocks(from), in_blocks(to), [&](const Cell& block, double) { return count(block); },
-      [&](const Cell& a, const Cell& b) { return count(a) && count(b); });
+      in_blocks(from), in_blocks(to), [&](const Cell& block, double) { return counted(block); },
+      [&](const Cell& a, const Cell& b) { return counted(a) && counted(b); });
 }
 
 void DrawingTally::add(const Pose2& pose, const Eigen::Vector2d& sensor,
@@ -70,12 +74,13 @@ void DrawingTally::add(const Pose2& pose, const Eigen::Vector2d& sensor,
     add_disk(origin_m, body_cells, how_.traversed_radius);
   }
   for (const auto& p : points) {
+    if (full()) return;
     const Eigen::Vector2d end_m = pose.transform(p);
     const Cell end = geometry_.cell_of(end_m);
     if (ScanMap::beyond_any_map(end)) continue;
     ++points_;
     if (how_.ray_clearing) add_beam(origin, end);
-    blocks_.insert(SparseCellStore::block_key(block_of(end.col), block_of(end.row)));
+    count(block_of(end.col), block_of(end.row));
     add_disk(end_m, nearest_reach_cells_, how_.nearest_radius);
   }
 }

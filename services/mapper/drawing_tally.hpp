@@ -7,6 +7,7 @@
 // counts its reach, where the drawing gives one only to a cell's first. A resume
 // counts a saved graph's cost so before it draws anything.
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <unordered_set>
 #include <vector>
@@ -17,11 +18,13 @@ namespace slamnav::mapper {
 
 class DrawingTally {
  public:
-  explicit DrawingTally(const MapConfig& how);
+  // Counting stops at `max_blocks` (a hostile file's blocks are not all held to be refused).
+  explicit DrawingTally(const MapConfig& how, size_t max_blocks = SIZE_MAX);
   // A scan drawn as draw_scan draws it: `points` and `sensor` in the robot frame at `pose`.
   void add(const Pose2& pose, const Eigen::Vector2d& sensor,
            const std::vector<Eigen::Vector2d>& points);
   size_t blocks() const { return blocks_.size(); }
+  bool full() const { return blocks_.size() >= max_blocks_; }
   // Bytes of the drawn map's cells and reference points (a dense store's cells are fixed).
   double bytes() const;
 
@@ -29,6 +32,7 @@ class DrawingTally {
   // The blocks holding a cell whose centre lies within `reach_cells` cells (at most) and
   // `radius` m of `centre`, as the drawing's nearest-point reach and robot body write them.
   void add_disk(const Eigen::Vector2d& centre, int reach_cells, double radius);
+  void count(int bx, int by);
   void add_beam(const Cell& from, const Cell& to);
   int block_of(int cell) const;
 
@@ -36,6 +40,7 @@ class DrawingTally {
   ScanMap geometry_;  // a sparse map with nothing in it: cell_of as the drawing's
   int block_cells_;
   int nearest_reach_cells_;
+  size_t max_blocks_;
   std::unordered_set<int64_t> blocks_;
   size_t points_ = 0;
 };

@@ -46,6 +46,8 @@ class ResumeBudget {
     counted_ += bytes;
   }
   double counted() const { return counted_; }
+  // Bytes that may still be counted.
+  double left() const { return static_cast<double>(budget_) - counted_; }
 
  private:
   std::string path_;
@@ -56,7 +58,8 @@ class ResumeBudget {
 // Bytes of the scans `ids` drawn as `how` draws them, each counted against `budget` as it comes.
 double drawing_bytes(const SavedGraph& saved, const std::vector<int>& ids, const MapConfig& how,
                      const ResumeBudget& budget) {
-  DrawingTally tally(how);
+  const auto block = static_cast<double>(SparseCellStore::block_bytes(ScanMap::block_cells(how)));
+  DrawingTally tally(how, static_cast<size_t>(std::max(0.0, budget.left()) / block) + 1);
   for (int id : ids) {
     const auto& n = saved.nodes[static_cast<size_t>(id)];
     tally.add(n.global, n.sensor, n.points);

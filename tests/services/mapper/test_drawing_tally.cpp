@@ -79,5 +79,20 @@ TEST(DrawingTally, CountsTheBlocksOfCellsThatDoNotDivideAMetre) {
   expect_tally_bounds_the_drawing(how, 5);
 }
 
+// A hostile file's blocks are not all held to refuse it: the count stops at its limit.
+TEST(DrawingTally, StopsCountingAtItsLimit) {
+  std::mt19937 rng(6);
+  const Scan s = random_scan(rng);
+  DrawingTally unlimited{MapConfig{}};
+  unlimited.add(s.pose, s.sensor, s.points);
+  ASSERT_GT(unlimited.blocks(), 20u);
+  DrawingTally limited(MapConfig{}, 20);
+  limited.add(s.pose, s.sensor, s.points);
+  limited.add(s.pose, s.sensor, s.points);
+  EXPECT_EQ(limited.blocks(), 20u);
+  EXPECT_TRUE(limited.full());
+  EXPECT_FALSE(unlimited.full());
+}
+
 }  // namespace
 }  // namespace slamnav::mapper
