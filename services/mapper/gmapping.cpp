@@ -367,9 +367,10 @@ const ScanMap& GmappingMapper::map() const {
   return live_map_ ? *live_map_ : empty_map_;
 }
 
-void GmappingMapper::save(const std::string& dir) const {
+void GmappingMapper::save(const std::string& dir, const Pose2& odom_from_driver) const {
   const Pose2 pose = particles_.empty() ? Pose2() : particles_[best()].node->pose * since_update_;
-  const Pose2 map_from_odom = last_odometry_ ? pose * last_odometry_->inverse() : Pose2();
+  const Pose2 map_from_odom =
+      (last_odometry_ ? pose * last_odometry_->inverse() : Pose2()) * odom_from_driver;
   if (live_map_) {
     save_map_folder(dir, *live_map_, map_from_odom);
   } else {

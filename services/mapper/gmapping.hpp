@@ -49,7 +49,8 @@ class GmappingMapper {
   const ScanMap& map() const;
   // map.cells, map_from_odom.txt, the visual and pathing maps (Mapper::save) of the best
   // particle. A saved GMapping run cannot be resumed: a map folder holds no particles.
-  void save(const std::string& dir) const;
+  void save(const std::string& dir,
+            const Pose2& odom_from_driver = Pose2()) const;  // Mapper::save's
 
   const TrackingCounts& counts() const { return counts_; }
   const GmappingCounts& filter_counts() const { return filter_counts_; }

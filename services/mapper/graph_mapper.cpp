@@ -630,12 +630,14 @@ SavedGraph GraphMapper::saved_graph() const {
   return g;
 }
 
-void GraphMapper::save(const std::string& dir) const {
+void GraphMapper::save(const std::string& dir, const Pose2& odom_from_driver) const {
   std::filesystem::create_directories(dir);
   // graph.bin holds all a resume reads (its own map_from_odom too), so a save killed between the
   // files resumes from the newer graph; map.cells is then the older save's.
-  save_graph(dir + "/graph.bin", saved_graph());
-  const Pose2 map_from_odom = local_to_global() * front_.map_from_odom();
+  SavedGraph graph = saved_graph();
+  graph.map_from_odom = graph.map_from_odom * odom_from_driver;
+  save_graph(dir + "/graph.bin", graph);
+  const Pose2 map_from_odom = graph.map_from_odom;
   if (live_map_)
     save_map_folder(dir, *live_map_, map_from_odom);
   else

@@ -80,7 +80,8 @@ class GraphMapper {
   const ScanMap& map() const;
   // graph.bin, then map.cells, map_from_odom.txt and the visual and pathing maps, as
   // Mapper::save: of the live map with LiveMap::kOn, of render() otherwise.
-  void save(const std::string& dir) const;
+  void save(const std::string& dir,
+            const Pose2& odom_from_driver = Pose2()) const;  // Mapper::save's
   SavedGraph saved_graph() const;
 
   const TrackingCounts& counts() const { return front_.counts(); }

@@ -155,9 +155,10 @@ ScanMap HectorMapper::render() const {
   return map;
 }
 
-void HectorMapper::save(const std::string& dir) const {
+void HectorMapper::save(const std::string& dir, const Pose2& odom_from_driver) const {
   const Pose2 pose = last_ ? last_->pose : config_.initial();
-  const Pose2 map_from_odom = last_odometry_ ? pose * last_odometry_->inverse() : Pose2();
+  const Pose2 map_from_odom =
+      (last_odometry_ ? pose * last_odometry_->inverse() : Pose2()) * odom_from_driver;
   if (live_map_) {
     save_map_folder(dir, *live_map_, map_from_odom);
   } else {

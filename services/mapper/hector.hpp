@@ -35,7 +35,8 @@ class HectorMapper {
   ScanMap render() const;
   // map.cells, map_from_odom.txt, the visual and pathing maps (Mapper::save). A saved Hector
   // run cannot be resumed: the folder holds no log-odds grids.
-  void save(const std::string& dir) const;
+  void save(const std::string& dir,
+            const Pose2& odom_from_driver = Pose2()) const;  // Mapper::save's
 
   const TrackingCounts& counts() const { return counts_; }
   const HectorCounts& hector_counts() const { return hector_counts_; }

@@ -234,7 +234,7 @@ class MapperService {
   bool save() {
     if (config_.map_dir.empty() || mapper_.map().reference_size() == 0) return true;
     try {
-      mapper_.save(config_.map_dir);
+      mapper_.save(config_.map_dir, odometry_.odometry_from_driver());
       saving_fails_ = false;
       return true;
     } catch (const std::exception& e) {
@@ -253,7 +253,7 @@ class MapperService {
         (std::filesystem::temp_directory_path() / std::filesystem::path(name).filename()).string();
     for (const std::string& dir : {name, spare}) {
       try {
-        mapper_.save(dir);
+        mapper_.save(dir, odometry_.odometry_from_driver());
         node_.report_error("the map is saved in " + dir + " instead of " + config_.map_dir);
         return;
       } catch (const std::exception& e) {

@@ -350,8 +350,8 @@ void save_map_folder(const std::string& dir, const ScanMap& map, const Pose2& ma
   save_map(map.pathing_map(), dir + "/pathing");
 }
 
-void Mapper::save(const std::string& dir) const {
-  save_map_folder(dir, map_, map_from_odom_);
+void Mapper::save(const std::string& dir, const Pose2& odom_from_driver) const {
+  save_map_folder(dir, map_, map_from_odom_ * odom_from_driver);
 }
 
 bool Mapper::has_saved_map(const std::string& dir) {

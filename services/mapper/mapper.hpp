@@ -98,7 +98,10 @@ class Mapper {
 
   // Writes map.cells (raw state and map_from_odom in one file), map_from_odom.txt (a copy to
   // read), visual.{png,yaml} and pathing.{png,yaml} into `dir`, each atomically.
-  void save(const std::string& dir) const;
+  // `odom_from_driver`: where the odometry the mapper was given has the origin of the odometry
+  // its driver gives now (OdometryStitcher::odometry_from_driver, after a restarted base), so
+  // the saved map_from_odom is the driver's, which a restarted mapper is given.
+  void save(const std::string& dir, const Pose2& odom_from_driver = Pose2()) const;
   // Throws std::runtime_error when `dir` holds no complete saved map.
   static Mapper load(const std::string& dir, const MapperConfig& config);
   static bool has_saved_map(const std::string& dir);

@@ -40,6 +40,9 @@ TEST(OdometryStitcher, ARestartAtZeroAfterASilenceContinuesWhereTheLastDriverSto
   expect_pose_near(ahead.pose, stopped * Pose2(0.1, 0.0, 0.0));
   EXPECT_NEAR(ahead.right_distance, 2.2, 1e-12);
   EXPECT_EQ(s.restarts(), 1);
+  // What relates the continued frame to the driver's: a map saved against one is saved
+  // against the other with it.
+  expect_pose_near(s.odometry_from_driver() * Pose2(0.1, 0.0, 0.0), ahead.pose);
 }
 
 TEST(OdometryStitcher, DrivingBackToTheStartOrAShortGapIsNoRestart) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 
 #include "child_process.hpp"
 #include "mapper/mapper.hpp"
@@ -209,6 +210,52 @@ TEST_F(MapperService, HalfASecondOfNanOdometryFromAPeerIsRefusedAndTheMapperGoes
   double x = NAN, y = NAN, theta = NAN;
   ASSERT_TRUE(saved >> x >> y >> theta) << "map_from_odom.txt holds no three numbers";
   EXPECT_TRUE(std::isfinite(x) && std::isfinite(y) && std::isfinite(theta));
+}
+
+// The base driver restarts 9 s into the drive (its odometry silent for 0.6 s, then from zero
+// where the robot is then), and the mapper after it: the mapper continues the restarted
+// odometry (OdometryStitcher), and the map it saves relates to the odometry as the driver gives
+// it now, so the mapper started again (the drive replayed in the restarted driver's frame)
+// places its first scan where the robot is. Saved against the first driver's frame, it started
+// off by the 9 s driven before the restart (1.7 m and a 0.45 rad turn).
+TEST_F(MapperService, AMapperStartedAgainAfterItsBaseRestartedResumesWhereTheRobotIs) {
+  constexpr int64_t kSilentFrom = 9'000'000, kBackAt = 9'600'000;
+  std::optional<slamnav::wheel_odometry_t> origin;  // the restarted driver's: where it began
+  const auto restarted_driver = [&](slamnav::LcmNode& node, const slamnav::wheel_odometry_t& m) {
+    if (!origin && m.utime >= kSilentFrom && m.utime < kBackAt) return;  // the driver is down
+    if (!origin && m.utime >= kBackAt) origin = m;
+    slamnav::wheel_odometry_t out = m;
+    if (origin) {
+      const slamnav::Pose2 o(origin->x, origin->y, origin->theta);
+      const slamnav::Pose2 p = o.inverse() * slamnav::Pose2(m.x, m.y, m.theta);
+      out.x = p.x;
+      out.y = p.y;
+      out.theta = p.theta;
+      out.left_distance -= origin->left_distance;
+      out.right_distance -= origin->right_distance;
+    }
+    node.publish(slamnav::channels::kFusedOdometry, out);
+  };
+  const std::string url = slamnav::testing::loopback_lcm_url();
+  const std::string channel = "odometry_channel: FUSED_ODOMETRY\n";  // the tap's here
+  const Observed first = run(url, "icp", restarted_driver, channel);
+  ASSERT_TRUE(origin) << "the simulator's odometry never passed " << kBackAt << " us";
+  expect_the_last_pose_ok_near_the_truth(first);
+  const Observed second = run(url, "icp", restarted_driver, channel);
+  ASSERT_FALSE(second.poses.empty());
+  ASSERT_FALSE(second.truth.empty());
+  const auto& p = second.poses.front();
+  const slamnav::Pose2 start(second.truth.front().x, second.truth.front().y,
+                             second.truth.front().theta);
+  const slamnav::ground_truth_t* truth_then = &second.truth.front();
+  for (const auto& g : second.truth)
+    if (g.utime <= p.utime) truth_then = &g;
+  const slamnav::Pose2 truth =
+      start.inverse() * slamnav::Pose2(truth_then->x, truth_then->y, truth_then->theta);
+  EXPECT_NEAR(p.x, truth.x, 0.1) << "the resumed mapper's first pose";
+  EXPECT_NEAR(p.y, truth.y, 0.1) << "the resumed mapper's first pose";
+  EXPECT_EQ(p.status, int8_t{slamnav::pose_estimate_t::STATUS_OK});
+  expect_the_last_pose_ok_near_the_truth(second);
 }
 
 // The map folder turns into a file while the mapper runs (2 s into the drive; it saves every

@@ -17,6 +17,10 @@ class OdometryStitcher {
   // last one was not. A reading older than the last (a log replayed again) starts over.
   WheelOdometry continued(const WheelOdometry& reading);
   int restarts() const { return restarts_; }
+  // Where the continued frame has the current driver's origin: a map saved against the
+  // continued frame is saved against the driver's with it, for a consumer started again
+  // (whose stitcher starts with the driver's frame).
+  const Pose2& odometry_from_driver() const { return offset_; }
 
   static constexpr int64_t kRestartSilenceUs = 500'000;
 
