@@ -9,5 +9,7 @@ mapper:
     resolution: 0.025
   hector:
     resolution: 0.025
+    range_sigma: 0.005           # the X4's range noise (its data sheet's 1 % as 2 sigma)
+    range_sigma_fraction: 0.005
   range_min: 0.12
   range_max: 10

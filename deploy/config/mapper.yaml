@@ -148,6 +148,8 @@ mapper:
     free_probability: 0.4
     occupied_probability: 0.9
     log_odds_limit: 8
+    range_sigma: 0
+    range_sigma_fraction: 0
     update_distance: 0.4
     update_angle: 0.9
     max_angle_step: 0.2

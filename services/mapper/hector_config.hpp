@@ -16,6 +16,13 @@ struct HectorConfig {
   double free_probability = 0.4;
   double occupied_probability = 0.9;
   double log_odds_limit = 8.0;  // |log-odds| of a cell stays within this
+  // Beyond Hector: the sensor's range noise, sigma = max(range_sigma, range_sigma_fraction *
+  // range); a beam passes (clears) no cell within two sigma of its end, which a noisy range may
+  // fall short of as well as beyond. 0 = hector_mapping's: clear to the end. With the X4's
+  // (deploy/config/mapper-hector.yaml) the room lap's error at the stop halved
+  // (docs/controller.md).
+  double range_sigma = 0.0;           // m
+  double range_sigma_fraction = 0.0;  // of the range
   // The map is updated with a scan once the pose moved this far from the last update's.
   double update_distance = 0.4;  // m
   double update_angle = 0.9;     // rad
@@ -46,6 +53,8 @@ struct HectorConfig {
     v("free_probability", free_probability, config::in_range(0.01, 0.5));
     v("occupied_probability", occupied_probability, config::in_range(0.5, 0.99));
     v("log_odds_limit", log_odds_limit, config::in_range(0.5, 50.0));
+    v("range_sigma", range_sigma, config::in_range(0.0, 1.0));
+    v("range_sigma_fraction", range_sigma_fraction, config::in_range(0.0, 0.5));
     v("update_distance", update_distance, config::in_range(0.0, 10.0));
     v("update_angle", update_angle, config::in_range(0.0, 7.0));
     v("max_angle_step", max_angle_step, config::in_range(0.001, 3.2));

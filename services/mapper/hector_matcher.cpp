@@ -133,6 +133,8 @@ HectorPyramid::HectorPyramid(const HectorConfig& config) : config_(config) {
   update_.free = log_odds_of(config.free_probability);
   update_.occupied = log_odds_of(config.occupied_probability);
   update_.limit = static_cast<float>(config.log_odds_limit);
+  update_.end_margin = 2.0 * config.range_sigma;
+  update_.end_margin_fraction = 2.0 * config.range_sigma_fraction;
   for (int level = 0; level < config.levels; ++level)
     levels_.emplace_back(config.resolution * std::pow(2.0, level));
 }

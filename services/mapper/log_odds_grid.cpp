@@ -91,6 +91,17 @@ void LogOddsGrid::add(GridCell& cell, float log_odds, float limit) {
   cell.probability = 1.0f - 1.0f / (1.0f + std::exp(cell.log_odds));
 }
 
+// How far from `sensor` a beam ending at `end` passes cells (squared, m^2); infinite without a
+// margin (then every cell of its line but the end's).
+double LogOddsGrid::passed_within2(const Eigen::Vector2d& sensor, const Eigen::Vector2d& end,
+                                   const LogOddsUpdate& update) {
+  const double range = (end - sensor).norm();
+  const double margin = std::max(update.end_margin, update.end_margin_fraction * range);
+  if (!(margin > 0.0)) return INFINITY;
+  const double passed = std::max(0.0, range - margin);
+  return passed * passed;
+}
+
 bool LogOddsGrid::draw(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& ends,
                        const LogOddsUpdate& update) {
   Eigen::Vector2d lo = sensor, hi = sensor;
@@ -104,7 +115,9 @@ bool LogOddsGrid::draw(const Eigen::Vector2d& sensor, const std::vector<Eigen::V
   const Cell from = geometry_.world_to_cell(sensor);
   for (const auto& e : ends) {
     const Cell to = geometry_.world_to_cell(e);
+    const double passed2 = passed_within2(sensor, e, update);
     walk_line(from, to, [&](const Cell& c) {
+      if ((geometry_.cell_center(c) - sensor).squaredNorm() > passed2) return false;
       GridCell& cell = cells_[geometry_.index(c)];
       if (cell.mark < free_mark) {
         add(cell, update.free, update.limit);

@@ -15,6 +15,10 @@ struct LogOddsUpdate {
   float free = -0.405f;     // added to each cell a beam passes
   float occupied = 2.197f;  // added to the cell a beam ends in
   float limit = 8.0f;       // |log-odds| stays within this
+  // A beam passes no cell within max(end_margin, end_margin_fraction * range) of its end: a
+  // noisy range may end short of the surface as well as beyond it.
+  double end_margin = 0.0;           // m
+  double end_margin_fraction = 0.0;  // of the beam's range
 };
 
 class LogOddsGrid {
@@ -47,6 +51,8 @@ class LogOddsGrid {
   size_t memory_bytes() const { return cells_.capacity() * sizeof(GridCell); }
 
  private:
+  static double passed_within2(const Eigen::Vector2d& sensor, const Eigen::Vector2d& end,
+                               const LogOddsUpdate& update);
   struct GridCell {
     float log_odds = 0.0f;
     float probability = 0.5f;  // of log_odds, kept for the matcher's inner loop

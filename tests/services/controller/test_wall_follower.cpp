@@ -70,6 +70,8 @@ Lap run_lap(double width, double height, const Pose2& start, double distance, do
   mapper_config.range_max = 10.0;
   mapper_config.map.resolution = resolution;
   mapper_config.hector.resolution = resolution;
+  mapper_config.hector.range_sigma = sim.lidar.range_noise;  // the X4's, as its config says
+  mapper_config.hector.range_sigma_fraction = sim.lidar.range_noise_fraction;
   slamnav::mapper::HectorMapper hector(mapper_config);
   ControllerConfig limits;
   limits.base = base;

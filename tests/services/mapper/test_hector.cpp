@@ -3,6 +3,9 @@
 // pose in a drawn room), and the mapper (tracks a drive with no odometry at all).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include <Eigen/LU>
 #include <cmath>
 
@@ -85,6 +88,31 @@ TEST(LogOddsGrid, GrowingKeepsWhatWasDrawn) {
   EXPECT_DOUBLE_EQ(grid.probability(grid.geometry().world_to_cell({-2.0, 0.3})), before);
   EXPECT_GT(grid.probability(grid.geometry().world_to_cell({31.0, -40.0})), 0.8);
   EXPECT_FALSE(grid.draw({0.0, 0.0}, {{1e6, 0.0}}, {})) << "a grid 20 km wide is refused";
+}
+
+// A beam with a margin passes no cell within it of its end: those stay unknown, the cells
+// before it are free and its end is occupied; cleared to its end, the cells just before it
+// are free.
+TEST(LogOddsGrid, ABeamPassesNoCellWithinItsMarginOfItsEnd) {
+  LogOddsUpdate with_margin;
+  with_margin.end_margin = 0.02;
+  with_margin.end_margin_fraction = 0.02;  // 10 cm at 5 m
+  for (const LogOddsUpdate& update : {LogOddsUpdate{}, with_margin}) {
+    LogOddsGrid grid(0.025);
+    const Eigen::Vector2d sensor(0.0, 0.0125);
+    ASSERT_TRUE(grid.draw(sensor, {{5.0125, 0.0125}}, update));
+    const auto p = [&](double x) {
+      return grid.probability(grid.geometry().world_to_cell({x, 0.0125}));
+    };
+    EXPECT_GT(p(5.0125), 0.5) << "the end";
+    EXPECT_LT(p(4.8), 0.5) << "before the margin";
+    for (double x : {4.9375, 4.9625, 4.9875}) {
+      if (update.end_margin > 0.0)
+        EXPECT_DOUBLE_EQ(p(x), 0.5) << x << " m lies within the margin";
+      else
+        EXPECT_LT(p(x), 0.5) << x << " m: cleared to the end";
+    }
+  }
 }
 
 namespace {
