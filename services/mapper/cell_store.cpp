@@ -37,6 +37,10 @@ int64_t SparseCellStore::key_of(const Cell& c, int& local) const {
   return block_key(bx, by);
 }
 
+int SparseCellStore::block_of(int cell, int block_cells) {
+  return floor_div(cell, block_cells);
+}
+
 int64_t SparseCellStore::block_key(int bx, int by) {
   // Shifted as unsigned: a negative block column shifted left is undefined behaviour in C++17.
   const uint64_t key = (uint64_t{static_cast<uint32_t>(bx)} << 32) | static_cast<uint32_t>(by);

@@ -78,6 +78,8 @@ class SparseCellStore : public CellStore {
   size_t block_count() const { return blocks_.size(); }
   // The key of block (bx, by), the block of cells [bx * block_cells, (bx + 1) * block_cells) x ...
   static int64_t block_key(int bx, int by);
+  // The block column (or row) of a cell column (or row).
+  static int block_of(int cell, int block_cells);
   // Bytes each block takes (its cells, its record and its hash node).
   static size_t block_bytes(int block_cells);
 

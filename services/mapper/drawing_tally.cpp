@@ -27,7 +27,7 @@ void DrawingTally::count(int bx, int by) {
 }
 
 int DrawingTally::block_of(int cell) const {
-  return cell >= 0 ? cell / block_cells_ : -((-cell + block_cells_ - 1) / block_cells_);
+  return SparseCellStore::block_of(cell, block_cells_);
 }
 
 void DrawingTally::add_disk(const Eigen::Vector2d& centre, int reach_cells, double radius) {
