@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Chaos: the small room explored through the emulated RPLIDAR and ODrive (deploy profile
 # sim-explore), while the services are killed with SIGKILL in turn (mapper, planner, controller,
-# lidar, base) and started again by deploy/slamnav's supervisor, the emulated LIDAR is unplugged
+# lidar, base, then the mapper again) and started again by deploy/slamnav's supervisor, the emulated LIDAR is unplugged
 # for 2 s (at 45 s simulated), and the bus is flooded with malformed messages on every channel.
 # The run must still complete with no collision and a map whose wall-to-wall distances are
 # within 10 cm. A base started again starts its odometry at zero: its consumers continue it from
-# where the killed one stopped (OdometryStitcher; docs/reliability.md).
+# where the killed one stopped (OdometryStitcher; docs/reliability.md), and a mapper started
+# again after that resumes its map in the restarted base's odometry frame.
 set -uo pipefail
 root=$1
 bin=$2
@@ -39,7 +40,7 @@ flood=$!
 # again and for it to report ok.
 for _ in $(seq 300); do [ -f "$run/map/map.cells" ] && break; sleep 0.1; done
 [ -f "$run/map/map.cells" ] || fail "no map saved"
-for name in mapper planner controller lidar base; do
+for name in mapper planner controller lidar base mapper; do
   old=$(cat "$run/$name.pid")
   kill -KILL "$old"
   echo "killed $name (pid $old) at $(date +%T)"
