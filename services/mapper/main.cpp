@@ -138,13 +138,8 @@ class MapperService {
         source_(std::move(source)),
         node_(node),
         depth_(config.depth_obstacles, config.mapper.map.resolution) {
-    node_.subscribe<slamnav::wheel_odometry_t>(
-        config_.odometry_channel, [this](const slamnav::wheel_odometry_t& m) {
-          const auto pose = odometry_.continued(slamnav::from_message(m)).pose;
-          mapper_.on_odometry(m.utime, pose);
-          if (config_.depth_obstacles.enabled) depth_.on_odometry(m.utime, pose);
-          if (const auto scan = hold_.on_odometry(m.utime)) on_scan(*scan);
-        });
+    node_.subscribe<slamnav::wheel_odometry_t>(config_.odometry_channel, this,
+                                               &MapperService::on_odometry);
     if (config_.depth_obstacles.enabled) {
       node_.subscribe<slamnav::depth_image_t>(slamnav::channels::kDepthImage, this,
                                               &MapperService::on_depth);
@@ -228,6 +223,17 @@ class MapperService {
     }
     node_.publish(slamnav::channels::kMapVisual, slamnav::to_message(visual, "visual", utime));
     node_.publish(slamnav::channels::kMapPathing, slamnav::to_message(pathing, "pathing", utime));
+  }
+
+  void on_odometry(const slamnav::wheel_odometry_t& m) {
+    const int restarts = odometry_.restarts();
+    const auto pose = odometry_.continued(slamnav::from_message(m)).pose;
+    mapper_.on_odometry(m.utime, pose);
+    if (config_.depth_obstacles.enabled) depth_.on_odometry(m.utime, pose);
+    if (const auto scan = hold_.on_odometry(m.utime)) on_scan(*scan);
+    // The base restarted: the saved map is related to its old frame. Saved now, a mapper killed
+    // before the next save_period resumes in the new one (the chaos run met that).
+    if (odometry_.restarts() != restarts) save();
   }
 
   // False when the save failed (reported; the service is degraded until a save succeeds).
