@@ -36,7 +36,7 @@ struct GmappingMapper::Particle {
   double total_log_weight = 0.0;  // since the start: picks the best particle
   PatchGrid map;
   std::shared_ptr<const Node> node;
-  explicit Particle(double resolution) : map(resolution) {}
+  Particle(double resolution, double occupied_share) : map(resolution, occupied_share) {}
 };
 
 std::map<std::string, long> to_map(const GmappingCounts& c) {
@@ -171,7 +171,7 @@ ScanUpdate GmappingMapper::scan_update(const LaserScan& scan, const Pose2& prior
 }
 
 void GmappingMapper::start(const RangeScan& scan) {
-  Particle first(config_.map.resolution);
+  Particle first(config_.map.resolution, config_.gmapping.occupied_share);
   first.pose = config_.initial();
   count_draws({register_scan(first.map, first.pose, scan)}, first.pose);
   first.node = std::make_shared<Node>(first.pose, 0, nullptr);

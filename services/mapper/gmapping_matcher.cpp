@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 
 namespace slamnav::mapper {
 
@@ -32,55 +31,33 @@ RangeScan make_range_scan(const Eigen::Vector2d& sensor, const std::vector<Eigen
 
 namespace {
 
-// Whether the mean beam end of cell c (read as `cell`) counts for a beam whose free cell lies
-// (fc, fr) cells from its end: occupied, with no cell before it that is known not to be free.
-bool counts_as_map_point(PatchGrid::Reader& before_cells, const Cell& c, const HitCell& cell,
-                         int fc, int fr, const ShareTest& share) {
-  if (!share.occupied(cell)) return false;
-  const HitCell* before_cell = before_cells.find({c.col + fc, c.row + fr});
-  return before_cell == nullptr || before_cell->visits == 0 || share.free(*before_cell);
-}
-
 // Squared distance from `end` to the nearest mean beam end in the kernel around its cell,
-// taking only occupied cells with a free cell before them (seen from the sensor's side);
-// negative when there is none.
+// taking only occupied cells with a free cell before them (seen from the sensor's side, the
+// free cell's offset from the end applied to each); negative when there is none. The cells are
+// found row by row from the patches' occupancy bits (kernel_size <= 10: rows of <= 21 cells).
 double nearest_mean_d2(const PatchGrid& grid, PatchGrid::Reader& cells,
                        PatchGrid::Reader& before_cells, const Eigen::Vector2d& end,
-                       const Eigen::Vector2d& before, int k, const ShareTest& share) {
+                       const Eigen::Vector2d& before, int k) {
   const Cell hit = grid.cell_of(end);
   const Cell free = grid.cell_of(before);
   const int fc = free.col - hit.col, fr = free.row - hit.row;
+  const int width = 2 * k + 1, first_col = hit.col - k;
   double best = -1.0;
-  const auto consider = [&](const Cell& c, const HitCell& cell) {
-    if (!counts_as_map_point(before_cells, c, cell, fc, fr, share)) return;
-    const double d2 = (end - grid.mean_of(c, cell)).squaredNorm();
-    if (best < 0.0 || d2 < best) best = d2;
-  };
-  // Most kernels lie in one patch: its cells are then read by offset, with no lookup each.
-  constexpr int kLast = PatchGrid::kPatchCells - 1;
-  const int in_col = hit.col & kLast, in_row = hit.row & kLast;
-  if (in_col >= k && in_col <= kLast - k && in_row >= k && in_row <= kLast - k) {
-    const HitCell* patch = cells.patch_cells(hit);
-    if (patch == nullptr) return best;
-    const HitCell* centre = patch + PatchGrid::cell_slot(hit);
-    for (int dr = -k; dr <= k; ++dr) {
-      const HitCell* row = centre + dr * PatchGrid::kPatchCells;
-      for (int dc = -k; dc <= k; ++dc) consider({hit.col + dc, hit.row + dr}, row[dc]);
-    }
-    return best;
-  }
-  for (int dr = -k; dr <= k; ++dr) {
-    for (int dc = -k; dc <= k; ++dc) {
-      const Cell c{hit.col + dc, hit.row + dr};
-      if (const HitCell* cell = cells.find(c)) consider(c, *cell);
+  for (int row = hit.row - k; row <= hit.row + k; ++row) {
+    uint32_t points = cells.occupied_bits(row, first_col, width) &
+                      ~before_cells.not_free_bits(row + fr, first_col + fc, width);
+    while (points != 0) {
+      const Cell c{first_col + __builtin_ctz(points), row};
+      points &= points - 1u;
+      const double d2 = (end - grid.mean_of(c, *cells.find(c))).squaredNorm();
+      if (best < 0.0 || d2 < best) best = d2;
     }
   }
   return best;
 }
 
-// fit_beams with the share test built once for many poses.
 BeamFit fit_with(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan,
-                 const GmappingConfig& config, const ShareTest& share) {
+                 const GmappingConfig& config) {
   BeamFit fit;
   const double score_k = -0.5 / (config.score_sigma * config.score_sigma);
   const double likelihood_k = -0.5 / (config.likelihood_sigma * config.likelihood_sigma);
@@ -89,7 +66,7 @@ BeamFit fit_with(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan
   PatchGrid::Reader cells(grid), before_cells(grid);
   for (size_t i : scan.scored) {
     const double d2 = nearest_mean_d2(grid, cells, before_cells, r * scan.ends[i] + t,
-                                      r * scan.before[i] + t, config.kernel_size, share);
+                                      r * scan.before[i] + t, config.kernel_size);
     ++fit.beams;
     if (d2 < 0.0) {
       fit.log_likelihood += config.miss_log_likelihood;
@@ -106,42 +83,48 @@ BeamFit fit_with(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan
 
 BeamFit fit_beams(const PatchGrid& grid, const Pose2& pose, const RangeScan& scan,
                   const GmappingConfig& config) {
-  return fit_with(grid, pose, scan, config, ShareTest(config.occupied_share));
+  return fit_with(grid, pose, scan, config);
 }
 
 namespace {
 
-struct TriedFit {
-  Pose2 pose;
-  BeamFit fit;
+// The fits the climb has scored, by pose: a move that lands exactly on a pose scored before (the
+// step back to the pose it just left, a corner it went round) is not scored again.
+class ScoredPoses {
+ public:
+  const BeamFit* find(const Pose2& p) const {
+    for (const auto& [pose, fit] : scored_) {
+      if (pose.x == p.x && pose.y == p.y && pose.theta == p.theta) return &fit;
+    }
+    return nullptr;
+  }
+  void add(const Pose2& p, const BeamFit& fit) { scored_.emplace_back(p, fit); }
+
+ private:
+  std::vector<std::pair<Pose2, BeamFit>> scored_;
 };
 
 }  // namespace
 
 Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& scan,
                  const GmappingConfig& config) {
-  const ShareTest share(config.occupied_share);
-  Climb climb{start, fit_with(grid, start, scan, config, share), {}};
+  Climb climb{start, fit_with(grid, start, scan, config), {}};
   climb.tried.push_back({start, climb.fit.log_likelihood});
+  ScoredPoses scored;
+  scored.add(start, climb.fit);
   double linear = config.linear_step, angular = config.angular_step;
-  // The pose the climb last moved from, and its fit: the step back to it, when it lands on it
-  // exactly, is not scored again.
-  std::optional<TriedFit> left;
-  const auto same = [](const Pose2& a, const Pose2& b) {
-    return a.x == b.x && a.y == b.y && a.theta == b.theta;
-  };
   int refinement = 0;
   while (refinement < config.refinements) {
     const Pose2 from = climb.pose;
-    const BeamFit from_fit = climb.fit;
     const std::array<Pose2, 6> moves = {
         Pose2(from.x + linear, from.y, from.theta),  Pose2(from.x - linear, from.y, from.theta),
         Pose2(from.x, from.y + linear, from.theta),  Pose2(from.x, from.y - linear, from.theta),
         Pose2(from.x, from.y, from.theta + angular), Pose2(from.x, from.y, from.theta - angular)};
     bool improved = false;
     for (const auto& move : moves) {
-      const BeamFit fit =
-          left && same(move, left->pose) ? left->fit : fit_with(grid, move, scan, config, share);
+      const BeamFit* known = scored.find(move);
+      const BeamFit fit = known ? *known : fit_with(grid, move, scan, config);
+      if (!known) scored.add(move, fit);
       climb.tried.push_back({move, fit.log_likelihood});
       if (fit.score > climb.fit.score) {
         climb.fit = fit;
@@ -149,9 +132,7 @@ Climb hill_climb(const PatchGrid& grid, const Pose2& start, const RangeScan& sca
         improved = true;
       }
     }
-    if (improved) {
-      left = TriedFit{from, from_fit};
-    } else {
+    if (!improved) {
       ++refinement;
       linear *= 0.5;
       angular *= 0.5;
@@ -171,7 +152,6 @@ Pose2 best_start(const PatchGrid& grid, const Pose2& around, const RangeScan& sc
     sparse.scored.push_back(scan.scored[k]);
   const int nxy = static_cast<int>(config.recovery_window_xy / config.recovery_step_xy);
   const int nt = static_cast<int>(config.recovery_window_theta / config.recovery_step_theta);
-  const ShareTest share(config.occupied_share);
   Pose2 best = around;
   double best_score = -1.0;
   for (int t = -nt; t <= nt; ++t) {
@@ -180,7 +160,7 @@ Pose2 best_start(const PatchGrid& grid, const Pose2& around, const RangeScan& sc
         const Pose2 p(around.x + i * config.recovery_step_xy,
                       around.y + j * config.recovery_step_xy,
                       around.theta + t * config.recovery_step_theta);
-        const double score = fit_with(grid, p, sparse, config, share).score;
+        const double score = fit_with(grid, p, sparse, config).score;
         if (score > best_score) {
           best_score = score;
           best = p;

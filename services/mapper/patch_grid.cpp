@@ -12,8 +12,8 @@ int8_t to_offset(double cells) {
 
 }  // namespace
 
-PatchGrid::PatchGrid(double resolution)
-    : resolution_(resolution), inverse_resolution_(1.0 / resolution) {}
+PatchGrid::PatchGrid(double resolution, double occupied_share)
+    : resolution_(resolution), inverse_resolution_(1.0 / resolution), share_(occupied_share) {}
 
 PatchGrid::Extent PatchGrid::grown_to_hold(int chunk_col, int chunk_row) const {
   // Room for a few more chunks on the side it grows, so a robot driving on does not regrow it

@@ -6,6 +6,7 @@
 // chunk or a patch only when it first writes into one that another particle still holds.
 // Cell (col, row) covers [col*res, (col+1)*res) x [row*res, ...).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <cmath>
@@ -61,17 +62,26 @@ class PatchGrid {
 
  private:
   struct Patch {
-    std::array<HitCell, kPatchCells * kPatchCells> cells;
+    std::array<HitCell, kPatchCells * kPatchCells> cells;  // row by row
+    // Bit col of row `row`: whether cells[row * kPatchCells + col] is occupied by the grid's
+    // share, and whether it was visited and is not free (it hides an occupied cell behind it).
+    // Kept with every count, so a kernel finds its map points by a few bit operations rather
+    // than two share tests a cell.
+    std::array<uint16_t, kPatchCells> occupied_rows{};
+    std::array<uint16_t, kPatchCells> not_free_rows{};
   };
+  static_assert(kPatchCells <= 16, "a patch row's occupancy is 16 bits");
 
  public:
   // A directory this large is not grown further, so a pose gone astray (an odometry jump of
   // kilometres) cannot take the memory: 4096 chunks of 256 x 256 cells, 819 m square at 5 cm.
   static constexpr long kMaxChunks = 4096;
 
-  explicit PatchGrid(double resolution);
+  // occupied_share: a cell is occupied when more than this share of its visits ended in it.
+  PatchGrid(double resolution, double occupied_share);
 
   double resolution() const { return resolution_; }
+  const ShareTest& share() const { return share_; }
   // Clamped to +-2^29 cells (ScanMap's clamp), NaN to the far end.
   Cell cell_of(const Eigen::Vector2d& p) const { return {to_cell(p.x()), to_cell(p.y())}; }
   Eigen::Vector2d center_of(const Cell& c) const {
@@ -95,14 +105,39 @@ class PatchGrid {
       }
       return patch_ ? &patch_->cells[cell_slot(c)] : nullptr;
     }
-    // The cells of c's patch, row by row (kPatchCells a row), c itself at cell_slot(c); nullptr
-    // when that patch was never written. For a block of cells known to lie in one patch.
-    const HitCell* patch_cells(const Cell& c) {
-      find(c);
-      return patch_ ? patch_->cells.data() : nullptr;
+    // Bit i: whether cell (col0 + i, row) is occupied, for i < width <= 32 (no cell of a patch
+    // never written is).
+    uint32_t occupied_bits(int row, int col0, int width) {
+      return bits(&Patch::occupied_rows, row, col0, width);
+    }
+    // Bit i: whether cell (col0 + i, row) was visited and is not free.
+    uint32_t not_free_bits(int row, int col0, int width) {
+      return bits(&Patch::not_free_rows, row, col0, width);
     }
 
    private:
+    uint32_t bits(std::array<uint16_t, kPatchCells> Patch::*rows, int row, int col0, int width) {
+      constexpr int kMask = kPatchCells - 1;
+      const int in_col0 = col0 & kMask;
+      if (in_col0 + width <= kPatchCells) {  // most runs lie in one patch
+        find({col0, row});
+        if (patch_ == nullptr) return 0;
+        return ((patch_->*rows)[static_cast<size_t>(row & kMask)] >> in_col0) &
+               ((1u << width) - 1u);
+      }
+      uint32_t out = 0;
+      for (int col = col0; col < col0 + width;) {
+        const int in_col = col & kMask;
+        const int n = std::min(kPatchCells - in_col, col0 + width - col);
+        find({col, row});
+        if (patch_ != nullptr) {
+          const uint32_t run = (patch_->*rows)[static_cast<size_t>(row & kMask)] >> in_col;
+          out |= (run & ((1u << n) - 1u)) << (col - col0);
+        }
+        col += n;
+      }
+      return out;
+    }
     const PatchGrid& grid_;
     int patch_col_ = INT32_MIN, patch_row_ = INT32_MIN;
     const Patch* patch_ = nullptr;
@@ -124,10 +159,16 @@ class PatchGrid {
    public:
     explicit Writer(PatchGrid& grid) : grid_(grid) {}
     void visit(const Cell& c) {
-      if (HitCell* cell = writable(c)) count_visit(*cell);
+      if (HitCell* cell = writable(c)) {
+        count_visit(*cell);
+        grid_.mark_occupancy(*patch_, c, *cell);
+      }
     }
     void hit(const Cell& c, const Eigen::Vector2d& p) {
-      if (HitCell* cell = writable(c)) grid_.count_hit(*cell, c, p);
+      if (HitCell* cell = writable(c)) {
+        grid_.count_hit(*cell, c, p);
+        grid_.mark_occupancy(*patch_, c, *cell);
+      }
     }
 
    private:
@@ -173,6 +214,16 @@ class PatchGrid {
     ++cell.visits;
   }
   void count_hit(HitCell& cell, const Cell& c, const Eigen::Vector2d& p) const;
+  void mark_occupancy(Patch& patch, const Cell& c, const HitCell& cell) const {
+    constexpr int kMask = kPatchCells - 1;
+    const auto bit = static_cast<uint16_t>(1u << (c.col & kMask));
+    const auto set = [bit](uint16_t& row, bool on) {
+      row = static_cast<uint16_t>(on ? row | bit : row & ~bit);
+    };
+    const auto r = static_cast<size_t>(c.row & kMask);
+    set(patch.occupied_rows[r], share_.occupied(cell));
+    set(patch.not_free_rows[r], cell.visits > 0 && !share_.free(cell));
+  }
   // The directory's chunks [col0, col1) x [row0, row1) once grown to hold a chunk.
   struct Extent {
     int col0, row0, col1, row1;
@@ -212,6 +263,7 @@ class PatchGrid {
 
   double resolution_;
   double inverse_resolution_;
+  ShareTest share_;
   // Chunks (first_col_ + i, first_row_ + j) at [j * width_ + i]; null where none.
   std::vector<std::shared_ptr<Chunk>> chunks_;
   int first_col_ = 0, first_row_ = 0, width_ = 0, height_ = 0;

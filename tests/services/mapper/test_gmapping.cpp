@@ -30,7 +30,7 @@ RangeScan range_scan_at(const sim::World& world, const Pose2& pose, const Gmappi
 }
 
 TEST(PatchGrid, ACopySharesItsPatchesUntilOneOfThemWrites) {
-  PatchGrid a(0.05);
+  PatchGrid a(0.05, GmappingConfig().occupied_share);
   a.hit({3, 4}, {0.17, 0.22});
   PatchGrid b = a;
   EXPECT_EQ(b.find({3, 4})->hits, 1);
@@ -42,8 +42,56 @@ TEST(PatchGrid, ACopySharesItsPatchesUntilOneOfThemWrites) {
   EXPECT_EQ(b.find({-100, 50})->visits, 1);
 }
 
+// The bits a kernel reads are the share test of the counts, for every cell and any run of
+// cells across patch edges, after counts saturate (halved) and in a copy written apart.
+TEST(PatchGrid, TheOccupancyBitsAreTheShareTestOfEveryCell) {
+  const double share = 0.25;  // a hit in four visits: cells on both sides of the share
+  PatchGrid a(0.05, share);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> cell(-20, 20), hit_one_in(0, 3);
+  const auto write = [&](PatchGrid& g, int n) {
+    for (int k = 0; k < n; ++k) {
+      const Cell c{cell(rng), cell(rng)};
+      if (hit_one_in(rng) == 0) {
+        g.hit(c, g.center_of(c));
+      } else {
+        g.visit(c);
+      }
+    }
+  };
+  write(a, 600000);  // ~370 counts a cell: past the 255 at which counts are halved
+  PatchGrid b = a;
+  write(b, 20000);
+  const auto occupied = [share](const HitCell* c) {
+    return c != nullptr && c->visits > 0 && c->hits > share * c->visits;
+  };
+  const auto not_free = [share](const HitCell* c) {
+    return c != nullptr && c->visits > 0 && !(c->hits < share * c->visits);
+  };
+  std::uniform_int_distribution<int> start(-30, 25), width(1, 21);
+  int set_bits = 0, clear_bits = 0;
+  for (const PatchGrid* g : {&a, &b}) {
+    PatchGrid::Reader reader(*g);
+    for (int k = 0; k < 3000; ++k) {
+      const int row = start(rng), col0 = start(rng), w = width(rng);
+      const uint32_t occ = reader.occupied_bits(row, col0, w);
+      const uint32_t blocked = reader.not_free_bits(row, col0, w);
+      for (int i = 0; i < w; ++i) {
+        const HitCell* c = g->find({col0 + i, row});
+        ASSERT_EQ(((occ >> i) & 1u) != 0, occupied(c)) << row << " " << col0 + i;
+        ASSERT_EQ(((blocked >> i) & 1u) != 0, not_free(c)) << row << " " << col0 + i;
+        (occupied(c) ? set_bits : clear_bits) += 1;
+      }
+      ASSERT_EQ(occ >> w, 0u) << "bits beyond the run";
+      ASSERT_EQ(blocked >> w, 0u);
+    }
+  }
+  EXPECT_GT(set_bits, 1000) << "some cells should be occupied";
+  EXPECT_GT(clear_bits, 1000) << "some cells should not be";
+}
+
 TEST(PatchGrid, KeepsTheMeanBeamEndOfACell) {
-  PatchGrid g(0.05);
+  PatchGrid g(0.05, GmappingConfig().occupied_share);
   const Cell c = g.cell_of({1.01, -2.02});
   g.hit(c, {1.01, -2.02});
   g.hit(c, {1.03, -2.04});
@@ -54,7 +102,7 @@ TEST(PatchGrid, KeepsTheMeanBeamEndOfACell) {
 }
 
 TEST(PatchGrid, FarAndNonFiniteCellsStayWithinTheClamp) {
-  PatchGrid g(0.05);
+  PatchGrid g(0.05, GmappingConfig().occupied_share);
   const Cell far = g.cell_of({1e12, -1e12});
   const Cell nan = g.cell_of({NAN, 0.0});
   EXPECT_EQ(far.col, 1 << 29);
@@ -65,7 +113,7 @@ TEST(PatchGrid, FarAndNonFiniteCellsStayWithinTheClamp) {
 // The directory spans at most kMaxChunks: a cell kilometres from the rest is left out, not
 // given a directory of gigabytes; cells within the span are still written.
 TEST(PatchGrid, ACellBeyondWhatTheDirectoryMayHoldIsLeftOut) {
-  PatchGrid g(0.05);
+  PatchGrid g(0.05, GmappingConfig().occupied_share);
   g.hit(g.cell_of({0.0, 0.0}), {0.0, 0.0});
   const size_t one_chunk = g.shared_memory_bytes();
   const Cell far = g.cell_of({1e6, 1e6});
@@ -84,7 +132,7 @@ TEST(PatchGrid, ACellBeyondWhatTheDirectoryMayHoldIsLeftOut) {
 // The test room drawn into a fresh grid from `at`, and the scan taken there.
 struct RoomSeen {
   GmappingConfig g;
-  PatchGrid grid{0.05};
+  PatchGrid grid{0.05, g.occupied_share};
   RangeScan scan;
 };
 RoomSeen room_seen_from(const Pose2& at) {
@@ -111,7 +159,7 @@ TEST(ShareTest, AnswersAsTheShareOfHitsDoesForEveryCount) {
 }
 
 TEST(PatchGrid, AWriterIntoACopyLeavesTheOriginalAsItWas) {
-  PatchGrid a(0.05);
+  PatchGrid a(0.05, GmappingConfig().occupied_share);
   for (int col = -40; col < 40; ++col) a.hit({col, 3}, {col * 0.05 + 0.01, 0.16});
   PatchGrid b = a;
   PatchGrid::Writer into_b(b);
@@ -168,7 +216,7 @@ BeamFit fit_by_definition(const PatchGrid& grid, const Pose2& pose, const RangeS
 TEST(GmappingMatcher, TheFitIsTheLikelihoodFieldsDefinitionEverywhere) {
   GmappingConfig g;
   const auto world = test_room();
-  PatchGrid grid(0.05);
+  PatchGrid grid(0.05, GmappingConfig().occupied_share);
   for (const Pose2& at : {Pose2(0.3, -0.2, 0.1), Pose2(-0.6, 0.4, 1.2), Pose2(0.9, 0.7, -2.0)})
     register_scan(grid, at, range_scan_at(world, at, g));
   const RangeScan scan = range_scan_at(world, Pose2(0.3, -0.2, 0.1), g);
@@ -221,7 +269,7 @@ TEST(GmappingMatcher, HillClimbFindsThePoseTheScanWasTakenAt) {
 TEST(GmappingMatcher, TheRecoverySearchFindsAPoseBeyondTheClimbsReach) {
   GmappingConfig g;
   const auto world = testing::ring_world();
-  PatchGrid grid(0.05);
+  PatchGrid grid(0.05, GmappingConfig().occupied_share);
   const Pose2 truth(-3.0, -5.0, 0.1);
   register_scan(grid, truth, range_scan_at(world, truth, g));
   const RangeScan scan = range_scan_at(world, truth, g);
