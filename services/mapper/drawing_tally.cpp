@@ -19,7 +19,7 @@ DrawingTally::DrawingTally(const MapConfig& how, size_t max_blocks)
     : how_(how),
       geometry_(sparse(how)),
       block_cells_(ScanMap::block_cells(how)),
-      nearest_reach_cells_(static_cast<int>(std::ceil(how.nearest_radius / how.resolution))),
+      nearest_reach_cells_(ScanMap::nearest_reach_cells(how)),
       max_blocks_(max_blocks) {}
 
 void DrawingTally::count(int bx, int by) {

@@ -637,11 +637,10 @@ void GraphMapper::save(const std::string& dir, const Pose2& odom_from_driver) co
   SavedGraph graph = saved_graph();
   graph.map_from_odom = graph.map_from_odom * odom_from_driver;
   save_graph(dir + "/graph.bin", graph);
-  const Pose2 map_from_odom = graph.map_from_odom;
   if (live_map_)
-    save_map_folder(dir, *live_map_, map_from_odom);
+    save_map_folder(dir, *live_map_, graph.map_from_odom);
   else
-    save_map_folder(dir, render(), map_from_odom);
+    save_map_folder(dir, render(), graph.map_from_odom);
 }
 
 Pose2 GraphMapper::local_to_global() const {

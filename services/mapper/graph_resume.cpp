@@ -39,7 +39,8 @@ class ResumeBudget {
     if (counted_ + bytes <= static_cast<double>(budget_)) return;
     throw std::runtime_error(path_ + ": its scans spread over more memory than a graph of its " +
                              "size needs (" + std::to_string(mb(counted_ + bytes)) +
-                             " MB or more; at most " + std::to_string(budget_ >> 20) + " MB)");
+                             " MB or more; at most " +
+                             std::to_string(mb(static_cast<double>(budget_))) + " MB)");
   }
   void count(double bytes) {
     check(bytes);

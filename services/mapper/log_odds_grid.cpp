@@ -116,8 +116,9 @@ bool LogOddsGrid::draw(const Eigen::Vector2d& sensor, const std::vector<Eigen::V
   for (const auto& e : ends) {
     const Cell to = geometry_.world_to_cell(e);
     const double passed2 = passed_within2(sensor, e, update);
+    const bool whole_line = std::isinf(passed2);
     walk_line(from, to, [&](const Cell& c) {
-      if ((geometry_.cell_center(c) - sensor).squaredNorm() > passed2) return false;
+      if (!whole_line && (geometry_.cell_center(c) - sensor).squaredNorm() > passed2) return false;
       GridCell& cell = cells_[geometry_.index(c)];
       if (cell.mark < free_mark) {
         add(cell, update.free, update.limit);

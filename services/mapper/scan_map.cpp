@@ -11,7 +11,7 @@ namespace slamnav::mapper {
 
 ScanMap::ScanMap(const MapConfig& config)
     : config_(config),
-      nearest_reach_cells_(static_cast<int>(std::ceil(config.nearest_radius / config.resolution))),
+      nearest_reach_cells_(nearest_reach_cells(config)),
       normal_reach_cells_(static_cast<int>(std::ceil(config.normal_radius / config.resolution))) {
   if (config.storage == "dense") {
     const int size = static_cast<int>(std::ceil(config.dense_size / config.resolution));
@@ -23,6 +23,10 @@ ScanMap::ScanMap(const MapConfig& config)
 
 int ScanMap::block_cells(const MapConfig& config) {
   return std::max(1, static_cast<int>(std::lround(1.0 / config.resolution)));
+}
+
+int ScanMap::nearest_reach_cells(const MapConfig& config) {
+  return static_cast<int>(std::ceil(config.nearest_radius / config.resolution));
 }
 
 ScanMap::ScanMap(const ScanMap& other)

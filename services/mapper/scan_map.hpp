@@ -45,6 +45,8 @@ class ScanMap {
   Cell cell_of(const Eigen::Vector2d& p) const;
   // Cells along each side of a sparse store's blocks (1 m).
   static int block_cells(const MapConfig& config);
+  // Cells from a point's cell within which its nearest reference point is looked for.
+  static int nearest_reach_cells(const MapConfig& config);
   // A cell at or beyond the clamp of cell_of (nothing is mapped there: integrate skips it, a
   // map file holding one is refused).
   static bool beyond_any_map(const Cell& c);
