@@ -6,7 +6,7 @@ function(slamnav_add_gtest target)
   slamnav_set_warnings(${target})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(${target} PRIVATE slamnav::node GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 LABELS unit)
 endfunction()
 
 add_subdirectory(support)
