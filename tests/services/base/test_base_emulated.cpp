@@ -225,6 +225,10 @@ TEST_F(BaseEmulated, TheWatchdogOfAFasterClockWaitsItsTimeoutOfWallTime) {
   OdriveBase base(config);
   base.connect();
   base.drive(0.1, 0.0);  // the last command, at 1.0 s of its clock
+  // Its clock moves on only once both commands are in: a step of physics before them would
+  // spend the 0.1 s at rest, and the frozen clock would never move the wheel.
+  ASSERT_TRUE(
+      slamnav::testing::wait_for([&] { return odrive.velocity_commands().size() >= 2; }, 2.0));
   now += 100'000;
   ASSERT_TRUE(slamnav::testing::wait_for([&] { return odrive.velocity_turns_s(0) != 0.0; }, 2.0));
   const double start = odrive.position_turns(0);
