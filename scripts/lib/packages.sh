@@ -1,6 +1,6 @@
 # The Debian packages slamnav builds against (the host's, and the arm64 sysroot's of
-# scripts/cross-build) and the tools it builds, tests and debugs with on the host. Sourced by
-# scripts/setup and scripts/cross-build.
+# scripts/cross-build) and the tools it builds, tests and debugs with on the host, and how to run
+# a command as root. Sourced by scripts/setup, scripts/cross-build and scripts/lcm-route.
 slamnav_libraries=(
   liblcm-dev libglib2.0-dev
   libeigen3-dev libspdlog-dev libyaml-cpp-dev libcli11-dev zlib1g-dev libpng-dev nlohmann-json3-dev
@@ -13,6 +13,11 @@ slamnav_host_tools=(
   iproute2 clang-format chromium clang libclang-rt-14-dev curl
 )
 
+# Runs a command as root: through sudo unless this is root already.
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
 # Installs those of the given packages that are not installed yet.
 install_missing_packages() {
   local missing=() p
@@ -21,10 +26,8 @@ install_missing_packages() {
   done
   [ ${#missing[@]} -gt 0 ] || return 0
   echo "installing ${missing[*]}"
-  local sudo_cmd=()
-  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get update -q
+  as_root apt-get update -q
   # --no-install-recommends: libpcl-dev alone would otherwise pull ~500 packages.
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends \
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
     "${missing[@]}"
 }
