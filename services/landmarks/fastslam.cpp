@@ -41,20 +41,18 @@ FastSlam::Match FastSlam::associate(const Particle& p, const Observation& o,
   Match best;
   const Eigen::Vector2d seen = landmark_position(p.pose, o);
   const LandmarkList& map = *p.map;
+  const bool known = config_.association == "known";
   for (size_t j = 0; j < map.size(); ++j) {
     const Landmark& l = *map[j];
-    if (config_.association == "known") {
-      if (l.id == o.id) return {static_cast<int>(j), 1.0};
-      continue;
-    }
-    if ((l.mean - seen).squaredNorm() > kGate * kGate) continue;
+    if (known ? l.id != o.id : (l.mean - seen).squaredNorm() > kGate * kGate) continue;
     const Predicted pr = predict_observation(p.pose, l.mean);
     Eigen::Matrix2d s = pr.h_landmark * l.covariance * pr.h_landmark.transpose() + o.covariance;
     if (pose_cov) s += pr.h_pose * *pose_cov * pr.h_pose.transpose();
     const double lik = gaussian_likelihood(innovation(o, pr.z), s);
+    if (known) return {static_cast<int>(j), lik};
     if (lik > best.likelihood) best = {static_cast<int>(j), lik};
   }
-  if (config_.association == "known") return {-1, config_.new_landmark_likelihood};
+  if (known) return {-1, config_.new_landmark_likelihood};
   if (best.likelihood < config_.new_landmark_likelihood)
     return {-1, config_.new_landmark_likelihood};
   return best;

@@ -149,10 +149,38 @@ RunStats simulated_run(const std::string& method, int particles, unsigned seed,
   return s;
 }
 
-TEST(FastSlam, ErrorsStayInsideThreeSigmaMostOfTheTime) {
-  const RunStats s = simulated_run("fastslam2", 30, 5);
-  EXPECT_LT(s.mean_error, 0.10);
-  EXPECT_GT(s.inside_3_sigma, 0.8);
+TEST(FastSlam, WithKnownIdentitiesParticlesAreStillWeightedByHowWellTheyFit) {
+  FilterConfig c;
+  c.method = "fastslam1";
+  c.particles = 2;
+  c.association = "known";
+  c.neff_threshold = 0.0;  // never resample: the weights stay to be read
+  c.motion.sigma_base = 0.0;
+  c.motion.sigma_per_m = 0.0;
+  FastSlam f(c, 1);
+  f.on_odometry(Pose2());
+  Observation first = observe(Pose2(), {3.0, 0.5});
+  first.id = 7;
+  f.update({first});
+  f.particles()[1].pose = Pose2(0.3, 0.0, 0.0);  // this one's pose disagrees with its map
+  f.on_odometry(Pose2());
+  f.update({first});
+  EXPECT_GT(f.particles()[0].log_weight, f.particles()[1].log_weight + 1.0);
+}
+
+// FastSLAM's covariance is the particles' spread, which particle depletion narrows while the
+// shared map drifts (Bailey et al. 2006): 100 particles keep it honest on this loop, 30 do not
+// (docs/landmarks.md), so the share is over seeds, not one run.
+TEST(FastSlam, ErrorsStayInsideThreeSigmaMostOfTheTimeWithEnoughParticles) {
+  double inside = 0.0, error = 0.0;
+  const int seeds = 10;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const RunStats s = simulated_run("fastslam2", 100, static_cast<unsigned>(seed));
+    inside += s.inside_3_sigma / seeds;
+    error += s.mean_error / seeds;
+  }
+  EXPECT_LT(error, 0.06);
+  EXPECT_GT(inside, 0.8);
 }
 
 TEST(FastSlam, VersionTwoBeatsVersionOneAtEqualParticles) {
