@@ -3,6 +3,8 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -19,7 +21,59 @@ std::string errno_text() {
   return std::strerror(errno);
 }
 
+// Where the kernel interface is emulated without termios2 (qemu-user 7.2 has no TCSETS2, so
+// the arm64 tests under qemu), a standard rate is set through termios instead, and a
+// pseudo-terminal takes any rate, having none. A real port keeps termios2's answer otherwise.
+bool set_baud(int fd, termios& tio, int baud) {
+  if (detail::set_any_baud(fd, baud)) return true;
+  if (errno != ENOSYS) return false;
+  if (const auto constant = standard_baud_constant(baud)) {
+    return cfsetispeed(&tio, *constant) == 0 && cfsetospeed(&tio, *constant) == 0 &&
+           tcsetattr(fd, TCSANOW, &tio) == 0;
+  }
+  return is_pseudo_terminal(fd);
+}
+
 }  // namespace
+
+std::optional<unsigned> standard_baud_constant(int baud) {
+  switch (baud) {
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    case 460800:
+      return B460800;
+    case 500000:
+      return B500000;
+    case 921600:
+      return B921600;
+    case 1000000:
+      return B1000000;
+    case 1500000:
+      return B1500000;
+    case 2000000:
+      return B2000000;
+    default:
+      return std::nullopt;
+  }
+}
+
+bool is_pseudo_terminal(int fd) {
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISCHR(st.st_mode)) return false;
+  // Linux's UNIX98 pseudo-terminal followers: majors 136-143 (Documentation/admin-guide/devices).
+  const unsigned m = major(st.st_rdev);
+  return m >= 136 && m <= 143;
+}
 
 void SerialPort::open(const std::string& path, int baud) {
   close();
@@ -43,7 +97,7 @@ void SerialPort::open(const std::string& path, int baud) {
   tio.c_cflag &= ~(CSTOPB | CRTSCTS);
   tio.c_cc[VMIN] = 0;
   tio.c_cc[VTIME] = 0;
-  if (tcsetattr(fd, TCSANOW, &tio) != 0 || !detail::set_any_baud(fd, baud)) {
+  if (tcsetattr(fd, TCSANOW, &tio) != 0 || !set_baud(fd, tio, baud)) {
     const std::string reason = errno_text();
     ::close(fd);
     throw SerialError(path + ": cannot configure the port at " + std::to_string(baud) +

@@ -14,7 +14,8 @@ slamnav_add_gtest(test_common
   test_lcm_sizes.cpp
   test_lcm_log.cpp
   test_grid_message.cpp
-  test_png_image.cpp)
+  test_png_image.cpp
+  test_serial_port.cpp)
 
 slamnav_add_gtest(test_lcm_multiprocess test_lcm_multiprocess.cpp)
 target_compile_definitions(test_lcm_multiprocess PRIVATE

@@ -2,6 +2,7 @@
 // A raw 8N1 serial port over termios (USB adapters, and the emulators' pseudo-terminals).
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,11 @@ class SerialError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The termios speed constant (Bnnn) of a standard baud rate; nullopt for others (256000).
+std::optional<unsigned> standard_baud_constant(int baud);
+// A pseudo-terminal's follower side (an emulator's device): it has no line speed.
+bool is_pseudo_terminal(int fd);
 
 class SerialPort {
  public:
