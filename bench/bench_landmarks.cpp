@@ -56,7 +56,9 @@ void filter(const std::string& method, int particles) {
   for (int i = 0; i < 2000; ++i) {
     const Pose2 step(0.02, 0.0, 2.0 * M_PI / 1100);
     truth = truth * step;
-    odometry = odometry * Pose2(step.x * (1.0 + 0.05 * g(rng)), 0.0, step.theta + 0.005 * g(rng));
+    const double turn_error = 0.005 * g(rng);  // drawn one by one: see fastslam.cpp
+    const double travel_error = 0.05 * g(rng);
+    odometry = odometry * Pose2(step.x * (1.0 + travel_error), 0.0, step.theta + turn_error);
     slam->on_odometry(odometry);
     std::vector<Observation> obs;
     for (const auto& m : marks) {

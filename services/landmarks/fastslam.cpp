@@ -126,7 +126,12 @@ void FastSlam::update_particle_v2(Particle& p, const Pose2& increment,
   // Sample the pose from N(mean, cov).
   const Eigen::LLT<Eigen::Matrix3d> llt(cov);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  const Eigen::Vector3d n(gauss(rng_), gauss(rng_), gauss(rng_));
+  // One statement each: the order of a call's arguments is the compiler's, and a seed must
+  // draw the same poses on every machine.
+  const double n_theta = gauss(rng_);
+  const double n_y = gauss(rng_);
+  const double n_x = gauss(rng_);
+  const Eigen::Vector3d n(n_x, n_y, n_theta);
   const Eigen::Vector3d x =
       mean +
       (llt.info() == Eigen::Success ? Eigen::Matrix3d(llt.matrixL()) : Eigen::Matrix3d::Zero()) * n;

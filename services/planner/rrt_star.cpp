@@ -203,8 +203,12 @@ class RrtStar : public Planner {
     std::uniform_real_distribution<double> coin(0.0, 1.0);
     RrtTree tree(grid, config_, start, goal);
     for (int it = 0; it < config_.rrt_iterations; ++it) {
-      const Eigen::Vector2d sample =
-          coin(rng) < config_.rrt_goal_bias ? goal : Eigen::Vector2d(ux(rng), uy(rng));
+      Eigen::Vector2d sample = goal;
+      if (coin(rng) >= config_.rrt_goal_bias) {
+        // One statement each: a call's arguments are evaluated in the compiler's order.
+        sample.y() = uy(rng);
+        sample.x() = ux(rng);
+      }
       if (tree.grow(sample)) ++r.expanded;
     }
     r.path = tree.path();

@@ -128,8 +128,9 @@ RunStats simulated_run(const std::string& method, int particles, unsigned seed,
   for (int i = 0; i < 300; ++i) {
     const Pose2 step(0.05, 0.0, 2.0 * M_PI / 300 * 1.0);
     truth = truth * step;
-    odometry = odometry * Pose2(step.x * (1.0 + odometry_error * g(rng)), 0.0,
-                                step.theta + 0.2 * odometry_error * g(rng));
+    const double turn_error = 0.2 * odometry_error * g(rng);  // drawn one by one: see fastslam.cpp
+    const double travel_error = odometry_error * g(rng);
+    odometry = odometry * Pose2(step.x * (1.0 + travel_error), 0.0, step.theta + turn_error);
     slam->on_odometry(odometry);
     std::vector<Observation> obs;
     for (const auto& m : marks) {
