@@ -282,8 +282,11 @@ TEST(GraphMapper, AResumedGraphClosesTheLoopIntoTheSubmapsFromBeforeTheRestart) 
   run(flat, truth, odometry, half);
   resumed.finish();
   flat.finish();
+  // Most of the resumed graph's loops close into the submaps from before the restart, which
+  // the flat resume lacks (docs/deploy.md: the counts on x86 and arm64).
   EXPECT_GE(resumed.graph_counts().loops_found, 10);
-  EXPECT_LE(flat.graph_counts().loops_found, 2) << "only its new submaps to close into";
+  EXPECT_LT(4 * flat.graph_counts().loops_found, resumed.graph_counts().loops_found)
+      << "only its new submaps to close into";
   const auto poses = resumed.scan_poses();
   ASSERT_EQ(poses.size(), truth.size());
   EXPECT_LT(worst_error(poses, truth), 0.15);
