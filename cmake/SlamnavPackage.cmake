@@ -35,7 +35,14 @@ set(CPACK_PACKAGE_CONTACT "slamnav developers <slamnav@localhost>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # slamnav_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+if(CMAKE_CROSSCOMPILING)
+  # Read off the arm64 programs by scripts/cross-build --package, against its sysroot.
+  set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE arm64)
+  set(CPACK_PROJECT_CONFIG_FILE ${PROJECT_SOURCE_DIR}/cmake/SlamnavCrossDepends.cmake)
+  set(CPACK_SLAMNAV_DEPENDS_FILE ${CMAKE_BINARY_DIR}/debian/shlibs-depends)
+else()
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+endif()
 # lcm-logger records runs (deploy/slamnav --record); not needed to run the services.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "liblcm-bin")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${CMAKE_BINARY_DIR}/debian/conffiles)
